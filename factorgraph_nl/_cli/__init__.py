@@ -1,0 +1,1 @@
+"""Sub-commands of ``fgnl``, one module each; see ``factorgraph_nl.cli.COMMANDS``."""

@@ -1,0 +1,109 @@
+"""The ``fgnl`` command line (DESIGN.md §4).
+
+Each sub-command lives in its own module under ``factorgraph_nl._cli`` and is imported
+only when it runs, so ``fgnl parse`` does not pay for pgmpy or matplotlib. Exit status:
+0 success, 1 the run ended without obeying, 2 bad input or usage (one line on stderr).
+"""
+
+from __future__ import annotations
+
+import importlib
+import os
+import sys
+
+import click
+
+from factorgraph_nl.errors import FgnlError
+
+# name -> (module under factorgraph_nl._cli, one-line help). Adding a command is one line.
+COMMANDS: dict[str, tuple[str, str]] = {
+    "demo": ("demo", "Run the built-in demo on the built-in office map."),
+    "map": ("map", "Draw a map with its roadmap, places and objects."),
+}
+
+
+class _LazyGroup(click.Group):
+    def list_commands(self, ctx: click.Context) -> list[str]:
+        return sorted(COMMANDS)
+
+    def get_command(self, ctx: click.Context, cmd_name: str) -> click.Command | None:
+        if cmd_name not in COMMANDS:
+            return None
+        module = importlib.import_module(f"factorgraph_nl._cli.{COMMANDS[cmd_name][0]}")
+        return module.command
+
+    def format_commands(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
+        # Listing help must not import every command module.
+        rows = [(name, COMMANDS[name][1]) for name in self.list_commands(ctx)]
+        with formatter.section("Commands"):
+            formatter.write_dl(rows)
+
+    def resolve_command(self, ctx, args):  # type: ignore[no-untyped-def]
+        name = args[0] if args else None
+        if name is not None and name not in COMMANDS and not name.startswith("-"):
+            raise click.UsageError(
+                f"unknown command {name!r}; valid choices: {', '.join(sorted(COMMANDS))}; "
+                "fix: run 'fgnl --help'"
+            )
+        return super().resolve_command(ctx, args)
+
+
+@click.group(cls=_LazyGroup, context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(package_name="factorgraph_nl")
+def cli() -> None:
+    """Follow natural-language commands about motion, grounded in a factor graph."""
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run ``fgnl``; return the exit status instead of raising.
+
+    Examples
+    --------
+    >>> main(["no-such-command"])
+    2
+    """
+    set_exit_status(0)
+    try:
+        cli.main(args=argv, prog_name="fgnl", standalone_mode=False)
+    except FgnlError as err:
+        click.echo(f"fgnl: error: {err}", err=True)
+        return 2
+    except click.exceptions.Exit as done:
+        return int(done.exit_code)
+    except click.ClickException as err:
+        click.echo(f"fgnl: error: {err.format_message()}", err=True)
+        return 2
+    except click.exceptions.Abort:
+        click.echo("fgnl: aborted", err=True)
+        return 130
+    except KeyboardInterrupt:
+        click.echo("fgnl: interrupted", err=True)
+        return 130
+    except Exception as err:  # a bug, not bad input: one line unless debugging
+        if os.environ.get("FGNL_DEBUG"):
+            raise
+        click.echo(
+            f"fgnl: internal error: {type(err).__name__}: {err}; "
+            "fix: rerun with FGNL_DEBUG=1 and report the traceback",
+            err=True,
+        )
+        return 3
+    return _exit_status
+
+
+_exit_status = 0
+
+
+def set_exit_status(status: int) -> None:
+    """Let a sub-command ask for a non-zero exit (1: ran, but did not obey)."""
+    global _exit_status
+    _exit_status = status
+
+
+def entry_point() -> None:
+    """Console-script entry point: ``fgnl``."""
+    sys.exit(main())
+
+
+if __name__ == "__main__":  # pragma: no cover
+    entry_point()

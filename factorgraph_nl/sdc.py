@@ -1,0 +1,99 @@
+"""Spatial description clauses (SDCs), the paper's shallow semantic structure (Sec. 3, Fig. 2).
+
+An SDC has a figure, a verb, a spatial relation and a landmark, any of which may be
+missing. A command is a sequence of SDCs (Eq. 3): "Meet the person at the kitchen" is
+``SDC(verb="meet", landmark="the person")`` then ``SDC(relation="at", landmark="the kitchen")``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+__all__ = ["MODELLED_VERBS", "SDC", "Phrase"]
+
+#: The five verbs of motion the paper models; other verbs are kept and flagged.
+MODELLED_VERBS: tuple[str, ...] = ("go", "follow", "meet", "avoid", "bring")
+
+
+@dataclass(frozen=True)
+class Phrase:
+    """A stretch of the command: its text as written and its character span.
+
+    Examples
+    --------
+    >>> command = "Go to the kitchen."
+    >>> p = Phrase("the kitchen", 6, 17)
+    >>> command[p.start:p.end] == p.text
+    True
+    """
+
+    text: str
+    start: int
+    end: int
+
+    @property
+    def lower(self) -> str:
+        """The text in lower case, as the parse JSON shows it."""
+        return self.text.lower()
+
+
+@dataclass(frozen=True)
+class SDC:
+    """One spatial description clause.
+
+    Parameters
+    ----------
+    figure, verb, relation, landmark : Phrase or None
+        The four fields as written in the command; ``None`` when missing. An implicit
+        figure ("(you)", the robot) is ``None`` here and ``"you"`` in JSON.
+    verb_lemma : str or None
+        The verb's lemma in lower case ("escort" for "escorting").
+    verb_name : str or None
+        The normalised verb: one of :data:`MODELLED_VERBS` when the meaning is the same
+        ("escort" -> "bring"), otherwise the lemma itself.
+    relation_name : str or None
+        The normalised relation in lower case ("to", "away from").
+    landmark_refers_to : str or None
+        For a pronoun landmark, the phrase it resolves to ("him" -> "the visitor");
+        ``"speaker"`` for "me".
+
+    Examples
+    --------
+    >>> sdc = SDC(verb=Phrase("Go", 0, 2), relation=Phrase("to", 3, 5),
+    ...           landmark=Phrase("the kitchen", 6, 17), verb_lemma="go", verb_name="go",
+    ...           relation_name="to")
+    >>> sdc.to_json()
+    {'figure': 'you', 'verb': 'go', 'relation': 'to', 'landmark': 'the kitchen'}
+    >>> sdc.verb_modelled
+    True
+    """
+
+    figure: Phrase | None = None
+    verb: Phrase | None = None
+    relation: Phrase | None = None
+    landmark: Phrase | None = None
+    verb_lemma: str | None = None
+    verb_name: str | None = None
+    relation_name: str | None = None
+    landmark_refers_to: str | None = None
+    notes: tuple[str, ...] = field(default=(), compare=False)
+
+    @property
+    def verb_modelled(self) -> bool:
+        """Whether the verb is one of the five modelled verbs (or absent)."""
+        return self.verb_name is None or self.verb_name in MODELLED_VERBS
+
+    @property
+    def landmark_text(self) -> str | None:
+        """The landmark phrase in lower case, or ``None``."""
+        return self.landmark.lower if self.landmark is not None else None
+
+    def to_json(self) -> dict[str, Any]:
+        """The DESIGN.md §4 form: figure ("you" when implicit), verb lemma, relation, landmark."""
+        return {
+            "figure": self.figure.lower if self.figure is not None else "you",
+            "verb": self.verb_lemma,
+            "relation": self.relation_name,
+            "landmark": self.landmark_text,
+        }
