@@ -46,9 +46,9 @@ class FgnlError(Exception):
     Examples
     --------
     >>> err = FgnlError("unknown backend", value="bfs", choices=["beam", "enumerate"],
-    ...                 fix="pass one of the valid names to --backend")
+    ...                 fix="pass a valid --backend")
     >>> print(err)
-    unknown backend 'bfs'; valid choices: beam, enumerate; fix: pass one of the valid names to --backend
+    unknown backend 'bfs'; valid choices: beam, enumerate; fix: pass a valid --backend
     >>> isinstance(MapError("no free space"), FgnlError)
     True
     """
