@@ -1,0 +1,1 @@
+"""The world the robot acts in: occupancy map, roadmap, places, visibility."""
