@@ -1,0 +1,424 @@
+"""Did the run obey the command? The judge of DESIGN.md §6, applied to a trace.
+
+The judge needs only what a trace file holds: the SDCs as ``fgnl parse --json`` prints them,
+the robot's and people's positions per step, and the landmark groundings. Places come from
+the places file of the trace's map (or are passed in).
+
+How clauses are read:
+
+- The verb is the SDC's lemma, normalised to one of the five verbs (``escort`` -> bring,
+  ``walk`` -> go, see :func:`normalise_verb`); a missing verb is ``go``.
+- A clause without a verb whose relation is a destination (to, into, in, at, ...) right
+  after a follow/meet/avoid/bring clause is that clause's ``to L``/``at L``: "Follow the
+  person | to the kitchen" is one clause, as §6 writes it.
+- Landmarks resolve through the trace's groundings: a place by name; an object by name (or
+  class) to the place that contains it, else a disc of ``object_radius`` (1.5 m) around it;
+  a person to their track. Without a grounding the landmark text is looked up ("the
+  kitchen" -> place ``kitchen``, "the person"/"me"/"him" -> the only person in the run).
+- follow/meet/avoid/bring whose landmark is not a person use the only person in the run,
+  and a place landmark with a destination relation becomes the destination.
+- A person landmark for a ``go`` relation is a disc of ``person_radius`` (1.5 m) around them.
+
+Compound commands: clause k is judged on the steps from the step at which clause k-1 was
+*first satisfied*: the first step e such that clause k-1 holds on the steps from its own
+start to e, taken as the end (for "go to L": the first step inside L; for "meet P": the first
+step within 1.5 m after starting more than 3 m away; for "follow P": the first step, not
+before P stops, at which the end conditions hold). Every clause but the last passes when it
+is first satisfied at some step; the last one must hold at the end of the run. An ``avoid P``
+clause without a destination is a constraint on the whole rest of the run: it starts the next
+clause at its own start and must hold to the end.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from factorgraph_nl.sim.regions import Region
+from factorgraph_nl.sim.rules import RELATION_RULES, Check, Segment, Thresholds, relation_check
+from factorgraph_nl.sim.trace import Grounding, Trace
+from factorgraph_nl.sim.verbs import avoid_check, bring_check, follow_check, meet_check
+
+__all__ = [
+    "JUDGED_VERBS",
+    "VERB_SYNONYMS",
+    "ClauseResult",
+    "Motion",
+    "Thresholds",
+    "Verdict",
+    "judge",
+    "normalise_verb",
+]
+
+#: The five verbs the judge has rules for.
+JUDGED_VERBS: tuple[str, ...] = ("go", "follow", "meet", "avoid", "bring")
+_PERSON_VERBS = frozenset({"follow", "meet", "avoid", "bring"})
+_DESTINATIONS = frozenset({"to", "into", "in", "at", "inside", "onto", "on", "within", "until"})
+#: Fallback lemma -> verb table, used when the language package's table is not importable.
+VERB_SYNONYMS: dict[str, str] = {
+    **dict.fromkeys(["go", "walk", "head", "move", "drive", "come", "run", "travel"], "go"),
+    **dict.fromkeys(["proceed", "navigate", "return", "reach", "hurry"], "go"),
+    **dict.fromkeys(["follow", "trail", "tail", "chase", "shadow", "pursue"], "follow"),
+    **dict.fromkeys(["bring", "escort", "take", "lead", "guide", "accompany", "usher"], "bring"),
+    **dict.fromkeys(["avoid", "evade", "dodge", "elude", "stay away from", "flee"], "avoid"),
+    **dict.fromkeys(["meet", "find", "join", "greet", "intercept", "approach"], "meet"),
+}
+_BRING_WITH_PERSON = frozenset({"walk", "drive", "take", "get", "move"})
+_PERSON_TEXT = frozenset("person people man woman guy lady someone somebody".split())
+_SOLE_PERSON_WORDS = frozenset({"me", "myself", "us", "him", "her", "them"})
+_ARTICLE = re.compile(r"^(the|a|an|my|your|our|this|that)\s+")
+
+
+def _person_words() -> frozenset[str]:
+    try:
+        from factorgraph_nl.language.lexicon import PERSON_WORDS
+
+        return _PERSON_TEXT | PERSON_WORDS
+    except ImportError:
+        return _PERSON_TEXT
+
+
+def normalise_verb(lemma: str | None, *, person_object: bool = False) -> str:
+    """The judged verb for a lemma; the language package's table wins when it is there.
+
+    Examples
+    --------
+    >>> normalise_verb("escort"), normalise_verb(None), normalise_verb("take", person_object=True)
+    ('bring', 'go', 'bring')
+    """
+    if lemma is None:
+        return "go"
+    key = " ".join(lemma.lower().split())
+    try:
+        from factorgraph_nl.language.lexicon import normalise_verb as language_normalise
+
+        return language_normalise(key, person_object=person_object)
+    except ImportError:  # the language package is optional for judging
+        if person_object and key in _BRING_WITH_PERSON:
+            return "bring"
+        return VERB_SYNONYMS.get(key, key)
+
+
+@dataclass(frozen=True)
+class Motion:
+    """A run as arrays: times (T,), robot (T, 2), people name -> (T, 2) (NaN when absent).
+
+    Examples
+    --------
+    >>> m = Motion(np.arange(2.0), np.zeros((2, 2)), {"bob": np.ones((2, 2))})
+    >>> m.size
+    2
+    """
+
+    t: np.ndarray
+    robot: np.ndarray
+    people: Mapping[str, np.ndarray] = field(default_factory=dict)
+
+    @classmethod
+    def from_trace(cls, trace: Trace) -> Motion:
+        """The arrays of a :class:`~factorgraph_nl.sim.trace.Trace`."""
+        return cls(trace.times(), trace.robot_xy(), trace.people_xy())
+
+    @property
+    def size(self) -> int:
+        """The number of steps."""
+        return len(self.t)
+
+
+@dataclass(frozen=True)
+class ClauseResult:
+    """The verdict on one clause: which SDCs it covers, whether it held, why, and when.
+
+    ``start_step`` is where its part of the run begins; ``satisfied_step`` the first step at
+    which it held (``None`` if never).
+
+    Examples
+    --------
+    >>> ClauseResult(0, (0,), "go", "to", "the kitchen", True, "robot inside 'kitchen'", 0, 9).ok
+    True
+    """
+
+    index: int
+    sdcs: tuple[int, ...]
+    verb: str
+    relation: str | None
+    landmark: str | None
+    ok: bool
+    reason: str
+    start_step: int | None
+    satisfied_step: int | None
+    destination: str | None = None
+
+    def describe(self) -> str:
+        """The clause in words: ``follow 'the person' to 'the kitchen'``."""
+        words = [self.verb]
+        if self.relation:
+            words.append(self.relation)
+        if self.landmark:
+            words.append(repr(self.landmark))
+        if self.destination:
+            words.append(self.destination)
+        return " ".join(words)
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """Whether the whole command was obeyed, clause by clause, with a one-line summary.
+
+    Examples
+    --------
+    >>> Verdict(False, (), "not obeyed: no clauses to judge").ok
+    False
+    """
+
+    ok: bool
+    clauses: tuple[ClauseResult, ...]
+    summary: str
+
+
+@dataclass
+class _Clause:
+    sdcs: list[int]
+    lemma: str | None
+    relation: str | None
+    landmark: str | None
+    destination: tuple[int, str | None, str] | None = None  # (sdc index, relation, landmark)
+
+
+class _Landmarks:
+    """Resolves landmark phrases to regions and people's tracks."""
+
+    def __init__(self, motion: Motion, places: Any, groundings: Sequence[Grounding]) -> None:
+        self.motion = motion
+        self.groundings = {g.sdc: g for g in reversed(list(groundings))}
+        if hasattr(places, "places") and hasattr(places, "roadmap"):  # a World
+            places = places.places
+        self.places = places
+
+    def _place(self, name: str) -> Any:
+        if self.places is None:
+            return None
+        if isinstance(self.places, Mapping):
+            return self.places.get(name)
+        try:
+            return self.places.place(name)
+        except Exception:  # an unknown name is a failed clause, not a crash
+            return None
+
+    def _object_region(self, name: str, radius: float) -> Region | None:
+        objects = getattr(self.places, "objects", ()) or ()
+        found = [o for o in objects if o.name == name] or [
+            o for o in objects if o.class_name == name
+        ]
+        if not found:
+            return None
+        xy = np.asarray(found[0].xy, dtype=float)
+        for place in getattr(self.places, "places", ()) or ():
+            if bool(np.asarray(place.contains(xy)).reshape(-1)[0]):
+                return Region.of_place(place)
+        return Region.disc(name, xy, radius)
+
+    def sole_person(self) -> str | None:
+        names = list(self.motion.people)
+        return names[0] if len(names) == 1 else None
+
+    def person(self, index: int, text: str | None) -> str | None:
+        """The person an SDC's landmark names, if it names one."""
+        grounding = self.groundings.get(index)
+        if grounding is not None:
+            return grounding.name if grounding.kind == "person" else None
+        if text is None:
+            return None
+        bare = _ARTICLE.sub("", text.strip().lower())
+        if bare in self.motion.people:
+            return bare
+        words = bare.split()
+        if bare in _SOLE_PERSON_WORDS or (words and words[-1] in _person_words()):
+            return self.sole_person()
+        return None
+
+    def region(self, index: int, text: str | None, th: Thresholds) -> Region | None:
+        """The region an SDC's landmark names (a person becomes a moving disc)."""
+        person = self.person(index, text)
+        if person is not None:
+            track = self.motion.people.get(person)
+            return None if track is None else Region.moving(person, track, th.person_radius)
+        grounding = self.groundings.get(index)
+        names = [grounding.name] if grounding is not None else []
+        if text is not None:
+            names.append(_ARTICLE.sub("", text.strip().lower()))
+        for name in names:
+            if grounding is None or grounding.kind == "place":
+                place = self._place(name)
+                if place is not None:
+                    return Region.of_place(place)
+            found = self._object_region(name, th.object_radius)
+            if found is not None:
+                return found
+        return None
+
+
+def _clauses(sdcs: Sequence[Mapping[str, Any]], landmarks: _Landmarks) -> list[_Clause]:
+    clauses: list[_Clause] = []
+    for k, sdc in enumerate(sdcs):
+        lemma, relation, landmark = sdc.get("verb"), sdc.get("relation"), sdc.get("landmark")
+        previous = clauses[-1] if clauses else None
+        if (
+            lemma is None
+            and previous is not None
+            and previous.destination is None
+            and relation in _DESTINATIONS
+            and landmark is not None
+            and normalise_verb(previous.lemma, person_object=True) in _PERSON_VERBS
+        ):
+            previous.destination = (k, relation, landmark)
+            previous.sdcs.append(k)
+            continue
+        clauses.append(_Clause([k], lemma, relation, landmark))
+    return clauses
+
+
+def _check(clause: _Clause, verb: str, seg: Segment, lm: _Landmarks, motion: Motion) -> Check:
+    th = seg.thresholds
+    k = clause.sdcs[0]
+
+    def fail(reason: str) -> Check:
+        return Check(np.zeros(seg.size, dtype=bool), lambda j: reason)
+
+    if verb not in JUDGED_VERBS:
+        return fail(f"verb {clause.lemma!r} is none of {', '.join(JUDGED_VERBS)}")
+    if verb == "go":
+        if clause.relation is not None and clause.relation not in RELATION_RULES:
+            return fail(f"unknown relation {clause.relation!r}")
+        region = lm.region(k, clause.landmark, th) if clause.landmark else None
+        if clause.landmark and region is None:
+            return fail(f"landmark {clause.landmark!r} names no place, object or person")
+        return relation_check(clause.relation, region, seg)
+    person = lm.person(k, clause.landmark) or lm.sole_person()
+    if person is None or person not in motion.people:
+        return fail(f"no person for {clause.landmark!r} among {sorted(motion.people)}")
+    destination = None
+    target = clause.destination
+    if target is None and clause.relation in _DESTINATIONS and lm.person(k, clause.landmark) is None:
+        target = (k, clause.relation, clause.landmark)
+    if target is not None:
+        destination = lm.region(target[0], target[2], th)
+        if destination is None or destination.is_person:
+            return fail(f"destination {target[2]!r} names no place or object")
+    track = motion.people[person][seg.start :]
+    rule = {"follow": follow_check, "meet": meet_check, "avoid": avoid_check}.get(verb)
+    return bring_check(seg, track, destination) if rule is None else rule(seg, track, destination)
+
+
+def judge(
+    trace: Trace | Motion,
+    sdcs: Sequence[Mapping[str, Any]] | None = None,
+    places: Any = None,
+    *,
+    groundings: Sequence[Grounding] | None = None,
+    thresholds: Thresholds | None = None,
+) -> Verdict:
+    """Judge a run against its SDCs (DESIGN.md §6); see the module docstring for the rules.
+
+    Parameters
+    ----------
+    trace : Trace or Motion
+        The run. A :class:`Motion` (plain arrays) needs ``sdcs`` (and ``groundings``).
+    sdcs : sequence of dict, optional
+        SDCs as ``fgnl parse --json`` prints them; default the trace's.
+    places : Places, World or mapping name -> Place, optional
+        Where landmark names resolve; default the built-in places of the trace's map.
+    groundings : sequence of Grounding, optional
+        Default the trace's.
+    thresholds : Thresholds, optional
+        The numbers of §6; a scenario's ``judge:`` mapping gives these.
+
+    Examples
+    --------
+    >>> kitchen = Region.disc("kitchen", (10.0, 0.0), 2.0)   # anything with contains/distance
+    >>> t = np.arange(11.0)
+    >>> motion = Motion(t, np.stack([t, 0 * t], axis=1))
+    >>> go = [{"figure": "you", "verb": "go", "relation": "to", "landmark": "the kitchen"}]
+    >>> verdict = judge(motion, go, {"kitchen": kitchen})
+    >>> verdict.ok, verdict.clauses[0].satisfied_step
+    (True, 8)
+    >>> verdict.summary
+    "obeyed: clause 0 go to 'the kitchen' held from step 8 (t=8.0 s)"
+    """
+    th = thresholds or Thresholds()
+    if isinstance(trace, Trace):
+        motion = Motion.from_trace(trace)
+        sdcs = trace.sdcs if sdcs is None else sdcs
+        groundings = trace.groundings if groundings is None else groundings
+        if places is None:
+            places = _default_places(trace.map)
+    else:
+        motion = trace
+    landmarks = _Landmarks(motion, places, groundings or ())
+    clauses = _clauses(sdcs or (), landmarks)
+    results: list[ClauseResult] = []
+    start: int | None = 0
+    for number, clause in enumerate(clauses):
+        final = number == len(clauses) - 1
+        person_object = landmarks.person(clause.sdcs[0], clause.landmark) is not None
+        verb = normalise_verb(clause.lemma, person_object=person_object)
+        relation, landmark, destination = clause.relation, clause.landmark, None
+        if clause.destination is not None:
+            destination = f"{clause.destination[1]} {clause.destination[2]!r}"
+        if start is None:
+            results.append(
+                ClauseResult(
+                    number, tuple(clause.sdcs), verb, relation, landmark, False,
+                    "not reached: an earlier clause was never satisfied", None, None, destination,
+                )  # fmt: skip
+            )
+            continue
+        seg = Segment(start, motion.t[start:], motion.robot[start:], th)
+        check = _check(clause, verb, seg, landmarks, motion)
+        first = check.first()
+        if verb == "avoid" and clause.destination is None and not final:
+            ok, at, reason, next_start = bool(check.holds[-1]), start, check.explain(-1), start
+        elif final:
+            ok, at, reason, next_start = bool(check.holds[-1]), first, check.explain(-1), None
+        else:
+            ok = first is not None
+            reason = check.explain(first if first is not None else -1)
+            at = next_start = None if first is None else start + first
+        satisfied = at
+        results.append(
+            ClauseResult(
+                number, tuple(clause.sdcs), verb, relation, landmark, ok, reason, start,
+                satisfied if (ok or not final) else None, destination,
+            )  # fmt: skip
+        )
+        start = next_start if ok else None
+    return _verdict(tuple(results), motion)
+
+
+def _default_places(map_name: str) -> Any:
+    try:
+        from factorgraph_nl.world import load_world
+
+        return load_world(map_name).places
+    except Exception:  # no places: place landmarks fail with a reason instead of a crash
+        return None
+
+
+def _verdict(results: tuple[ClauseResult, ...], motion: Motion) -> Verdict:
+    if not results:
+        return Verdict(False, results, "not obeyed: no clauses to judge")
+    ok = all(r.ok for r in results)
+    if ok:
+        parts = []
+        for r in results:
+            step = r.satisfied_step if r.satisfied_step is not None else r.start_step or 0
+            parts.append(
+                f"clause {r.index} {r.describe()} held from step {step} (t={motion.t[step]:.1f} s)"
+            )
+        return Verdict(True, results, "obeyed: " + "; ".join(parts))
+    bad = next(r for r in results if not r.ok)
+    return Verdict(False, results, f"not obeyed: clause {bad.index} {bad.describe()}: {bad.reason}")
