@@ -191,11 +191,13 @@ def relation_features(
     Examples
     --------
     >>> square = [[0, 0], [1, 0], [1, 1], [0, 1]]
-    >>> x = np.linspace(-1.5, 2.5, 41)                   # straight across the unit square
+    >>> x = -1.45 + 0.1 * np.arange(41)                 # straight across the unit square
     >>> path = np.stack([x, np.full_like(x, 0.5)], axis=1)[None]
     >>> named = dict(zip(relation_feature_names(), relation_features(path, square, [0.5, 0.5])[0]))
-    >>> [round(float(named[n]), 3) for n in ("start_distance_m", "fraction_inside", "straightness")]
-    [1.5, 0.22, 1.0]
+    >>> [round(float(named[n]), 3) for n in ("start_distance_m", "inside_length_m", "straightness")]
+    [1.45, 1.0, 1.0]
+    >>> round(float(named["fraction_inside"]) * 41)      # 10 of the 41 points are inside
+    10
     >>> [float(named[n]) for n in ("starts_inside", "ends_inside", "entered_then_left")]
     [0.0, 0.0, 1.0]
     """
