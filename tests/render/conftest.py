@@ -75,3 +75,8 @@ def three_sdc_spec() -> GraphSpec:
 @pytest.fixture
 def make():
     return make_spec
+
+
+@pytest.fixture
+def specs() -> dict[str, GraphSpec]:
+    return dict(SPECS)

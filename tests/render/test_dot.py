@@ -1,0 +1,211 @@
+"""to_dot: parse the DOT text back with a small independent parser and compare with the spec."""
+
+from __future__ import annotations
+
+import random
+import re
+import shutil
+import subprocess
+
+import pytest
+
+from factorgraph_nl.errors import GraphError
+from factorgraph_nl.render_dot import to_dot
+from factorgraph_nl.spec import GraphSpec, SpecEdge, SpecNode
+
+_TOKEN = re.compile(r'\s*(?:(//[^\n]*)|("(?:[^"\\]|\\.)*")|(--|[{}\[\];,=])|([A-Za-z_][\w.]*))')
+
+
+def _tokens(text: str) -> list[str]:
+    out, position = [], 0
+    while position < len(text):
+        match = _TOKEN.match(text, position)
+        if match is None:
+            if text[position:].strip():
+                raise AssertionError(f"cannot tokenise DOT at {text[position : position + 30]!r}")
+            break
+        position = match.end()
+        if match.group(1):  # a comment
+            continue
+        token = match.group(2) or match.group(3) or match.group(4)
+        if token:
+            out.append(token)
+    return out
+
+
+def _unquote(token: str) -> str:
+    if not token.startswith('"'):
+        return token
+    # DOT keeps backslashes except before a quote; graphviz labels then read \\ and \n.
+    return re.sub(r"\\(.)", lambda m: {"n": "\n"}.get(m.group(1), m.group(1)), token[1:-1])
+
+
+def parse_dot(text: str) -> dict:
+    """Nodes {id: attrs}, edges [(a, b, attrs)], clusters {name: {"label", "members"}}."""
+    tokens = _tokens(text)
+    graph = {"nodes": {}, "edges": [], "clusters": {}, "name": None, "attrs": {}}
+    assert tokens[0] == "graph", "must be an undirected graph"
+    graph["name"] = _unquote(tokens[1])
+    assert tokens[2] == "{"
+    position = 3
+
+    def attributes(i: int) -> tuple[dict, int]:
+        attrs = {}
+        assert tokens[i] == "["
+        i += 1
+        while tokens[i] != "]":
+            key, eq, value = tokens[i], tokens[i + 1], tokens[i + 2]
+            assert eq == "="
+            attrs[_unquote(key)] = _unquote(value)
+            i += 3
+            if tokens[i] == ",":
+                i += 1
+        return attrs, i + 1
+
+    def block(i: int, cluster: str | None) -> int:
+        while tokens[i] != "}":
+            token = tokens[i]
+            if token == ";":
+                i += 1
+            elif token in ("graph", "node", "edge"):
+                attrs, i = attributes(i + 1)
+                if token == "graph" and cluster is None:
+                    graph["attrs"].update(attrs)
+            elif token == "subgraph":
+                name = _unquote(tokens[i + 1])
+                assert tokens[i + 2] == "{"
+                graph["clusters"][name] = {"label": None, "members": []}
+                i = block(i + 3, name)
+            elif token == "{":  # anonymous subgraph, e.g. { rank=same; ... }
+                i = block(i + 1, cluster)
+            elif tokens[i + 1] == "=":
+                if cluster is not None and token == "label":
+                    graph["clusters"][cluster]["label"] = _unquote(tokens[i + 2])
+                i += 3
+            elif tokens[i + 1] == "--":
+                a, b = _unquote(token), _unquote(tokens[i + 2])
+                i += 3
+                attrs = {}
+                if tokens[i] == "[":
+                    attrs, i = attributes(i)
+                graph["edges"].append((a, b, attrs))
+            else:
+                node = _unquote(token)
+                i += 1
+                if tokens[i] == "[":
+                    attrs, i = attributes(i)
+                    assert node not in graph["nodes"], f"node {node} declared twice"
+                    graph["nodes"][node] = attrs
+                    if cluster is not None:
+                        graph["clusters"][cluster]["members"].append(node)
+        return i + 1
+
+    end = block(position, None)
+    assert end == len(tokens), "text after the closing brace"
+    return graph
+
+
+EXPECTED_CLUSTERS = {
+    "one": {"cluster_sdc0": "SDC 1: (you) go to the kitchen"},
+    "two": {
+        "cluster_sdc0": "SDC 1: (you) meet the person",
+        "cluster_sdc1": "SDC 2: (you) at the kitchen",
+    },
+    "three": {
+        "cluster_sdc0": "SDC 1: (you) follow the person",
+        "cluster_sdc1": "SDC 2: (you) to the kitchen",
+        "cluster_sdc2": "SDC 3: (you) go to the restroom",
+    },
+}
+
+
+def test_dot_round_trips_nodes_shapes_edges_and_clusters(spec: GraphSpec) -> None:
+    parsed = parse_dot(to_dot(spec))
+    assert parsed["name"] == "factor graph"
+    assert parsed["attrs"]["label"] == spec.title
+    assert set(parsed["nodes"]) == {node.id for node in spec.nodes}
+    for node in spec.nodes:
+        attrs = parsed["nodes"][node.id]
+        assert attrs["shape"] == ("box" if node.is_factor else "ellipse")
+        expected_label = node.label if node.label != "you" else "(you)"
+        if not node.label:
+            expected_label = "(none)"
+        assert attrs["label"] == expected_label + (f"\n{node.symbol}" if node.symbol else "")
+    assert {frozenset((a, b)) for a, b, _ in parsed["edges"]} == {
+        frozenset((edge.factor, edge.variable)) for edge in spec.edges
+    }
+    assert len(parsed["edges"]) == len(spec.edges)
+    for sdc in spec.sdc_indices:
+        members = parsed["clusters"][f"cluster_sdc{sdc}"]["members"]
+        assert sorted(members) == sorted(node.id for node in spec.nodes if node.sdc == sdc)
+    clustered = {m for c in parsed["clusters"].values() for m in c["members"]}
+    assert clustered.isdisjoint(node.id for node in spec.nodes if node.sdc is None)
+
+
+def test_cluster_labels_name_the_sdc_words(specs: dict[str, GraphSpec]) -> None:
+    for name, expected in EXPECTED_CLUSTERS.items():
+        parsed = parse_dot(to_dot(specs[name]))
+        labels = {key: value["label"] for key, value in parsed["clusters"].items()}
+        assert labels == expected
+
+
+def test_factor_colours_differ_by_kind(three_sdc_spec: GraphSpec) -> None:
+    parsed = parse_dot(to_dot(three_sdc_spec))
+    colour_of_kind: dict[str, set[str]] = {}
+    for node in three_sdc_spec.factors:
+        colour_of_kind.setdefault(node.kind, set()).add(parsed["nodes"][node.id]["fillcolor"])
+    assert all(len(colours) == 1 for colours in colour_of_kind.values())
+    assert len({next(iter(c)) for c in colour_of_kind.values()}) == len(colour_of_kind) == 5
+
+
+def test_edges_are_written_from_the_upper_layer_down(three_sdc_spec: GraphSpec) -> None:
+    parsed = parse_dot(to_dot(three_sdc_spec))
+    nodes = {node.id: node for node in three_sdc_spec.nodes}
+    for a, b, _ in parsed["edges"]:
+        upper, lower = nodes[a], nodes[b]
+        if lower.sdc is not None:  # within an SDC: its Φ variable above its factor
+            assert upper.is_variable and lower.is_factor
+        elif upper.sdc is not None:  # an SDC factor above a shared state
+            assert upper.is_factor and lower.is_variable
+        else:  # shared state above the prior
+            assert upper.is_variable and lower.kind == "prior"
+
+
+def test_labels_are_escaped() -> None:
+    tricky = 'the "big" room \\ φ Φ\nsecond line'
+    spec = GraphSpec(
+        'Say "hi" \\ now',
+        [
+            SpecNode('odd "id" \\', "variable", "state", tricky, "s_φ1"),
+            SpecNode("f", "factor", "landmark", "a\\nb", sdc=0),
+        ],
+        [SpecEdge("f", 'odd "id" \\')],
+    )
+    text = to_dot(spec)
+    parsed = parse_dot(text)
+    assert parsed["attrs"]["label"] == 'Say "hi" \\ now'
+    assert parsed["nodes"]['odd "id" \\']["label"] == tricky + "\ns_φ1"
+    assert parsed["nodes"]["f"]["label"] == "a\\nb"  # a literal backslash-n, not a newline
+    assert "φ Φ" in text  # unicode is written as is (DOT is UTF-8)
+
+
+def test_same_spec_same_text(three_sdc_spec: GraphSpec) -> None:
+    nodes, edges = list(three_sdc_spec.nodes), list(three_sdc_spec.edges)
+    random.Random(1).shuffle(nodes)
+    random.Random(2).shuffle(edges)
+    assert to_dot(GraphSpec(three_sdc_spec.title, nodes, edges)) == to_dot(three_sdc_spec)
+
+
+def test_invalid_spec_is_refused() -> None:
+    spec = GraphSpec("t", [SpecNode("v", "variable", "state", "v")], [SpecEdge("v", "v")])
+    with pytest.raises(GraphError, match="must join a factor to a variable"):
+        to_dot(spec)
+
+
+@pytest.mark.skipif(shutil.which("dot") is None, reason="graphviz is not installed")
+def test_graphviz_accepts_the_text(three_sdc_spec: GraphSpec) -> None:
+    done = subprocess.run(
+        ["dot", "-Tsvg"], input=to_dot(three_sdc_spec).encode(), capture_output=True, timeout=60
+    )
+    assert done.returncode == 0, done.stderr.decode()
+    assert b"<svg" in done.stdout
