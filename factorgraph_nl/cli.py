@@ -19,6 +19,8 @@ from factorgraph_nl.errors import FgnlError
 COMMANDS: dict[str, tuple[str, str]] = {
     "demo": ("demo", "Run the built-in demo on the built-in office map."),
     "map": ("map", "Draw a map with its roadmap, places and objects."),
+    "parse": ("parse", "Print the SDCs (figure, verb, relation, landmark) of a command."),
+    "train": ("train", "Regenerate the trained parameter files, deterministically."),
 }
 
 
