@@ -1,0 +1,116 @@
+"""Small polyline helpers shared by the skeleton tracer and the roadmap queries."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+
+__all__ = [
+    "arc_lengths",
+    "densify",
+    "polyline_between",
+    "simplify_in_free_space",
+]
+
+
+def arc_lengths(points: np.ndarray) -> np.ndarray:
+    """Cumulative length at each vertex of a (K, 2) polyline, starting at 0.
+
+    Examples
+    --------
+    >>> arc_lengths(np.array([[0.0, 0.0], [3.0, 4.0], [3.0, 5.0]])).tolist()
+    [0.0, 5.0, 6.0]
+    """
+    steps = np.linalg.norm(np.diff(points, axis=0), axis=1)
+    return np.concatenate([[0.0], np.cumsum(steps)])
+
+
+def densify(points: np.ndarray, spacing: float) -> tuple[np.ndarray, np.ndarray]:
+    """Points along a polyline at most ``spacing`` apart, with their arc positions.
+
+    Every vertex is kept; each segment is cut into equal parts.
+
+    Examples
+    --------
+    >>> samples, positions = densify(np.array([[0.0, 0.0], [1.0, 0.0]]), 0.4)
+    >>> samples[:, 0].round(3).tolist(), positions.round(3).tolist()
+    ([0.0, 0.333, 0.667, 1.0], [0.0, 0.333, 0.667, 1.0])
+    """
+    points = np.asarray(points, dtype=np.float64)
+    if len(points) < 2:
+        return points.copy(), np.zeros(len(points))
+    steps = np.linalg.norm(np.diff(points, axis=0), axis=1)
+    parts = np.maximum(1, np.ceil(steps / spacing).astype(np.int64))
+    # fractions 0, 1/p, ..., (p-1)/p for each segment, then the last vertex
+    segment = np.repeat(np.arange(len(steps)), parts)
+    offsets = np.arange(parts.sum()) - np.repeat(np.cumsum(parts) - parts, parts)
+    fraction = offsets / parts[segment]
+    starts = points[segment]
+    samples = starts + fraction[:, None] * (points[segment + 1] - starts)
+    positions = np.concatenate([[0.0], np.cumsum(steps)])[segment] + fraction * steps[segment]
+    samples = np.vstack([samples, points[-1:]])
+    positions = np.concatenate([positions, [steps.sum()]])
+    return samples, positions
+
+
+def polyline_between(points: np.ndarray, start: float, end: float) -> np.ndarray:
+    """The part of a polyline between two arc positions; reversed when ``end < start``.
+
+    Examples
+    --------
+    >>> line = np.array([[0.0, 0.0], [2.0, 0.0], [2.0, 2.0]])
+    >>> polyline_between(line, 1.0, 3.0).tolist()
+    [[1.0, 0.0], [2.0, 0.0], [2.0, 1.0]]
+    >>> polyline_between(line, 3.0, 1.0).tolist()
+    [[2.0, 1.0], [2.0, 0.0], [1.0, 0.0]]
+    """
+    if end < start:
+        return polyline_between(points, end, start)[::-1]
+    lengths = arc_lengths(points)
+    start = float(np.clip(start, 0.0, lengths[-1]))
+    end = float(np.clip(end, 0.0, lengths[-1]))
+    inner = points[(lengths > start) & (lengths < end)]
+    first = np.array([np.interp(start, lengths, points[:, k]) for k in (0, 1)])
+    last = np.array([np.interp(end, lengths, points[:, k]) for k in (0, 1)])
+    return np.vstack([first, inner, last])
+
+
+def _deviations(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    direction = b - a
+    norm2 = float(direction @ direction)
+    if norm2 == 0.0:
+        return np.linalg.norm(points - a, axis=1)
+    t = np.clip((points - a) @ direction / norm2, 0.0, 1.0)
+    return np.linalg.norm(points - (a + t[:, None] * direction), axis=1)
+
+
+def simplify_in_free_space(
+    points: np.ndarray,
+    tolerance: float,
+    segment_is_free: Callable[[np.ndarray, np.ndarray], bool],
+) -> np.ndarray:
+    """Douglas–Peucker simplification that also splits any segment leaving free space.
+
+    Examples
+    --------
+    >>> line = np.array([[0.0, 0.0], [1.0, 0.05], [2.0, 0.0], [3.0, 1.0]])
+    >>> simplify_in_free_space(line, 0.1, lambda a, b: True).tolist()
+    [[0.0, 0.0], [2.0, 0.0], [3.0, 1.0]]
+    """
+    points = np.asarray(points, dtype=np.float64)
+    if len(points) <= 2:
+        return points.copy()
+    keep = np.zeros(len(points), dtype=bool)
+    keep[[0, -1]] = True
+    stack = [(0, len(points) - 1)]
+    while stack:
+        first, last = stack.pop()
+        if last <= first + 1:
+            continue
+        deviation = _deviations(points[first + 1 : last], points[first], points[last])
+        split = first + 1 + int(np.argmax(deviation))
+        if deviation.max() > tolerance or not segment_is_free(points[first], points[last]):
+            keep[split] = True
+            stack.extend([(first, split), (split, last)])
+    return points[keep]
