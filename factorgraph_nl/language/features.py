@@ -1,0 +1,273 @@
+"""Token features for the CRF chunker: the usual chunker features plus lexicon membership.
+
+Changing what this module computes changes the model's input: bump
+:data:`FEATURE_VERSION` so a model trained on other features is refused on load.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+from factorgraph_nl.language.lexicon import (
+    MOTION_VERBS,
+    MULTIWORD_VERBS,
+    PERSON_WORDS,
+    PLACE_WORDS,
+    PRONOUNS,
+    RELATIONS,
+    VERB_NAMES,
+)
+from factorgraph_nl.language.tokens import Token, lemmatise
+
+__all__ = [
+    "FEATURE_VERSION",
+    "command_features",
+    "fuzzy_relation",
+    "fuzzy_verb",
+    "match_phrases",
+]
+
+FEATURE_VERSION = 2
+
+
+def _words(text: str) -> frozenset[str]:
+    return frozenset(text.split())
+
+
+_DETERMINERS = _words("the a an this that these those my your his her our their some")
+_JOINERS = _words("then next and after once finally first afterwards later also")
+_POLITE = _words("please could would can will you i want need like robot hey ok okay now kindly")
+# Closed-class words (auxiliaries, subordinators, pronoun subjects, discourse words): a
+# chunker's standard lexicon, telling the CRF where a noun phrase cannot go on.
+_FUNCTION = {
+    **dict.fromkeys(
+        _words(
+            "would could should can will may might must shall do does did be is are was were "
+            "been being am have has had 'd 'll"
+        ),
+        "aux",
+    ),
+    **dict.fromkeys(
+        _words("when once if while before until unless whenever as because since so"), "sub"
+    ),
+    **dict.fromkeys(_words("i you he she we they it there here"), "subj"),
+    **dict.fromkeys(
+        _words(
+            "thanks thank please sorry hello hi hey ok okay um uh er well yes no great nice good "
+            "fine possible soon asap"
+        ),
+        "disc",
+    ),
+}
+
+
+def _shape(word: str) -> str:
+    out = []
+    for ch in word[:8]:
+        kind = "X" if ch.isupper() else "x" if ch.isalpha() else "d" if ch.isdigit() else ch
+        if not out or out[-1] != kind:
+            out.append(kind)
+    return "".join(out)
+
+
+@lru_cache(maxsize=4096)
+def _within_one_edit(word: str, target: str) -> bool:
+    if abs(len(word) - len(target)) > 1 or word == target:
+        return word == target
+    if len(word) == len(target):
+        diff = [i for i, (a, b) in enumerate(zip(word, target, strict=True)) if a != b]
+        if len(diff) == 1:
+            return True
+        # one transposition of neighbours: "folow" is an edit, "flolow" a swap
+        return (
+            len(diff) == 2
+            and diff[1] == diff[0] + 1
+            and word[diff[0]] == target[diff[1]]
+            and word[diff[1]] == target[diff[0]]
+        )
+    short, long_ = sorted((word, target), key=len)
+    return any(long_[:i] + long_[i + 1 :] == short for i in range(len(long_)))
+
+
+_SINGLE_VERBS = sorted({v for v in VERB_NAMES if " " not in v and len(v) >= 4})
+
+
+@lru_cache(maxsize=4096)
+def fuzzy_verb(word: str) -> str | None:
+    """The known verb a misspelt word is one edit away from ("folow" -> "follow").
+
+    Examples
+    --------
+    >>> fuzzy_verb("folow"), fuzzy_verb("escrot"), fuzzy_verb("table")
+    ('follow', 'escort', None)
+    """
+    w = word.lower()
+    if len(w) < 4 or not w.isalpha():
+        return None
+    for verb in _SINGLE_VERBS:
+        if _within_one_edit(w, verb):
+            return verb
+    return None
+
+
+_LONG_RELATIONS = sorted({r for r in RELATIONS if " " not in r and len(r) >= 5})
+
+
+@lru_cache(maxsize=4096)
+def fuzzy_relation(word: str) -> str | None:
+    """The one-word relation a misspelt word is one edit away from ("acorss" -> "across").
+
+    Examples
+    --------
+    >>> fuzzy_relation("acorss"), fuzzy_relation("towrads"), fuzzy_relation("kitchen")
+    ('across', 'towards', None)
+    """
+    w = word.lower()
+    if len(w) < 5 or not w.isalpha() or w in _LONG_RELATIONS:
+        return None
+    for relation in _LONG_RELATIONS:
+        if _within_one_edit(w, relation):
+            return relation
+    return None
+
+
+def match_phrases(lowers: list[str], phrases: tuple[str, ...]) -> list[int]:
+    """Longest-first match of multi-word phrases: for each token, the length of the phrase
+    that starts there (0 if none); tokens inside a phrase get a negative position.
+
+    Examples
+    --------
+    >>> match_phrases(["go", "in", "front", "of", "her"], ("in front of", "in"))
+    [0, 3, -1, -2, 0]
+    """
+    out = [0] * len(lowers)
+    split = [p.split() for p in phrases]
+    i = 0
+    while i < len(lowers):
+        for words in split:
+            n = len(words)
+            if lowers[i : i + n] == words:
+                out[i] = n
+                for k in range(1, n):
+                    out[i + k] = -k
+                i += n
+                break
+        else:
+            i += 1
+    return out
+
+
+def _word_features(tok: Token) -> dict[str, str]:
+    w = tok.text
+    low = tok.lower
+    lemma = lemmatise(low) if low.isalpha() else low
+    singular = lemma if low not in PERSON_WORDS else low
+    feats = {
+        "low": low,
+        "lemma": lemma,
+        "shape": _shape(w),
+        "p2": low[:2],
+        "p3": low[:3],
+        "s2": low[-2:],
+        "s3": low[-3:],
+    }
+    if w[:1].isupper():
+        feats["title"] = "1"
+    if any(ch.isdigit() for ch in w):
+        feats["digit"] = "1"
+    if not any(ch.isalnum() for ch in w):
+        feats["punct"] = "1"
+    if lemma in MOTION_VERBS or low in MOTION_VERBS:
+        feats["lex"] = "verb"
+    elif fuzzy_verb(low):
+        feats["lex"] = "verb~"
+    if low in PERSON_WORDS or singular in PERSON_WORDS or low.rstrip("s") in PERSON_WORDS:
+        feats["person"] = "1"
+    if low in PLACE_WORDS or low.rstrip("s") in PLACE_WORDS:
+        feats["place"] = "1"
+    if low in PRONOUNS:
+        feats["pron"] = PRONOUNS[low]
+    if low in _DETERMINERS:
+        feats["det"] = "1"
+    if low in _JOINERS:
+        feats["join"] = "1"
+    if low in _POLITE:
+        feats["polite"] = "1"
+    if low in _FUNCTION:
+        feats["func"] = _FUNCTION[low]
+    elif low.endswith("ly") and len(low) > 4:
+        feats["func"] = "adverb"
+    if "lex" not in feats and fuzzy_relation(low):
+        feats["rel~"] = "1"
+    return feats
+
+
+def command_features(tokens: list[Token]) -> list[list[str]]:
+    """CRFsuite attribute lists, one per token.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.language.tokens import tokenise
+    >>> feats = command_features(tokenise("Go in front of Bob"))
+    >>> "rel=B3" in feats[1], "lex=verb" in feats[0], "-1:low=go" in feats[1]
+    (True, True, True)
+    """
+    lowers = [t.lower for t in tokens]
+    words = [_word_features(t) for t in tokens]
+    relation_at = match_phrases(lowers, RELATIONS)
+    # multi-word verbs ("keep clear of"): B on the first word, I on the rest
+    verb_at = [""] * len(tokens)
+    for i in range(len(tokens)):
+        if verb_at[i]:
+            continue
+        first = [words[i]["lemma"], *lowers[i + 1 : i + 6]]
+        hit = match_phrases(first, MULTIWORD_VERBS)[0]
+        if hit > 1:
+            verb_at[i] = "B"
+            for k in range(i + 1, i + hit):
+                verb_at[k] = "I"
+    out: list[list[str]] = []
+    for i, feats in enumerate(words):
+        row = ["bias", *(f"{k}={v}" for k, v in feats.items())]
+        if relation_at[i] > 0:
+            row.append(f"rel=B{relation_at[i]}")
+        elif relation_at[i] < 0:
+            row.append("rel=I")
+        if verb_at[i]:
+            row.append(f"mwverb={verb_at[i]}")
+            if verb_at[i] == "I" and relation_at[i] != 0:
+                row.append("mwverb+rel")
+        if i == 0:
+            row.append("BOS")
+        if i == len(tokens) - 1:
+            row.append("EOS")
+        for offset in (-2, -1, 1, 2):
+            j = i + offset
+            if 0 <= j < len(tokens):
+                other = words[j]
+                row.append(f"{offset}:low={other['low']}")
+                for key in (
+                    "lex",
+                    "person",
+                    "place",
+                    "pron",
+                    "det",
+                    "join",
+                    "punct",
+                    "polite",
+                    "func",
+                ):
+                    if key in other:
+                        row.append(f"{offset}:{key}={other[key]}")
+                if abs(offset) == 1 and relation_at[j]:
+                    row.append(f"{offset}:rel={'B' if relation_at[j] > 0 else 'I'}")
+                if abs(offset) == 1 and verb_at[j]:
+                    row.append(f"{offset}:mwverb={verb_at[j]}")
+            elif abs(offset) == 1:
+                row.append(f"{offset}:{'BOS' if offset < 0 else 'EOS'}")
+        if i > 0:
+            row.append(f"-1|0:{words[i - 1]['low']}|{feats['low']}")
+        if i + 1 < len(tokens):
+            row.append(f"0|+1:{feats['low']}|{words[i + 1]['low']}")
+        out.append(row)
+    return out

@@ -1,0 +1,172 @@
+"""``parse_command``: text -> SDCs, with one-line errors for input it cannot read."""
+
+from __future__ import annotations
+
+import unicodedata
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from factorgraph_nl.errors import LanguageError
+from factorgraph_nl.language.features import command_features, fuzzy_verb
+from factorgraph_nl.language.lexicon import (
+    KNOWN_VERBS,
+    PERSON_WORDS,
+    PLACE_WORDS,
+    PRONOUNS,
+    RELATIONS,
+    VERB_NAMES,
+)
+from factorgraph_nl.language.model import load_tagger
+from factorgraph_nl.language.segment import build_sdcs
+from factorgraph_nl.language.tokens import Token, lemmatise, tokenise
+from factorgraph_nl.sdc import SDC
+
+__all__ = ["MAX_COMMAND_CHARS", "ParseResult", "parse_command", "tag_command"]
+
+#: Longer input is refused: no spoken command is this long, and a paragraph of text
+#: would be parsed into dozens of meaningless SDCs.
+MAX_COMMAND_CHARS = 2000
+
+
+def _words(text: str) -> frozenset[str]:
+    return frozenset(text.split())
+
+
+_FIX = "give an English command with a verb, like 'go to the kitchen'"
+# Words that carry no SDC field but are understood (politeness, joiners, fillers).
+_FILLER = _words(
+    "please could would can will you i i'd want need like robot hey ok okay now kindly "
+    "then next and after that first once there finally afterwards later also when so the "
+    "a an to be able go for me us let let's it's is are do just quickly slowly fast "
+    "carefully immediately right away again too as well soon possible if mind would you "
+    "thanks thank sir madam hello hi um uh well alright all your my yourself until get "
+    "while wait before this that there's here continue keep"
+)
+
+
+@dataclass(frozen=True)
+class ParseResult:
+    """A command, its SDCs, and the words the extractor did not understand.
+
+    Examples
+    --------
+    >>> result = parse_command("Go to the restroom, and then follow the person.")
+    >>> result.to_json()["sdcs"][1]
+    {'figure': 'you', 'verb': 'follow', 'relation': None, 'landmark': 'the person'}
+    >>> result.unknown_words
+    ()
+    """
+
+    command: str
+    sdcs: tuple[SDC, ...]
+    unknown_words: tuple[str, ...] = ()
+
+    def to_json(self) -> dict[str, Any]:
+        """The DESIGN.md §4 form: ``{"command": str, "sdcs": [sdc.to_json(), ...]}``."""
+        return {"command": self.command, "sdcs": [sdc.to_json() for sdc in self.sdcs]}
+
+
+def _check_text(text: object) -> str:
+    if not isinstance(text, str):
+        raise LanguageError("command must be text", value=repr(text), fix=_FIX)
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError:
+        raise LanguageError("command is not valid Unicode text", fix=_FIX) from None
+    if not text.strip():
+        raise LanguageError("empty command", fix=_FIX)
+    if len(text) > MAX_COMMAND_CHARS:
+        raise LanguageError(
+            f"command too long ({len(text)} characters; at most {MAX_COMMAND_CHARS})",
+            fix="split the text into separate commands",
+        )
+    return text
+
+
+def _is_word(token: Token) -> bool:
+    return any(ch.isalnum() for ch in token.text)
+
+
+def tag_command(text: str, model_dir: str | Path | None = None) -> tuple[list[Token], list[str]]:
+    """Tokens and their CRF tags (no checks, no segmentation).
+
+    Examples
+    --------
+    >>> tokens, tags = tag_command("Follow Tom")
+    >>> tags
+    ['B-V', 'B-L']
+    """
+    # NFC keeps character offsets meaningful for composed accents; spans index the NFC text.
+    tokens = tokenise(text)
+    return tokens, load_tagger(model_dir).tag(command_features(tokens))
+
+
+def _understood(word: str, vocabulary: frozenset[str]) -> bool:
+    low = word.lower()
+    return (
+        low in vocabulary
+        or low in _FILLER
+        or low in PERSON_WORDS
+        or low in PLACE_WORDS
+        or low in PRONOUNS
+        or low in KNOWN_VERBS
+        or lemmatise(low) in VERB_NAMES
+        or any(low in r.split() for r in RELATIONS)
+        or any(ch.isdigit() for ch in low)
+    )
+
+
+def parse_command(text: str, *, model_dir: str | Path | None = None) -> ParseResult:
+    """Turn a command into a sequence of SDCs (the paper's Sec. 3, Fig. 2).
+
+    Parameters
+    ----------
+    text : str
+        The command as written or transcribed.
+    model_dir : path, optional
+        A folder holding another trained model (default: the shipped one).
+
+    Raises
+    ------
+    LanguageError
+        On empty text, only punctuation, text with no verb, text in which no word is
+        understood, or text over :data:`MAX_COMMAND_CHARS` characters.
+
+    Examples
+    --------
+    >>> [s.to_json() for s in parse_command("Meet the person at the kitchen").sdcs]
+    ... # doctest: +NORMALIZE_WHITESPACE
+    [{'figure': 'you', 'verb': 'meet', 'relation': None, 'landmark': 'the person'},
+     {'figure': 'you', 'verb': None, 'relation': 'at', 'landmark': 'the kitchen'}]
+    >>> result = parse_command("Escort the visitor to the lobby, then bring her back")
+    >>> result.sdcs[2].landmark_refers_to
+    'the visitor'
+    >>> parse_command("?!")
+    Traceback (most recent call last):
+    ...
+    factorgraph_nl.errors.LanguageError: command has no words '?!'; fix: ...
+    """
+    text = unicodedata.normalize("NFC", _check_text(text))
+    tokens, tags = tag_command(text, model_dir)
+    words = [t for t in tokens if _is_word(t)]
+    if not words:
+        raise LanguageError("command has no words", value=text, fix=_FIX)
+    vocabulary = load_tagger(model_dir).vocabulary
+    unknown = tuple(
+        dict.fromkeys(
+            t.lower
+            for t, tag in zip(tokens, tags, strict=True)
+            if _is_word(t)
+            and not _understood(t.text, vocabulary)
+            and (tag == "O" or tag.endswith("-V"))
+        )
+    )
+    sdcs = build_sdcs(text, tokens, tags)
+    verbs = [s for s in sdcs if s.verb is not None]
+    if not verbs:
+        raise LanguageError("no verb found in command", value=text, fix=_FIX)
+    known = [t for t in words if _understood(t.text, vocabulary) or fuzzy_verb(t.text)]
+    if not known:
+        raise LanguageError("no word of the command is understood", value=text, fix=_FIX)
+    return ParseResult(command=text, sdcs=sdcs, unknown_words=unknown)

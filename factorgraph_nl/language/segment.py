@@ -1,0 +1,171 @@
+"""From BIO tags to SDCs: deterministic segmentation, normalisation, pronoun resolution.
+
+Segmentation follows the paper (Fig. 2, Fig. 5). Each field fills the current SDC in
+the order figure, verb, relation, landmark; a field that is already filled, or that
+comes out of that order, starts a new SDC. A verb always starts a new SDC (keeping a
+figure that came just before it). So "Go to the restroom" is one SDC (V, R, L) and
+"Meet the person at the kitchen" is two: (V, L) then (R, L).
+"""
+
+from __future__ import annotations
+
+from factorgraph_nl.language.features import fuzzy_verb
+from factorgraph_nl.language.lexicon import (
+    PERSON_WORDS,
+    PLACE_WORDS,
+    VERB_NAMES,
+    normalise_relation,
+    normalise_verb,
+)
+from factorgraph_nl.language.tokens import Token, lemmatise
+from factorgraph_nl.sdc import SDC, Phrase
+
+__all__ = ["FIELDS", "TAGS", "build_sdcs", "is_person", "spans_from_tags"]
+
+#: The field letters of the BIO tags: figure, verb, relation, landmark.
+FIELDS = ("F", "V", "R", "L")
+TAGS = ("O", *(f"{p}-{f}" for f in FIELDS for p in "BI"))
+_ORDER = {"F": 0, "V": 1, "R": 2, "L": 3}
+_ATTR = {"F": "figure", "V": "verb", "R": "relation", "L": "landmark"}
+_THIRD_PERSON = frozenset({"him", "her", "them"})
+_SPEAKER = frozenset({"me", "us", "myself"})
+
+
+def spans_from_tags(tags: list[str]) -> list[tuple[str, int, int]]:
+    """Field spans ``(field, first token, one past last token)`` from BIO tags.
+
+    An ``I-`` tag that does not continue its field opens a new span, so every tag
+    sequence the CRF can produce has a reading.
+
+    Examples
+    --------
+    >>> spans_from_tags(["B-V", "B-R", "B-L", "I-L", "O", "I-L"])
+    [('V', 0, 1), ('R', 1, 2), ('L', 2, 4), ('L', 5, 6)]
+    """
+    spans: list[tuple[str, int, int]] = []
+    for i, tag in enumerate(tags):
+        if tag == "O":
+            continue
+        prefix, field = tag.split("-", 1)
+        if prefix == "I" and spans and spans[-1][0] == field and spans[-1][2] == i:
+            spans[-1] = (field, spans[-1][1], i + 1)
+        else:
+            spans.append((field, i, i + 1))
+    return spans
+
+
+def _phrase(text: str, tokens: list[Token], start: int, end: int) -> Phrase:
+    a, b = tokens[start].start, tokens[end - 1].end
+    return Phrase(text[a:b], a, b)
+
+
+def _verb_lemma(words: list[str]) -> tuple[str, str | None]:
+    """The lemma of a (possibly multi-word) verb phrase, and a note if a typo was fixed."""
+    first = lemmatise(words[0])
+    lemma = " ".join([first, *(w.lower() for w in words[1:])])
+    if lemma in VERB_NAMES or first in VERB_NAMES:
+        return lemma, None
+    corrected = fuzzy_verb(words[0])
+    if corrected is not None:
+        return " ".join([corrected, *(w.lower() for w in words[1:])]), (
+            f"read {words[0]!r} as {corrected!r}"
+        )
+    return lemma, None
+
+
+def is_person(phrase: Phrase | None) -> bool:
+    """Whether a landmark phrase names a person: a role noun, a pronoun, or a proper name.
+
+    Examples
+    --------
+    >>> is_person(Phrase("the nurse", 0, 9)), is_person(Phrase("Tom", 0, 3))
+    (True, True)
+    >>> is_person(Phrase("the Kitchen", 0, 11)), is_person(Phrase("room 214", 0, 8))
+    (False, False)
+    """
+    if phrase is None:
+        return False
+    words = phrase.text.replace("'s", "").split()
+    lowers = [w.lower().strip(".,") for w in words]
+    if any(w in PLACE_WORDS or w.rstrip("s") in PLACE_WORDS for w in lowers):
+        return False
+    if any(w in PERSON_WORDS or w.rstrip("s") in PERSON_WORDS for w in lowers):
+        return True
+    if lowers and lowers[-1] in _THIRD_PERSON | _SPEAKER:
+        return True
+    # A capitalised word that is not a number reads as a name ("Tom", "Dr. Lee").
+    return any(w[:1].isupper() and w.isalpha() for w in words)
+
+
+def build_sdcs(text: str, tokens: list[Token], tags: list[str]) -> tuple[SDC, ...]:
+    """Group tagged spans into SDCs and fill in lemmas, names and pronoun referents.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.language.tokens import tokenise
+    >>> text = "Meet the nurse at the kitchen"
+    >>> tags = ["B-V", "B-L", "I-L", "B-R", "B-L", "I-L"]
+    >>> [s.to_json() for s in build_sdcs(text, tokenise(text), tags)]
+    [{'figure': 'you', 'verb': 'meet', 'relation': None, 'landmark': 'the nurse'},
+     {'figure': 'you', 'verb': None, 'relation': 'at', 'landmark': 'the kitchen'}]
+    """
+    groups: list[dict[str, tuple[int, int]]] = []
+    for field, start, end in spans_from_tags(tags):
+        current = groups[-1] if groups else None
+        starts_new = (
+            current is None
+            or field in current
+            or any(_ORDER[f] > _ORDER[field] for f in current)
+            or (field == "V" and set(current) != {"F"})
+        )
+        if starts_new:
+            groups.append({})
+        groups[-1][field] = (start, end)
+    sdcs: list[SDC] = []
+    last_person: Phrase | None = None
+    for group in groups:
+        fields = {_ATTR[f]: _phrase(text, tokens, a, b) for f, (a, b) in group.items()}
+        notes: list[str] = []
+        verb_lemma = verb_name = relation_name = refers_to = None
+        landmark = fields.get("landmark")
+        if landmark is not None:
+            low = landmark.lower
+            if low in _SPEAKER:
+                refers_to = "speaker"
+            elif low in _THIRD_PERSON:
+                if last_person is not None:
+                    refers_to = last_person.lower
+                else:
+                    notes.append(f"pronoun {landmark.text!r} has no earlier person to refer to")
+            elif is_person(landmark):
+                last_person = landmark
+        if "V" in group:
+            a, b = group["V"]
+            verb_lemma, note = _verb_lemma([t.text for t in tokens[a:b]])
+            if note:
+                notes.append(note)
+            with_person = (
+                "R" in group
+                and fields["relation"].lower == "with"
+                and (is_person(landmark) or refers_to is not None)
+            )
+            verb_name = normalise_verb(
+                verb_lemma,
+                direct_object="R" not in group and landmark is not None,
+                with_person=with_person,
+            )
+            if verb_name not in VERB_NAMES.values():
+                notes.append(f"verb {verb_lemma!r} is not one of the five modelled verbs")
+        if "R" in group:
+            relation_name = normalise_relation(fields["relation"].text)
+        sdcs.append(
+            SDC(
+                **fields,
+                verb_lemma=verb_lemma,
+                verb_name=verb_name,
+                relation_name=relation_name,
+                landmark_refers_to=refers_to,
+                notes=tuple(notes),
+            )
+        )
+    return tuple(sdcs)
