@@ -83,7 +83,12 @@ class Visibility(Protocol):
     """What the extractor needs from :class:`factorgraph_nl.world.visibility.Visibility`."""
 
     def is_visible(self, a_xy: np.ndarray, b_xy: np.ndarray) -> np.ndarray:
-        """Vectorised line of sight: ``(M, 2), (M, 2) -> (M,)`` bool."""
+        """Vectorised line of sight: ``(M, 2), (M, 2) or (2,) -> (M,)`` bool.
+
+        The extractor passes a single ``(2,)`` point when the landmark never moves (a place,
+        an object, a person standing still): the world's implementation then reads one
+        cached visibility map instead of walking M rays (~3 ms instead of ~0.8 s for 10^5).
+        """
         ...
 
 
@@ -328,15 +333,19 @@ def _visible(
     if visibility is None:
         return valid
     if all_valid:  # skip the boolean gather: ~1 ms on 10^5 points
-        answer = visibility.is_visible(figure_xy.reshape(-1, 2), landmark_xy.reshape(-1, 2))
+        figure_points, landmark_points = figure_xy.reshape(-1, 2), landmark_xy.reshape(-1, 2)
     else:
-        answer = visibility.is_visible(figure_xy[valid], landmark_xy[valid])
+        figure_points, landmark_points = figure_xy[valid], landmark_xy[valid]
+    if len(landmark_points) and (landmark_points == landmark_points[0]).all():
+        answer = visibility.is_visible(figure_points, landmark_points[0].copy())
+    else:
+        answer = visibility.is_visible(figure_points, landmark_points)
     answer = np.asarray(answer)
     if answer.shape != (int(valid.sum()),):
         raise FeatureInputError(
             "visibility.is_visible returned the wrong shape",
             value=answer.shape,
-            fix="is_visible(a_xy (M,2), b_xy (M,2)) must return an (M,) bool array",
+            fix="is_visible(a_xy (M,2), b_xy (M,2) or (2,)) must return an (M,) bool array",
         )
     if all_valid:
         return answer.astype(bool).reshape(valid.shape)

@@ -36,7 +36,10 @@ def named(features_row, config=None):
 
 
 class WallVisibility:
-    """Line of sight blocked by a wall along x = wall_x; records what it was asked."""
+    """Line of sight blocked by a wall along x = wall_x; records what it was asked.
+
+    Like the world's Visibility, b_xy is (M, 2) or a single (2,) point.
+    """
 
     def __init__(self, wall_x: float) -> None:
         self.wall_x = wall_x
@@ -44,7 +47,8 @@ class WallVisibility:
 
     def is_visible(self, a_xy: np.ndarray, b_xy: np.ndarray) -> np.ndarray:
         self.calls.append((a_xy.copy(), b_xy.copy()))
-        return (a_xy[:, 0] < self.wall_x) == (b_xy[:, 0] < self.wall_x)
+        b_x = np.broadcast_to(b_xy, a_xy.shape)[:, 0]
+        return (a_xy[:, 0] < self.wall_x) == (b_x < self.wall_x)
 
 
 def test_names_are_the_paper_21_then_the_temporal_extension():
@@ -145,6 +149,17 @@ def test_visibility_stub_blocks_behind_a_wall():
     assert row["visible_and_close"] == pytest.approx(40 / 101)
     ((a_xy, b_xy),) = wall.calls
     np.testing.assert_array_equal(a_xy, figure)  # figure first, one batched call
+    np.testing.assert_array_equal(b_xy, [8.05, 0])  # a still landmark is passed as one point
+
+
+def test_moving_landmark_is_passed_point_by_point():
+    # Figure still at x = 6, landmark walks from x = 0 at 1 m/s: k = 0..100; wall at 5.05.
+    # The landmark is on the figure's side once 0.1 k > 5.05: k = 51..100.
+    landmark = walk([0, 0], [1, 0], 101)
+    wall = WallVisibility(5.05)
+    row = named(verb_features(still([6, 0], 101)[None], landmark, dt=DT, visibility=wall)[0])
+    assert row["visible"] == pytest.approx(50 / 101)
+    ((_, b_xy),) = wall.calls
     np.testing.assert_array_equal(b_xy, landmark)
 
 
