@@ -1,0 +1,323 @@
+"""IsVisible on the occupancy grid (Table 2's g_3): line of sight between cell centres.
+
+Definition. Point ``a`` is visible from point ``b`` when the straight segment between the centres
+of their cells crosses no blocking cell. Every cell that is not FREE blocks (OCCUPIED, UNKNOWN and
+scale-mode grey values alike); the two endpoint cells themselves never block, so a wall cell facing
+the target is visible. A segment that passes exactly through a grid corner slips between the two
+cells beside it unless both block (so 8-connected diagonal walls are closed, a lone corner is not).
+Points off the grid are never visible.
+
+How it is computed (a Python ray loop is ~200x too slow):
+
+* Pairs (``is_visible(a, b)`` with one ``b`` per row): a vectorised walk over all pairs at once.
+  Each segment is sampled every 0.9 cell; because a step is shorter than a cell, consecutive
+  samples are in the same cell, in edge-neighbours, or in diagonal neighbours, and in the last case
+  the one cell between them is found from which grid line the segment crosses first. The walk is
+  therefore an exact cell traversal (Amanatides-Woo), up to floating-point ties at corners.
+* Landmark maps (``visible_from(target)``): K rays from the target's centre, spaced so neighbouring
+  rays are at most 0.45 cell apart at the far corner of the grid, each walked exactly as above to
+  its first blocking cell (its "depth"). A cell is visible when it is reached by both rays that
+  bracket its direction. Cells where the two rays disagree (shadow edges, a few per cent) are
+  resolved by the exact pair walk. The remaining approximation: a line can slip between two
+  blockers that each cut off one bracketing ray but not the line (grazing two corners at once).
+
+Maps are built lazily, cached per target cell (least recently used first out), and read-only.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import OrderedDict
+
+import numpy as np
+
+__all__ = ["Visibility"]
+
+_STEP = 0.9  # sample spacing in cells; must stay below 1 for the walk to be exact
+_RAY_SPACING = 0.45  # max distance (cells) between neighbouring rays at the far grid corner
+_BLOCK = 48  # samples walked per vectorised round before finished rays are dropped
+_TIE = 1e-9  # relative tolerance for "the segment passes exactly through a corner"
+
+
+def _padded_blocked(grid: np.ndarray) -> np.ndarray:
+    """Blocking cells with a one-cell blocking border, so walks stop at the grid's edge."""
+    blocked = np.ones((grid.shape[0] + 2, grid.shape[1] + 2), dtype=bool)
+    blocked[1:-1, 1:-1] = grid != 0
+    return blocked
+
+
+def _step_blocked(
+    blocked: np.ndarray, p0: np.ndarray, p1: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """For consecutive samples p0 -> p1 (x=col, y=row, padded cell units), what is entered.
+
+    Returns (blocked_in_between, between_rc, tie, t_between, end_rc): whether the cell passed
+    between two diagonal neighbours blocks (for a corner tie: whether both side cells block),
+    that cell, the tie flag, the fraction of the step where it is entered, and the cell of p1.
+    Samples beyond the (blocking) border are clamped onto it.
+    """
+    top = np.array([blocked.shape[1], blocked.shape[0]]) - 1
+    c0 = np.clip(np.floor(p0).astype(np.int64), 0, top)
+    c1 = np.clip(np.floor(p1).astype(np.int64), 0, top)
+    diagonal = (c0[..., 0] != c1[..., 0]) & (c0[..., 1] != c1[..., 1])
+    delta = p1 - p0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        boundary = np.maximum(c0, c1).astype(np.float64)
+        t_cross = (boundary - p0) / delta  # parameter where the column / row line is crossed
+    tx, ty = t_cross[..., 0], t_cross[..., 1]
+    with np.errstate(invalid="ignore"):  # inf - inf on axis-parallel steps, never diagonal
+        tie = diagonal & (np.abs(tx - ty) <= _TIE)
+    col_first = tx < ty
+    # the cell between: column changes first -> (row0, col1), else (row1, col0)
+    between_row = np.where(col_first, c0[..., 1], c1[..., 1])
+    between_col = np.where(col_first, c1[..., 0], c0[..., 0])
+    side_a = blocked[c0[..., 1], c1[..., 0]]
+    side_b = blocked[c1[..., 1], c0[..., 0]]
+    between_blocked = np.where(tie, side_a & side_b, blocked[between_row, between_col])
+    between_blocked &= diagonal
+    between = np.stack([between_row, between_col], axis=-1)
+    end = np.stack([c1[..., 1], c1[..., 0]], axis=-1)
+    return between_blocked, between, tie, np.minimum(tx, ty), end
+
+
+def _segments_clear(blocked: np.ndarray, start: np.ndarray, end: np.ndarray) -> np.ndarray:
+    """Exact line of sight between points (x=col, y=row, padded cell units); endpoints excluded."""
+    chunk = 4096  # bounds the (pairs x samples) working arrays to a few MB
+    if len(start) > chunk:
+        parts = [
+            _segments_clear_chunk(blocked, start[i : i + chunk], end[i : i + chunk])
+            for i in range(0, len(start), chunk)
+        ]
+        return np.concatenate(parts)
+    return _segments_clear_chunk(blocked, start, end)
+
+
+def _segments_clear_chunk(blocked: np.ndarray, start: np.ndarray, end: np.ndarray) -> np.ndarray:
+    n = len(start)
+    clear = np.ones(n, dtype=bool)
+    if n == 0:
+        return clear
+    start_cell = np.floor(start).astype(np.int64)[:, ::-1]
+    end_cell = np.floor(end).astype(np.int64)[:, ::-1]
+    delta = end - start
+    length = np.hypot(delta[:, 0], delta[:, 1])
+    steps = np.ceil(length / _STEP).astype(np.int64)
+    active = np.flatnonzero(steps > 0)
+    first = 1
+    while active.size:
+        js = np.arange(first - 1, first + _BLOCK, dtype=np.float64)  # previous sample + block
+        with np.errstate(divide="ignore", invalid="ignore"):
+            frac = np.minimum(js[None, :] * _STEP / length[active, None], 1.0)
+        points = start[active, None, :] + frac[..., None] * delta[active, None, :]
+        between_blocked, _, _, _, cell = _step_blocked(blocked, points[:, :-1], points[:, 1:])
+        cell_blocked = blocked[cell[..., 0], cell[..., 1]]
+        # the endpoints' own cells never block
+        own = np.all(cell == start_cell[active, None, :], axis=-1)
+        own |= np.all(cell == end_cell[active, None, :], axis=-1)
+        hit = np.any((cell_blocked & ~own) | between_blocked, axis=1)
+        clear[active[hit]] = False
+        first += _BLOCK
+        active = active[~hit & (steps[active] >= first)]
+    return clear
+
+
+def _entry(origin: np.ndarray, direction: np.ndarray, rc: np.ndarray) -> np.ndarray:
+    """Distance along rays (origin + s * direction, s >= 0) where they enter cells ``rc``.
+
+    NaN where the ray misses the cell. ``direction`` is a unit vector (x, y) per row.
+    """
+    lo = rc[..., ::-1].astype(np.float64)  # (x, y) of the cell's lower corner
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t1 = (lo - origin) / direction
+        t2 = (lo + 1.0 - origin) / direction
+    near = np.minimum(t1, t2)
+    far = np.maximum(t1, t2)
+    # a ray parallel to a slab is inside it for all s, or never
+    parallel = direction == 0
+    inside = (origin >= lo) & (origin <= lo + 1.0)
+    near = np.where(parallel, np.where(inside, -np.inf, np.inf), near)
+    far = np.where(parallel, np.where(inside, np.inf, -np.inf), far)
+    enter = np.maximum(near[..., 0], near[..., 1])
+    leave = np.minimum(far[..., 0], far[..., 1])
+    return np.where(enter <= leave, np.maximum(enter, 0.0), np.nan)
+
+
+def _ray_depths(blocked: np.ndarray, origin: np.ndarray, angles: np.ndarray) -> np.ndarray:
+    """Distance from ``origin`` along each ray to its first blocking cell (not its own cell)."""
+    directions = np.stack([np.cos(angles), np.sin(angles)], axis=-1)
+    depth = np.full(len(angles), np.inf)
+    own = np.floor(origin).astype(np.int64)[::-1]
+    active = np.arange(len(angles))
+    first = 1
+    while active.size:
+        js = np.arange(first - 1, first + _BLOCK, dtype=np.float64) * _STEP
+        points = origin + js[None, :, None] * directions[active, None, :]
+        steps = _step_blocked(blocked, points[:, :-1], points[:, 1:])
+        between_blocked, between, tie, t_between, cell = steps
+        cell_blocked = blocked[cell[..., 0], cell[..., 1]] & np.any(cell != own, axis=-1)
+        hit_any = between_blocked | cell_blocked
+        hit = np.any(hit_any, axis=1)
+        rows = np.flatnonzero(hit)
+        if rows.size:
+            at = np.argmax(hit_any[rows], axis=1)
+            use_between = between_blocked[rows, at]
+            hit_rc = np.where(use_between[:, None], between[rows, at], cell[rows, at])
+            ray = active[rows]
+            d = _entry(origin, directions[ray], hit_rc)
+            # squeezing through a closed corner: stop just before the corner, so the diagonal
+            # cell behind it is not reached
+            corner = use_between & tie[rows, at]
+            at_corner = js[at] + t_between[rows, at] * _STEP - 1e-7
+            d = np.where(corner, at_corner, d)
+            depth[ray] = np.where(np.isnan(d), js[at], d)
+        first += _BLOCK
+        active = active[~hit]
+    return depth
+
+
+class Visibility:
+    """IsVisible on an occupancy grid (occupied and unknown cells block).
+
+    Parameters
+    ----------
+    occupancy_map : OccupancyMap
+        The map; anything with ``grid`` (FREE == 0) and ``world_to_cell`` works.
+    max_cached_maps : int, optional
+        How many per-target visibility maps to keep (least recently used are dropped).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from factorgraph_nl.world.maps import OccupancyMap
+    >>> grid = np.zeros((5, 9), dtype=np.int8)
+    >>> grid[:4, 4] = 100                      # a wall with a gap at the top row
+    >>> vis = Visibility(OccupancyMap.from_array(grid, resolution=1.0))
+    >>> a = np.array([[0.5, 0.5], [0.5, 4.5], [2.5, 2.5]])
+    >>> vis.is_visible(a, np.array([8.5, 4.5])).tolist()
+    [False, True, False]
+    >>> vis.is_visible(a, np.array([[8.5, 0.5], [8.5, 4.5], [3.5, 2.5]])).tolist()
+    [False, True, True]
+    """
+
+    def __init__(self, occupancy_map, *, max_cached_maps: int = 128) -> None:  # type: ignore[no-untyped-def]
+        self.map = occupancy_map
+        self._blocked = _padded_blocked(np.asarray(occupancy_map.grid))
+        self._rows, self._cols = occupancy_map.grid.shape
+        self._cache: OrderedDict[tuple[int, int], np.ndarray] = OrderedDict()
+        self._max_cached = max(1, int(max_cached_maps))
+        # cell centres in padded (x=col, y=row) units, shared by every map build
+        rr, cc = np.mgrid[0 : self._rows, 0 : self._cols]
+        self._centres = np.stack([cc + 1.5, rr + 1.5], axis=-1).reshape(-1, 2)
+
+    def _cells(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        rc = np.asarray(self.map.world_to_cell(np.asarray(xy, dtype=np.float64)), dtype=np.int64)
+        inside = (rc[..., 0] >= 0) & (rc[..., 0] < self._rows)
+        inside &= (rc[..., 1] >= 0) & (rc[..., 1] < self._cols)
+        return rc, inside
+
+    def visible_from(self, target_xy: np.ndarray) -> np.ndarray:
+        """Boolean grid (rows, cols): which cells see the centre of the target's cell.
+
+        Raises ValueError when the target is off the grid.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from factorgraph_nl.world.maps import OccupancyMap
+        >>> grid = np.zeros((3, 5), dtype=np.int8); grid[:, 2] = 100
+        >>> vis = Visibility(OccupancyMap.from_array(grid, resolution=1.0))
+        >>> vis.visible_from(np.array([0.5, 1.5])).astype(int)
+        array([[1, 1, 1, 0, 0],
+               [1, 1, 1, 0, 0],
+               [1, 1, 1, 0, 0]])
+        """
+        rc, inside = self._cells(np.asarray(target_xy, dtype=np.float64).reshape(2))
+        if not inside:
+            raise ValueError(f"target {np.asarray(target_xy).tolist()} is off the map")
+        key = (int(rc[0]), int(rc[1]))
+        cached = self._cache.get(key)
+        if cached is not None:
+            self._cache.move_to_end(key)
+            return cached
+        result = self._build(key)
+        result.setflags(write=False)
+        self._cache[key] = result
+        if len(self._cache) > self._max_cached:
+            self._cache.popitem(last=False)
+        return result
+
+    def _build(self, target_rc: tuple[int, int]) -> np.ndarray:
+        origin = np.array([target_rc[1] + 1.5, target_rc[0] + 1.5])
+        corners = np.array([[1, 1], [1, self._rows + 1], [self._cols + 1, 1]], dtype=float)
+        corners = np.vstack([corners, [[self._cols + 1, self._rows + 1]]])
+        reach = float(np.max(np.hypot(*(corners - origin).T)))
+        n_rays = max(64, math.ceil(2 * math.pi * reach / _RAY_SPACING))
+        spacing = 2 * math.pi / n_rays
+        depth = _ray_depths(self._blocked, origin, np.arange(n_rays) * spacing)
+
+        offset = self._centres - origin
+        angle = np.mod(np.arctan2(offset[:, 1], offset[:, 0]), 2 * math.pi)
+        low = np.minimum(np.floor(angle / spacing).astype(np.int64), n_rays - 1)
+        # a ray enters a cell at most 0.71 cell before its centre: cells farther than both
+        # bracketing depths are certainly hidden, and most cells are
+        reach_either = np.maximum(depth[low], depth[(low + 1) % n_rays]) + 0.75
+        candidates = np.flatnonzero(np.hypot(offset[:, 0], offset[:, 1]) <= reach_either)
+        low = low[candidates]
+        cells = np.floor(self._centres[candidates]).astype(np.int64)[:, ::-1]
+        verdicts = []
+        for ray in (low, (low + 1) % n_rays):
+            theta = ray * spacing
+            direction = np.stack([np.cos(theta), np.sin(theta)], axis=-1)
+            enter = _entry(origin, direction, cells)
+            verdicts.append(np.where(np.isnan(enter), -1, depth[ray] >= enter - 1e-9))
+        seen_candidates = verdicts[0] == 1
+        unsure = np.flatnonzero((verdicts[0] != verdicts[1]) | (verdicts[0] == -1))
+        if unsure.size:
+            starts = self._centres[candidates[unsure]]
+            ends = np.broadcast_to(origin, (unsure.size, 2))
+            seen_candidates[unsure] = _segments_clear(self._blocked, starts, ends)
+        seen = np.zeros(self._rows * self._cols, dtype=bool)
+        seen[candidates] = seen_candidates
+        seen = seen.reshape(self._rows, self._cols)
+        seen[target_rc] = True
+        return seen
+
+    def is_visible(self, a_xy: np.ndarray, b_xy: np.ndarray) -> np.ndarray:
+        """Whether each point of ``a_xy`` (N, 2) sees ``b_xy`` ((2,) or one point per row).
+
+        With one target ``b`` the cached map of its cell is used (the landmark case); with a
+        target per row the pairs are walked all at once. Points off the grid see nothing.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from factorgraph_nl.world.maps import OccupancyMap
+        >>> grid = np.zeros((1, 5), dtype=np.int8); grid[0, 2] = -1   # unknown blocks
+        >>> vis = Visibility(OccupancyMap.from_array(grid, resolution=1.0))
+        >>> vis.is_visible(np.array([[0.5, 0.5], [9.0, 0.5]]), np.array([4.5, 0.5])).tolist()
+        [False, False]
+        >>> vis.is_visible(np.array([[0.5, 0.5]]), np.array([[1.5, 0.5]])).tolist()
+        [True]
+        """
+        a = np.asarray(a_xy, dtype=np.float64).reshape(-1, 2)
+        b = np.asarray(b_xy, dtype=np.float64)
+        a_rc, a_in = self._cells(a)
+        if b.shape == (2,):
+            b_rc, b_in = self._cells(b)
+            if not b_in:
+                return np.zeros(len(a), dtype=bool)
+            seen = self.visible_from(b)
+            out = np.zeros(len(a), dtype=bool)
+            out[a_in] = seen[a_rc[a_in, 0], a_rc[a_in, 1]]
+            return out
+        b = b.reshape(-1, 2)
+        if len(b) != len(a):
+            raise ValueError(f"a has {len(a)} points but b has {len(b)}; give (2,) or (N, 2)")
+        b_rc, b_in = self._cells(b)
+        both = a_in & b_in
+        out = np.zeros(len(a), dtype=bool)
+        rows = np.flatnonzero(both)
+        starts = a_rc[rows, ::-1] + 1.5  # padded (x, y) of the cell centres
+        ends = b_rc[rows, ::-1] + 1.5
+        out[rows] = _segments_clear(self._blocked, starts.astype(float), ends.astype(float))
+        return out
