@@ -31,6 +31,7 @@ clause at its own start and must hold to the end.
 
 from __future__ import annotations
 
+import functools
 import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -68,22 +69,36 @@ VERB_SYNONYMS: dict[str, str] = {
     **dict.fromkeys(["meet", "find", "join", "greet", "intercept", "approach"], "meet"),
 }
 _BRING_WITH_PERSON = frozenset({"walk", "drive", "take", "get", "move"})
-_PERSON_TEXT = frozenset("person people man woman guy lady someone somebody".split())
+_PERSON_TEXT = frozenset({"person", "people", "man", "woman", "guy", "lady", "someone"})
 _SOLE_PERSON_WORDS = frozenset({"me", "myself", "us", "him", "her", "them"})
 _ARTICLE = re.compile(r"^(the|a|an|my|your|our|this|that)\s+")
 
 
+@functools.cache
 def _person_words() -> frozenset[str]:
     try:
         from factorgraph_nl.language.lexicon import PERSON_WORDS
 
-        return _PERSON_TEXT | PERSON_WORDS
-    except ImportError:
+        return _PERSON_TEXT | frozenset(PERSON_WORDS)
+    except Exception:  # the language package is optional for judging
         return _PERSON_TEXT
 
 
+@functools.cache
+def _verb_table() -> dict[str, str]:
+    try:
+        from factorgraph_nl.language.lexicon import VERB_NAMES
+
+        return {**VERB_SYNONYMS, **VERB_NAMES}
+    except Exception:  # the language package is optional for judging
+        return VERB_SYNONYMS
+
+
 def normalise_verb(lemma: str | None, *, person_object: bool = False) -> str:
-    """The judged verb for a lemma; the language package's table wins when it is there.
+    """The judged verb for a lemma: :data:`VERB_SYNONYMS`, extended by the language
+    package's table (``factorgraph_nl.language.lexicon.VERB_NAMES``) when it is importable.
+
+    ``person_object``: the landmark is a person, so "take"/"walk the visitor" is bring.
 
     Examples
     --------
@@ -93,14 +108,9 @@ def normalise_verb(lemma: str | None, *, person_object: bool = False) -> str:
     if lemma is None:
         return "go"
     key = " ".join(lemma.lower().split())
-    try:
-        from factorgraph_nl.language.lexicon import normalise_verb as language_normalise
-
-        return language_normalise(key, person_object=person_object)
-    except ImportError:  # the language package is optional for judging
-        if person_object and key in _BRING_WITH_PERSON:
-            return "bring"
-        return VERB_SYNONYMS.get(key, key)
+    if person_object and key in _BRING_WITH_PERSON:
+        return "bring"
+    return _verb_table().get(key, key)
 
 
 @dataclass(frozen=True)
@@ -303,7 +313,11 @@ def _check(clause: _Clause, verb: str, seg: Segment, lm: _Landmarks, motion: Mot
         return fail(f"no person for {clause.landmark!r} among {sorted(motion.people)}")
     destination = None
     target = clause.destination
-    if target is None and clause.relation in _DESTINATIONS and lm.person(k, clause.landmark) is None:
+    if (
+        target is None
+        and clause.relation in _DESTINATIONS
+        and lm.person(k, clause.landmark) is None
+    ):
         target = (k, clause.relation, clause.landmark)
     if target is not None:
         destination = lm.region(target[0], target[2], th)
@@ -372,30 +386,57 @@ def judge(
         if start is None:
             results.append(
                 ClauseResult(
-                    number, tuple(clause.sdcs), verb, relation, landmark, False,
-                    "not reached: an earlier clause was never satisfied", None, None, destination,
-                )  # fmt: skip
+                    number,
+                    tuple(clause.sdcs),
+                    verb,
+                    relation,
+                    landmark,
+                    False,
+                    "not reached: an earlier clause was never satisfied",
+                    None,
+                    None,
+                    destination,
+                )
             )
             continue
         seg = Segment(start, motion.t[start:], motion.robot[start:], th)
         check = _check(clause, verb, seg, landmarks, motion)
         first = check.first()
         if verb == "avoid" and clause.destination is None and not final:
-            ok, at, reason, next_start = bool(check.holds[-1]), start, check.explain(-1), start
+            ok, at, reason, next_start = (
+                bool(check.holds[-1]),
+                start,
+                check.explain(seg.size - 1),
+                start,
+            )
         elif final:
-            ok, at, reason, next_start = bool(check.holds[-1]), first, check.explain(-1), None
+            ok, at, reason, next_start = (
+                bool(check.holds[-1]),
+                first,
+                check.explain(seg.size - 1),
+                None,
+            )
         else:
             ok = first is not None
-            reason = check.explain(first if first is not None else -1)
+            reason = check.explain(first if first is not None else seg.size - 1)
             at = next_start = None if first is None else start + first
         satisfied = at
         results.append(
             ClauseResult(
-                number, tuple(clause.sdcs), verb, relation, landmark, ok, reason, start,
-                satisfied if (ok or not final) else None, destination,
-            )  # fmt: skip
+                number,
+                tuple(clause.sdcs),
+                verb,
+                relation,
+                landmark,
+                ok,
+                reason,
+                start,
+                satisfied if (ok or not final) else None,
+                destination,
+            )
         )
-        start = next_start if ok else None
+        constraint = verb == "avoid" and clause.destination is None and not final
+        start = next_start if ok or constraint else None
     return _verdict(tuple(results), motion)
 
 

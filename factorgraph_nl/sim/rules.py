@@ -9,13 +9,15 @@ last clause from ``holds[-1]`` (the real end of the run).
 
 Relations beyond DESIGN §6 (documented in :data:`RELATION_RULES`):
 
-- ``into``, ``in``, ``at``, ``inside``, ``onto`` and a missing relation with a landmark: like ``to``.
+- ``into``, ``in``, ``at``, ``inside``, ``onto`` and a missing relation with a landmark:
+  like ``to``.
 - ``out of``: starts inside L, ends outside it.  ``from``: starts within ``near_distance``
   of L, ends outside it.
 - ``near``, ``by``, ``next to``, ``beside``, ``close to``: ends within ``near_distance`` (2 m).
-- ``along``, ``down``, ``up``: at least ``along_length`` (3 m) of the path lies within
-  ``along_distance`` (1 m) of L.
-- ``across``: enters L and ends outside it on the other side of L's centre from the start.
+- ``along``, ``down``, ``up``: at least ``along_length`` (5 m) of the path lies within
+  ``along_distance`` (0.5 m) of L (so crossing a 2 m wide hall is not going down it).
+- ``across``: starts outside L, enters it and ends outside it on the other side (the straight
+  line from the start to the end crosses L).
 - ``around``: the robot's bearing from L's centre turns by at least ``around_angle`` (180°)
   and it ends outside L.
 - ``within``, ``until``, ``on``: like ``to``.  ``beyond``: like ``past``.  ``via``: the path
@@ -60,8 +62,8 @@ class Thresholds:
     away_distance: float = 5.0  # m farther at the end than at the start
     past_distance: float = 3.0  # m: comes this close, and ends this far beyond
     near_distance: float = 2.0  # m
-    along_distance: float = 1.0  # m
-    along_length: float = 3.0  # m of path near L
+    along_distance: float = 0.5  # m
+    along_length: float = 5.0  # m of path within along_distance of L
     around_angle: float = float(np.pi)  # rad of bearing turned around L's centre
     move_distance: float = 1.0  # m, for a bare "go"/"move"
     object_radius: float = 1.5  # m: disc around an object that lies in no place
@@ -231,14 +233,16 @@ def _along(seg: Segment, region: Region) -> Check:
 
 def _across(seg: Segment, region: Region) -> Check:
     through = _through(seg, region)
-    centre = region.centre(seg.robot)
-    opposite = np.einsum("ij,ij->i", seg.robot[0] - centre, seg.robot - centre) < 0
+    # "The other side": the straight line from the start to the end also crosses L.
+    fractions = np.linspace(0.0, 1.0, 41)[1:-1]
+    chords = seg.robot[0] + (seg.robot - seg.robot[0])[:, None, :] * fractions[None, :, None]
+    crosses = region.inside(chords.reshape(-1, 2)).reshape(seg.size, -1).any(axis=1)
 
     def explain(j: int) -> str:
-        side = "the other side" if opposite[j] else "the same side"
+        side = "the other side" if crosses[j] else "the same side"
         return f"{through.explain(j)}, on {side}"
 
-    return Check(through.holds & opposite, explain)
+    return Check(through.holds & crosses & ~region.inside(seg.robot[:1])[0], explain)
 
 
 def _around(seg: Segment, region: Region) -> Check:
@@ -250,7 +254,8 @@ def _around(seg: Segment, region: Region) -> Check:
     need = seg.thresholds.around_angle
 
     def explain(j: int) -> str:
-        return f"turned {np.degrees(turned[j]):.0f} deg around {region.name!r} (need >= {np.degrees(need):.0f})"
+        degrees = np.degrees(turned[j])
+        return f"turned {degrees:.0f} deg around {region.name!r} (need >= {np.degrees(need):.0f})"
 
     return Check((turned >= need) & ~inside, explain)
 

@@ -96,8 +96,7 @@ def follow_check(seg: Segment, person: np.ndarray, destination: Region | None = 
         return (
             f"within {limits.follow_keep_distance:.1f} m on {kept:.0%} of steps while the person "
             f"walked (need {limits.follow_keep_fraction:.0%}); end distance {dist[j]:.1f} m "
-            f"(need <= {limits.follow_end_distance:.1f}){where}"
-            + ("" if inside[j] else " not met")
+            f"(need <= {limits.follow_end_distance:.1f}){where}" + ("" if inside[j] else " not met")
         )
 
     return Check(holds, explain)

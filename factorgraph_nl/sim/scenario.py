@@ -1,0 +1,414 @@
+"""Scenario files (DESIGN.md §5, schema ``factorgraph_nl/scenario@1``): load and validate.
+
+::
+
+    schema: factorgraph_nl/scenario@1
+    map: willow                  # built-in name, or a path relative to this file
+    places: willow.places.yaml   # optional; relative to this file
+    command: "Follow the person to the kitchen."      # optional; `fgnl run COMMAND` overrides
+    robot: {at: lounge}          # a place name, or xy: [x, y]
+    people:
+      - name: person
+        at: elevators            # or xy: [x, y]
+        speaker: false           # optional; at most one speaker ("me")
+        vanish_at: 30            # optional: disappears at t = 30 s
+        behavior: {kind: walk_to, goal: kitchen, speed: 0.8, delay: 0, when_reached: follow_robot}
+    limits: {max_time: 240, dt: 0.1}   # simulated seconds; dt is the fixed simulation step
+    judge: {avoid_distance: 3.0}       # optional overrides of the judge's thresholds
+    seed: 0
+
+Behaviour keys: ``kind`` (see :data:`~factorgraph_nl.sim.people.BEHAVIOR_KINDS`), ``goal``
+(walk_to: place or [x, y]), ``via`` (waypoints: list of places or [x, y]), ``speed`` (m/s,
+default 0.8; follow_robot 1.2), ``delay`` (s), ``when_reached`` (only ``follow_robot``).
+Every problem is a one-line :class:`~factorgraph_nl.errors.ScenarioError`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, fields, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from factorgraph_nl.errors import FgnlError, ScenarioError
+from factorgraph_nl.sim.people import BEHAVIOR_KINDS, BehaviorSpec
+from factorgraph_nl.sim.rules import Thresholds
+from factorgraph_nl.sim.simulation import DEFAULT_DT
+
+__all__ = [
+    "DEFAULT_SCENARIO",
+    "SCHEMA",
+    "Limits",
+    "PersonSpec",
+    "Scenario",
+    "builtin_scenario_names",
+    "builtin_scenario_path",
+    "default_scenario",
+    "load_scenario",
+]
+
+SCHEMA = "factorgraph_nl/scenario@1"
+Location = str | tuple[float, float]
+_TOP_KEYS = ("schema", "map", "places", "command", "robot", "people", "limits", "judge", "seed")
+_PERSON_KEYS = ("name", "at", "xy", "behavior", "speaker", "vanish_at")
+_BEHAVIOR_KEYS = ("kind", "goal", "via", "speed", "delay", "when_reached")
+#: The shipped scenario ``default_scenario`` starts from.
+DEFAULT_SCENARIO = "willow_default"
+_SCENARIO_DIR = Path(__file__).resolve().parent.parent / "data" / "scenarios"
+_MAX_SPEED = 3.0  # m/s: faster than any walker; catches unit mistakes
+
+
+@dataclass(frozen=True)
+class Limits:
+    """Run limits: ``max_time`` (simulated s) and the fixed simulation step ``dt`` (s).
+
+    Examples
+    --------
+    >>> Limits()
+    Limits(max_time=240.0, dt=0.1)
+    """
+
+    max_time: float = 240.0
+    dt: float = DEFAULT_DT
+
+
+@dataclass(frozen=True)
+class PersonSpec:
+    """One person of a scenario.
+
+    Examples
+    --------
+    >>> PersonSpec("bob", "lounge", BehaviorSpec("stay")).speaker
+    False
+    """
+
+    name: str
+    at: Location
+    behavior: BehaviorSpec
+    speaker: bool = False
+    vanish_at: float | None = None
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A validated scenario; ``map`` is a built-in name or an absolute YAML path.
+
+    Examples
+    --------
+    >>> s = Scenario.from_dict({"schema": SCHEMA, "map": "willow", "robot": {"xy": [1, 2]}},
+    ...                        check_world=False)
+    >>> s.robot_at, s.limits.dt, s.people
+    ((1.0, 2.0), 0.1, ())
+    """
+
+    map: str
+    robot_at: Location
+    command: str | None = None
+    places: str | None = None
+    people: tuple[PersonSpec, ...] = ()
+    limits: Limits = field(default_factory=Limits)
+    judge: Thresholds = field(default_factory=Thresholds)
+    seed: int = 0
+    source: str = ""
+
+    @classmethod
+    def from_dict(
+        cls,
+        data: Any,
+        *,
+        base_dir: str | Path | None = None,
+        source: str = "",
+        world: Any = None,
+        check_world: bool = True,
+    ) -> Scenario:
+        """Validate a decoded scenario; with ``check_world`` also check it against its world."""
+        scenario = _parse(data, Path(base_dir) if base_dir else Path.cwd(), source)
+        if check_world:
+            scenario.validate(scenario.load_world() if world is None else world)
+        return scenario
+
+    def load_world(self) -> Any:
+        """The scenario's :class:`~factorgraph_nl.world.World` (cached per map and places)."""
+        from factorgraph_nl.world import load_world
+
+        try:
+            return load_world(self.map, places=self.places)
+        except FgnlError as err:
+            raise ScenarioError(
+                "cannot load the scenario's world", value=str(err), source=self.source or None
+            ) from None
+
+    def resolve(self, location: Location, world: Any, *, robot: bool = True) -> np.ndarray:
+        """A location in metres: a place's reachable free point, or the given (x, y)."""
+        if isinstance(location, str):
+            return np.asarray(world.roadmap.free_point_in(self._place(location, world)), float)
+        return np.asarray(location, dtype=float)
+
+    def _place(self, name: str, world: Any) -> Any:
+        try:
+            return world.places.place(name)
+        except FgnlError:
+            raise ScenarioError(
+                "unknown place",
+                value=name,
+                choices=world.places.names(),
+                fix="use a place of the places file",
+                source=self.source or None,
+            ) from None
+
+    def validate(self, world: Any) -> None:
+        """Check place names and that every start is in free space of ``world``."""
+
+        def check_free(what: str, where: Location, free: Any) -> None:
+            if isinstance(where, str):
+                self._place(where, world)
+                return
+            if not bool(np.asarray(free(np.asarray([where], dtype=float))).reshape(-1)[0]):
+                raise ScenarioError(
+                    f"{what} is inside a wall or off the map",
+                    value=list(where),
+                    fix="choose a point in free space (or a place name)",
+                    source=self.source or None,
+                )
+
+        check_free("robot start", self.robot_at, world.roadmap.is_free)
+        for person in self.people:
+            check_free(f"start of person {person.name!r}", person.at, world.map.is_free)
+            goals = (person.behavior.goal,) if person.behavior.goal is not None else ()
+            for goal in goals + person.behavior.via:
+                check_free(f"goal of person {person.name!r}", goal, world.map.is_free)
+
+
+def load_scenario(path: str | Path, *, world: Any = None, check_world: bool = True) -> Scenario:
+    """Read and validate a scenario file (paths inside it are relative to it).
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> bad = pathlib.Path(tempfile.mkdtemp()) / "bad.yaml"
+    >>> _ = bad.write_text("schema: factorgraph_nl/scenario@1\\nrobot: {xy: [1, 1]}\\n"
+    ...     "people: [{name: bob, xy: [2, 2], behavior: {kind: dance}}]\\n")
+    >>> try:
+    ...     load_scenario(bad, check_world=False)
+    ... except ScenarioError as err:
+    ...     print(err)
+    unknown behaviour kind 'dance' (in .../bad.yaml); valid choices: approach_robot, ...
+    """
+    source = str(path)
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ScenarioError("scenario file not found", value=source, fix="check the path") from None
+    except (OSError, UnicodeDecodeError) as err:
+        raise ScenarioError(
+            "cannot read the scenario file", value=str(err), source=source
+        ) from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as err:
+        mark = getattr(err, "problem_mark", None)
+        where = f" at line {mark.line + 1}" if mark is not None else ""
+        raise ScenarioError(
+            f"scenario is not valid YAML{where}",
+            value=str(getattr(err, "problem", None) or err),
+            source=source,
+            fix="fix the YAML syntax",
+        ) from None
+    return Scenario.from_dict(
+        data, base_dir=Path(path).parent, source=source, world=world, check_world=check_world
+    )
+
+
+def default_scenario(command: str | None = None) -> Scenario:
+    """The scenario ``fgnl run COMMAND`` uses without ``--scenario``: Willow, one walking person.
+
+    Examples
+    --------
+    >>> default_scenario("Follow the person.").people[0].behavior.kind   # doctest: +SKIP
+    'walk_to'
+    """
+    scenario = load_scenario(builtin_scenario_path(DEFAULT_SCENARIO))
+    return replace(scenario, command=command if command is not None else scenario.command)
+
+
+def builtin_scenario_names() -> list[str]:
+    """The scenarios shipped under ``factorgraph_nl/data/scenarios`` (file stems).
+
+    Examples
+    --------
+    >>> DEFAULT_SCENARIO in builtin_scenario_names()
+    True
+    """
+    return sorted(p.stem for p in _SCENARIO_DIR.glob("*.yaml"))
+
+
+def builtin_scenario_path(name: str) -> Path:
+    """The file of a shipped scenario.
+
+    Examples
+    --------
+    >>> builtin_scenario_path(DEFAULT_SCENARIO).name
+    'willow_default.yaml'
+    """
+    path = _SCENARIO_DIR / f"{name}.yaml"
+    if not path.is_file():
+        raise ScenarioError(
+            "unknown built-in scenario", value=name, choices=builtin_scenario_names()
+        )
+    return path
+
+
+# -- parsing --------------------------------------------------------------------------------
+
+
+def _parse(data: Any, base: Path, source: str) -> Scenario:
+    src = source or None
+
+    def fail(what: str, value: object = None, choices: Any = None, fix: str | None = None) -> None:
+        raise ScenarioError(what, value=value, choices=choices, fix=fix, source=src)
+
+    def number(
+        value: Any, what: str, *, positive: bool = True, upper: float | None = None
+    ) -> float:
+        ok = isinstance(value, int | float) and not isinstance(value, bool) and np.isfinite(value)
+        if not ok or (positive and value <= 0) or (not positive and value < 0):
+            sign = "a positive" if positive else "a non-negative"
+            fail(f"{what} must be {sign} number", value, fix=f"give {what} as {sign} number")
+        if upper is not None and value > upper:
+            fail(f"{what} is too large", value, fix=f"give at most {upper}")
+        return float(value)
+
+    def keys(mapping: Any, allowed: tuple[str, ...], what: str) -> dict[str, Any]:
+        if not isinstance(mapping, dict):
+            fail(f"{what} must be a mapping", mapping)
+        for key in mapping:
+            if key not in allowed:
+                fail(f"unknown {what} key", key, allowed, fix=f"use only the {what} keys listed")
+        return mapping
+
+    def location(mapping: dict[str, Any], what: str) -> Location:
+        at, xy = mapping.get("at"), mapping.get("xy")
+        if (at is None) == (xy is None):
+            fail(f"{what} needs exactly one of 'at' (a place) or 'xy' ([x, y])", mapping)
+        return point(at if xy is None else xy, what)
+
+    def point(value: Any, what: str) -> Location:
+        if isinstance(value, str) and value.strip():
+            return value.strip().lower()
+        is_pair = isinstance(value, list | tuple) and len(value) == 2
+        if not is_pair or not all(
+            isinstance(v, int | float) and not isinstance(v, bool) for v in value
+        ):
+            fail(f"{what} must be a place name or [x, y]", value)
+        return (float(value[0]), float(value[1]))
+
+    if not isinstance(data, dict):
+        fail("scenario must be a YAML mapping", type(data).__name__)
+    if data.get("schema") != SCHEMA:
+        fail(
+            "unknown scenario schema",
+            data.get("schema"),
+            [SCHEMA],
+            fix=f"start with schema: {SCHEMA}",
+        )
+    keys(data, _TOP_KEYS, "scenario")
+    map_ref = _map_ref(data.get("map", "willow"), base, fail)
+    places = data.get("places")
+    if places is not None:
+        if not isinstance(places, str) or not (base / places).is_file():
+            fail("places file not found", places, fix="give a path relative to the scenario file")
+        places = str((base / places).resolve())
+    command = data.get("command")
+    if command is not None and not isinstance(command, str):
+        fail("command must be a string", command)
+    robot = location(keys(data.get("robot"), ("at", "xy"), "robot"), "robot start")
+    people = data.get("people") or []
+    if not isinstance(people, list):
+        fail("people must be a list", people)
+    specs: list[PersonSpec] = []
+    for entry in people:
+        entry = keys(entry, _PERSON_KEYS, "person")
+        name = entry.get("name")
+        if not isinstance(name, str) or not name.strip():
+            fail("every person needs a name", entry)
+        name = name.strip().lower()
+        if name in [s.name for s in specs]:
+            fail("duplicate person name", name, fix="give every person a different name")
+        what = f"person {name!r}"
+        raw = keys(entry.get("behavior") or {"kind": "stay"}, _BEHAVIOR_KEYS, f"{what} behaviour")
+        kind = raw.get("kind")
+        if kind not in BEHAVIOR_KINDS:
+            fail("unknown behaviour kind", kind, BEHAVIOR_KINDS, fix=f"give {what} a valid kind")
+        if kind == "walk_to" and raw.get("goal") is None:
+            fail(f"{what} walk_to needs a goal", raw, fix="add goal: PLACE or [x, y]")
+        via = raw.get("via") or []
+        if kind == "waypoints" and (not isinstance(via, list) or not via):
+            fail(f"{what} waypoints needs a non-empty via list", via)
+        if raw.get("when_reached") not in (None, "follow_robot"):
+            fail("unknown when_reached", raw.get("when_reached"), ["follow_robot"])
+        speed = raw.get("speed")
+        behavior = BehaviorSpec(
+            kind=kind,
+            goal=None if raw.get("goal") is None else point(raw["goal"], f"{what} goal"),
+            via=tuple(point(v, f"{what} via point") for v in via),
+            speed=None if speed is None else number(speed, f"{what} speed", upper=_MAX_SPEED),
+            delay=number(raw.get("delay", 0), f"{what} delay", positive=False),
+            when_reached=raw.get("when_reached"),
+        )
+        vanish = entry.get("vanish_at")
+        specs.append(
+            PersonSpec(
+                name=name,
+                at=location(entry, f"{what} start"),
+                behavior=behavior,
+                speaker=bool(entry.get("speaker", False)),
+                vanish_at=None
+                if vanish is None
+                else number(vanish, f"{what} vanish_at", positive=False),
+            )
+        )
+    speakers = [s.name for s in specs if s.speaker]
+    if len(speakers) > 1:
+        fail("more than one speaker", speakers, fix="mark at most one person speaker: true")
+    limits_raw = keys(data.get("limits") or {}, ("max_time", "dt"), "limits")
+    limits = Limits(
+        max_time=number(limits_raw.get("max_time", 240.0), "limits.max_time"),
+        dt=number(limits_raw.get("dt", DEFAULT_DT), "limits.dt", upper=1.0),
+    )
+    judge_raw = keys(data.get("judge") or {}, tuple(f.name for f in fields(Thresholds)), "judge")
+    judge = Thresholds(**{k: number(v, f"judge.{k}") for k, v in judge_raw.items()})
+    seed = data.get("seed", 0)
+    if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
+        fail("seed must be a non-negative integer", seed)
+    return Scenario(
+        map=map_ref,
+        robot_at=robot,
+        command=command,
+        places=places,
+        people=tuple(specs),
+        limits=limits,
+        judge=judge,
+        seed=seed,
+        source=source,
+    )
+
+
+def _map_ref(value: Any, base: Path, fail: Any) -> str:
+    from factorgraph_nl.world.maps import builtin_map_names
+
+    names = builtin_map_names()
+    if not isinstance(value, str) or not value:
+        fail("map must be a built-in name or a YAML path", value, names)
+    if value in names:
+        return value
+    path = base / value
+    if not path.is_file():
+        fail(
+            "map not found",
+            value,
+            names,
+            fix="give a built-in name or a path relative to the scenario",
+        )
+    return str(path.resolve())

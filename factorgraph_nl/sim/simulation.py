@@ -1,0 +1,208 @@
+"""The stepped simulation: time, the robot, the people and the history of their positions.
+
+A :class:`Simulation` knows nothing about planning. A controller calls :meth:`Simulation.step`
+once per fixed step (``dt``, 0.1 s by default) with the route it wants the robot to drive
+(re-planned, say, every second); the robot moves first, then every person reacts to the
+robot's new position. The history (one row per step, starting with the initial state at
+t = 0) is what the planner conditions on (the paper's H) and what the trace records.
+
+Randomness (``wander``) comes from one generator per person, seeded from the scenario's seed
+and the person's index, so the same scenario always gives the same run.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from factorgraph_nl.sim.people import Navigator, Person
+from factorgraph_nl.sim.robot import Move, Robot
+from factorgraph_nl.sim.trace import Grounding, Trace, TraceStep
+
+if TYPE_CHECKING:
+    from factorgraph_nl.sim.scenario import Scenario
+
+__all__ = ["DEFAULT_DT", "Simulation"]
+
+#: The fixed simulation step (s): 0.12 m of robot travel at top speed, about a Willow cell.
+DEFAULT_DT = 0.1
+
+
+class Simulation:
+    """The state of one simulated run.
+
+    Parameters
+    ----------
+    robot : Robot
+    people : sequence of Person
+        Names must be unique.
+    dt : float
+        The fixed step (s).
+    seed : int
+        Seeds every person's generator.
+    max_time : float
+        Simulated seconds after which :attr:`timed_out` is true.
+
+    Examples
+    --------
+    >>> free = lambda p: np.ones(len(p), dtype=bool)
+    >>> from factorgraph_nl.sim.people import BehaviorSpec
+    >>> bob = Person("bob", (5.0, 0.0), BehaviorSpec("stay"), Navigator.open_floor())
+    >>> sim = Simulation(Robot((0.0, 0.0), free), [bob], dt=0.5)
+    >>> for _ in range(4):
+    ...     _ = sim.step(robot_route=np.array([[0.0, 0.0], [10.0, 0.0]]))
+    >>> sim.time, sim.robot_history()[-1].tolist(), sim.person_history("bob").shape
+    (2.0, [2.4, 0.0], (5, 2))
+    """
+
+    def __init__(
+        self,
+        robot: Robot,
+        people: Sequence[Person] = (),
+        *,
+        dt: float = DEFAULT_DT,
+        seed: int = 0,
+        max_time: float = 240.0,
+    ) -> None:
+        self.robot = robot
+        self.people = {person.name: person for person in people}
+        if len(self.people) != len(people):
+            raise ValueError("people must have unique names")
+        self.dt = float(dt)
+        self.max_time = float(max_time)
+        self.seed = int(seed)
+        self._rngs = {
+            person.name: np.random.default_rng([self.seed, index])
+            for index, person in enumerate(people)
+        }
+        self.step_count = 0
+        self._robot = [robot.xy.copy()]
+        self._people = {name: [self._seen(p)] for name, p in self.people.items()}
+        self._active = [0]
+        self._costs: list[float | None] = [None]
+        self.last_move: Move | None = None
+
+    @classmethod
+    def from_scenario(cls, scenario: Scenario, world: Any = None) -> Simulation:
+        """Set up a scenario's robot and people in ``world`` (default: the scenario's world).
+
+        Examples
+        --------
+        >>> from factorgraph_nl.sim.scenario import default_scenario   # doctest: +SKIP
+        >>> Simulation.from_scenario(default_scenario("Go to the kitchen.")).time  # doctest: +SKIP
+        0.0
+        """
+        world = scenario.load_world() if world is None else world
+        robot = Robot(scenario.resolve(scenario.robot_at, world), world.roadmap.is_free)
+        navigator = Navigator.from_roadmap(world.roadmap)
+        people = []
+        for spec in scenario.people:
+            behavior = spec.behavior
+            targets = (behavior.goal,) if behavior.goal is not None else behavior.via
+            people.append(
+                Person(
+                    spec.name,
+                    scenario.resolve(spec.at, world, robot=False),
+                    behavior,
+                    navigator,
+                    goals=[scenario.resolve(g, world) for g in targets],
+                    speaker=spec.speaker,
+                    vanish_at=spec.vanish_at,
+                )
+            )
+        return cls(
+            robot,
+            people,
+            dt=scenario.limits.dt,
+            seed=scenario.seed,
+            max_time=scenario.limits.max_time,
+        )
+
+    @property
+    def time(self) -> float:
+        """Simulated seconds since the start."""
+        return round(self.step_count * self.dt, 9)
+
+    @property
+    def timed_out(self) -> bool:
+        """Whether the time limit has been reached."""
+        return self.time >= self.max_time - 1e-9
+
+    @staticmethod
+    def _seen(person: Person) -> np.ndarray:
+        return person.xy.copy() if person.present else np.full(2, np.nan)
+
+    def step(
+        self,
+        dt: float | None = None,
+        robot_route: np.ndarray | tuple[float, float] | None = None,
+        *,
+        active_sdc: int = 0,
+        plan_cost: float | None = None,
+    ) -> Move:
+        """Advance one fixed step: the robot drives ``robot_route``, then the people move.
+
+        ``dt`` may be omitted; if given it must equal the simulation's fixed step.
+        ``active_sdc`` and ``plan_cost`` are recorded for the trace.
+        """
+        if dt is not None and abs(dt - self.dt) > 1e-12:
+            raise ValueError(f"the simulation step is fixed at {self.dt} s, not {dt}")
+        move = self.robot.achieve_state(robot_route, self.dt)
+        for name, person in self.people.items():
+            person.step(self.dt, self.robot.xy, self._rngs[name])
+        self.step_count += 1
+        self._robot.append(self.robot.xy.copy())
+        for name, person in self.people.items():
+            self._people[name].append(self._seen(person))
+        self._active.append(int(active_sdc))
+        self._costs.append(plan_cost)
+        self.last_move = move
+        return move
+
+    def times(self) -> np.ndarray:
+        """Times of the recorded states, shape (T,)."""
+        return np.arange(len(self._robot)) * self.dt
+
+    def robot_history(self) -> np.ndarray:
+        """Robot positions so far, shape (T, 2), the first row at t = 0."""
+        return np.array(self._robot)
+
+    def person_history(self, name: str) -> np.ndarray:
+        """A person's positions so far, shape (T, 2); NaN once they have vanished."""
+        return np.array(self._people[name])
+
+    def people_history(self) -> dict[str, np.ndarray]:
+        """Every person's history (see :meth:`person_history`)."""
+        return {name: self.person_history(name) for name in self.people}
+
+    def to_trace(
+        self,
+        command: str,
+        sdcs: Sequence[dict[str, Any]],
+        status: str,
+        *,
+        map_name: str,
+        groundings: Sequence[Grounding] = (),
+    ) -> Trace:
+        """The run so far as a :class:`~factorgraph_nl.sim.trace.Trace` (absent people omitted)."""
+        steps = []
+        for i, (t, xy) in enumerate(zip(self.times(), self._robot, strict=True)):
+            people = {
+                name: (float(track[i][0]), float(track[i][1]))
+                for name, track in self._people.items()
+                if not np.isnan(track[i][0])
+            }
+            steps.append(
+                TraceStep(
+                    round(float(t), 9),
+                    (float(xy[0]), float(xy[1])),
+                    people,
+                    self._active[i],
+                    self._costs[i],
+                )
+            )
+        return Trace(
+            command, tuple(sdcs), map_name, self.dt, status, tuple(steps), tuple(groundings)
+        )

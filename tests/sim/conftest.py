@@ -1,0 +1,8 @@
+"""Make tests/sim/_sim_helpers.py importable (pytest runs with --import-mode=importlib)."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).parent))
