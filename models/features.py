@@ -29,8 +29,6 @@ do not depend on the path's duration or on the scale of the scene.
 
 from __future__ import annotations
 
-import statistics
-import time
 from dataclasses import dataclass
 from itertools import combinations
 from typing import Protocol
@@ -431,22 +429,6 @@ def _temporal_thirds(
     return [first_means, last_means, share[:, None]]
 
 
-class _WallVisibility:
-    """A fake vectorised visibility for the benchmark: a wall along x = 0 blocks the view."""
-
-    def is_visible(self, a_xy: np.ndarray, b_xy: np.ndarray) -> np.ndarray:
-        return (a_xy[:, 0] > 0) == (b_xy[:, 0] > 0)
-
-
-def _median_seconds(function: object, repeats: int) -> float:
-    timings = []
-    for _ in range(repeats):
-        started = time.perf_counter()
-        function()  # type: ignore[operator]
-        timings.append(time.perf_counter() - started)
-    return statistics.median(timings)
-
-
 def benchmark_features(
     n_paths: int = 1000, n_steps: int = 100, seed: int = 0, repeats: int = 5
 ) -> dict[str, float]:
@@ -454,35 +436,15 @@ def benchmark_features(
 
     Keys: ``verb_features`` (no visibility), ``verb_features_visibility`` (a fake vectorised
     visibility, so the extractor's own cost is measured), ``verb_features_thirds``
-    (``temporal_thirds=True``) and ``relation_features`` (against a 20-gon).
+    (``temporal_thirds=True``) and ``relation_features`` (against a 20-gon). See
+    :mod:`factorgraph_nl.models.feature_bench`.
 
     Examples
     --------
     >>> timings = benchmark_features(n_paths=20, n_steps=10, repeats=1)
     >>> sorted(timings)
     ['relation_features', 'verb_features', 'verb_features_thirds', 'verb_features_visibility']
-    >>> all(seconds > 0 for seconds in timings.values())
-    True
     """
-    from factorgraph_nl.models.geometry import relation_features
+    from factorgraph_nl.models.feature_bench import run_feature_benchmark
 
-    rng = np.random.default_rng(seed)
-    steps = rng.normal(scale=0.1, size=(n_paths, n_steps, 2))
-    figure = rng.uniform(-10, 10, size=(n_paths, 1, 2)) + np.cumsum(steps, axis=1)
-    landmark = rng.uniform(-10, 10, size=(n_paths, 1, 2)) + np.cumsum(steps[:, ::-1], axis=1)
-    angles = np.linspace(0, 2 * np.pi, 20, endpoint=False)
-    polygon = np.stack([3 * np.cos(angles), 2 * np.sin(angles)], axis=1)
-    wall = _WallVisibility()
-    thirds = VerbFeatureConfig(temporal_thirds=True)
-    return {
-        "verb_features": _median_seconds(lambda: verb_features(figure, landmark, dt=0.1), repeats),
-        "verb_features_visibility": _median_seconds(
-            lambda: verb_features(figure, landmark, dt=0.1, visibility=wall), repeats
-        ),
-        "verb_features_thirds": _median_seconds(
-            lambda: verb_features(figure, landmark, dt=0.1, config=thirds), repeats
-        ),
-        "relation_features": _median_seconds(
-            lambda: relation_features(figure, polygon, np.zeros(2)), repeats
-        ),
-    }
+    return run_feature_benchmark(n_paths=n_paths, n_steps=n_steps, seed=seed, repeats=repeats)

@@ -39,6 +39,10 @@ polygon and centroid together leaves every column unchanged.
 ``region_radius_m``                 the region's size scale
 ``region_elongation``               ``sqrt`` of its principal-moment ratio (1 for a disc)
 ==================================  =============================================================
+
+The major axis of a near-isotropic region (``region_elongation`` close to 1: a disc, a square)
+is fixed by roundoff, so the two ``axis`` features carry information only for elongated
+regions (corridors); classifiers should read them together with ``region_elongation``.
 """
 
 from __future__ import annotations
