@@ -89,6 +89,12 @@ class Layout:
     legend_columns: int
 
 
+def _text(where, x: float, y: float, raw: str, **style):
+    """Draw a label with its subscripts as mathtext; any other text is drawn literally."""
+    shown = mathtext(raw)
+    return where.text(x, y, shown, parse_math=shown != raw, **style)
+
+
 class _Measure:
     """Text extents in inches, from a scratch figure at 72 dpi (1 pixel = 1 point)."""
 
@@ -102,22 +108,47 @@ class _Measure:
     def __call__(self, text: str, size: float, weight: str = "normal") -> tuple[float, float]:
         if not text:
             return 0.0, 0.0
-        artist = self.figure.text(0, 0, text, fontsize=size, fontweight=weight)
+        artist = _text(self.figure, 0, 0, text, fontsize=size, fontweight=weight)
         box = artist.get_window_extent(self.renderer)
         artist.remove()
         return float(box.width) / 72.0, float(box.height) / 72.0
 
 
-def _spread(desired: list[float], widths: list[float], gap: float) -> list[float]:
-    """Positions in the given order, as near ``desired`` as a simple sweep allows, no overlaps."""
+def _spread(
+    desired: list[float],
+    widths: list[float],
+    gap: float,
+    bounds: tuple[float, float] | None = None,
+) -> list[float]:
+    """Positions in the given order, near ``desired``, never overlapping, inside ``bounds``.
+
+    Without bounds the row keeps the mean of ``desired``; with bounds (wide enough for the
+    row) every node is clamped into them and the row is swept right, then left.
+    """
     if not desired:
         return []
     positions = list(desired)
+    if bounds is not None:
+        positions = [
+            min(max(x, bounds[0] + w / 2), bounds[1] - w / 2)
+            for x, w in zip(desired, widths, strict=True)
+        ]
     for i in range(1, len(positions)):
         least = positions[i - 1] + (widths[i - 1] + widths[i]) / 2 + gap
         positions[i] = max(positions[i], least)
-    shift = sum(desired) / len(desired) - sum(positions) / len(positions)
-    return [x + shift for x in positions]
+    if bounds is None:
+        shift = sum(desired) / len(desired) - sum(positions) / len(positions)
+        return [x + shift for x in positions]
+    positions[-1] = min(positions[-1], bounds[1] - widths[-1] / 2)
+    for i in range(len(positions) - 2, -1, -1):
+        most = positions[i + 1] - (widths[i] + widths[i + 1]) / 2 - gap
+        positions[i] = min(positions[i], most)
+    return positions
+
+
+def _row_order(desired: list[float]) -> list[int]:
+    # left to right by desired position; ties keep canonical order
+    return sorted(range(len(desired)), key=lambda i: (round(desired[i], 6), i))
 
 
 def layout(spec: GraphSpec) -> Layout:
@@ -136,8 +167,8 @@ def layout(spec: GraphSpec) -> Layout:
     measure = _Measure()
     sizes: dict[str, tuple[float, float]] = {}
     for node in spec.nodes:
-        label_w, label_h = measure(mathtext(display_label(node)), LABEL_SIZE, "bold")
-        symbol_w, symbol_h = measure(mathtext(node.symbol), SYMBOL_SIZE)
+        label_w, label_h = measure(display_label(node), LABEL_SIZE, "bold")
+        symbol_w, symbol_h = measure(node.symbol, SYMBOL_SIZE)
         text_w, text_h = max(label_w, symbol_w), label_h + symbol_h + (0.05 if symbol_h else 0)
         if node.is_factor:
             sizes[node.id] = (text_w + 0.24, text_h + 0.2)
@@ -174,14 +205,11 @@ def layout(spec: GraphSpec) -> Layout:
         for node in variables:
             xs = [x_of[f] for f in neighbours[node.id] if f in x_of]
             desired.append(sum(xs) / len(xs) if xs else centre)
+        order = _row_order(desired)
+        variables = [variables[i] for i in order]
         widths = [sizes[n.id][0] for n in variables]
-        placed = _spread(desired, widths, GAP_X)
-        if placed:
-            # keep the Φ row inside its frame
-            lo = left + BLOCK_PAD - (placed[0] - widths[0] / 2)
-            hi = left + block_w - BLOCK_PAD - (placed[-1] + widths[-1] / 2)
-            shift = min(max(0.0, lo), hi) if lo <= hi else (lo + hi) / 2
-            placed = [x + shift for x in placed]
+        frame = (left + BLOCK_PAD, left + block_w - BLOCK_PAD)  # the Φ row stays in its frame
+        placed = _spread([desired[i] for i in order], widths, GAP_X, frame)
         for node, x in zip(variables, placed, strict=True):
             x_of[node.id] = x
         block_spans[sdc] = (left, left + block_w)
@@ -193,8 +221,7 @@ def layout(spec: GraphSpec) -> Layout:
         for node in rows[layer]:
             xs = [x_of[other] for other in neighbours[node.id] if other in x_of]
             desired.append(sum(xs) / len(xs) if xs else blocks_width / 2)
-        # ties (e.g. robot and person paths touching the same factors) keep canonical order
-        order = sorted(range(len(desired)), key=lambda i: (round(desired[i], 6), i))
+        order = _row_order(desired)
         nodes = [rows[layer][i] for i in order]
         widths = [sizes[n.id][0] for n in nodes]
         placed = _spread([desired[i] for i in order], widths, max(0.72, 0.06 * blocks_width))
@@ -281,32 +308,22 @@ def draw_matplotlib(
     axes.set_axis_off()
 
     if spec.title:
+        title_style = {"ha": "center", "va": "top", "fontweight": "bold", "parse_math": False}
         axes.text(
-            placed.width / 2,
-            placed.height - 0.22,
-            spec.title.replace("$", r"\$"),
-            ha="center",
-            va="top",
-            fontsize=TITLE_SIZE,
-            fontweight="bold",
+            placed.width / 2, placed.height - 0.22, spec.title, fontsize=TITLE_SIZE, **title_style
         )
     for sdc, (x0, y0, x1, y1) in placed.clusters.items():
+        frame = {"boxstyle": "round,pad=0,rounding_size=0.12", "lw": 1.0, "zorder": 0}
         axes.add_patch(
             FancyBboxPatch(
-                (x0, y0),
-                x1 - x0,
-                y1 - y0,
-                zorder=0,
-                boxstyle="round,pad=0,rounding_size=0.12",
-                facecolor=CLUSTER_FILL,
-                edgecolor=CLUSTER_EDGE,
-                lw=1.0,
+                (x0, y0), x1 - x0, y1 - y0, facecolor=CLUSTER_FILL, edgecolor=CLUSTER_EDGE, **frame
             )
         )
-        axes.text(
+        _text(
+            axes,
             x0 + BLOCK_PAD,
             y1 - 0.08,
-            mathtext(sdc_title(spec, sdc)),
+            sdc_title(spec, sdc),
             ha="left",
             va="top",
             fontsize=CLUSTER_SIZE,
@@ -320,43 +337,32 @@ def draw_matplotlib(
     for node in spec.nodes:
         (x, y), (w, h) = placed.centres[node.id], placed.sizes[node.id]
         if node.is_factor:
-            patch = FancyBboxPatch(
-                (x - w / 2, y - h / 2),
-                w,
-                h,
-                zorder=2,
-                lw=1.4,
-                boxstyle="round,pad=0,rounding_size=0.03",
-                facecolor=FACTOR_COLOURS[node.kind],
-                edgecolor=FACTOR_EDGE_COLOURS[node.kind],
+            colours = {
+                "facecolor": FACTOR_COLOURS[node.kind],
+                "edgecolor": FACTOR_EDGE_COLOURS[node.kind],
+            }
+            axes.add_patch(
+                FancyBboxPatch(
+                    (x - w / 2, y - h / 2),
+                    w,
+                    h,
+                    zorder=2,
+                    lw=1.4,
+                    boxstyle="round,pad=0,rounding_size=0.03",
+                    **colours,
+                )
             )
         else:
-            patch = Ellipse(
-                (x, y),
-                w,
-                h,
-                zorder=2,
-                lw=1.4,
-                facecolor=VARIABLE_COLOURS[node.kind],
-                edgecolor=VARIABLE_EDGE_COLOUR,
-            )
-        axes.add_patch(patch)
-        label = mathtext(display_label(node))
+            colours = {"facecolor": VARIABLE_COLOURS[node.kind], "edgecolor": VARIABLE_EDGE_COLOUR}
+            axes.add_patch(Ellipse((x, y), w, h, zorder=2, lw=1.4, **colours))
+        label_style = {"ha": "center", "fontsize": LABEL_SIZE, "fontweight": "bold", "zorder": 3}
         if node.symbol:
-            axes.text(
-                x,
-                y + 0.015,
-                label,
-                ha="center",
-                va="bottom",
-                fontsize=LABEL_SIZE,
-                fontweight="bold",
-                zorder=3,
-            )
-            axes.text(
+            _text(axes, x, y + 0.015, display_label(node), va="bottom", **label_style)
+            _text(
+                axes,
                 x,
                 y - 0.015,
-                mathtext(node.symbol),
+                node.symbol,
                 ha="center",
                 va="top",
                 fontsize=SYMBOL_SIZE,
@@ -364,16 +370,7 @@ def draw_matplotlib(
                 zorder=3,
             )
         else:
-            axes.text(
-                x,
-                y,
-                label,
-                ha="center",
-                va="center",
-                fontsize=LABEL_SIZE,
-                fontweight="bold",
-                zorder=3,
-            )
+            _text(axes, x, y, display_label(node), va="center", **label_style)
 
     handles = []
     for kind in _legend_kinds(spec):

@@ -101,16 +101,18 @@ def sdc_title(spec: GraphSpec, sdc: int) -> str:
 # A symbol with a subscript: "r_{1:T}", "v_1", "s_φ1", "φ_landmark". Only plain characters
 # may appear in the subscript, so arbitrary text never becomes broken mathtext.
 _SUBSCRIPTED = re.compile(
-    r"(?<![\w\\$])([A-Za-z\u0370-\u03ff]+)_"
+    r"(?<!\w)([A-Za-z\u0370-\u03ff]+)_"
     r"(\{[\w:.,+\-*\u0370-\u03ff ]*\}|[A-Za-z0-9\u0370-\u03ff]+)"
 )
 
 
 def mathtext(text: str) -> str:
-    """Turn subscripts in a label into matplotlib mathtext; escape everything else.
+    """Turn subscripts in a label into matplotlib mathtext, or return the text unchanged.
 
     ``x_{abc}`` and ``x_abc`` become ``$x_{abc}$`` (words of three or more letters in upright
-    type); a literal ``$`` is escaped so that no other text is read as mathtext.
+    type). Text that already holds a ``$`` or a backslash is returned as it is: draw it with
+    ``parse_math=False``, as the renderer does whenever the result equals the input, so that
+    no user text is ever read as mathtext.
 
     Examples
     --------
@@ -120,12 +122,14 @@ def mathtext(text: str) -> str:
     'p($v_{1}$ | $s_{φ1}$)'
     >>> mathtext("φ_landmark")
     '$φ_{\\\\mathrm{landmark}}$'
-    >>> mathtext("costs $5")
-    'costs \\\\$5'
+    >>> mathtext("costs $5 for r_1")
+    'costs $5 for r_1'
     """
+    if "$" in text or "\\" in text:
+        return text
     pieces, last = [], 0
     for match in _SUBSCRIPTED.finditer(text):
-        pieces.append(text[last : match.start()].replace("$", r"\$"))
+        pieces.append(text[last : match.start()])
         base, sub = match.group(1), match.group(2)
         sub = sub[1:-1] if sub.startswith("{") else sub
         if len(sub) >= 3 and sub.isalpha():
@@ -133,5 +137,5 @@ def mathtext(text: str) -> str:
         sub = sub.replace(" ", r"\ ")
         pieces.append(f"${base}_{{{sub}}}$")
         last = match.end()
-    pieces.append(text[last:].replace("$", r"\$"))
+    pieces.append(text[last:])
     return "".join(pieces)

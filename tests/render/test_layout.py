@@ -94,8 +94,11 @@ def test_layout_is_deterministic(three_sdc_spec: GraphSpec) -> None:
         ("φ_landmark", r"$φ_{\mathrm{landmark}}$"),
         ("p_{1:T} (person)", "$p_{1:T}$ (person)"),
         ("the kitchen", "the kitchen"),
-        ("costs $5 or $6", r"costs \$5 or \$6"),
-        ("a_{b$c}", r"a_{b\$c}"),  # a $ inside braces is never turned into mathtext
+        ("a_{}", "$a_{}$"),
+        ("x_{a b}", r"$x_{a\ b}$"),
+        # text holding $ or a backslash is left alone (and drawn with parse_math=False)
+        ("costs $5 or $6", "costs $5 or $6"),
+        ("r_1 \\ s_2", "r_1 \\ s_2"),
     ],
 )
 def test_mathtext(text: str, expected: str) -> None:
