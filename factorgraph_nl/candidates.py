@@ -1,0 +1,324 @@
+"""Candidate paths: the paper's generate_breadthfirst_paths (Alg. 1) over the roadmap.
+
+From the mover's current position, a candidate first joins the nearest pathlet (a short
+straight connector), travels part of it to one of its end nodes, then extends pathlet by
+pathlet, each node branching over its incident pathlets (never straight back along the
+pathlet it arrived on, except at a dead end). Every prefix ending at a node is itself a
+candidate (the truncated variants), and "stay" is always candidate 0. Breadth-first
+levels are kept whole while the budget lasts; the level that overflows it is thinned
+evenly, so the kept paths spread over every direction. Everything is deterministic.
+"""
+
+from __future__ import annotations
+
+import weakref
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from factorgraph_nl.errors import GraphError
+from factorgraph_nl.paths import PathSet, build_path_set
+
+__all__ = ["CandidateConfig", "person_candidates", "robot_candidates"]
+
+_MIN_PIECE = 0.3  # metres: shorter partial pathlets are skipped (the mover is at the node)
+
+
+@dataclass(frozen=True)
+class CandidateConfig:
+    """How candidate paths (and landmark candidates) are generated.
+
+    Parameters
+    ----------
+    depth : int
+        Pathlets a robot path may extend after the one it starts on.
+    max_paths : int
+        Robot candidates, "stay" included (the paper searched 400-1000).
+    horizon_seconds, dt : float
+        Planning horizon and the time between states.
+    robot_speed, person_speed : float
+        m/s (the robot's top speed, a person's walking speed).
+    max_person_paths, person_depth : int
+        Candidates per person ("stay" included) and how far they extend.
+    history_seconds : float or None
+        How much of the history the state sequences keep (None: all of it).
+    segment_points : int
+        K, the points each path piece is resampled to for the spatial relations.
+    max_landmarks : int
+        The most entities a landmark (or figure) variable ranges over.
+    landmark_margin : float
+        Entities scoring this many nats below the best match are dropped from the domain.
+
+    Examples
+    --------
+    >>> CandidateConfig(horizon_seconds=10, dt=0.5).future_steps
+    20
+    >>> CandidateConfig(dt=0)
+    Traceback (most recent call last):
+    ...
+    factorgraph_nl.errors.GraphError: dt must be positive 0; fix: ...
+    """
+
+    depth: int = 6
+    max_paths: int = 1000
+    horizon_seconds: float = 30.0
+    dt: float = 1.0
+    robot_speed: float = 1.2
+    person_speed: float = 0.8
+    max_person_paths: int = 10
+    person_depth: int = 3
+    history_seconds: float | None = 30.0
+    segment_points: int = 16
+    max_landmarks: int = 8
+    landmark_margin: float = 6.0
+
+    def __post_init__(self) -> None:
+        for name in ("dt", "horizon_seconds", "robot_speed", "person_speed"):
+            if not getattr(self, name) > 0:
+                raise GraphError(
+                    f"{name} must be positive", value=getattr(self, name), fix="pass a value > 0"
+                )
+        for name in ("max_paths", "max_person_paths", "segment_points", "max_landmarks"):
+            if getattr(self, name) < (2 if name == "segment_points" else 1):
+                raise GraphError(f"{name} is too small", value=getattr(self, name))
+        if self.depth < 0 or self.person_depth < 0:
+            raise GraphError("depth must be >= 0", value=min(self.depth, self.person_depth))
+
+    @property
+    def future_steps(self) -> int:
+        """F, the number of planned states after the current one."""
+        return max(1, round(self.horizon_seconds / self.dt))
+
+    @property
+    def history_steps_kept(self) -> int | None:
+        """How many history states are kept (the current one included), or None for all."""
+        if self.history_seconds is None:
+            return None
+        return 1 + round(self.history_seconds / self.dt)
+
+
+@dataclass(frozen=True)
+class _Partial:
+    pieces: tuple[tuple[int, bool], ...]  # (pathlet id, forward)
+    parts: tuple[np.ndarray, ...]  # polylines, each starting where the previous ends
+    ends: tuple[float, ...]  # arc length at the end of each piece
+    tip: int  # node reached
+    last: int | None  # pathlet arrived on
+    extended: bool = False
+
+
+_ADJACENCY: weakref.WeakKeyDictionary[Any, dict[int, list[tuple[int, bool, int]]]] = (
+    weakref.WeakKeyDictionary()
+)
+
+
+def _adjacency(roadmap: Any) -> dict[int, list[tuple[int, bool, int]]]:
+    # node -> [(pathlet id, forward, other node)], sorted so the search is deterministic.
+    if roadmap not in _ADJACENCY:
+        table: dict[int, list[tuple[int, bool, int]]] = {int(n): [] for n in roadmap.graph.nodes}
+        for pathlet in roadmap.pathlets:
+            table.setdefault(int(pathlet.u), []).append((pathlet.id, True, int(pathlet.v)))
+            table.setdefault(int(pathlet.v), []).append((pathlet.id, False, int(pathlet.u)))
+        for moves in table.values():
+            moves.sort()
+        _ADJACENCY[roadmap] = table
+    return _ADJACENCY[roadmap]
+
+
+def _piece_polyline(roadmap: Any, pathlet_id: int, forward: bool) -> np.ndarray:
+    poly = np.asarray(roadmap.pathlets[pathlet_id].polyline, dtype=float)
+    return poly if forward else poly[::-1]
+
+
+def _split(poly: np.ndarray, arc: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    # (point at arc, polyline from the point back to the start, polyline from it to the end)
+    step = np.linalg.norm(np.diff(poly, axis=0), axis=-1)
+    cum = np.concatenate([[0.0], np.cumsum(step)])
+    arc = float(np.clip(arc, 0.0, cum[-1]))
+    i = int(np.clip(np.searchsorted(cum, arc, side="right") - 1, 0, len(poly) - 2))
+    t = (arc - cum[i]) / step[i] if step[i] > 0 else 0.0
+    point = poly[i] + t * (poly[i + 1] - poly[i])
+    back = np.vstack([point, poly[: i + 1][::-1]])
+    ahead = np.vstack([point, poly[i + 1 :]])
+    return point, back, ahead
+
+
+def _length(poly: np.ndarray) -> float:
+    return float(np.linalg.norm(np.diff(poly, axis=0), axis=-1).sum())
+
+
+def _roots(roadmap: Any, xy: np.ndarray) -> list[_Partial]:
+    pid, _, arc = roadmap.nearest_pathlet(xy)
+    pathlet = roadmap.pathlets[int(pid)]
+    point, back, ahead = _split(np.asarray(pathlet.polyline, dtype=float), float(arc))
+    connector = np.vstack([xy, point])
+    start = _length(connector)
+    roots = []
+    for part, node, forward in ((back, pathlet.u, False), (ahead, pathlet.v, True)):
+        length = _length(part)
+        if length >= _MIN_PIECE:
+            roots.append(
+                _Partial(
+                    ((pathlet.id, forward),),
+                    (connector, part),
+                    (start + length,),
+                    int(node),
+                    pathlet.id,
+                )
+            )
+        else:
+            joined = np.vstack([connector, part])
+            roots.append(_Partial((), (joined,), (), int(node), None))
+    unique: dict[tuple, _Partial] = {}
+    for root in roots:
+        unique.setdefault((root.pieces, root.tip), root)
+    return list(unique.values())
+
+
+def _extend(roadmap: Any, path: _Partial, turn_at_dead_ends: bool) -> list[_Partial]:
+    moves = _adjacency(roadmap).get(path.tip, [])
+    allowed = [m for m in moves if m[0] != path.last]
+    if not allowed and turn_at_dead_ends:
+        allowed = moves
+    grown = []
+    total = path.ends[-1] if path.ends else _length(np.vstack(path.parts))
+    for pathlet_id, forward, other in allowed:
+        poly = _piece_polyline(roadmap, pathlet_id, forward)
+        grown.append(
+            _Partial(
+                (*path.pieces, (pathlet_id, forward)),
+                (*path.parts, poly),
+                (*path.ends, total + _length(poly)),
+                other,
+                pathlet_id,
+            )
+        )
+    return grown
+
+
+def _thin(level: list[_Partial], budget: int) -> list[_Partial]:
+    if len(level) <= budget:
+        return level
+    keep = np.unique(np.linspace(0, len(level) - 1, budget).round().astype(int))
+    return [level[i] for i in keep]
+
+
+def _search(
+    roadmap: Any,
+    xy: np.ndarray,
+    *,
+    depth: int,
+    budget: int,
+    reach: float,
+    turn_at_dead_ends: bool = True,
+) -> list:
+    """Breadth-first paths (not counting "stay"), at most ``budget`` of them."""
+    frontier = _roots(roadmap, xy)
+    found = [_thin([p for p in frontier if p.pieces], budget)]
+    budget -= len(found[0])
+    frontier = [p for p in frontier if not p.pieces] + found[0]
+    for _ in range(depth):
+        if budget <= 0:
+            break
+        growing = [p for p in frontier if not p.ends or p.ends[-1] < reach]
+        level = [child for p in growing for child in _extend(roadmap, p, turn_at_dead_ends)]
+        level = _thin(level, budget)
+        if not level:
+            break
+        budget -= len(level)
+        found.append(level)
+        frontier = level
+    paths = [p for lvl in found for p in lvl]
+    prefixes = {p.pieces[:-1] for p in paths if len(p.pieces) > 1}
+    return [_Partial(p.pieces, p.parts, p.ends, p.tip, p.last, p.pieces in prefixes) for p in paths]
+
+
+def _label(pieces: tuple[tuple[int, bool], ...]) -> str:
+    return ",".join(f"{'+' if forward else '-'}{pid}" for pid, forward in pieces)
+
+
+def _assemble(
+    paths: list[_Partial],
+    xy: np.ndarray,
+    history: np.ndarray,
+    speed: float,
+    depth: int,
+    config: CandidateConfig,
+) -> PathSet:
+    polylines = [np.asarray(xy, dtype=float).reshape(1, 2)]
+    polylines += [np.vstack(p.parts) for p in paths]
+    return build_path_set(
+        ["stay"] + [_label(p.pieces) for p in paths],
+        polylines,
+        [[]] + [list(p.ends) for p in paths],
+        [[]] + [[pid for pid, _ in p.pieces] for p in paths],
+        history=history,
+        dt=config.dt,
+        speed=speed,
+        future_steps=config.future_steps,
+        depth=depth,
+        segment_points=config.segment_points,
+    )
+
+
+def robot_candidates(roadmap: Any, history_xy: np.ndarray, config: CandidateConfig) -> PathSet:
+    """The robot's candidate paths from the last state of ``history_xy`` (H, 2).
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import corridor_world
+    >>> world = corridor_world()
+    >>> paths = robot_candidates(world.roadmap, np.array([[2.0, 1.0]]), CandidateConfig(
+    ...     depth=2, max_paths=50, horizon_seconds=8))
+    >>> paths.labels[0], paths.states.shape[1], paths.depth
+    ('stay', 9, 3)
+    """
+    history = np.asarray(history_xy, dtype=float).reshape(-1, 2)
+    reach = config.robot_speed * config.dt * config.future_steps
+    found = _search(
+        roadmap, history[-1], depth=config.depth, budget=config.max_paths - 1, reach=reach
+    )
+    return _assemble(found, history[-1], history, config.robot_speed, config.depth + 1, config)
+
+
+def person_candidates(roadmap: Any, observed_xy: np.ndarray, config: CandidateConfig) -> PathSet:
+    """A person's candidate continuations: "stay" plus full-length walks along the roadmap.
+
+    ``observed_xy`` (H, 2) is aligned with the robot's history (same length and ``dt``).
+    Walks that head the way the person was last seen moving come first.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import corridor_world
+    >>> world = corridor_world()
+    >>> seen = np.array([[8.0, 1.0], [8.8, 1.0]])
+    >>> people = person_candidates(world.roadmap, seen, CandidateConfig(horizon_seconds=8))
+    >>> people.labels[0], len(people) <= 10
+    ('stay', True)
+    """
+    observed = np.asarray(observed_xy, dtype=float).reshape(-1, 2)
+    reach = config.person_speed * config.dt * config.future_steps
+    found = _search(
+        roadmap,
+        observed[-1],
+        depth=config.person_depth,
+        budget=max(50, 20 * config.max_person_paths),
+        reach=reach,
+        turn_at_dead_ends=False,  # people walk to a dead end and stop there
+    )
+    leaves = [p for p in found if not p.extended]
+    heading = observed[-1] - observed[max(0, len(observed) - 3)]
+    if np.linalg.norm(heading) > 0.1 * config.person_speed * config.dt and leaves:
+
+        def agreement(p: _Partial) -> float:
+            poly = np.vstack(p.parts)
+            step = poly[min(len(poly) - 1, 20)] - poly[0]
+            return -float(step @ heading) / max(float(np.linalg.norm(step)), 1e-9)
+
+        leaves = sorted(leaves, key=agreement)[: config.max_person_paths - 1]
+    else:
+        leaves = _thin(leaves, config.max_person_paths - 1)
+    return _assemble(
+        leaves, observed[-1], observed, config.person_speed, config.person_depth + 1, config
+    )

@@ -1,0 +1,264 @@
+"""The factors of a grounding graph (Eq. 3-4): figure, verb, relation, landmark and prior.
+
+A factor is a small frozen record — its name, kind, SDC index, the variables it touches
+and the family it uses — whose :meth:`Factor.log_table` gives one log-potential per joint
+assignment of its variables (one axis per variable, in ``variables`` order; ``-inf``
+where infeasible). The cost of an assignment is minus the sum of the factors' entries.
+Tables are computed from the graph's path arrays and cached by the graph per evidence.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from factorgraph_nl.entities import Entity, Region
+from factorgraph_nl.models.landmarks import score_entities
+from factorgraph_nl.models.prior import person_path_log_prior, robot_path_log_prior
+from factorgraph_nl.models.registry import lookup
+
+if TYPE_CHECKING:
+    from factorgraph_nl.graph import GroundingGraph
+
+__all__ = [
+    "FACTOR_KINDS",
+    "Factor",
+    "FigureFactor",
+    "LandmarkFactor",
+    "PriorFactor",
+    "RelationFactor",
+    "TableFactor",
+    "VerbFactor",
+]
+
+FACTOR_KINDS: tuple[str, ...] = ("figure", "verb", "relation", "landmark", "prior")
+#: Radius (m) of the region a person occupies when a relation uses them as a landmark.
+PERSON_RADIUS = 0.5
+
+
+@dataclass(frozen=True)
+class Factor:
+    """Base record of a factor; subclasses say how the table is computed.
+
+    Examples
+    --------
+    >>> f = TableFactor("f", "prior", None, ("x",), table=np.log([0.5, 0.25]))
+    >>> f.label, f.variables
+    ('prior', ('x',))
+    """
+
+    name: str
+    kind: str
+    sdc: int | None
+    variables: tuple[str, ...]
+    family: str = ""
+    phrase: str = ""
+
+    @property
+    def label(self) -> str:
+        """How a picture names the factor: ``verb "follow"``, ``landmark "the kitchen"``."""
+        words = self.phrase or self.family
+        return f'{self.kind} "{words}"' if words else self.kind
+
+    def log_table(self, graph: GroundingGraph) -> np.ndarray:
+        """The (cached) log-potential table, one axis per variable in ``variables``.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.graph import GroundingGraph
+        >>> from factorgraph_nl.variables import Variable
+        >>> g = GroundingGraph([Variable("x", "state", ("a", "b"))],
+        ...                    [TableFactor("f", "prior", None, ("x",), table=np.log([0.5, 0.25]))])
+        >>> np.exp(g.factors[0].log_table(g)).tolist()
+        [0.5, 0.25]
+        """
+        return graph.log_table(self)
+
+    def compute(self, graph: GroundingGraph) -> np.ndarray:
+        """Compute the table afresh (the graph calls this; use :meth:`log_table`)."""
+        raise NotImplementedError
+
+
+@dataclass(frozen=True, eq=False)
+class TableFactor(Factor):
+    """A factor with a given table (random test graphs, hand-made examples).
+
+    Examples
+    --------
+    >>> TableFactor("f", "verb", 0, ("x", "y"), table=np.zeros((2, 3))).table.shape
+    (2, 3)
+    """
+
+    table: np.ndarray = None  # type: ignore[assignment]
+
+    def compute(self, graph: GroundingGraph) -> np.ndarray:
+        return np.asarray(self.table, dtype=float)
+
+
+@dataclass(frozen=True)
+class FigureFactor(Factor):
+    """p(f_k | s_φk): how well the figure phrase (``query``; None if implicit) names each figure."""
+
+    query: str | None = None
+
+    def compute(self, graph: GroundingGraph) -> np.ndarray:
+        entities = graph.domain_entities(self.variables[0])
+        return score_entities("figure", self.query, entities, **graph.family_context)
+
+
+@dataclass(frozen=True)
+class LandmarkFactor(Factor):
+    """p(l_k | s_φk): how well the landmark phrase names each candidate entity.
+
+    ``query`` is the text matched: the phrase itself, or what a pronoun refers to.
+    """
+
+    query: str = ""
+
+    def compute(self, graph: GroundingGraph) -> np.ndarray:
+        entities = graph.domain_entities(self.variables[0])
+        return score_entities("landmark", self.query, entities, **graph.family_context)
+
+
+@dataclass(frozen=True)
+class PriorFactor(Factor):
+    """p(s_1..s_T) for one mover: ``family`` is "robot" or "person"."""
+
+    def compute(self, graph: GroundingGraph) -> np.ndarray:
+        paths = graph.paths(self.variables[0])
+        config = graph.config
+        world = graph.world
+        is_free = world.map.is_free if world is not None else None
+        prior = robot_path_log_prior if self.family == "robot" else person_path_log_prior
+        speed = config.robot_speed if self.family == "robot" else config.person_speed
+        return prior(
+            paths.states,
+            history_steps=paths.history_steps,
+            dt=paths.dt,
+            speed=speed,
+            is_free=is_free,
+            spacing=world.map.resolution if world is not None else 0.1,
+        )
+
+
+def _place(sub: np.ndarray, sub_vars: tuple[str, ...], variables: tuple[str, ...], shape):
+    """Broadcast ``sub`` (axes ``sub_vars``) over the axes ``variables`` of ``shape``."""
+    order = [v for v in variables if v in sub_vars]
+    sub = np.transpose(sub, [sub_vars.index(v) for v in order])
+    expanded = sub.reshape([shape[i] if v in sub_vars else 1 for i, v in enumerate(variables)])
+    return np.broadcast_to(expanded, shape)
+
+
+@dataclass(frozen=True)
+class VerbFactor(Factor):
+    """p(v_k | s_φk): the verb family on the figure's and landmark's whole state sequences."""
+
+    def compute(self, graph: GroundingGraph) -> np.ndarray:
+        family = lookup("verb", self.family)
+        corr = [v for v in self.variables if graph.variables[v].kind == "correspondence"]
+        states = tuple(v for v in self.variables if v not in corr)
+        figure_var = corr[0]
+        landmark_var = corr[1] if len(corr) > 1 else None
+        shape = tuple(len(graph.variables[v].labels) for v in self.variables)
+        table = np.full(shape, -np.inf)
+        state_shape = shape[len(corr) :]
+        landmarks = graph.domain_entities(landmark_var) if landmark_var else [None]
+        for i, fig in enumerate(graph.domain_entities(figure_var)):
+            for j, mark in enumerate(landmarks):
+                sub, sub_vars = _verb_scores(graph, family, fig, mark)
+                index = (i, j) if landmark_var else (i,)
+                table[index] = _place(sub, sub_vars, states, state_shape)
+        return table
+
+
+def _motion(graph: GroundingGraph, entity: Entity) -> tuple[str | None, np.ndarray]:
+    """The state variable of ``entity`` (or None if it is stationary) and its (N, T, 2) states."""
+    variable = graph.state_variable_of(entity)
+    if variable is not None:
+        return variable, graph.paths(variable).states
+    steps = graph.paths("robot_path").states.shape[1]
+    return None, np.broadcast_to(entity.region.centroid, (1, steps, 2))
+
+
+def _verb_scores(graph, family, figure: Entity, landmark: Entity | None):
+    context = graph.family_context
+    f_var, f_states = _motion(graph, figure)
+    if landmark is None:
+        return np.asarray(family(f_states, None, **context), float).reshape(-1), (f_var,)
+    l_var, l_states = _motion(graph, landmark)
+    if f_var is not None and l_var is not None and f_var != l_var:
+        a, b = len(f_states), len(l_states)
+        pairs = family(np.repeat(f_states, b, axis=0), np.tile(l_states, (a, 1, 1)), **context)
+        return np.asarray(pairs, float).reshape(a, b), (f_var, l_var)
+    if f_var is None and l_var is None:
+        return np.asarray(family(f_states, l_states, **context), float).reshape(()), ()
+    n = max(len(f_states), len(l_states))
+    f_states = np.broadcast_to(f_states, (n, *f_states.shape[1:]))
+    l_states = np.broadcast_to(l_states, (n, *l_states.shape[1:]))
+    scores = np.asarray(family(f_states, l_states, **context), float).reshape(n)
+    return scores, (f_var or l_var,)
+
+
+@dataclass(frozen=True)
+class RelationFactor(Factor):
+    """p(sr_k | s_φk): the relation family on the chosen piece of the figure's path."""
+
+    def compute(self, graph: GroundingGraph) -> np.ndarray:
+        family = lookup("relation", self.family)
+        k = self.sdc
+        figure_var, segment_var = f"figure[{k}]", f"segment[{k}]"
+        landmark_var = f"landmark[{k}]" if f"landmark[{k}]" in self.variables else None
+        corr = tuple(v for v in (figure_var, landmark_var, segment_var) if v)
+        states = self.variables[len(corr) :]
+        shape = tuple(len(graph.variables[v].labels) for v in self.variables)
+        table = np.full(shape, -np.inf)
+        landmarks = graph.domain_entities(landmark_var) if landmark_var else [None]
+        segments = len(graph.variables[segment_var].labels)
+        for i, fig in enumerate(graph.domain_entities(figure_var)):
+            pieces, valid, f_var = _pieces(graph, fig, segments)
+            for j, mark in enumerate(landmarks):
+                sub, sub_vars = _relation_scores(graph, family, pieces, valid, f_var, mark)
+                sub_vars = tuple(segment_var if v == "segment" else v for v in sub_vars)
+                index = (i, j) if landmark_var else (i,)
+                table[index] = _place(sub, sub_vars, (segment_var, *states), shape[len(corr) - 1 :])
+        return table
+
+
+def _pieces(graph: GroundingGraph, figure: Entity, segments: int):
+    variable = graph.state_variable_of(figure)
+    paths = graph.paths(variable)
+    if variable == "robot_path":
+        return paths.segments, paths.segment_valid, variable
+    # Another mover as figure: every segment label means its whole path.
+    whole = paths.segments[:, -1:]
+    n, _, k, _ = whole.shape
+    return (
+        np.broadcast_to(whole, (n, segments, k, 2)),
+        np.ones((n, segments), dtype=bool),
+        variable,
+    )
+
+
+def _relation_scores(graph, family, pieces, valid, f_var, landmark: Entity | None):
+    context = graph.family_context
+    n, s, k, _ = pieces.shape
+    flat = pieces.reshape(n * s, k, 2)
+
+    def score(region: Region) -> np.ndarray:
+        values = np.asarray(family(flat, region, **context), float).reshape(n, s)
+        return np.where(valid, values, -np.inf)
+
+    if landmark is None:  # "go away": relative to where the robot is now
+        here = graph.paths("robot_path").states[0, graph.paths("robot_path").history_steps - 1]
+        return score(Region.disc(here, 1.0)).T, ("segment", f_var)
+    l_var = graph.state_variable_of(landmark)
+    if l_var is None:
+        return score(landmark.region).T, ("segment", f_var)
+    ends = graph.paths(l_var).states[:, -1]
+    sub = np.stack([score(Region.disc(end, PERSON_RADIUS)) for end in ends], axis=-1)
+    if l_var == f_var:
+        sub = np.einsum("nsn->sn", sub)
+        return sub, ("segment", f_var)
+    return np.transpose(sub, (1, 0, 2)), ("segment", f_var, l_var)

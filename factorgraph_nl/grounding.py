@@ -1,0 +1,266 @@
+"""From SDCs and a world to the graph's structure: entities, domains of Φ, and factors.
+
+The structure depends only on the command, the world and the people's names, never on
+where anyone is; that is what lets :meth:`GroundingGraph.with_evidence` swap evidence
+without touching the variables or factors.
+"""
+
+from __future__ import annotations
+
+import warnings
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import numpy as np
+
+from factorgraph_nl.candidates import CandidateConfig
+from factorgraph_nl.entities import Entity, PersonObservation, Region
+from factorgraph_nl.errors import GraphError
+from factorgraph_nl.factors import (
+    Factor,
+    FigureFactor,
+    LandmarkFactor,
+    PriorFactor,
+    RelationFactor,
+    VerbFactor,
+)
+from factorgraph_nl.models.landmarks import UNMATCHED, score_entities
+from factorgraph_nl.models.registry import lookup, names
+from factorgraph_nl.sdc import SDC
+from factorgraph_nl.variables import person_path
+
+__all__ = [
+    "GroundingWarning",
+    "StructurePlan",
+    "normalise_people",
+    "plan_structure",
+    "world_entities",
+]
+
+OBJECT_RADIUS = 0.5  # metres: the extent given to a detected object
+
+
+class GroundingWarning(UserWarning):
+    """A phrase matched nothing in the world (it grounds with a low probability)."""
+
+
+def world_entities(world: Any) -> list[Entity]:
+    """Places (with the classes of the objects inside) and objects of ``world``.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import corridor_world
+    >>> [(e.label, e.kind) for e in world_entities(corridor_world())]
+    [('office', 'place'), ('kitchen', 'place'), ('lounge', 'place'), ('refrigerator 1', 'object')]
+    """
+    places = getattr(world, "places", None)
+    if places is None:
+        return []
+    objects = list(getattr(places, "objects", ()))
+    found = []
+    for place in places.places:
+        contents = tuple(
+            o.class_name for o in objects if bool(place.contains(np.asarray(o.xy, float)))
+        )
+        region = Region(place.polygon, place.centroid)
+        found.append(
+            Entity(
+                place.name,
+                "place",
+                place.name,
+                tuple(place.aliases),
+                region=region,
+                contents=contents,
+            )
+        )
+    for obj in objects:
+        region = Region.disc(np.asarray(obj.xy, float), OBJECT_RADIUS)
+        found.append(Entity(obj.name, "object", obj.name, class_name=obj.class_name, region=region))
+    return found
+
+
+def normalise_people(people: Any) -> dict[str, PersonObservation]:
+    """Accept {name: (T0, 2) positions}, {name: PersonObservation} or a list of them.
+
+    Examples
+    --------
+    >>> sorted(normalise_people({"bob": [[1.0, 2.0]]}))
+    ['bob']
+    """
+    if people is None:
+        return {}
+    items = people.items() if isinstance(people, Mapping) else [(p.name, p) for p in people]
+    found = {}
+    for name, value in items:
+        if not isinstance(value, PersonObservation):
+            value = PersonObservation(str(name), np.asarray(value, dtype=float))
+        if value.observed.ndim != 2 or value.observed.shape[1] != 2 or not len(value.observed):
+            raise GraphError(
+                "observed positions must be (T, 2)", value=name, fix="pass a (T, 2) array"
+            )
+        found[str(name)] = value
+    return found
+
+
+class StructurePlan:
+    """The variables' correspondence domains and the factors of a command."""
+
+    def __init__(self) -> None:
+        self.domains: dict[str, tuple[str, ...]] = {}
+        self.factors: list[Factor] = []
+        self.warnings: list[str] = []
+        self.people_used: list[str] = []
+
+
+def _rank(scores: np.ndarray, config: CandidateConfig) -> list[int]:
+    order = sorted(range(len(scores)), key=lambda i: (-scores[i], i))
+    best = scores[order[0]]
+    kept = [i for i in order if scores[i] >= best - config.landmark_margin]
+    return kept[: config.max_landmarks]
+
+
+def _landmark_query(sdc: SDC) -> str:
+    if sdc.landmark_refers_to == "speaker":
+        return "me"
+    return (sdc.landmark_refers_to or sdc.landmark_text or "").lower()
+
+
+def _verb_name(sdc: SDC) -> str | None:
+    candidates = [n for n in (sdc.verb_name, sdc.verb_lemma) if n]
+    if not candidates:
+        return None
+    registered = set(names("verb"))
+    for name in candidates:
+        if name.lower() in registered:
+            return name.lower()
+    lookup("verb", candidates[0])  # raises UnknownNameError listing the verbs
+    return None
+
+
+def _movers(domain: Sequence[Entity], people: Sequence[str]) -> list[str]:
+    used = {("robot_path" if e.kind == "robot" else person_path(e.name)) for e in domain if e.moves}
+    order = ["robot_path", *(person_path(p) for p in people)]
+    return [v for v in order if v in used]
+
+
+def plan_structure(
+    sdcs: Sequence[SDC], entities: Mapping[str, Entity], config: CandidateConfig
+) -> StructurePlan:
+    """Domains of Φ and the factors of every SDC (Eq. 4), plus the prior factors.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.sdc import Phrase
+    >>> kitchen = Entity("kitchen", "place", "kitchen", region=Region.disc((0, 0), 1))
+    >>> robot = Entity("you", "robot", "you")
+    >>> sdc = SDC(verb=Phrase("go", 0, 2), relation=Phrase("to", 3, 5),
+    ...           landmark=Phrase("the kitchen", 6, 17), verb_name="go", relation_name="to")
+    >>> s = plan_structure([sdc], {"you": robot, "kitchen": kitchen}, CandidateConfig())
+    >>> [f.name for f in s.factors]
+    ['sdc0.figure', 'sdc0.verb', 'sdc0.relation', 'sdc0.landmark', 'prior.robot_path']
+    >>> s.domains
+    {'figure[0]': ('you',), 'landmark[0]': ('kitchen',)}
+    """
+    plan = StructurePlan()
+    everything = list(entities.values())
+    people = [e.name for e in everything if e.kind == "person"]
+    movers = [e for e in everything if e.moves]
+    landmarks = [e for e in everything if e.kind == "person"]
+    landmarks += [e for e in everything if e.kind in ("place", "object")]
+    used: set[str] = set()
+    for k, sdc in enumerate(sdcs):
+        fig = f"figure[{k}]"
+        figure_text = sdc.figure.lower if sdc.figure is not None else None
+        if figure_text is None:
+            plan.domains[fig] = ("you",)
+        else:
+            scores = score_entities("figure", figure_text, movers)
+            if scores.max() <= UNMATCHED:
+                plan.warnings.append(f"figure {figure_text!r} matches nobody; using the robot")
+                plan.domains[fig] = ("you",)
+            else:
+                plan.domains[fig] = tuple(movers[i].label for i in _rank(scores, config))
+        domain = [entities[label] for label in plan.domains[fig]]
+        plan.factors.append(
+            FigureFactor(
+                f"sdc{k}.figure",
+                "figure",
+                k,
+                (fig,),
+                "figure",
+                figure_text or "you",
+                query=figure_text,
+            )
+        )
+        landmark = None
+        if sdc.landmark is not None:
+            landmark = f"landmark[{k}]"
+            query = _landmark_query(sdc)
+            if not landmarks:
+                raise GraphError(
+                    "nothing in the world can ground the landmark",
+                    value=sdc.landmark_text,
+                    fix="give the world places or objects, or the scenario people",
+                )
+            scores = score_entities("landmark", query, landmarks)
+            if scores.max() <= UNMATCHED:
+                plan.warnings.append(
+                    f"no place, object or person matches {sdc.landmark_text!r}; it grounds to "
+                    f"the first {config.max_landmarks} entities with a low probability"
+                )
+            plan.domains[landmark] = tuple(landmarks[i].label for i in _rank(scores, config))
+            domain = domain + [entities[label] for label in plan.domains[landmark]]
+        state = _movers(domain, people)
+        verb = _verb_name(sdc)
+        if verb is not None:
+            corr = (fig, landmark) if landmark else (fig,)
+            plan.factors.append(
+                VerbFactor(
+                    f"sdc{k}.verb",
+                    "verb",
+                    k,
+                    (*corr, *state),
+                    verb,
+                    sdc.verb.lower if sdc.verb else verb,
+                )
+            )
+        if sdc.relation_name:
+            family = lookup("relation", sdc.relation_name).name
+            segment = f"segment[{k}]"
+            corr = (fig, landmark, segment) if landmark else (fig, segment)
+            relation_state = state if "robot_path" in state else ["robot_path", *state]
+            plan.factors.append(
+                RelationFactor(
+                    f"sdc{k}.relation",
+                    "relation",
+                    k,
+                    (*corr, *relation_state),
+                    sdc.relation_name.lower(),
+                    sdc.relation.lower if sdc.relation else family,
+                )
+            )
+        if landmark is not None:
+            plan.factors.append(
+                LandmarkFactor(
+                    f"sdc{k}.landmark",
+                    "landmark",
+                    k,
+                    (landmark,),
+                    "landmark",
+                    sdc.landmark_text or "",
+                    query=_landmark_query(sdc),
+                )
+            )
+        used.update(state)
+    plan.factors.append(PriorFactor("prior.robot_path", "prior", None, ("robot_path",), "robot"))
+    for name in people:
+        if person_path(name) in used:
+            plan.people_used.append(name)
+            plan.factors.append(
+                PriorFactor(
+                    f"prior.{person_path(name)}", "prior", None, (person_path(name),), "person"
+                )
+            )
+    for message in plan.warnings:
+        warnings.warn(message, GroundingWarning, stacklevel=3)
+    return plan

@@ -1,0 +1,259 @@
+"""Candidate state sequences as arrays: :class:`PathSet` and batched polyline resampling.
+
+A path set holds N timed state sequences ``states`` (N, T, 2): the history H first (the
+same for every candidate; its last state is the current one), then the future sampled
+every ``dt`` seconds. For the spatial relations it also holds each path's pieces — the
+pathlets it travels — resampled to K points by arc length, plus the whole sequence as
+one more piece ("whole"). Factor families only ever see these arrays, never candidate
+indices, so a backend can score any path set it generates.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from factorgraph_nl.errors import GraphError
+
+__all__ = ["PathSet", "arc_lengths", "resample_polylines"]
+
+
+def arc_lengths(polylines: np.ndarray) -> np.ndarray:
+    """Cumulative arc length along each polyline (N, P, 2) -> (N, P), starting at 0.
+
+    Examples
+    --------
+    >>> arc_lengths(np.array([[[0.0, 0], [3, 4], [3, 5]]])).tolist()
+    [[0.0, 5.0, 6.0]]
+    """
+    step = np.linalg.norm(np.diff(polylines, axis=1), axis=-1)
+    return np.concatenate([np.zeros((len(polylines), 1)), np.cumsum(step, axis=1)], axis=1)
+
+
+def resample_polylines(polylines: np.ndarray, cum: np.ndarray, query: np.ndarray) -> np.ndarray:
+    """Points at arc lengths ``query`` (N, Q) along padded polylines (N, P, 2) -> (N, Q, 2).
+
+    ``cum`` (N, P) is the non-decreasing arc length at each vertex (pad a short polyline
+    by repeating its last vertex). Queries beyond the end give the last vertex.
+
+    Examples
+    --------
+    >>> line = np.array([[[0.0, 0], [2, 0], [2, 0]]])
+    >>> resample_polylines(line, arc_lengths(line), np.array([[0.5, 1.0, 9.0]]))[0].tolist()
+    [[0.5, 0.0], [1.0, 0.0], [2.0, 0.0]]
+    """
+    polylines = np.asarray(polylines, dtype=float)
+    n, p = cum.shape
+    if p == 1:
+        return np.broadcast_to(polylines[:, :1], (n, query.shape[1], 2)).copy()
+    span = float(np.nanmax(cum, initial=0.0)) + float(np.max(query, initial=0.0)) + 1.0
+    offset = (np.arange(n) * span)[:, None]
+    flat = (cum + offset).ravel()
+    q = np.clip(query, 0.0, cum[:, -1:]) + offset
+    index = np.searchsorted(flat, q.ravel(), side="right").reshape(q.shape) - 1
+    rows = np.arange(n)[:, None] * p
+    index = np.clip(index, rows, rows + p - 2)
+    c0, c1 = flat[index], flat[index + 1]
+    t = np.where(c1 > c0, (q - c0) / np.where(c1 > c0, c1 - c0, 1.0), 0.0)
+    points = polylines.reshape(-1, 2)
+    return points[index] + t[..., None] * (points[index + 1] - points[index])
+
+
+def _pad(polylines: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    longest = max(len(p) for p in polylines)
+    padded = np.empty((len(polylines), longest, 2))
+    for i, poly in enumerate(polylines):
+        padded[i, : len(poly)] = poly
+        padded[i, len(poly) :] = poly[-1]
+    return padded, arc_lengths(padded)
+
+
+@dataclass(frozen=True, eq=False)
+class PathSet:
+    """N candidate state sequences of one mover (the robot or a person).
+
+    Parameters
+    ----------
+    labels : tuple of str
+        One unique label per candidate ("stay", "+12,-40": pathlet ids with direction).
+    states : array (N, T, 2)
+        History (``history_steps`` states, the last the current one) then the future.
+    pathlets : int array (N, D)
+        Pathlet ids travelled, in order, padded with -1.
+    segments : array (N, D + 1, K, 2)
+        Piece d of each path resampled to K points; the last piece is the whole sequence.
+    segment_valid : bool array (N, D + 1)
+        Whether piece d exists (is reached within the horizon).
+    history_steps : int
+    dt : float
+        Seconds between consecutive states.
+
+    Examples
+    --------
+    >>> history = np.array([[0.0, 0.0]])
+    >>> future = np.array([[[1.0, 0.0], [2.0, 0.0]], [[0.0, 0.0], [0.0, 0.0]]])
+    >>> ps = PathSet.from_states(history, future, dt=1.0)
+    >>> len(ps), ps.states.shape, ps.future.shape, ps.labels
+    (2, (2, 3, 2), (2, 2, 2), ('path 0', 'path 1'))
+    """
+
+    labels: tuple[str, ...]
+    states: np.ndarray
+    pathlets: np.ndarray
+    segments: np.ndarray
+    segment_valid: np.ndarray
+    history_steps: int
+    dt: float
+
+    def __post_init__(self) -> None:
+        n = len(self.labels)
+        if len(set(self.labels)) != n:
+            raise GraphError("candidate labels must be unique", value=list(self.labels)[:5])
+        if self.states.ndim != 3 or self.states.shape[0] != n or self.states.shape[2] != 2:
+            raise GraphError("states must be (N, T, 2)", value=self.states.shape)
+        if not 1 <= self.history_steps <= self.states.shape[1]:
+            raise GraphError("history_steps out of range", value=self.history_steps)
+        if self.segments.shape[:2] != self.segment_valid.shape:
+            raise GraphError("segments and segment_valid disagree", value=self.segments.shape)
+        for array in (self.states, self.pathlets, self.segments, self.segment_valid):
+            array.setflags(write=False)
+
+    def __len__(self) -> int:
+        return len(self.labels)
+
+    @property
+    def future(self) -> np.ndarray:
+        """The planned states after the current one: (N, F, 2)."""
+        return self.states[:, self.history_steps :]
+
+    @property
+    def depth(self) -> int:
+        """D, the number of pathlet slots (the segment axis has D + 1 entries)."""
+        return self.pathlets.shape[1]
+
+    def select(self, index: np.ndarray | list[int]) -> PathSet:
+        """The candidates at ``index``, in that order.
+
+        Examples
+        --------
+        >>> ps = PathSet.from_states(np.zeros((1, 2)), np.ones((3, 2, 2)), dt=1.0)
+        >>> ps.select([2, 0]).labels
+        ('path 2', 'path 0')
+        """
+        index = np.asarray(index, dtype=int)
+        return PathSet(
+            tuple(self.labels[i] for i in index),
+            self.states[index],
+            self.pathlets[index],
+            self.segments[index],
+            self.segment_valid[index],
+            self.history_steps,
+            self.dt,
+        )
+
+    @classmethod
+    def from_states(
+        cls,
+        history: np.ndarray,
+        future: np.ndarray,
+        *,
+        dt: float,
+        labels: tuple[str, ...] | list[str] | None = None,
+        depth: int = 0,
+        segment_points: int = 16,
+    ) -> PathSet:
+        """Wrap explicit future states (N, F, 2) after a shared history (H, 2).
+
+        Only the "whole" piece is valid (the pathlet slots are empty), which is what a
+        backend that makes its own paths, or a test that walks through a wall, needs.
+
+        Examples
+        --------
+        >>> ps = PathSet.from_states(np.zeros((2, 2)), np.ones((1, 3, 2)), dt=0.5, depth=2)
+        >>> ps.segment_valid.tolist(), ps.segments.shape
+        ([[False, False, True]], (1, 3, 16, 2))
+        """
+        history = np.asarray(history, dtype=float).reshape(-1, 2)
+        future = np.asarray(future, dtype=float)
+        if future.ndim != 3 or future.shape[2] != 2:
+            raise GraphError("future states must be (N, F, 2)", value=future.shape)
+        n = len(future)
+        states = np.concatenate([np.broadcast_to(history, (n, *history.shape)), future], axis=1)
+        labels = tuple(labels) if labels is not None else tuple(f"path {i}" for i in range(n))
+        segments = np.zeros((n, depth + 1, segment_points, 2))
+        segments[:, depth] = whole_pieces(states, segment_points)
+        valid = np.zeros((n, depth + 1), dtype=bool)
+        valid[:, depth] = True
+        return cls(labels, states, np.full((n, depth), -1), segments, valid, len(history), dt)
+
+
+def whole_pieces(states: np.ndarray, points: int) -> np.ndarray:
+    """Each whole state sequence (N, T, 2) resampled to ``points`` by arc length.
+
+    Examples
+    --------
+    >>> whole_pieces(np.array([[[0.0, 0], [0, 0], [4, 0]]]), 3)[0].tolist()
+    [[0.0, 0.0], [2.0, 0.0], [4.0, 0.0]]
+    """
+    cum = arc_lengths(states)
+    query = cum[:, -1:] * np.linspace(0.0, 1.0, points)[None, :]
+    return resample_polylines(states, cum, query)
+
+
+def build_path_set(
+    labels: list[str],
+    polylines: list[np.ndarray],
+    piece_ends: list[list[float]],
+    pieces: list[list[int]],
+    *,
+    history: np.ndarray,
+    dt: float,
+    speed: float,
+    future_steps: int,
+    depth: int,
+    segment_points: int,
+) -> PathSet:
+    """Time and cut polylines (each starting at the current position) into a PathSet.
+
+    ``piece_ends[n]`` are the arc lengths where path n's pieces end; ``pieces[n]`` their
+    pathlet ids. The mover travels at ``speed`` and waits at the end of its polyline.
+
+    Examples
+    --------
+    >>> ps = build_path_set(["a"], [np.array([[0.0, 0], [4, 0]])], [[4.0]], [[7]],
+    ...                     history=np.zeros((1, 2)), dt=1.0, speed=1.0, future_steps=5,
+    ...                     depth=2, segment_points=3)
+    >>> ps.states[0, :, 0].tolist(), ps.pathlets.tolist(), ps.segment_valid.tolist()
+    ([0.0, 1.0, 2.0, 3.0, 4.0, 4.0], [[7, -1]], [[True, False, True]])
+    >>> ps.segments[0, 0, :, 0].tolist()
+    [0.0, 2.0, 4.0]
+    """
+    n = len(polylines)
+    padded, cum = _pad(polylines)
+    reach = speed * dt * future_steps
+    times = np.arange(1, future_steps + 1) * speed * dt
+    future = resample_polylines(padded, cum, np.broadcast_to(times, (n, future_steps)))
+    history = np.asarray(history, dtype=float).reshape(-1, 2)
+    states = np.concatenate([np.broadcast_to(history, (n, *history.shape)), future], axis=1)
+    starts = np.full((n, depth), np.inf)
+    ends = np.full((n, depth), np.inf)
+    ids = np.full((n, depth), -1)
+    for i, (these_ends, these_ids) in enumerate(zip(piece_ends, pieces, strict=True)):
+        k = min(len(these_ends), depth)
+        ends[i, :k] = these_ends[:k]
+        starts[i, :k] = [0.0, *these_ends[: k - 1]]
+        ids[i, :k] = these_ids[:k]
+    valid = np.zeros((n, depth + 1), dtype=bool)
+    valid[:, :depth] = starts < reach - 1e-9
+    valid[:, depth] = True
+    lo = np.where(valid[:, :depth], starts, 0.0)
+    hi = np.where(valid[:, :depth], np.minimum(ends, reach), 0.0)
+    fraction = np.linspace(0.0, 1.0, segment_points)
+    query = lo[..., None] + (hi - lo)[..., None] * fraction
+    segments = np.empty((n, depth + 1, segment_points, 2))
+    segments[:, :depth] = resample_polylines(
+        padded, cum, query.reshape(n, depth * segment_points)
+    ).reshape(n, depth, segment_points, 2)
+    segments[:, depth] = whole_pieces(states, segment_points)
+    return PathSet(tuple(labels), states, ids, segments, valid, len(history), dt)

@@ -1,0 +1,252 @@
+"""Registries of factor families, filled by decorators.
+
+A *family* is the Python function behind one kind of factor: the verb model for
+"follow", the spatial-relation model for "past", the landmark model for places. The
+grounding graph looks families up by name here; the built-in ones (in
+:mod:`factorgraph_nl.models.verbs`, :mod:`factorgraph_nl.models.relations`,
+:mod:`factorgraph_nl.models.landmarks`, :mod:`factorgraph_nl.models.figure`) are
+declared with the same decorators a user's module uses, so a new verb is a few lines::
+
+    from factorgraph_nl.models.registry import verb
+
+    @verb("approach")
+    def approach(figure, landmark, *, dt):      # (N, T, 2) arrays in
+        gap = np.linalg.norm(figure[:, -1] - landmark[:, -1], axis=-1)
+        return -gap                              # (N,) log-scores out
+
+Signatures (all arrays are float, time runs along axis 1, history first then future):
+
+- verb: ``fn(figure (N,T,2), landmark (N,T,2) or None, **context) -> (N,)``
+- relation: ``fn(path (N,K,2), landmark: Region, **context) -> (N,)``
+- landmark, figure: ``fn(phrase: str, entities: Sequence[Entity], **context) -> (E,)``
+
+The keyword context a function may ask for (it receives only the names it declares,
+or everything when it takes ``**kwargs``): ``dt`` (seconds per state), ``history_steps``
+(how many leading states are history; the last of them is the current state),
+``world`` and ``visibility``. Results are log-scores: 0 is certain, ``-inf`` impossible.
+"""
+
+from __future__ import annotations
+
+import importlib
+import inspect
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+from factorgraph_nl.errors import GraphError, UnknownNameError
+
+__all__ = [
+    "CONTEXT_NAMES",
+    "KINDS",
+    "Family",
+    "figure",
+    "landmark",
+    "lookup",
+    "names",
+    "register",
+    "relation",
+    "unregister",
+    "verb",
+]
+
+#: The family kinds, one registry each.
+KINDS: tuple[str, ...] = ("verb", "relation", "landmark", "figure")
+#: Keyword context the graph offers to a family.
+CONTEXT_NAMES: tuple[str, ...] = ("dt", "history_steps", "world", "visibility")
+
+_REGISTRIES: dict[str, dict[str, Family]] = {kind: {} for kind in KINDS}
+_BUILTIN_MODULES = (
+    "factorgraph_nl.models.verbs",
+    "factorgraph_nl.models.relations",
+    "factorgraph_nl.models.landmarks",
+    "factorgraph_nl.models.figure",
+)
+_builtins_loaded = False
+
+
+@dataclass(frozen=True)
+class Family:
+    """One registered factor family: a name and the function that scores it.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> fam = Family("verb", "still", lambda figure, landmark, *, dt: np.zeros(len(figure)),
+    ...              frozenset({"dt"}), "example")
+    >>> fam(np.zeros((2, 3, 2)), None, dt=1.0, world=None).tolist()
+    [0.0, 0.0]
+    """
+
+    kind: str
+    name: str
+    function: Callable[..., Any]
+    context: frozenset[str]
+    module: str
+
+    def __call__(self, *args: Any, **context: Any) -> Any:
+        """Call the function with the context names it accepts (``"*"``: all of them)."""
+        if "*" not in self.context:
+            context = {k: v for k, v in context.items() if k in self.context}
+        return self.function(*args, **context)
+
+    @property
+    def description(self) -> str:
+        """The first line of the function's docstring (or its name).
+
+        Examples
+        --------
+        >>> lookup("verb", "follow").description
+        'The figure stays within a few metres of the landmark (a person) ...'
+        """
+        doc = inspect.getdoc(self.function) or self.name
+        return doc.strip().splitlines()[0]
+
+
+def _accepted_context(function: Callable[..., Any]) -> frozenset[str]:
+    params = inspect.signature(function).parameters.values()
+    if any(p.kind is inspect.Parameter.VAR_KEYWORD for p in params):
+        return frozenset({"*"})
+    return frozenset(p.name for p in params if p.name in CONTEXT_NAMES)
+
+
+def _normal(name: str) -> str:
+    return " ".join(str(name).lower().split())
+
+
+def register(
+    kind: str,
+    name: str,
+    function: Callable[..., Any],
+    *,
+    aliases: tuple[str, ...] = (),
+    replace: bool = False,
+) -> Family:
+    """Register ``function`` as the ``kind`` family ``name`` (and its aliases).
+
+    Re-registering the same function (same module and qualified name, as when a user's
+    module is imported twice) is allowed; replacing a different one needs ``replace=True``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> def hover(figure, landmark):
+    ...     return np.zeros(len(figure))
+    >>> register("verb", "hover", hover).name
+    'hover'
+    >>> unregister("verb", "hover")
+    """
+    if kind not in _REGISTRIES:
+        raise UnknownNameError("unknown family kind", value=kind, choices=KINDS)
+    if not callable(function):
+        raise GraphError(f"a {kind} family must be callable", value=repr(function))
+    family = Family(kind, _normal(name), function, _accepted_context(function), function.__module__)
+    registry = _REGISTRIES[kind]
+    for key in (_normal(name), *(_normal(a) for a in aliases)):
+        old = registry.get(key)
+        same = old is not None and (
+            old.function.__module__ == function.__module__
+            and old.function.__qualname__ == function.__qualname__
+        )
+        if old is not None and not same and not replace:
+            raise GraphError(
+                f"{kind} already registered",
+                value=key,
+                fix=f"choose another name or pass replace=True to @{kind}(...)",
+            )
+        registry[key] = family
+    return family
+
+
+def unregister(kind: str, name: str) -> None:
+    """Remove a family (and every alias that points at it); unknown names are ignored.
+
+    Examples
+    --------
+    >>> unregister("verb", "no such verb")
+    """
+    registry = _REGISTRIES[kind]
+    family = registry.get(_normal(name))
+    for key in [k for k, v in registry.items() if v is family]:
+        del registry[key]
+
+
+def _decorator(kind: str) -> Callable[..., Callable[[Callable[..., Any]], Callable[..., Any]]]:
+    def decorate(
+        name: str, *, aliases: tuple[str, ...] = (), replace: bool = False
+    ) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
+        def wrap(function: Callable[..., Any]) -> Callable[..., Any]:
+            register(kind, name, function, aliases=aliases, replace=replace)
+            return function
+
+        return wrap
+
+    decorate.__name__ = kind
+    decorate.__doc__ = f"""Declare a {kind} family: ``@{kind}("name", aliases=(...))``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> @{kind}("example-{kind}")
+    ... def example(*args):
+    ...     return np.zeros(1)
+    >>> "example-{kind}" in names("{kind}")
+    True
+    >>> unregister("{kind}", "example-{kind}")
+    """
+    return decorate
+
+
+verb = _decorator("verb")
+relation = _decorator("relation")
+landmark = _decorator("landmark")
+figure = _decorator("figure")
+
+
+def _load_builtins() -> None:
+    global _builtins_loaded
+    if not _builtins_loaded:
+        _builtins_loaded = True
+        for module in _BUILTIN_MODULES:
+            importlib.import_module(module)
+
+
+def names(kind: str) -> list[str]:
+    """The registered names (and aliases) of one family kind, sorted.
+
+    Examples
+    --------
+    >>> {"go", "follow", "meet", "avoid", "bring"} <= set(names("verb"))
+    True
+    >>> "away from" in names("relation")
+    True
+    """
+    _load_builtins()
+    if kind not in _REGISTRIES:
+        raise UnknownNameError("unknown family kind", value=kind, choices=KINDS)
+    return sorted(_REGISTRIES[kind])
+
+
+def lookup(kind: str, name: str) -> Family:
+    """The family registered as ``name``; UnknownNameError listing the names otherwise.
+
+    Examples
+    --------
+    >>> lookup("relation", "to").name
+    'to'
+    >>> lookup("verb", "dance")
+    Traceback (most recent call last):
+    ...
+    factorgraph_nl.errors.UnknownNameError: unknown verb 'dance'; valid choices: ...
+    """
+    choices = names(kind)
+    family = _REGISTRIES[kind].get(_normal(name))
+    if family is None:
+        raise UnknownNameError(
+            f"unknown {kind}",
+            value=name,
+            choices=choices,
+            fix=f"use a listed {kind}, or declare one with "
+            f"@{kind}({_normal(name)!r}) from factorgraph_nl.models.registry",
+        )
+    return family

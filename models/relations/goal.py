@@ -1,0 +1,84 @@
+"""Relations about where a path ends: to, into, in/at, towards, near."""
+
+from __future__ import annotations
+
+import numpy as np
+from factorgraph_nl.models.registry import relation
+from factorgraph_nl.models.relations._measure import measure
+from factorgraph_nl.models.verbs._common import soft_at_least, soft_at_most
+
+from factorgraph_nl.entities import Region
+
+_SQUARE = Region(np.array([[4.0, -1], [6, -1], [6, 1], [4, 1]]))
+
+
+@relation("to")
+def to(path: np.ndarray, landmark: Region) -> np.ndarray:
+    """The path ends in the landmark: ``log sigmoid((0.25 m - d_end) / 0.25 m)``.
+
+    Examples
+    --------
+    >>> paths = np.array([[[0.0, 0], [5, 0]], [[0.0, 0], [1, 0]]])
+    >>> (to(paths, _SQUARE) > -1).tolist()
+    [True, False]
+    """
+    return soft_at_most(measure(path, landmark).end, 0.25, 0.25)
+
+
+@relation("into")
+def into(path: np.ndarray, landmark: Region) -> np.ndarray:
+    """The path starts outside and ends inside the landmark.
+
+    Examples
+    --------
+    >>> paths = np.array([[[0.0, 0], [5, 0]], [[5.0, 0], [5.5, 0]]])
+    >>> (into(paths, _SQUARE) > -1).tolist()
+    [True, False]
+    """
+    m = measure(path, landmark)
+    return soft_at_most(m.end, 0.25, 0.25) + soft_at_least(m.start, 0.25, 0.25)
+
+
+@relation("in", aliases=("at", "inside", "within", "on"))
+def in_(path: np.ndarray, landmark: Region) -> np.ndarray:
+    """The path ends inside the landmark, and is inside for much of its last half.
+
+    Examples
+    --------
+    >>> paths = np.array([[[5.0, 0], [5.5, 0]], [[0.0, 0], [1, 0]]])
+    >>> (in_(paths, _SQUARE) > -1).tolist()
+    [True, False]
+    """
+    m = measure(path, landmark)
+    half = m.inside[:, m.inside.shape[1] // 2 :].mean(axis=1)
+    return soft_at_most(m.end, 0.25, 0.25) + np.log(0.5 + 0.5 * half)
+
+
+@relation("towards", aliases=("toward",))
+def towards(path: np.ndarray, landmark: Region) -> np.ndarray:
+    """The distance to the landmark's centre at least halves, or the path ends inside.
+
+    Examples
+    --------
+    >>> paths = np.array([[[0.0, 0], [3, 0]], [[0.0, 0], [-3, 0]]])
+    >>> (towards(paths, _SQUARE) > -1).tolist()
+    [True, False]
+    """
+    m = measure(path, landmark)
+    start, end = m.centre[:, 0], m.centre[:, -1]
+    scale = np.maximum(0.1 * start, 0.3)
+    halved = soft_at_most(end, 0.5 * start, scale)
+    return np.maximum(halved, soft_at_most(m.end, 0.25, 0.25))
+
+
+@relation("near", aliases=("close to", "next to", "beside"))
+def near(path: np.ndarray, landmark: Region) -> np.ndarray:
+    """The path ends within 2 m of the landmark.
+
+    Examples
+    --------
+    >>> paths = np.array([[[0.0, 0], [3, 0]], [[0.0, 0], [-3, 0]]])
+    >>> (near(paths, _SQUARE) > -1).tolist()
+    [True, False]
+    """
+    return soft_at_most(measure(path, landmark).end, 2.0, 0.5)

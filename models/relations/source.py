@@ -1,0 +1,54 @@
+"""Relations about where a path starts: from, away from, out of."""
+
+from __future__ import annotations
+
+import numpy as np
+from factorgraph_nl.models.registry import relation
+from factorgraph_nl.models.relations._measure import measure
+from factorgraph_nl.models.verbs._common import soft_at_least, soft_at_most
+
+from factorgraph_nl.entities import Region
+
+_SQUARE = Region(np.array([[-1.0, -1], [1, -1], [1, 1], [-1, 1]]))
+
+
+@relation("from")
+def from_(path: np.ndarray, landmark: Region) -> np.ndarray:
+    """The path starts at (within 1 m of) the landmark and ends at least 2 m farther away.
+
+    Examples
+    --------
+    >>> paths = np.array([[[0.0, 0], [6, 0]], [[6.0, 0], [0, 0]]])
+    >>> (from_(paths, _SQUARE) > -1).tolist()
+    [True, False]
+    """
+    m = measure(path, landmark)
+    return soft_at_most(m.start, 1.0, 0.3) + soft_at_least(m.end - m.start, 2.0, 0.5)
+
+
+@relation("away from", aliases=("away",))
+def away_from(path: np.ndarray, landmark: Region) -> np.ndarray:
+    """The path ends at least 5 m farther from the landmark's centre than it started.
+
+    Examples
+    --------
+    >>> paths = np.array([[[2.0, 0], [9, 0]], [[2.0, 0], [3, 0]]])
+    >>> (away_from(paths, _SQUARE) > -1).tolist()
+    [True, False]
+    """
+    m = measure(path, landmark)
+    return soft_at_least(m.centre[:, -1] - m.centre[:, 0], 5.0, 1.0)
+
+
+@relation("out of", aliases=("outside", "out"))
+def out_of(path: np.ndarray, landmark: Region) -> np.ndarray:
+    """The path starts inside the landmark and ends outside it.
+
+    Examples
+    --------
+    >>> paths = np.array([[[0.0, 0], [4, 0]], [[4.0, 0], [0, 0]]])
+    >>> (out_of(paths, _SQUARE) > -1).tolist()
+    [True, False]
+    """
+    m = measure(path, landmark)
+    return soft_at_most(m.start, 0.25, 0.25) + soft_at_least(m.end, 0.5, 0.25)
