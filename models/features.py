@@ -337,19 +337,41 @@ def _visible(
     if len(landmark_points) and (landmark_points == landmark_points[0]).all():
         answer = visibility.is_visible(figure_points, landmark_points[0].copy())
     else:
-        answer = visibility.is_visible(figure_points, landmark_points)
+        answer = _unique_pairs_visible(visibility, figure_points, landmark_points)
     answer = np.asarray(answer)
-    if answer.shape != (int(valid.sum()),):
-        raise FeatureInputError(
-            "visibility.is_visible returned the wrong shape",
-            value=answer.shape,
-            fix="is_visible(a_xy (M,2), b_xy (M,2) or (2,)) must return an (M,) bool array",
-        )
+    _check_visibility_answer(answer, len(figure_points))
     if all_valid:
         return answer.astype(bool).reshape(valid.shape)
     visible = np.zeros(valid.shape, dtype=bool)
     visible[valid] = answer.astype(bool)
     return visible
+
+
+def _unique_pairs_visible(
+    visibility: Visibility, figure_points: np.ndarray, landmark_points: np.ndarray
+) -> np.ndarray:
+    """Ask about each distinct (figure, landmark) pair once.
+
+    Candidate paths share the history and often their first pathlets, so many pairs repeat;
+    ray walks cost ~9 us a pair and the byte-wise dedup ~0.3 us.
+    """
+    pairs = np.ascontiguousarray(np.concatenate([figure_points, landmark_points], axis=1))
+    keys = pairs.view(np.dtype((np.void, pairs.dtype.itemsize * 4))).ravel()
+    _, first, inverse = np.unique(keys, return_index=True, return_inverse=True)
+    if len(first) == len(pairs):
+        return np.asarray(visibility.is_visible(figure_points, landmark_points))
+    answer = np.asarray(visibility.is_visible(figure_points[first], landmark_points[first]))
+    _check_visibility_answer(answer, len(first))
+    return answer[inverse.ravel()]
+
+
+def _check_visibility_answer(answer: np.ndarray, expected: int) -> None:
+    if answer.shape != (expected,):
+        raise FeatureInputError(
+            "visibility.is_visible returned the wrong shape",
+            value=answer.shape,
+            fix="is_visible(a_xy (M,2), b_xy (M,2) or (2,)) must return an (M,) bool array",
+        )
 
 
 def verb_features(

@@ -171,13 +171,28 @@ def test_visibility_asked_only_about_real_steps():
     assert a_xy.shape == (27, 2)
 
 
-def test_visibility_with_wrong_answer_shape_is_an_error():
+def test_repeated_pairs_are_asked_once():
+    # Two identical candidates against a moving landmark: 30 distinct pairs, not 60.
+    figure = walk([0, 0], [1, 0], 30)
+    landmark = walk([6, 0], [-0.5, 0], 30)
+    wall = WallVisibility(2.05)
+    twice = verb_features(np.stack([figure, figure]), landmark, dt=DT, visibility=wall)
+    ((a_xy, _),) = wall.calls
+    assert a_xy.shape == (30, 2)
+    once = verb_features(figure[None], landmark, dt=DT, visibility=WallVisibility(2.05))
+    np.testing.assert_array_equal(twice, np.vstack([once, once]))
+    assert 0 < once[0, BOOLEAN_NAMES.index("visible")] < 1
+
+
+@pytest.mark.parametrize("still_landmark", [True, False])
+def test_visibility_with_wrong_answer_shape_is_an_error(still_landmark):
     class Broken:
         def is_visible(self, a_xy, b_xy):
             return np.ones(3, dtype=bool)
 
+    landmark = np.zeros((5, 2)) if still_landmark else walk([0, 0], [1, 0], 5)
     with pytest.raises(FgnlError, match="is_visible returned the wrong shape"):
-        verb_features(np.zeros((2, 5, 2)), np.zeros((5, 2)), dt=DT, visibility=Broken())
+        verb_features(np.zeros((2, 5, 2)), landmark, dt=DT, visibility=Broken())
 
 
 def test_meet_like_path_in_thirds():
