@@ -14,7 +14,8 @@ How clauses are read:
 - Landmarks resolve through the trace's groundings: a place by name; an object by name (or
   class) to the place that contains it, else a disc of ``object_radius`` (1.5 m) around it;
   a person to their track. Without a grounding the landmark text is looked up ("the
-  kitchen" -> place ``kitchen``, "the person"/"me"/"him" -> the only person in the run).
+  kitchen" -> place ``kitchen``; "me" -> the ``speaker``; "the person"/"him" -> the only
+  person in the run, or the only one besides the speaker).
 - follow/meet/avoid/bring whose landmark is not a person use the only person in the run,
   and a place landmark with a destination relation becomes the destination.
 - A person landmark for a ``go`` relation is a disc of ``person_radius`` (1.5 m) around them.
@@ -70,7 +71,8 @@ VERB_SYNONYMS: dict[str, str] = {
 }
 _BRING_WITH_PERSON = frozenset({"walk", "drive", "take", "get", "move"})
 _PERSON_TEXT = frozenset({"person", "people", "man", "woman", "guy", "lady", "someone"})
-_SOLE_PERSON_WORDS = frozenset({"me", "myself", "us", "him", "her", "them"})
+_SPEAKER_WORDS = frozenset({"me", "myself", "us"})
+_PRONOUNS = frozenset({"him", "her", "them"})
 _ARTICLE = re.compile(r"^(the|a|an|my|your|our|this|that)\s+")
 
 
@@ -202,8 +204,15 @@ class _Clause:
 class _Landmarks:
     """Resolves landmark phrases to regions and people's tracks."""
 
-    def __init__(self, motion: Motion, places: Any, groundings: Sequence[Grounding]) -> None:
+    def __init__(
+        self,
+        motion: Motion,
+        places: Any,
+        groundings: Sequence[Grounding],
+        speaker: str | None = None,
+    ) -> None:
         self.motion = motion
+        self.speaker = speaker
         self.groundings = {g.sdc: g for g in reversed(list(groundings))}
         if hasattr(places, "places") and hasattr(places, "roadmap"):  # a World
             places = places.places
@@ -233,8 +242,12 @@ class _Landmarks:
         return Region.disc(name, xy, radius)
 
     def sole_person(self) -> str | None:
+        """The only person, or the only one besides the speaker."""
         names = list(self.motion.people)
-        return names[0] if len(names) == 1 else None
+        if len(names) == 1:
+            return names[0]
+        others = [name for name in names if name != self.speaker]
+        return others[0] if self.speaker in names and len(others) == 1 else None
 
     def person(self, index: int, text: str | None) -> str | None:
         """The person an SDC's landmark names, if it names one."""
@@ -247,7 +260,9 @@ class _Landmarks:
         if bare in self.motion.people:
             return bare
         words = bare.split()
-        if bare in _SOLE_PERSON_WORDS or (words and words[-1] in _person_words()):
+        if bare in _SPEAKER_WORDS:
+            return self.speaker if self.speaker in self.motion.people else self.sole_person()
+        if bare in _PRONOUNS or (words and words[-1] in _person_words()):
             return self.sole_person()
         return None
 
@@ -335,6 +350,7 @@ def judge(
     *,
     groundings: Sequence[Grounding] | None = None,
     thresholds: Thresholds | None = None,
+    speaker: str | None = None,
 ) -> Verdict:
     """Judge a run against its SDCs (DESIGN.md §6); see the module docstring for the rules.
 
@@ -350,6 +366,9 @@ def judge(
         Default the trace's.
     thresholds : Thresholds, optional
         The numbers of §6; a scenario's ``judge:`` mapping gives these.
+    speaker : str, optional
+        The person "me" refers to (the scenario's ``speaker: true``), for landmarks without
+        a grounding.
 
     Examples
     --------
@@ -372,7 +391,7 @@ def judge(
             places = _default_places(trace.map)
     else:
         motion = trace
-    landmarks = _Landmarks(motion, places, groundings or ())
+    landmarks = _Landmarks(motion, places, groundings or (), speaker)
     clauses = _clauses(sdcs or (), landmarks)
     results: list[ClauseResult] = []
     start: int | None = 0

@@ -97,10 +97,13 @@ class Navigator:
 
     @classmethod
     def from_roadmap(cls, roadmap: object) -> Navigator:
-        """Routes from ``roadmap.route``, free space from its map, wander goals its nodes."""
+        """Routes from ``roadmap.route``, wander goals its nodes; free space is the map's free
+        cells plus the roadmap's inflated free space (which may count small specks of
+        unknown cells inside rooms as floor), so every roadmap route is walkable."""
+        map_free, road_free = roadmap.map.is_free, roadmap.is_free  # type: ignore[attr-defined]
         return cls(
             route=roadmap.route,  # type: ignore[attr-defined]
-            is_free=roadmap.map.is_free,  # type: ignore[attr-defined]
+            is_free=lambda points: map_free(points) | road_free(points),
             nodes=np.asarray(roadmap.nodes_xy(), dtype=float),  # type: ignore[attr-defined]
         )
 
