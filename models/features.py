@@ -311,7 +311,7 @@ def _booleans_and_distance(
         (-gap_x, -gap_y, distance),
         config.towards_cos,
     )
-    stacked[:, 2] = _visible(visibility, figure_xy, landmark_xy, valid, path_lengths is None)
+    stacked[:, 2] = _visible(visibility, figure_xy, landmark_xy, valid)
     stacked[:, 3] = distance < config.close_distance
     stacked[:, 4] = landmark_moving
     stacked[:, 5] = figure_moving
@@ -326,43 +326,43 @@ def _visible(
     figure_xy: np.ndarray,
     landmark_xy: np.ndarray,
     valid: np.ndarray,
-    all_valid: bool,
 ) -> np.ndarray:
+    """IsVisible at every real step, in one batched call.
+
+    Candidates share the history H: a step where every candidate is at the same point (and the
+    landmark too) is asked once, not N times (ray walks cost ~10 us a pair). A landmark that
+    never moves is passed as one (2,) point, which the world answers from one cached map.
+    """
     if visibility is None:
         return valid
-    if all_valid:  # skip the boolean gather: ~1 ms on 10^5 points
+    visible = np.zeros(valid.shape, dtype=bool)
+    if not valid.any():
+        return visible
+    shared = valid.all(axis=0) & _same_in_every_row(figure_xy) & _same_in_every_row(landmark_xy)
+    each = valid & ~shared[None, :]
+    if not shared.any() and each.all():  # nothing shared, nothing padded: no gathers needed
         figure_points, landmark_points = figure_xy.reshape(-1, 2), landmark_xy.reshape(-1, 2)
     else:
-        figure_points, landmark_points = figure_xy[valid], landmark_xy[valid]
-    if len(landmark_points) and (landmark_points == landmark_points[0]).all():
+        figure_points = np.concatenate([figure_xy[0, shared], figure_xy[each]])
+        landmark_points = np.concatenate([landmark_xy[0, shared], landmark_xy[each]])
+    if (landmark_points == landmark_points[0]).all():
         answer = visibility.is_visible(figure_points, landmark_points[0].copy())
     else:
-        answer = _unique_pairs_visible(visibility, figure_points, landmark_points)
+        answer = visibility.is_visible(figure_points, landmark_points)
     answer = np.asarray(answer)
     _check_visibility_answer(answer, len(figure_points))
-    if all_valid:
-        return answer.astype(bool).reshape(valid.shape)
-    visible = np.zeros(valid.shape, dtype=bool)
-    visible[valid] = answer.astype(bool)
+    answer = answer.astype(bool)
+    n_shared = int(shared.sum())
+    visible[:, shared] = answer[:n_shared]
+    visible[each] = answer[n_shared:]
     return visible
 
 
-def _unique_pairs_visible(
-    visibility: Visibility, figure_points: np.ndarray, landmark_points: np.ndarray
-) -> np.ndarray:
-    """Ask about each distinct (figure, landmark) pair once.
-
-    Candidate paths share the history and often their first pathlets, so many pairs repeat;
-    ray walks cost ~9 us a pair and the byte-wise dedup ~0.3 us.
-    """
-    pairs = np.ascontiguousarray(np.concatenate([figure_points, landmark_points], axis=1))
-    keys = pairs.view(np.dtype((np.void, pairs.dtype.itemsize * 4))).ravel()
-    _, first, inverse = np.unique(keys, return_index=True, return_inverse=True)
-    if len(first) == len(pairs):
-        return np.asarray(visibility.is_visible(figure_points, landmark_points))
-    answer = np.asarray(visibility.is_visible(figure_points[first], landmark_points[first]))
-    _check_visibility_answer(answer, len(first))
-    return answer[inverse.ravel()]
+def _same_in_every_row(paths: np.ndarray) -> np.ndarray:
+    """(T,) bool: the steps where every path is at the same point as the first one."""
+    n_paths, n_steps, _ = paths.shape
+    same = (paths == paths[:1]).reshape(n_paths, 2 * n_steps).all(axis=0)
+    return same.reshape(n_steps, 2).all(axis=1)
 
 
 def _check_visibility_answer(answer: np.ndarray, expected: int) -> None:

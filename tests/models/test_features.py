@@ -164,11 +164,28 @@ def test_moving_landmark_is_passed_point_by_point():
 
 
 def test_visibility_asked_only_about_real_steps():
-    figure = np.stack([walk([0, 0], [1, 0], 20)] * 2)
+    rng = np.random.default_rng(2)
+    figure = rng.uniform(0, 10, size=(2, 20, 2))
     wall = WallVisibility(100.0)
     verb_features(figure, still([3, 0], 20), dt=DT, visibility=wall, lengths=np.array([20, 7]))
     ((a_xy, _),) = wall.calls
     assert a_xy.shape == (27, 2)
+
+
+def test_steps_shared_by_every_candidate_are_asked_once():
+    # Two candidates with a common 7-step history, then different futures, and a moving
+    # landmark: 7 shared pairs plus 2 x 13 others.
+    rng = np.random.default_rng(7)
+    figure = rng.uniform(0, 10, size=(2, 20, 2))
+    figure[1, :7] = figure[0, :7]
+    landmark = walk([0, 0], [1, 0], 20)
+    wall = WallVisibility(4.05)
+    together = verb_features(figure, landmark, dt=DT, visibility=wall)
+    ((a_xy, _),) = wall.calls
+    assert a_xy.shape == (7 + 26, 2)
+    for row in range(2):
+        alone = verb_features(figure[row : row + 1], landmark, dt=DT, visibility=wall)
+        np.testing.assert_array_equal(together[row], alone[0])
 
 
 def test_repeated_pairs_are_asked_once():
