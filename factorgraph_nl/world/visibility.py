@@ -35,7 +35,6 @@ __all__ = ["Visibility"]
 
 _STEP = 0.9  # sample spacing in cells; must stay below 1 for the walk to be exact
 _RAY_SPACING = 0.45  # max distance (cells) between neighbouring rays at the far grid corner
-_BLOCK = 48  # samples walked per vectorised round before finished rays are dropped
 _TIE = 1e-9  # relative tolerance for "the segment passes exactly through a corner"
 
 
@@ -46,43 +45,51 @@ def _padded_blocked(grid: np.ndarray) -> np.ndarray:
     return blocked
 
 
-def _step_blocked(
-    blocked: np.ndarray, p0: np.ndarray, p1: np.ndarray
+def _between(
+    blocked: np.ndarray, p0: np.ndarray, p1: np.ndarray, c0: np.ndarray, c1: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """For consecutive samples p0 -> p1 (x=col, y=row, padded cell units), what is entered.
+    """For diagonal steps p0 -> p1 (1-D batches; x=col, y=row), the cell passed in between.
 
-    Returns (blocked_in_between, between_rc, tie, t_between, end_rc): whether the cell passed
-    between two diagonal neighbours blocks (for a corner tie: whether both side cells block),
-    that cell, the tie flag, the fraction of the step where it is entered, and the cell of p1.
-    Samples beyond the (blocking) border are clamped onto it.
+    Returns (blocks, between_rc, tie, t): whether that cell blocks (at an exact corner tie:
+    whether both side cells block), the cell, the tie flag, and the fraction of the step where
+    the first grid line is crossed.
     """
-    top = np.array([blocked.shape[1], blocked.shape[0]]) - 1
-    c0 = np.clip(np.floor(p0).astype(np.int64), 0, top)
-    c1 = np.clip(np.floor(p1).astype(np.int64), 0, top)
-    diagonal = (c0[..., 0] != c1[..., 0]) & (c0[..., 1] != c1[..., 1])
-    delta = p1 - p0
     with np.errstate(divide="ignore", invalid="ignore"):
-        boundary = np.maximum(c0, c1).astype(np.float64)
-        t_cross = (boundary - p0) / delta  # parameter where the column / row line is crossed
-    tx, ty = t_cross[..., 0], t_cross[..., 1]
-    with np.errstate(invalid="ignore"):  # inf - inf on axis-parallel steps, never diagonal
-        tie = diagonal & (np.abs(tx - ty) <= _TIE)
+        t_cross = (np.maximum(c0, c1) - p0) / (p1 - p0)  # where the column / row line is crossed
+    tx, ty = t_cross[:, 0], t_cross[:, 1]
+    tie = np.abs(tx - ty) <= _TIE
     col_first = tx < ty
-    # the cell between: column changes first -> (row0, col1), else (row1, col0)
-    between_row = np.where(col_first, c0[..., 1], c1[..., 1])
-    between_col = np.where(col_first, c1[..., 0], c0[..., 0])
-    side_a = blocked[c0[..., 1], c1[..., 0]]
-    side_b = blocked[c1[..., 1], c0[..., 0]]
-    between_blocked = np.where(tie, side_a & side_b, blocked[between_row, between_col])
-    between_blocked &= diagonal
-    between = np.stack([between_row, between_col], axis=-1)
-    end = np.stack([c1[..., 1], c1[..., 0]], axis=-1)
-    return between_blocked, between, tie, np.minimum(tx, ty), end
+    # the column changes first -> (row0, col1), else (row1, col0)
+    row = np.where(col_first, c0[:, 1], c1[:, 1])
+    col = np.where(col_first, c1[:, 0], c0[:, 0])
+    both_sides = blocked[c0[:, 1], c1[:, 0]] & blocked[c1[:, 1], c0[:, 0]]
+    blocks = np.where(tie, both_sides, blocked[row, col])
+    return blocks, np.stack([row, col], axis=-1), tie, np.minimum(tx, ty)
+
+
+def _cells_of(blocked: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Integer (x, y) cells of points, clamped onto the blocking border."""
+    top = np.array([blocked.shape[1], blocked.shape[0]]) - 1
+    return np.clip(np.floor(points).astype(np.int64), 0, top)
+
+
+def _diagonal_steps(cells: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(row, step) indices where consecutive samples change both column and row."""
+    moved = cells[:, 1:] != cells[:, :-1]
+    return np.nonzero(moved[..., 0] & moved[..., 1])
+
+
+def _block_sizes():  # type: ignore[no-untyped-def]
+    """Samples per vectorised round: small first (most walks stop early), then larger."""
+    size = 16
+    while True:
+        yield size
+        size = min(2 * size, 128)
 
 
 def _segments_clear(blocked: np.ndarray, start: np.ndarray, end: np.ndarray) -> np.ndarray:
     """Exact line of sight between points (x=col, y=row, padded cell units); endpoints excluded."""
-    chunk = 4096  # bounds the (pairs x samples) working arrays to a few MB
+    chunk = 8192  # bounds the (pairs x samples) working arrays to a few MB
     if len(start) > chunk:
         parts = [
             _segments_clear_chunk(blocked, start[i : i + chunk], end[i : i + chunk])
@@ -97,26 +104,41 @@ def _segments_clear_chunk(blocked: np.ndarray, start: np.ndarray, end: np.ndarra
     clear = np.ones(n, dtype=bool)
     if n == 0:
         return clear
-    start_cell = np.floor(start).astype(np.int64)[:, ::-1]
-    end_cell = np.floor(end).astype(np.int64)[:, ::-1]
+    width = blocked.shape[1]
+    flat_blocked = blocked.ravel()
+    start_flat = (np.floor(start[:, 1]) * width + np.floor(start[:, 0])).astype(np.int64)
+    end_flat = (np.floor(end[:, 1]) * width + np.floor(end[:, 0])).astype(np.int64)
     delta = end - start
     length = np.hypot(delta[:, 0], delta[:, 1])
     steps = np.ceil(length / _STEP).astype(np.int64)
     active = np.flatnonzero(steps > 0)
     first = 1
-    while active.size:
-        js = np.arange(first - 1, first + _BLOCK, dtype=np.float64)  # previous sample + block
+    for size in _block_sizes():
+        if not active.size:
+            break
+        js = np.arange(first - 1, first + size, dtype=np.float64)  # previous sample + block
         with np.errstate(divide="ignore", invalid="ignore"):
             frac = np.minimum(js[None, :] * _STEP / length[active, None], 1.0)
         points = start[active, None, :] + frac[..., None] * delta[active, None, :]
-        between_blocked, _, _, _, cell = _step_blocked(blocked, points[:, :-1], points[:, 1:])
-        cell_blocked = blocked[cell[..., 0], cell[..., 1]]
+        cells = _cells_of(blocked, points)
+        flat = cells[..., 1] * width + cells[..., 0]
         # the endpoints' own cells never block
-        own = np.all(cell == start_cell[active, None, :], axis=-1)
-        own |= np.all(cell == end_cell[active, None, :], axis=-1)
-        hit = np.any((cell_blocked & ~own) | between_blocked, axis=1)
+        own = (flat == start_flat[active, None]) | (flat == end_flat[active, None])
+        hit = np.any(flat_blocked[flat[:, 1:]] & ~own[:, 1:], axis=1)
+        rows, at = _diagonal_steps(cells)
+        if rows.size:
+            keep = ~hit[rows]
+            rows, at = rows[keep], at[keep]
+            blocks = _between(
+                blocked,
+                points[rows, at],
+                points[rows, at + 1],
+                cells[rows, at],
+                cells[rows, at + 1],
+            )[0]
+            hit[rows[blocks]] = True
         clear[active[hit]] = False
-        first += _BLOCK
+        first += size
         active = active[~hit & (steps[active] >= first)]
     return clear
 
@@ -146,31 +168,50 @@ def _ray_depths(blocked: np.ndarray, origin: np.ndarray, angles: np.ndarray) -> 
     """Distance from ``origin`` along each ray to its first blocking cell (not its own cell)."""
     directions = np.stack([np.cos(angles), np.sin(angles)], axis=-1)
     depth = np.full(len(angles), np.inf)
-    own = np.floor(origin).astype(np.int64)[::-1]
+    own = np.floor(origin).astype(np.int64)
     active = np.arange(len(angles))
     first = 1
-    while active.size:
-        js = np.arange(first - 1, first + _BLOCK, dtype=np.float64) * _STEP
+    for size in _block_sizes():
+        if not active.size:
+            break
+        js = np.arange(first - 1, first + size, dtype=np.float64) * _STEP
         points = origin + js[None, :, None] * directions[active, None, :]
-        steps = _step_blocked(blocked, points[:, :-1], points[:, 1:])
-        between_blocked, between, tie, t_between, cell = steps
-        cell_blocked = blocked[cell[..., 0], cell[..., 1]] & np.any(cell != own, axis=-1)
-        hit_any = between_blocked | cell_blocked
-        hit = np.any(hit_any, axis=1)
+        cells = _cells_of(blocked, points)
+        # where a step first enters a blocking cell: 2 * step + 1 for the sample's own cell,
+        # 2 * step for the cell passed between diagonal samples (it comes first)
+        entered = blocked[cells[:, 1:, 1], cells[:, 1:, 0]] & np.any(cells[:, 1:] != own, axis=-1)
+        order = np.where(entered, 2 * np.arange(size)[None, :] + 1, 2 * size + 2)
+        between_rc = np.zeros((*entered.shape, 2), dtype=np.int64)
+        corner_at = np.full(entered.shape, np.nan)
+        rows, at = _diagonal_steps(cells)
+        if rows.size:
+            blocks, rc, tie, t = _between(
+                blocked,
+                points[rows, at],
+                points[rows, at + 1],
+                cells[rows, at],
+                cells[rows, at + 1],
+            )
+            rows, at, rc, tie, t = rows[blocks], at[blocks], rc[blocks], tie[blocks], t[blocks]
+            order[rows, at] = 2 * at
+            between_rc[rows, at] = rc
+            # squeezing through a closed corner: stop just before it, so that the diagonal
+            # cell behind it is not reached
+            corner_at[rows[tie], at[tie]] = js[at[tie]] + t[tie] * _STEP - 1e-7
+        best = order.min(axis=1)
+        hit = best < 2 * size + 2
         rows = np.flatnonzero(hit)
         if rows.size:
-            at = np.argmax(hit_any[rows], axis=1)
-            use_between = between_blocked[rows, at]
-            hit_rc = np.where(use_between[:, None], between[rows, at], cell[rows, at])
+            at = best[rows] // 2
+            via_between = best[rows] % 2 == 0
+            hit_rc = np.where(
+                via_between[:, None], between_rc[rows, at], cells[rows, at + 1][:, ::-1]
+            )
             ray = active[rows]
             d = _entry(origin, directions[ray], hit_rc)
-            # squeezing through a closed corner: stop just before the corner, so the diagonal
-            # cell behind it is not reached
-            corner = use_between & tie[rows, at]
-            at_corner = js[at] + t_between[rows, at] * _STEP - 1e-7
-            d = np.where(corner, at_corner, d)
+            d = np.where(via_between & ~np.isnan(corner_at[rows, at]), corner_at[rows, at], d)
             depth[ray] = np.where(np.isnan(d), js[at], d)
-        first += _BLOCK
+        first += size
         active = active[~hit]
     return depth
 
@@ -208,6 +249,7 @@ class Visibility:
         # cell centres in padded (x=col, y=row) units, shared by every map build
         rr, cc = np.mgrid[0 : self._rows, 0 : self._cols]
         self._centres = np.stack([cc + 1.5, rr + 1.5], axis=-1).reshape(-1, 2)
+        self._index = np.arange(self._rows * self._cols).reshape(self._rows, self._cols)
 
     def _cells(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         rc = np.asarray(self.map.world_to_cell(np.asarray(xy, dtype=np.float64)), dtype=np.int64)
@@ -255,14 +297,26 @@ class Visibility:
         spacing = 2 * math.pi / n_rays
         depth = _ray_depths(self._blocked, origin, np.arange(n_rays) * spacing)
 
-        offset = self._centres - origin
+        # only cells within the deepest ray (plus the 0.71 cell a ray may enter before a centre)
+        # can be seen: look at that box only
+        far = float(np.max(depth)) + 1.0
+        row_lo, row_hi = (
+            max(0, int(target_rc[0] - far)),
+            min(self._rows, int(target_rc[0] + far) + 1),
+        )
+        col_lo, col_hi = (
+            max(0, int(target_rc[1] - far)),
+            min(self._cols, int(target_rc[1] + far) + 1),
+        )
+        box = (self._index[row_lo:row_hi, col_lo:col_hi]).ravel()
+        offset = self._centres[box] - origin
         angle = np.mod(np.arctan2(offset[:, 1], offset[:, 0]), 2 * math.pi)
         low = np.minimum(np.floor(angle / spacing).astype(np.int64), n_rays - 1)
-        # a ray enters a cell at most 0.71 cell before its centre: cells farther than both
-        # bracketing depths are certainly hidden, and most cells are
+        # cells farther than both bracketing depths are certainly hidden, and most cells are
         reach_either = np.maximum(depth[low], depth[(low + 1) % n_rays]) + 0.75
-        candidates = np.flatnonzero(np.hypot(offset[:, 0], offset[:, 1]) <= reach_either)
-        low = low[candidates]
+        near = np.flatnonzero(np.hypot(offset[:, 0], offset[:, 1]) <= reach_either)
+        candidates = box[near]
+        low = low[near]
         cells = np.floor(self._centres[candidates]).astype(np.int64)[:, ::-1]
         verdicts = []
         for ray in (low, (low + 1) % n_rays):
