@@ -2,9 +2,10 @@
 
 Variables are ellipses, factors boxes (``shape=box``) filled by kind, and each SDC's own
 nodes sit in a ``subgraph cluster_sdc<k>`` labelled "SDC k+1: words". Shared nodes (the
-state sequences and the prior) are outside every cluster. Edges are written from the upper
-layer to the lower one (see :mod:`factorgraph_nl.render_style`) so that ``dot`` ranks the
-correspondence variables above their factors and the shared states below them.
+state sequences and the priors) are outside every cluster. Each layer (see
+:mod:`factorgraph_nl.render_style`) is one ``rank=same`` group and edges are written from the
+upper layer to the lower one, so ``dot`` puts the correspondence variables above their
+factors and the shared states below them; optional invisible edges keep reading order.
 """
 
 from __future__ import annotations
@@ -68,12 +69,16 @@ def _node_statement(node: SpecNode) -> str:
     return f"{dot_quote(node.id)} {_attributes(attributes)};"
 
 
-def to_dot(spec: GraphSpec) -> str:
+def to_dot(spec: GraphSpec, *, layout_hints: bool = True) -> str:
     """The DOT text of a spec: ``graph "factor graph" { ... }``, validated first.
 
     Parameters
     ----------
     spec : GraphSpec
+    layout_hints : bool
+        Add invisible edges (``style="invis"``, after a comment saying so) that make graphviz
+        keep the SDCs, and the fields within each, in reading order. Every visible edge is
+        an edge of the spec, and vice versa.
 
     Returns
     -------
@@ -101,19 +106,12 @@ def to_dot(spec: GraphSpec) -> str:
         'graph "factor graph" {',
         f"  graph {_attributes({'label': spec.title, 'labelloc': 't', 'fontname': _FONT})};",
         f"  graph {_attributes({'fontsize': '16', 'nodesep': '0.25', 'ranksep': '0.6'})};",
+        # newrank lets one rank=same group span several clusters
+        f"  graph {_attributes({'newrank': 'true'})};",
         f"  node {_attributes({'fontname': _FONT, 'fontsize': '11', 'penwidth': '1.3'})};",
         f"  edge {_attributes({'color': '#777777', 'penwidth': '1.0'})};",
-        "",
-        "  // shared variables and factors: the state sequences and the prior (Eq. 3)",
     ]
-    shared_by_layer: dict[int, list[SpecNode]] = {}
-    for node in spec.nodes:
-        if node.sdc is None:
-            shared_by_layer.setdefault(layer_of(node), []).append(node)
-            lines.append("  " + _node_statement(node))
-    for layer in sorted(shared_by_layer):
-        ids = "; ".join(dot_quote(node.id) for node in shared_by_layer[layer])
-        lines.append(f"  {{ rank=same; {ids}; }}")
+    # SDC clusters first: graphviz then keeps them left to right in sentence order
     for sdc in spec.sdc_indices:
         cluster = {
             "label": sdc_title(spec, sdc),
@@ -125,12 +123,17 @@ def to_dot(spec: GraphSpec) -> str:
         }
         lines += ["", f"  subgraph {dot_quote(f'cluster_sdc{sdc}')} {{"]
         lines += [f"    {key}={dot_quote(value)};" for key, value in cluster.items()]
-        members = [node for node in spec.nodes if node.sdc == sdc]
-        lines += ["    " + _node_statement(node) for node in members]
-        for layer in sorted({layer_of(node) for node in members}):
-            ids = "; ".join(dot_quote(node.id) for node in members if layer_of(node) == layer)
-            lines.append(f"    {{ rank=same; {ids}; }}")
+        lines += ["    " + _node_statement(node) for node in spec.nodes if node.sdc == sdc]
         lines.append("  }")
+    lines += ["", "  // shared variables and factors: the state sequences and the prior (Eq. 3)"]
+    lines += ["  " + _node_statement(node) for node in spec.nodes if node.sdc is None]
+    lines += ["", "  // one rank per layer: SDC variables, SDC factors, shared states, priors"]
+    layers = {}
+    for node in spec.nodes:
+        layers.setdefault(layer_of(node), []).append(node)
+    for layer in sorted(layers):
+        ids = "; ".join(dot_quote(node.id) for node in layers[layer])
+        lines.append(f"  {{ rank=same; {ids}; }}")
     lines += ["", "  // edges join a factor to a variable, written from the upper layer down"]
     for edge in spec.edges:
         factor, variable = nodes[edge.factor], nodes[edge.variable]
@@ -139,5 +142,11 @@ def to_dot(spec: GraphSpec) -> str:
         lines.append(
             f"  {dot_quote(upper.id)} -- {dot_quote(lower.id)} {_attributes({'color': colour})};"
         )
+    hints = [layers[layer] for layer in (0, 1) if len(layers.get(layer, ())) > 1]
+    if layout_hints and hints:
+        lines += ["", "  // layout hints, not graph edges: keep SDCs and fields in reading order"]
+        for row in hints:
+            chain = " -- ".join(dot_quote(node.id) for node in row)
+            lines.append(f"  {chain} {_attributes({'style': 'invis'})};")
     lines.append("}")
     return "\n".join(lines) + "\n"

@@ -42,9 +42,10 @@ def test_json_round_trip_and_canonical_order(spec: GraphSpec) -> None:
     spec.validate()
     assert GraphSpec.from_dict(json.loads(json.dumps(spec.to_dict()))) == spec
     assert GraphSpec(spec.title, reversed(spec.nodes), reversed(spec.edges)) == spec
-    text = to_dot(spec)
+    text = to_dot(spec, layout_hints=False)
     assert text.startswith('graph "factor graph" {') and text.endswith("}\n")
     assert text.count(" -- ") == len(spec.edges)
+    assert to_dot(spec).startswith(text[: text.rindex("}")])  # hints only add lines at the end
 
 
 @settings(max_examples=15, deadline=None)

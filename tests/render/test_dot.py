@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import random
 import re
 import shutil
@@ -41,9 +42,9 @@ def _unquote(token: str) -> str:
 
 
 def parse_dot(text: str) -> dict:
-    """Nodes {id: attrs}, edges [(a, b, attrs)], clusters {name: {"label", "members"}}."""
+    """Nodes {id: attrs}, edges and invisible hint edges [(a, b, attrs)], clusters."""
     tokens = _tokens(text)
-    graph = {"nodes": {}, "edges": [], "clusters": {}, "name": None, "attrs": {}}
+    graph = {"nodes": {}, "edges": [], "hints": [], "clusters": {}, "name": None, "attrs": {}}
     assert tokens[0] == "graph", "must be an undirected graph"
     graph["name"] = _unquote(tokens[1])
     assert tokens[2] == "{"
@@ -82,13 +83,18 @@ def parse_dot(text: str) -> dict:
                 if cluster is not None and token == "label":
                     graph["clusters"][cluster]["label"] = _unquote(tokens[i + 2])
                 i += 3
-            elif tokens[i + 1] == "--":
-                a, b = _unquote(token), _unquote(tokens[i + 2])
-                i += 3
+            elif tokens[i + 1] == "--":  # an edge statement, possibly a chain a -- b -- c
+                chain = [_unquote(token)]
+                while tokens[i + 1] == "--":
+                    chain.append(_unquote(tokens[i + 2]))
+                    i += 2
+                i += 1
                 attrs = {}
                 if tokens[i] == "[":
                     attrs, i = attributes(i)
-                graph["edges"].append((a, b, attrs))
+                for a, b in itertools.pairwise(chain):
+                    key = "hints" if attrs.get("style") == "invis" else "edges"
+                    graph[key].append((a, b, attrs))
             else:
                 node = _unquote(token)
                 i += 1
@@ -169,6 +175,17 @@ def test_edges_are_written_from_the_upper_layer_down(three_sdc_spec: GraphSpec) 
             assert upper.is_factor and lower.is_variable
         else:  # shared state above the prior
             assert upper.is_variable and lower.kind == "prior"
+
+
+def test_layout_hints_chain_each_sdc_row_in_reading_order(three_sdc_spec: GraphSpec) -> None:
+    parsed = parse_dot(to_dot(three_sdc_spec))
+    factors = [f.id for f in three_sdc_spec.factors if f.sdc is not None]
+    variables = [v.id for v in three_sdc_spec.variables if v.sdc is not None]
+    expected = list(itertools.pairwise(variables)) + list(itertools.pairwise(factors))
+    assert [(a, b) for a, b, _ in parsed["hints"]] == expected
+    assert factors[:4] == ["figure[0]", "verb[0]", "relation[0]", "landmark[0]"]
+    plain = parse_dot(to_dot(three_sdc_spec, layout_hints=False))
+    assert plain["hints"] == [] and plain["edges"] == parsed["edges"]
 
 
 def test_labels_are_escaped() -> None:
