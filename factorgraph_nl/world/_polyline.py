@@ -8,6 +8,7 @@ import numpy as np
 
 __all__ = [
     "arc_lengths",
+    "cells_crossed",
     "densify",
     "polyline_between",
     "simplify_in_free_space",
@@ -114,3 +115,42 @@ def simplify_in_free_space(
             keep[split] = True
             stack.extend([(first, split), (split, last)])
     return points[keep]
+
+
+def cells_crossed(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Every grid cell (row, col) a segment touches; a, b are (col, row) in cell units.
+
+    Exact, not sampled: the cells of the pieces between grid-line crossings, the cells at the
+    crossings themselves, and the cells on both sides of any grid line or corner a point of
+    the segment lies on (so no sampler, however fine, finds a cell this misses).
+
+    Examples
+    --------
+    >>> cells_crossed(np.array([0.5, 0.5]), np.array([2.5, 0.5])).tolist()
+    [[0, 0], [0, 1], [0, 2]]
+    >>> sorted(map(tuple, cells_crossed(np.array([0.5, 0.5]), np.array([1.5, 1.5])).tolist()))
+    [(0, 0), (0, 1), (1, 0), (1, 1)]
+    """
+    a = np.asarray(a, dtype=np.float64)
+    b = np.asarray(b, dtype=np.float64)
+    delta = b - a
+    crossings = [np.array([0.0, 1.0])]
+    for axis in (0, 1):
+        if delta[axis] != 0.0:
+            low, high = sorted((a[axis], b[axis]))
+            lines = np.arange(np.floor(low) + 1.0, np.ceil(high))
+            crossings.append((lines - a[axis]) / delta[axis])
+    t = np.unique(np.clip(np.concatenate(crossings), 0.0, 1.0))
+    t = np.concatenate([t, (t[:-1] + t[1:]) / 2.0])
+    points = (a + t[:, None] * delta)[:, ::-1]  # (row, col)
+    cells = np.floor(points).astype(np.int64)
+    # on a grid line (or corner) the cells on the other side count too: rounding may go there
+    on_line = np.abs(points - np.round(points)) < 1e-9
+    extra = [cells]
+    for shift in ([1, 0], [0, 1], [1, 1]):
+        shift = np.array(shift, dtype=bool)
+        chosen = np.all(on_line[:, shift], axis=1)
+        extra.append(np.round(points[chosen]).astype(np.int64) - shift.astype(np.int64))
+        extra[-1][:, ~shift] = cells[chosen][:, ~shift]
+    cells = np.vstack(extra)
+    return np.unique(cells, axis=0)

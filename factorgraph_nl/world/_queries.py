@@ -15,11 +15,33 @@ from scipy.sparse.csgraph import dijkstra
 from scipy.spatial import cKDTree
 
 from factorgraph_nl.errors import MapError, PlacesError
-from factorgraph_nl.world._polyline import densify, polyline_between
+from factorgraph_nl.world._polyline import cells_crossed, densify, polyline_between
+from factorgraph_nl.world.skeleton import four_connect
 
-__all__ = ["RoadmapQueries"]
+__all__ = ["RoadmapQueries", "segment_in_mask"]
 
 _LINK_CANDIDATES = 400  # nearest pathlet samples tried when linking a point to the roadmap
+
+
+def segment_in_mask(occupancy_map: Any, mask: np.ndarray, a: np.ndarray, b: np.ndarray) -> bool:
+    """Whether every cell the segment a-b touches is True in ``mask`` (exact, not sampled).
+
+    Examples
+    --------
+    >>> from factorgraph_nl.world.maps import OccupancyMap
+    >>> m = OccupancyMap.from_array(np.zeros((3, 3)), resolution=1.0)
+    >>> mask = np.ones((3, 3), dtype=bool)
+    >>> mask[1, 1] = False
+    >>> segment_in_mask(m, mask, [0.5, 0.5], [2.5, 0.5])
+    True
+    >>> segment_in_mask(m, mask, [0.5, 0.5], [2.5, 2.5])
+    False
+    """
+    ends = occupancy_map.world_to_local(np.array([a, b], dtype=np.float64))
+    cells = cells_crossed(ends[0] / occupancy_map.resolution, ends[1] / occupancy_map.resolution)
+    rows, cols = mask.shape
+    inside = (cells[:, 0] >= 0) & (cells[:, 0] < rows) & (cells[:, 1] >= 0) & (cells[:, 1] < cols)
+    return bool(inside.all() and mask[cells[:, 0], cells[:, 1]].all())
 
 
 class RoadmapQueries:
@@ -140,9 +162,7 @@ class RoadmapQueries:
         ...     [2.5, 0.5], [4.5, 2.5])
         (True, False)
         """
-        line = np.vstack([np.asarray(a, np.float64), np.asarray(b, np.float64)])
-        samples, _ = densify(line, self.map.resolution / 4.0)
-        return bool(self.is_free(samples).all())
+        return segment_in_mask(self.map, self.free_mask, a, b)
 
     def clearance_at(self, xy: np.ndarray) -> np.ndarray:
         """Distance (m) from each point's cell to the nearest obstacle (0 outside the map).
@@ -216,7 +236,9 @@ class RoadmapQueries:
         finder = MCP_Geometric(costs)
         start, end = self.map.world_to_cell(a), self.map.world_to_cell(b)
         finder.find_costs([tuple(start)], [tuple(end)])
-        cells = np.array(finder.traceback(tuple(end)))
+        cells = four_connect(
+            np.array(finder.traceback(tuple(end))), self.free_mask, self.clearance_map
+        )
         return np.vstack([a, self.map.cell_to_world(cells)[1:-1], b])
 
     def _node_distances(self) -> tuple[Any, dict]:

@@ -21,10 +21,10 @@ from scipy import ndimage
 
 from factorgraph_nl.errors import MapError
 from factorgraph_nl.world._polyline import arc_lengths, densify, simplify_in_free_space
-from factorgraph_nl.world._queries import RoadmapQueries
+from factorgraph_nl.world._queries import RoadmapQueries, segment_in_mask
 from factorgraph_nl.world._topology import clean_topology
 from factorgraph_nl.world.maps import OccupancyMap
-from factorgraph_nl.world.skeleton import free_space, skeleton_graph
+from factorgraph_nl.world.skeleton import four_connect, free_space, skeleton_graph
 
 __all__ = ["DroppedComponent", "Pathlet", "Roadmap", "build_roadmap"]
 
@@ -192,15 +192,13 @@ def build_roadmap(
     reachable.setflags(write=False)
 
     def segment_is_free(a: np.ndarray, b: np.ndarray) -> bool:
-        samples, _ = densify(np.vstack([a, b]), resolution / 4.0)
-        cells = occupancy_map.world_to_cell(samples)
-        return bool(space.inflated[cells[:, 0], cells[:, 1]].all())
+        return segment_in_mask(occupancy_map, space.inflated, a, b)
 
     pathlets = []
     kept_keys = sorted(k for k, (u, _, _) in topo.edges.items() if u in kept)
     for key in kept_keys:
         u, v, rc = topo.edges[key]
-        points = occupancy_map.cell_to_world(rc)
+        points = occupancy_map.cell_to_world(four_connect(rc, space.inflated, space.clearance))
         polyline = simplify_in_free_space(points, SIMPLIFY_TOLERANCE, segment_is_free)
         samples, _ = densify(polyline, resolution / 2.0)
         cells = occupancy_map.world_to_cell(samples)

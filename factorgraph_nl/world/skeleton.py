@@ -20,7 +20,14 @@ from skimage.morphology import disk, skeletonize
 
 from factorgraph_nl.world.maps import FREE, UNKNOWN, OccupancyMap
 
-__all__ = ["FreeSpace", "PixelGraph", "free_space", "trace_skeleton"]
+__all__ = [
+    "FreeSpace",
+    "PixelGraph",
+    "four_connect",
+    "free_space",
+    "skeleton_graph",
+    "trace_skeleton",
+]
 
 _EIGHT = np.ones((3, 3), dtype=bool)
 _OFFSETS = ((-1, 0), (1, 0), (0, -1), (0, 1), (-1, -1), (-1, 1), (1, -1), (1, 1))
@@ -91,6 +98,60 @@ def _bridges(inflated: np.ndarray, opened: np.ndarray) -> np.ndarray:
     return np.isin(piece_labels, piece_ids[touches >= 2])
 
 
+def _close_diagonal_pinches(mask: np.ndarray, clearance: np.ndarray) -> np.ndarray:
+    """Add a corner cell wherever two cells touch only diagonally, so 8- and 4-connectivity agree.
+
+    The added cell (the corner with more clearance) misses the robot radius by at most a
+    fraction of a cell; without it, a path through the pinch would cross a blocked corner.
+    """
+    mask = mask.copy()
+    rows, cols = mask.shape
+    cpad = np.pad(clearance, 1)
+    for _ in range(4):
+        padded = np.pad(mask, 1)
+        added = False
+        for dc in (1, -1):
+            diagonal = padded[2 : 2 + rows, 1 + dc : 1 + dc + cols]
+            above = padded[2 : 2 + rows, 1 : 1 + cols]
+            beside = padded[1 : 1 + rows, 1 + dc : 1 + dc + cols]
+            r, c = np.nonzero(mask & diagonal & ~above & ~beside)
+            if len(r):
+                # corners of the pinch: (r + 1, c) above, (r, c + dc) beside
+                up_better = cpad[r + 2, c + 1] >= cpad[r + 1, c + 1 + dc]
+                mask[np.where(up_better, r + 1, r), np.where(up_better, c, c + dc)] = True
+                added = True
+        if not added:
+            break
+    return mask
+
+
+def four_connect(rc: np.ndarray, mask: np.ndarray, clearance: np.ndarray) -> np.ndarray:
+    """Insert a corner cell into every diagonal step of a pixel chain (prefer a free one).
+
+    Examples
+    --------
+    >>> chain = np.array([[0, 0], [1, 1], [1, 2]])
+    >>> mask = np.array([[True, True, False], [False, True, True]])
+    >>> four_connect(chain, mask, mask.astype(float)).tolist()
+    [[0, 0], [0, 1], [1, 1], [1, 2]]
+    """
+    if len(rc) < 2:
+        return rc
+    step = np.diff(rc, axis=0)
+    diagonal = np.flatnonzero((step[:, 0] != 0) & (step[:, 1] != 0))
+    if not len(diagonal):
+        return rc
+    first = rc[diagonal]
+    option_a = np.stack([first[:, 0] + step[diagonal, 0], first[:, 1]], axis=1)  # row step
+    option_b = np.stack([first[:, 0], first[:, 1] + step[diagonal, 1]], axis=1)  # col step
+
+    def score(cells: np.ndarray) -> np.ndarray:
+        return mask[cells[:, 0], cells[:, 1]] * 1e6 + clearance[cells[:, 0], cells[:, 1]]
+
+    corner = np.where((score(option_a) >= score(option_b))[:, None], option_a, option_b)
+    return np.insert(rc, diagonal + 1, corner, axis=0)
+
+
 def free_space(
     occupancy_map: OccupancyMap, *, robot_radius: float, smoothing: float = 0.1
 ) -> FreeSpace:
@@ -115,7 +176,7 @@ def free_space(
     free = _fill_unknown_specks(occupancy_map.grid, speck_cells)
     padded = np.pad(free, 1, constant_values=False)  # outside the map is an obstacle
     clearance = ndimage.distance_transform_edt(padded)[1:-1, 1:-1] * resolution
-    inflated = clearance >= robot_radius - 1e-9
+    inflated = _close_diagonal_pinches(clearance >= robot_radius - 1e-9, clearance)
     radius_px = round(smoothing / resolution)
     if radius_px >= 1:
         opened = ndimage.binary_opening(inflated, structure=disk(radius_px).astype(bool))
