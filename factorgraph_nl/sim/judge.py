@@ -132,12 +132,26 @@ class Motion:
 
     @classmethod
     def from_trace(cls, trace: Trace) -> Motion:
-        """The arrays of a :class:`~factorgraph_nl.sim.trace.Trace`."""
+        """The arrays of a :class:`~factorgraph_nl.sim.trace.Trace`.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.sim.trace import TraceStep
+        >>> trace = Trace("Go.", (), "willow", 0.1, "completed", (TraceStep(0.0, (1.0, 2.0)),))
+        >>> Motion.from_trace(trace).robot.tolist()
+        [[1.0, 2.0]]
+        """
         return cls(trace.times(), trace.robot_xy(), trace.people_xy())
 
     @property
     def size(self) -> int:
-        """The number of steps."""
+        """The number of steps.
+
+        Examples
+        --------
+        >>> Motion(np.arange(3.0), np.zeros((3, 2))).size
+        3
+        """
         return len(self.t)
 
 
@@ -166,7 +180,14 @@ class ClauseResult:
     destination: str | None = None
 
     def describe(self) -> str:
-        """The clause in words: ``follow 'the person' to 'the kitchen'``."""
+        """The clause in words: ``follow 'the person' to 'the kitchen'``.
+
+        Examples
+        --------
+        >>> ClauseResult(0, (0, 1), "follow", None, "the person", True, "", 0, 5,
+        ...              destination="to 'the kitchen'").describe()
+        "follow 'the person' to 'the kitchen'"
+        """
         words = [self.verb]
         if self.relation:
             words.append(self.relation)

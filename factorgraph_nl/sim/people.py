@@ -99,7 +99,15 @@ class Navigator:
     def from_roadmap(cls, roadmap: object) -> Navigator:
         """Routes from ``roadmap.route``, wander goals its nodes; free space is the map's free
         cells plus the roadmap's inflated free space (which may count small specks of
-        unknown cells inside rooms as floor), so every roadmap route is walkable."""
+        unknown cells inside rooms as floor), so every roadmap route is walkable.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.world import load_world
+        >>> nav = Navigator.from_roadmap(load_world("willow").roadmap)
+        >>> bool(nav.is_free(nav.nodes[:1])[0])
+        True
+        """
         map_free, road_free = roadmap.map.is_free, roadmap.is_free  # type: ignore[attr-defined]
         return cls(
             route=roadmap.route,  # type: ignore[attr-defined]
@@ -109,7 +117,13 @@ class Navigator:
 
     @classmethod
     def open_floor(cls, nodes: np.ndarray | None = None) -> Navigator:
-        """Straight-line routes on an obstacle-free floor (for tests and examples)."""
+        """Straight-line routes on an obstacle-free floor (for tests and examples).
+
+        Examples
+        --------
+        >>> Navigator.open_floor().is_free(np.zeros((2, 2))).tolist()
+        [True, True]
+        """
         return cls(
             route=lambda a, b: np.vstack([a, b]).astype(float),
             is_free=lambda p: np.ones(len(np.asarray(p).reshape(-1, 2)), dtype=bool),
@@ -117,7 +131,14 @@ class Navigator:
         )
 
     def random_goal(self, rng: np.random.Generator) -> np.ndarray:
-        """A roadmap node drawn with ``rng``."""
+        """A roadmap node drawn with ``rng``.
+
+        Examples
+        --------
+        >>> nav = Navigator.open_floor(nodes=np.array([[1.0, 1.0], [2.0, 2.0]]))
+        >>> nav.random_goal(np.random.default_rng(0)).tolist() in ([1.0, 1.0], [2.0, 2.0])
+        True
+        """
         return self.nodes[int(rng.integers(len(self.nodes)))].copy()
 
 
@@ -271,7 +292,16 @@ class Person:
         self._crumbs = [p for p in rest[1:]] or [robot_xy.copy()]
 
     def step(self, dt: float, robot_xy: np.ndarray, rng: np.random.Generator) -> None:
-        """Advance the person by ``dt`` seconds, seeing the robot at ``robot_xy``."""
+        """Advance the person by ``dt`` seconds, seeing the robot at ``robot_xy``.
+
+        Examples
+        --------
+        >>> bob = Person("bob", (0.0, 0.0), BehaviorSpec("stay", when_reached="follow_robot"),
+        ...              Navigator.open_floor())
+        >>> bob.step(0.1, np.array([1.0, 0.0]), np.random.default_rng(0))
+        >>> bob.kind
+        'follow_robot'
+        """
         robot_xy = np.asarray(robot_xy, dtype=float).reshape(2)
         self.time = round(self.time + dt, 9)  # no drift: 10 x 0.1 s is 1.0 s
         if not self.present:

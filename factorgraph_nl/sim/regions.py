@@ -41,28 +41,60 @@ class Region:
 
     @classmethod
     def of_place(cls, place: Any) -> Region:
-        """Wrap a :class:`~factorgraph_nl.world.places.Place` (or anything shaped like one)."""
+        """Wrap a :class:`~factorgraph_nl.world.places.Place` (or anything shaped like one).
+
+        Examples
+        --------
+        >>> from factorgraph_nl.world.places import Place
+        >>> room = Region.of_place(Place.from_disc("lobby", (0.0, 0.0), 2.0))
+        >>> room.name, room.inside(np.array([[1.0, 0.0]])).tolist()
+        ('lobby', [True])
+        """
         if isinstance(place, Region):
             return place
         return cls(name=str(getattr(place, "name", "place")), place=place)
 
     @classmethod
     def disc(cls, name: str, center: Any, radius: float) -> Region:
-        """A fixed disc (an object outside every place)."""
+        """A fixed disc (an object outside every place).
+
+        Examples
+        --------
+        >>> Region.disc("plant", (1.0, 1.0), 1.5).radius
+        1.5
+        """
         return cls(name=name, center=np.asarray(center, dtype=float).reshape(2), radius=radius)
 
     @classmethod
     def moving(cls, name: str, centers: np.ndarray, radius: float) -> Region:
-        """A disc that moves with a person's track (NaN where the person is absent)."""
+        """A disc that moves with a person's track (NaN where the person is absent).
+
+        Examples
+        --------
+        >>> Region.moving("bob", np.zeros((3, 2)), 1.5).is_person
+        True
+        """
         return cls(name=name, centers=np.asarray(centers, dtype=float), radius=radius)
 
     @property
     def is_person(self) -> bool:
-        """Whether the region follows a person's track."""
+        """Whether the region follows a person's track.
+
+        Examples
+        --------
+        >>> Region.disc("plant", (0.0, 0.0), 1.0).is_person
+        False
+        """
         return self.centers is not None
 
     def centre(self, track: np.ndarray) -> np.ndarray:
-        """The region's centre at each step of ``track``, shape (T, 2)."""
+        """The region's centre at each step of ``track``, shape (T, 2).
+
+        Examples
+        --------
+        >>> Region.disc("plant", (1.0, 2.0), 1.0).centre(np.zeros((2, 2))).tolist()
+        [[1.0, 2.0], [1.0, 2.0]]
+        """
         count = len(track)
         if self.centers is not None:
             return self.centers[:count]
@@ -71,7 +103,13 @@ class Region:
         return np.broadcast_to(np.asarray(self.place.centroid, dtype=float), (count, 2))
 
     def distance(self, track: np.ndarray) -> np.ndarray:
-        """Distance (m) from each position of ``track`` to the region; 0 inside, inf if absent."""
+        """Distance (m) from each position of ``track`` to the region; 0 inside, inf if absent.
+
+        Examples
+        --------
+        >>> Region.disc("plant", (0.0, 0.0), 1.0).distance(np.array([[3.0, 0.0]])).tolist()
+        [2.0]
+        """
         track = np.asarray(track, dtype=float).reshape(-1, 2)
         if self.place is not None:
             return np.asarray(self.place.distance(track), dtype=float).reshape(-1)
@@ -79,14 +117,26 @@ class Region:
         return np.where(np.isnan(gap), np.inf, np.maximum(gap, 0.0))
 
     def inside(self, track: np.ndarray) -> np.ndarray:
-        """Whether each position of ``track`` is inside the region."""
+        """Whether each position of ``track`` is inside the region.
+
+        Examples
+        --------
+        >>> Region.disc("plant", (0.0, 0.0), 1.0).inside(np.array([[0.5, 0.0]])).tolist()
+        [True]
+        """
         track = np.asarray(track, dtype=float).reshape(-1, 2)
         if self.place is not None:
             return np.asarray(self.place.contains(track), dtype=bool).reshape(-1)
         return self.distance(track) <= 0.0
 
     def centre_distance(self, track: np.ndarray) -> np.ndarray:
-        """Distance (m) from each position of ``track`` to the region's centre (inf if absent)."""
+        """Distance (m) from each position of ``track`` to the region's centre (inf if absent).
+
+        Examples
+        --------
+        >>> Region.disc("plant", (0.0, 0.0), 1.0).centre_distance(np.array([[3.0, 4.0]])).tolist()
+        [5.0]
+        """
         track = np.asarray(track, dtype=float).reshape(-1, 2)
         gap = np.linalg.norm(track - self.centre(track), axis=1)
         return np.where(np.isnan(gap), np.inf, gap)

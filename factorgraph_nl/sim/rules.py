@@ -89,11 +89,24 @@ class Segment:
 
     @property
     def size(self) -> int:
-        """The number of steps in the segment."""
+        """The number of steps in the segment.
+
+        Examples
+        --------
+        >>> Segment(0, np.arange(4.0), np.zeros((4, 2)), Thresholds()).size
+        4
+        """
         return len(self.t)
 
     def path_length(self) -> np.ndarray:
-        """Cumulative robot path length (m) at each step of the segment, starting at 0."""
+        """Cumulative robot path length (m) at each step of the segment, starting at 0.
+
+        Examples
+        --------
+        >>> robot = np.array([[0.0, 0.0], [3.0, 4.0], [3.0, 5.0]])
+        >>> Segment(0, np.arange(3.0), robot, Thresholds()).path_length().tolist()
+        [0.0, 5.0, 6.0]
+        """
         hops = np.linalg.norm(np.diff(self.robot, axis=0), axis=1)
         return np.concatenate([[0.0], np.cumsum(hops)])
 
@@ -113,7 +126,13 @@ class Check:
     explain: Callable[[int], str]
 
     def first(self) -> int | None:
-        """The first local step at which the clause holds, or ``None``."""
+        """The first local step at which the clause holds, or ``None``.
+
+        Examples
+        --------
+        >>> Check(np.zeros(3, dtype=bool), str).first() is None
+        True
+        """
         hits = np.flatnonzero(self.holds)
         return int(hits[0]) if hits.size else None
 

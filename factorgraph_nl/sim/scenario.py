@@ -123,14 +123,39 @@ class Scenario:
         world: Any = None,
         check_world: bool = True,
     ) -> Scenario:
-        """Validate a decoded scenario; with ``check_world`` also check it against its world."""
+        """Validate a decoded scenario; with ``check_world`` also check it against its world.
+
+        Parameters
+        ----------
+        data : object
+            The decoded YAML.
+        base_dir : path, optional
+            Folder that relative ``map`` and ``places`` paths start from (default: cwd).
+        source : str
+            Shown in error messages.
+        world : World, optional
+            Check against this world instead of loading the scenario's.
+        check_world : bool
+            Whether to check place names and free starts (needs the world).
+
+        Examples
+        --------
+        >>> Scenario.from_dict({"schema": SCHEMA, "robot": {"at": "lounge"}}).map
+        'willow'
+        """
         scenario = _parse(data, Path(base_dir) if base_dir else Path.cwd(), source)
         if check_world:
             scenario.validate(scenario.load_world() if world is None else world)
         return scenario
 
     def load_world(self) -> Any:
-        """The scenario's :class:`~factorgraph_nl.world.World` (cached per map and places)."""
+        """The scenario's :class:`~factorgraph_nl.world.World` (cached per map and places).
+
+        Examples
+        --------
+        >>> Scenario(map="willow", robot_at="lounge").load_world().name
+        'willow'
+        """
         from factorgraph_nl.world import load_world
 
         try:
@@ -140,8 +165,18 @@ class Scenario:
                 "cannot load the scenario's world", value=str(err), source=self.source or None
             ) from None
 
-    def resolve(self, location: Location, world: Any, *, robot: bool = True) -> np.ndarray:
-        """A location in metres: a place's reachable free point, or the given (x, y)."""
+    def resolve(self, location: Location, world: Any) -> np.ndarray:
+        """A location in metres: a place's reachable free point, or the given (x, y).
+
+        Examples
+        --------
+        >>> scenario = Scenario(map="willow", robot_at="lounge")
+        >>> world = scenario.load_world()
+        >>> bool(world.places.place("lounge").contains(scenario.resolve("lounge", world)))
+        True
+        >>> scenario.resolve((1.0, 2.0), world).tolist()
+        [1.0, 2.0]
+        """
         if isinstance(location, str):
             return np.asarray(world.roadmap.free_point_in(self._place(location, world)), float)
         return np.asarray(location, dtype=float)
@@ -159,7 +194,16 @@ class Scenario:
             ) from None
 
     def validate(self, world: Any) -> None:
-        """Check place names and that every start is in free space of ``world``."""
+        """Check place names and that every start is in free space of ``world``.
+
+        Examples
+        --------
+        >>> scenario = Scenario(map="willow", robot_at=(0.05, 0.05))
+        >>> scenario.validate(scenario.load_world())
+        Traceback (most recent call last):
+        ...
+        factorgraph_nl.errors.ScenarioError: robot start is inside a wall or off the map ...
+        """
 
         def check_free(what: str, where: Location, free: Any) -> None:
             if isinstance(where, str):
@@ -226,7 +270,7 @@ def default_scenario(command: str | None = None) -> Scenario:
 
     Examples
     --------
-    >>> default_scenario("Follow the person.").people[0].behavior.kind   # doctest: +SKIP
+    >>> default_scenario("Follow the person.").people[0].behavior.kind
     'walk_to'
     """
     scenario = load_scenario(builtin_scenario_path(DEFAULT_SCENARIO))

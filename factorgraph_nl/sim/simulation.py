@@ -90,9 +90,10 @@ class Simulation:
 
         Examples
         --------
-        >>> from factorgraph_nl.sim.scenario import default_scenario   # doctest: +SKIP
-        >>> Simulation.from_scenario(default_scenario("Go to the kitchen.")).time  # doctest: +SKIP
-        0.0
+        >>> from factorgraph_nl.sim.scenario import default_scenario
+        >>> sim = Simulation.from_scenario(default_scenario("Go to the kitchen."))
+        >>> sim.time, list(sim.people), sim.dt
+        (0.0, ['person'], 0.1)
         """
         world = scenario.load_world() if world is None else world
         robot = Robot(scenario.resolve(scenario.robot_at, world), world.roadmap.is_free)
@@ -104,7 +105,7 @@ class Simulation:
             people.append(
                 Person(
                     spec.name,
-                    scenario.resolve(spec.at, world, robot=False),
+                    scenario.resolve(spec.at, world),
                     behavior,
                     navigator,
                     goals=[scenario.resolve(g, world) for g in targets],
@@ -122,12 +123,30 @@ class Simulation:
 
     @property
     def time(self) -> float:
-        """Simulated seconds since the start."""
+        """Simulated seconds since the start.
+
+        Examples
+        --------
+        >>> sim = Simulation(Robot((0.0, 0.0), lambda p: np.ones(len(p), bool)), dt=0.5,
+        ...                  max_time=1.0)
+        >>> _ = sim.step(robot_route=(3.0, 0.0))
+        >>> sim.time
+        0.5
+        """
         return round(self.step_count * self.dt, 9)
 
     @property
     def timed_out(self) -> bool:
-        """Whether the time limit has been reached."""
+        """Whether the time limit has been reached.
+
+        Examples
+        --------
+        >>> sim = Simulation(Robot((0.0, 0.0), lambda p: np.ones(len(p), bool)), dt=0.5,
+        ...                  max_time=1.0)
+        >>> _ = sim.step(robot_route=(3.0, 0.0))
+        >>> sim.timed_out, round(sim.step(robot_route=(3.0, 0.0)).moved, 6), sim.timed_out
+        (False, 0.6, True)
+        """
         return self.time >= self.max_time - 1e-9
 
     @staticmethod
@@ -145,7 +164,16 @@ class Simulation:
         """Advance one fixed step: the robot drives ``robot_route``, then the people move.
 
         ``dt`` may be omitted; if given it must equal the simulation's fixed step.
-        ``active_sdc`` and ``plan_cost`` are recorded for the trace.
+        ``active_sdc`` and ``plan_cost`` are recorded for the trace. The robot keeps
+        driving a route it was given before when ``robot_route`` is the same array again.
+
+        Examples
+        --------
+        >>> sim = Simulation(Robot((0.0, 0.0), lambda p: np.ones(len(p), bool)), dt=0.5,
+        ...                  max_time=1.0)
+        >>> _ = sim.step(robot_route=(3.0, 0.0))
+        >>> sim.step(robot_route=(3.0, 0.0), plan_cost=1.5).xy
+        (1.2, 0.0)
         """
         if dt is not None and abs(dt - self.dt) > 1e-12:
             raise ValueError(f"the simulation step is fixed at {self.dt} s, not {dt}")
@@ -162,19 +190,59 @@ class Simulation:
         return move
 
     def times(self) -> np.ndarray:
-        """Times of the recorded states, shape (T,)."""
+        """Times of the recorded states, shape (T,).
+
+        Examples
+        --------
+        >>> sim = Simulation(Robot((0.0, 0.0), lambda p: np.ones(len(p), bool)), dt=0.5,
+        ...                  max_time=1.0)
+        >>> _ = sim.step(robot_route=(3.0, 0.0))
+        >>> sim.times().tolist()
+        [0.0, 0.5]
+        """
         return np.arange(len(self._robot)) * self.dt
 
     def robot_history(self) -> np.ndarray:
-        """Robot positions so far, shape (T, 2), the first row at t = 0."""
+        """Robot positions so far, shape (T, 2), the first row at t = 0.
+
+        Examples
+        --------
+        >>> sim = Simulation(Robot((0.0, 0.0), lambda p: np.ones(len(p), bool)), dt=0.5,
+        ...                  max_time=1.0)
+        >>> _ = sim.step(robot_route=(3.0, 0.0))
+        >>> sim.robot_history().tolist()
+        [[0.0, 0.0], [0.6, 0.0]]
+        """
         return np.array(self._robot)
 
     def person_history(self, name: str) -> np.ndarray:
-        """A person's positions so far, shape (T, 2); NaN once they have vanished."""
+        """A person's positions so far, shape (T, 2); NaN once they have vanished.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.sim.people import BehaviorSpec
+        >>> bob = Person("bob", (2.0, 0.0), BehaviorSpec("stay"), Navigator.open_floor(),
+        ...              vanish_at=0.5)
+        >>> sim = Simulation(Robot((0.0, 0.0), lambda p: np.ones(len(p), bool)), [bob], dt=0.5)
+        >>> _ = sim.step(robot_route=(3.0, 0.0))
+        >>> sim.person_history("bob").tolist()
+        [[2.0, 0.0], [nan, nan]]
+        """
         return np.array(self._people[name])
 
     def people_history(self) -> dict[str, np.ndarray]:
-        """Every person's history (see :meth:`person_history`)."""
+        """Every person's history (see :meth:`person_history`).
+
+        Examples
+        --------
+        >>> from factorgraph_nl.sim.people import BehaviorSpec
+        >>> bob = Person("bob", (2.0, 0.0), BehaviorSpec("stay"), Navigator.open_floor(),
+        ...              vanish_at=0.5)
+        >>> sim = Simulation(Robot((0.0, 0.0), lambda p: np.ones(len(p), bool)), [bob], dt=0.5)
+        >>> _ = sim.step(robot_route=(3.0, 0.0))
+        >>> list(sim.people_history())
+        ['bob']
+        """
         return {name: self.person_history(name) for name in self.people}
 
     def to_trace(
@@ -186,7 +254,19 @@ class Simulation:
         map_name: str,
         groundings: Sequence[Grounding] = (),
     ) -> Trace:
-        """The run so far as a :class:`~factorgraph_nl.sim.trace.Trace` (absent people omitted)."""
+        """The run so far as a :class:`~factorgraph_nl.sim.trace.Trace` (absent people omitted).
+
+        Examples
+        --------
+        >>> from factorgraph_nl.sim.people import BehaviorSpec
+        >>> bob = Person("bob", (2.0, 0.0), BehaviorSpec("stay"), Navigator.open_floor(),
+        ...              vanish_at=0.5)
+        >>> sim = Simulation(Robot((0.0, 0.0), lambda p: np.ones(len(p), bool)), [bob], dt=0.5)
+        >>> _ = sim.step(robot_route=(3.0, 0.0))
+        >>> trace = sim.to_trace("Go.", [], "completed", map_name="willow")
+        >>> [step.people for step in trace.steps]
+        [{'bob': (2.0, 0.0)}, {}]
+        """
         steps = []
         for i, (t, xy) in enumerate(zip(self.times(), self._robot, strict=True)):
             people = {

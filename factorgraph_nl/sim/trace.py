@@ -123,19 +123,51 @@ class Trace:
     groundings: tuple[Grounding, ...] = ()
 
     def times(self) -> np.ndarray:
-        """The step times, shape (T,)."""
+        """The step times, shape (T,).
+
+        Examples
+        --------
+        >>> steps = (TraceStep(0.0, (0.0, 0.0), {"bob": (1.0, 1.0)}), TraceStep(0.5, (0.5, 0.0)))
+        >>> trace = Trace("Go.", (), "willow", 0.5, "completed", steps)
+        >>> trace.times().tolist()
+        [0.0, 0.5]
+        """
         return np.array([step.t for step in self.steps], dtype=float)
 
     def robot_xy(self) -> np.ndarray:
-        """The robot's positions, shape (T, 2)."""
+        """The robot's positions, shape (T, 2).
+
+        Examples
+        --------
+        >>> steps = (TraceStep(0.0, (0.0, 0.0), {"bob": (1.0, 1.0)}), TraceStep(0.5, (0.5, 0.0)))
+        >>> trace = Trace("Go.", (), "willow", 0.5, "completed", steps)
+        >>> trace.robot_xy().shape
+        (2, 2)
+        """
         return np.array([step.robot for step in self.steps], dtype=float).reshape(-1, 2)
 
     def person_names(self) -> list[str]:
-        """Every person named at some step, sorted."""
+        """Every person named at some step, sorted.
+
+        Examples
+        --------
+        >>> steps = (TraceStep(0.0, (0.0, 0.0), {"bob": (1.0, 1.0)}), TraceStep(0.5, (0.5, 0.0)))
+        >>> trace = Trace("Go.", (), "willow", 0.5, "completed", steps)
+        >>> trace.person_names()
+        ['bob']
+        """
         return sorted({name for step in self.steps for name in step.people})
 
     def person_xy(self, name: str) -> np.ndarray:
-        """A person's positions, shape (T, 2); NaN at steps where they are absent."""
+        """A person's positions, shape (T, 2); NaN at steps where they are absent.
+
+        Examples
+        --------
+        >>> steps = (TraceStep(0.0, (0.0, 0.0), {"bob": (1.0, 1.0)}), TraceStep(0.5, (0.5, 0.0)))
+        >>> trace = Trace("Go.", (), "willow", 0.5, "completed", steps)
+        >>> trace.person_xy("bob").tolist()
+        [[1.0, 1.0], [nan, nan]]
+        """
         track = np.full((len(self.steps), 2), np.nan)
         for i, step in enumerate(self.steps):
             if name in step.people:
@@ -143,11 +175,27 @@ class Trace:
         return track
 
     def people_xy(self) -> dict[str, np.ndarray]:
-        """Every person's track (see :meth:`person_xy`)."""
+        """Every person's track (see :meth:`person_xy`).
+
+        Examples
+        --------
+        >>> steps = (TraceStep(0.0, (0.0, 0.0), {"bob": (1.0, 1.0)}), TraceStep(0.5, (0.5, 0.0)))
+        >>> trace = Trace("Go.", (), "willow", 0.5, "completed", steps)
+        >>> list(trace.people_xy())
+        ['bob']
+        """
         return {name: self.person_xy(name) for name in self.person_names()}
 
     def to_json(self) -> dict[str, Any]:
-        """The whole trace as the JSON object of DESIGN.md §5."""
+        """The whole trace as the JSON object of DESIGN.md §5.
+
+        Examples
+        --------
+        >>> steps = (TraceStep(0.0, (0.0, 0.0), {"bob": (1.0, 1.0)}), TraceStep(0.5, (0.5, 0.0)))
+        >>> trace = Trace("Go.", (), "willow", 0.5, "completed", steps)
+        >>> trace.to_json()["schema"]
+        'factorgraph_nl/trace@1'
+        """
         return {
             "schema": SCHEMA,
             "command": self.command,
