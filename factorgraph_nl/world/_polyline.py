@@ -117,12 +117,13 @@ def simplify_in_free_space(
     return points[keep]
 
 
-def cells_crossed(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+def cells_crossed(a: np.ndarray, b: np.ndarray, *, unique: bool = True) -> np.ndarray:
     """Every grid cell (row, col) a segment touches; a, b are (col, row) in cell units.
 
     Exact, not sampled: the cells of the pieces between grid-line crossings, the cells at the
     crossings themselves, and the cells on both sides of any grid line or corner a point of
-    the segment lies on (so no sampler, however fine, finds a cell this misses).
+    the segment lies on (so no sampler, however fine, finds a cell this misses). With
+    ``unique=False`` cells may repeat (faster, for membership tests).
 
     Examples
     --------
@@ -140,7 +141,7 @@ def cells_crossed(a: np.ndarray, b: np.ndarray) -> np.ndarray:
             low, high = sorted((a[axis], b[axis]))
             lines = np.arange(np.floor(low) + 1.0, np.ceil(high))
             crossings.append((lines - a[axis]) / delta[axis])
-    t = np.unique(np.clip(np.concatenate(crossings), 0.0, 1.0))
+    t = np.sort(np.clip(np.concatenate(crossings), 0.0, 1.0))
     t = np.concatenate([t, (t[:-1] + t[1:]) / 2.0])
     points = (a + t[:, None] * delta)[:, ::-1]  # (row, col)
     cells = np.floor(points).astype(np.int64)
@@ -153,4 +154,4 @@ def cells_crossed(a: np.ndarray, b: np.ndarray) -> np.ndarray:
         extra.append(np.round(points[chosen]).astype(np.int64) - shift.astype(np.int64))
         extra[-1][:, ~shift] = cells[chosen][:, ~shift]
     cells = np.vstack(extra)
-    return np.unique(cells, axis=0)
+    return np.unique(cells, axis=0) if unique else cells

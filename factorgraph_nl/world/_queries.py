@@ -38,7 +38,8 @@ def segment_in_mask(occupancy_map: Any, mask: np.ndarray, a: np.ndarray, b: np.n
     False
     """
     ends = occupancy_map.world_to_local(np.array([a, b], dtype=np.float64))
-    cells = cells_crossed(ends[0] / occupancy_map.resolution, ends[1] / occupancy_map.resolution)
+    resolution = occupancy_map.resolution
+    cells = cells_crossed(ends[0] / resolution, ends[1] / resolution, unique=False)
     rows, cols = mask.shape
     inside = (cells[:, 0] >= 0) & (cells[:, 0] < rows) & (cells[:, 1] >= 0) & (cells[:, 1] < cols)
     return bool(inside.all() and mask[cells[:, 0], cells[:, 1]].all())
@@ -341,23 +342,21 @@ class RoadmapQueries:
             middle = np.vstack([a, b])
         else:
             entry, exit_ = self._link(a), self._link(b)
-            middle = np.vstack([a, self._through_roadmap(entry, exit_), b])
-            middle = self._repair(middle)
+            inner = self._through_roadmap(entry, exit_)  # sub-polylines of free pathlets
+            middle = np.vstack(
+                [self._link_path(a, inner[0]), inner[1:-1], self._link_path(inner[-1], b)]
+            )
             middle = self._shortcut(middle)
         path = np.vstack([start, middle, goal])
         keep = np.ones(len(path), dtype=bool)
         keep[1:] = np.any(np.diff(path, axis=0) != 0.0, axis=1)
         return path[keep]
 
-    def _repair(self, points: np.ndarray) -> np.ndarray:
-        """Replace any blocked segment (rare: a grid-linked entry) by a grid path."""
-        pieces = [points[:1]]
-        for p, q in itertools.pairwise(points):
-            if self.segment_is_free(p, q):
-                pieces.append(q[None])
-            else:
-                pieces.append(self._grid_path(p, q)[1:])
-        return np.vstack(pieces)
+    def _link_path(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """a to b: straight when free (the usual link), else a grid path (grid-linked entries)."""
+        if self.segment_is_free(a, b):
+            return np.vstack([a, b])
+        return self._grid_path(a, b)
 
     # --- places -------------------------------------------------------------------------
     def free_point_in(self, place: Any) -> np.ndarray:
