@@ -18,8 +18,9 @@ import click
 def command(out_path: str) -> None:
     """Draw the built-in map, roadmap, places and objects (the closed loop comes later)."""
     from factorgraph_nl.world import load_world
-    from factorgraph_nl.world.draw import draw_world
+    from factorgraph_nl.world.draw import check_format, draw_world
 
+    check_format(out_path)  # before the slow part, so a bad --out fails at once
     world = load_world("willow")
     draw_world(world, out_path)
     click.echo(f"built-in map: {world.summary()}")
