@@ -148,6 +148,18 @@ class Scenario:
             scenario.validate(scenario.load_world() if world is None else world)
         return scenario
 
+    @property
+    def speaker(self) -> str | None:
+        """The name of the person "me" refers to, if any (pass it to the judge).
+
+        Examples
+        --------
+        >>> Scenario(map="willow", robot_at="lounge", people=(
+        ...     PersonSpec("bob", "lounge", BehaviorSpec("stay"), speaker=True),)).speaker
+        'bob'
+        """
+        return next((person.name for person in self.people if person.speaker), None)
+
     def load_world(self) -> Any:
         """The scenario's :class:`~factorgraph_nl.world.World` (cached per map and places).
 

@@ -125,6 +125,7 @@ def test_meet_me_uses_the_speaker_and_is_deterministic(world) -> None:
     assert np.array_equal(first.person_history("nurse"), second.person_history("nurse"))
     sdcs = [sdc("meet", None, "me"), sdc(None, "at", "the elevators")]
     trace = first.to_trace(scenario.command, sdcs, "completed", map_name="willow")
-    assert judge(trace, speaker="bob").ok, judge(trace, speaker="bob").summary
+    assert scenario.speaker == "bob"
+    assert judge(trace, speaker=scenario.speaker).ok
     # "me" is bob, not the nurse: without knowing the speaker the landmark is ambiguous
     assert not judge(trace).ok
