@@ -17,11 +17,16 @@ How it is computed (a Python ray loop is ~200x too slow):
 * Landmark maps (``visible_from(target)``): K rays from the target's centre, spaced so neighbouring
   rays are at most 0.45 cell apart at the far corner of the grid, each walked exactly as above to
   its first blocking cell (its "depth"). A cell is visible when it is reached by both rays that
-  bracket its direction. Cells where the two rays disagree (shadow edges, a few per cent) are
-  resolved by the exact pair walk. The remaining approximation: a line can slip between two
-  blockers that each cut off one bracketing ray but not the line (grazing two corners at once).
+  bracket its direction (and hidden when hidden from both); the few cells where the two rays
+  disagree (shadow edges, typically tens per map) are resolved by the exact pair walk. The
+  remaining approximation: a line can slip between two blockers that each cut off one bracketing
+  ray but not the line itself (grazing two corners at once). Only cells within the deepest ray
+  are examined.
 
-Maps are built lazily, cached per target cell (least recently used first out), and read-only.
+Against an exact integer reference (tests/world/test_visibility.py) both agreed on 100% of 20,000
+short random pairs and 10,000 map cells on willow. On willow (2 cores): one map ~40 ms, 100k
+pair queries ~0.2 s, 100k queries against one cached map ~20 ms. Maps are built lazily, cached
+per target cell (least recently used first out), and read-only.
 """
 
 from __future__ import annotations
