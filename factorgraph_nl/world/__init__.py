@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from factorgraph_nl.errors import MapError, PlacesError
+from factorgraph_nl.errors import FgnlError, MapError, PlacesError
 
 if TYPE_CHECKING:  # importing the package must stay cheap: the roadmap pulls in scikit-image
     from factorgraph_nl.world.maps import OccupancyMap
@@ -137,8 +137,10 @@ def _load_world(map_arg: str, yaml_path: str, places_path: str, robot_radius: fl
     roadmap = build_roadmap(occupancy_map, robot_radius=robot_radius)
     for place in places.places:
         try:
-            roadmap.free_point_in(place)
-        except PlacesError:
+            point = roadmap.free_point_in(place)
+        except FgnlError:
+            point = None
+        if point is None:
             raise PlacesError(
                 "place has no free floor the robot can reach",
                 value=place.name,
@@ -147,7 +149,7 @@ def _load_world(map_arg: str, yaml_path: str, places_path: str, robot_radius: fl
                     f"move or enlarge it over open floor connected to the corridors "
                     f"(robot radius {robot_radius:g} m)"
                 ),
-            ) from None
+            )
     return World(
         name=occupancy_map.name,
         map=occupancy_map,
