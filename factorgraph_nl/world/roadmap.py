@@ -6,7 +6,7 @@ skeletonised, the skeleton is traced into pixel chains, spurs shorter than
 metres, simplified to about 0.1 m) stays in inflated free space. The largest connected
 component is kept; what was dropped is recorded in :attr:`Roadmap.dropped` and
 :attr:`Roadmap.warnings`. Queries (nearest node / pathlet, routes, free points) live in
-:mod:`factorgraph_nl.world._queries`.
+:mod:`factorgraph_nl.world._queries` and :mod:`factorgraph_nl.world._routes`.
 """
 
 from __future__ import annotations
@@ -22,6 +22,7 @@ from scipy import ndimage
 from factorgraph_nl.errors import MapError
 from factorgraph_nl.world._polyline import arc_lengths, densify, simplify_in_free_space
 from factorgraph_nl.world._queries import RoadmapQueries, segment_in_mask
+from factorgraph_nl.world._routes import RouteQueries
 from factorgraph_nl.world._topology import clean_topology
 from factorgraph_nl.world.maps import OccupancyMap
 from factorgraph_nl.world.skeleton import four_connect, free_space, skeleton_graph
@@ -74,7 +75,7 @@ class DroppedComponent:
 
 
 @dataclass(eq=False)
-class Roadmap(RoadmapQueries):
+class Roadmap(RoadmapQueries, RouteQueries):
     """The topological roadmap and the inflated free space it was built from.
 
     Examples
