@@ -18,7 +18,8 @@ How clauses are read:
   person in the run, or the only one besides the speaker).
 - follow/meet/avoid/bring whose landmark is not a person use the only person in the run,
   and a place landmark with a destination relation becomes the destination.
-- A person landmark for a ``go`` relation is a disc of ``person_radius`` (1.5 m) around them.
+- A person landmark for a ``go`` relation, or as a destination ("bring him to me"), is a
+  disc of ``person_radius`` (1.5 m) around them, moving with them.
 
 Compound commands: clause k is judged on the steps from the step at which clause k-1 was
 *first satisfied*: the first step e such that clause k-1 holds on the steps from its own
@@ -341,6 +342,7 @@ def _check(clause: _Clause, verb: str, seg: Segment, lm: _Landmarks, motion: Mot
         if clause.relation is not None and clause.relation not in RELATION_RULES:
             return fail(f"unknown relation {clause.relation!r}")
         region = lm.region(k, clause.landmark, th) if clause.landmark else None
+        region = None if region is None else region.from_step(seg.start)
         if clause.landmark and region is None:
             return fail(f"landmark {clause.landmark!r} names no place, object or person")
         return relation_check(clause.relation, region, seg)
@@ -357,8 +359,9 @@ def _check(clause: _Clause, verb: str, seg: Segment, lm: _Landmarks, motion: Mot
         target = (k, clause.relation, clause.landmark)
     if target is not None:
         destination = lm.region(target[0], target[2], th)
-        if destination is None or destination.is_person:
-            return fail(f"destination {target[2]!r} names no place or object")
+        if destination is None:
+            return fail(f"destination {target[2]!r} names no place, object or person")
+        destination = destination.from_step(seg.start)  # "bring him to me": a moving disc
     track = motion.people[person][seg.start :]
     rule = {"follow": follow_check, "meet": meet_check, "avoid": avoid_check}.get(verb)
     return bring_check(seg, track, destination) if rule is None else rule(seg, track, destination)

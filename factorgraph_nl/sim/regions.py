@@ -76,6 +76,19 @@ class Region:
         """
         return cls(name=name, centers=np.asarray(centers, dtype=float), radius=radius)
 
+    def from_step(self, start: int) -> Region:
+        """The region as seen from step ``start`` on (a person's track is cut; others as is).
+
+        Examples
+        --------
+        >>> track = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]])
+        >>> Region.moving("bob", track, 1.5).from_step(1).centre(np.zeros((2, 2))).tolist()
+        [[1.0, 0.0], [2.0, 0.0]]
+        """
+        if self.centers is None:
+            return self
+        return Region.moving(self.name, self.centers[start:], self.radius)
+
     @property
     def is_person(self) -> bool:
         """Whether the region follows a person's track.

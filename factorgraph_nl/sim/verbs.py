@@ -160,6 +160,9 @@ def avoid_check(seg: Segment, person: np.ndarray, destination: Region | None = N
 def bring_check(seg: Segment, person: np.ndarray, destination: Region | None) -> Check:
     """bring P to L: some step so far has d <= 1.5 m; at the end robot and P are inside L.
 
+    Without a destination ("fetch the visitor and bring him to L", whose first clause has
+    none) bring means collecting P: the robot is within 1.5 m of P at the end.
+
     Examples
     --------
     >>> from factorgraph_nl.sim.rules import Thresholds
@@ -171,9 +174,16 @@ def bring_check(seg: Segment, person: np.ndarray, destination: Region | None) ->
     [False, False, True]
     """
     limits = seg.thresholds
-    if destination is None:
-        return Check(np.zeros(seg.size, dtype=bool), lambda j: "bring needs a destination (to L)")
     dist = _distance(seg, person)
+    if destination is None:
+        near = dist <= limits.bring_pickup_distance
+        return Check(
+            near,
+            lambda j: (
+                f"no destination: end distance {dist[j]:.1f} m to the person "
+                f"(need <= {limits.bring_pickup_distance:.1f} to have collected them)"
+            ),
+        )
     picked = np.logical_or.accumulate(dist <= limits.bring_pickup_distance)
     robot_in = destination.inside(seg.robot)
     person_in = destination.inside(np.nan_to_num(person, nan=np.inf))

@@ -152,8 +152,35 @@ def test_bring_synonyms_and_missing_destination() -> None:
         assert run(
             robot, person, sdc(verb, None, "the visitor"), sdc(None, "to", "the big room")
         ).ok
-    verdict = run(robot, person, sdc("bring", None, "the visitor"))
-    assert not verdict.ok and "needs a destination" in verdict.clauses[0].reason
+    # no destination ("fetch the visitor"): collecting means ending within 1.5 m of them
+    assert run(robot, person, sdc("fetch", None, "the visitor")).ok  # ends 1 m apart
+    verdict = run(robot, np.repeat([[10.0, 0.0]], len(robot), axis=0), sdc("bring", None, "him"))
+    assert not verdict.ok and "no destination" in verdict.clauses[0].reason
+
+
+def test_bring_to_me_ends_near_the_speaker() -> None:
+    person = np.vstack([np.repeat([[10.0, 0.0]], 20, axis=0), path((34, 0, 24), start=(10, 0))])
+    robot = np.vstack([path((9, 0, 9.5)), path((35, 0, 26), start=(9, 0))[1:]])
+    n = len(robot)
+    near_end = np.repeat([[35.0, 1.0]], n, axis=0)  # the speaker waits where they end
+    far_away = np.repeat([[0.0, 20.0]], n, axis=0)
+    commands = [sdc("bring", None, "the visitor"), sdc(None, "to", "me")]
+    for speaker, expected in ((near_end, True), (far_away, False)):
+        people = {"visitor": pad(person, n), "ann": speaker}
+        motion = Motion(np.arange(n) * DT, robot, people)
+        assert judge(motion, commands, PLACES, speaker="ann").ok is expected
+
+
+def test_a_later_clause_sees_the_person_where_they_are_then() -> None:
+    # "Go to the kitchen, then go to the visitor": the visitor walks from (-10, -4) to (-10, 8)
+    # over the whole 35 s run; the second clause (from step 20) must compare the robot's step
+    # 20 + j with the visitor's step 20 + j, not j: at the end that is (-10, 8), 1 m away,
+    # where the visitor's step 50 is (-10, 4.6), 2.4 m away.
+    robot = path((11, 0, 11), (-10, 7, 24))
+    person = path((-10, 8, 35), start=(-10, -4))
+    commands = [sdc("go", "to", "the kitchen"), sdc("go", "to", "the visitor")]
+    verdict = run(robot, person, *commands)
+    assert verdict.ok, verdict.summary  # ends 1 m from the visitor's final place
 
 
 # -- compound ----------------------------------------------------------------------------------
