@@ -60,14 +60,14 @@ class CandidateConfig:
     factorgraph_nl.errors.GraphError: dt must be positive 0; fix: ...
     """
 
-    depth: int = 6
+    depth: int = 10
     max_paths: int = 1000
     horizon_seconds: float = 30.0
     dt: float = 1.0
     robot_speed: float = 1.2
     person_speed: float = 0.8
     max_person_paths: int = 10
-    person_depth: int = 3
+    person_depth: int = 4
     history_seconds: float | None = 30.0
     segment_points: int = 16
     max_landmarks: int = 8
@@ -217,13 +217,17 @@ def _search(
     frontier = _roots(roadmap, xy)
     found = [_thin([p for p in frontier if p.pieces], budget)]
     budget -= len(found[0])
+    seen = {p.pieces for p in found[0]}
     frontier = [p for p in frontier if not p.pieces] + found[0]
     for _ in range(depth):
         if budget <= 0:
             break
         growing = [p for p in frontier if not p.ends or p.ends[-1] < reach]
         level = [child for p in growing for child in _extend(roadmap, p, turn_at_dead_ends)]
+        # Starting at a node, a full pathlet can repeat a partial one: keep the first.
+        level = [p for p in level if p.pieces not in seen]
         level = _thin(level, budget)
+        seen.update(p.pieces for p in level)
         if not level:
             break
         budget -= len(level)

@@ -130,7 +130,7 @@ class PriorFactor(Factor):
         paths = graph.paths(self.variables[0])
         config = graph.config
         world = graph.world
-        is_free = world.map.is_free if world is not None else None
+        is_free = _not_occupied(world.map) if world is not None else None
         prior = robot_path_log_prior if self.family == "robot" else person_path_log_prior
         speed = config.robot_speed if self.family == "robot" else config.person_speed
         return prior(
@@ -141,6 +141,28 @@ class PriorFactor(Factor):
             is_free=is_free,
             spacing=world.map.resolution if world is not None else 0.1,
         )
+
+
+def _not_occupied(occupancy_map):
+    """A test that points are inside the map and not in an OCCUPIED cell.
+
+    UNKNOWN cells count as passable, as they do for the roadmap (real maps have unknown
+    patches inside the building); a wall is what makes a state impossible.
+    """
+    grid = occupancy_map.grid
+
+    def free(xy: np.ndarray) -> np.ndarray:
+        xy = np.asarray(xy, dtype=float)
+        inside = np.asarray(occupancy_map.in_bounds(xy), dtype=bool)
+        cells = occupancy_map.world_to_cell(xy)
+        rows = np.clip(cells[..., 0], 0, grid.shape[0] - 1)
+        cols = np.clip(cells[..., 1], 0, grid.shape[1] - 1)
+        return inside & (grid[rows, cols] < OCCUPIED_THRESHOLD)
+
+    return free
+
+
+OCCUPIED_THRESHOLD = 65  # grid values at or above this are walls (OCCUPIED is 100)
 
 
 def _place(sub: np.ndarray, sub_vars: tuple[str, ...], variables: tuple[str, ...], shape):

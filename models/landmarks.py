@@ -24,9 +24,9 @@ import re
 from collections.abc import Sequence
 
 import numpy as np
-from factorgraph_nl.models.registry import landmark, lookup
 
 from factorgraph_nl.entities import Entity
+from factorgraph_nl.models.registry import landmark, lookup
 
 __all__ = [
     "EXACT",

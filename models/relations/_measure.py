@@ -1,8 +1,12 @@
-"""Measurements of paths against a region, shared by the built-in relations."""
+"""Measurements of paths against a region, shared by the built-in relations.
+
+Every quantity is computed on first use only: "to" needs just the end points, so it
+never pays for the distance of every point of every path piece.
+"""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -11,30 +15,46 @@ from factorgraph_nl.entities import Region
 __all__ = ["PathMeasure", "measure"]
 
 
-@dataclass(frozen=True, eq=False)
 class PathMeasure:
-    """Distances of every point of N paths (N, K, 2) to a region and to its centre."""
+    """Distances of the points of N paths (N, K, 2) to a region (0 inside) and its centre."""
 
-    distance: np.ndarray  # (N, K): 0 inside the region
-    centre: np.ndarray  # (N, K): distance to the region's centroid
-    inside: np.ndarray  # (N, K) bool
-    path: np.ndarray  # (N, K, 2)
-    region: Region
+    def __init__(self, path: np.ndarray, region: Region) -> None:
+        self.path = np.asarray(path, dtype=float)
+        self.region = region
 
-    @property
+    @cached_property
+    def inside(self) -> np.ndarray:
+        """(N, K) bool: the point lies in the region."""
+        return self.region.contains(self.path)
+
+    @cached_property
+    def distance(self) -> np.ndarray:
+        """(N, K): distance to the region, 0 inside."""
+        return np.where(self.inside, 0.0, self.region.boundary_distance(self.path))
+
+    @cached_property
+    def centre(self) -> np.ndarray:
+        """(N, K): distance to the region's centroid."""
+        return np.linalg.norm(self.path - self.region.centroid, axis=-1)
+
+    @cached_property
     def start(self) -> np.ndarray:
-        return self.distance[:, 0]
+        """(N,): distance of the first point."""
+        return self.region.distance(self.path[:, 0])
 
-    @property
+    @cached_property
     def end(self) -> np.ndarray:
-        return self.distance[:, -1]
+        """(N,): distance of the last point."""
+        return self.region.distance(self.path[:, -1])
 
-    @property
+    @cached_property
     def closest(self) -> np.ndarray:
+        """(N,): the closest approach."""
         return self.distance.min(axis=1)
 
-    @property
+    @cached_property
     def length(self) -> np.ndarray:
+        """(N,): path length."""
         return np.linalg.norm(np.diff(self.path, axis=1), axis=-1).sum(axis=1)
 
 
@@ -47,13 +67,4 @@ def measure(path: np.ndarray, region: Region) -> PathMeasure:
     >>> m.start.tolist(), m.end.tolist(), m.inside.tolist()
     ([4.0], [0.0], [[False, True]])
     """
-    path = np.asarray(path, dtype=float)
-    inside = region.contains(path)
-    boundary = region.boundary_distance(path)
-    return PathMeasure(
-        distance=np.where(inside, 0.0, boundary),
-        centre=np.linalg.norm(path - region.centroid, axis=-1),
-        inside=inside,
-        path=path,
-        region=region,
-    )
+    return PathMeasure(path, region)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+
 from factorgraph_nl.models.registry import verb
 from factorgraph_nl.models.verbs._common import gap, soft_at_least
 

@@ -1,0 +1,245 @@
+"""Built-in verb, relation, landmark, figure and prior families on hand-made arrays.
+
+Expected values come from the documented formulas (log sigmoid thresholds) by hand.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from factorgraph_nl.entities import Entity, Region
+from factorgraph_nl.models.landmarks import (
+    EXACT,
+    GENERIC,
+    HEAD,
+    HINT,
+    UNMATCHED,
+    normalise,
+    object_landmark,
+    person_landmark,
+    place_landmark,
+)
+from factorgraph_nl.models.prior import (
+    REVERSAL_COST,
+    person_path_log_prior,
+    reversal_count,
+    robot_path_log_prior,
+)
+from factorgraph_nl.models.registry import lookup
+
+
+def log_sigmoid(x: float) -> float:
+    return -math.log1p(math.exp(-x))
+
+
+def line(xs, y=0.0) -> np.ndarray:
+    return np.array([[x, y] for x in xs], dtype=float)
+
+
+# ------------------------------------------------------------------ verbs
+def test_go_scores_the_planned_displacement() -> None:
+    go = lookup("verb", "go")
+    figure = np.stack([line([0, 0, 2]), line([0, 0, 0])])
+    got = go(figure, None, history_steps=2, dt=1.0)
+    # 2 m moved: log sigmoid((2 - 1) / 0.5); 0 m: log sigmoid(-2)
+    assert got == pytest.approx([log_sigmoid(2.0), log_sigmoid(-2.0)])
+
+
+def test_follow_prefers_staying_a_little_behind() -> None:
+    follow = lookup("verb", "follow")
+    person = line([3, 4, 5, 6, 7])
+    behind = person - [1.5, 0]
+    far = person - [10.0, 0]
+    touching = person.copy()
+    scores = follow(np.stack([behind, far, touching]), np.stack([person] * 3), history_steps=1)
+    assert scores[0] > scores[2] and scores[0] > scores[1]
+    # behind: d = 1.5 everywhere
+    expected = log_sigmoid(2.5 / 0.5) + log_sigmoid(0.9 / 0.2) + log_sigmoid(1.5 / 0.5)
+    assert scores[0] == pytest.approx(expected)
+
+
+def test_meet_needs_apart_then_together() -> None:
+    meet = lookup("verb", "meet")
+    person = line([0, 0, 0])
+    approach = line([6, 3, 1])
+    together_all_along = line([0.5, 0.5, 0.5])
+    scores = meet(np.stack([approach, together_all_along]), np.stack([person, person]))
+    assert scores[0] == pytest.approx(log_sigmoid(6.0) + 2 * log_sigmoid(1.0))
+    assert scores[0] > scores[1]
+
+
+def test_avoid_keeps_the_distance() -> None:
+    avoid = lookup("verb", "avoid")
+    person = line([0, 1, 2, 3])
+    clear = person + np.array([0, 5.0])
+    close = person + np.array([0, 1.0])
+    scores = avoid(np.stack([clear, close]), np.stack([person, person]), history_steps=1)
+    assert scores[0] == pytest.approx(log_sigmoid(2.5 / 0.3) + log_sigmoid(2.5 / 0.5))
+    assert scores[1] < -4
+
+
+def test_bring_collects_then_stays_close() -> None:
+    bring = lookup("verb", "bring")
+    person = line([0, 0, 1, 2])
+    collect = line([5, 1, 2, 3])
+    leave = line([5, 1, 6, 9])
+    scores = bring(np.stack([collect, leave]), np.stack([person, person]))
+    assert scores[0] > scores[1] + 1
+
+
+def test_person_verbs_without_a_landmark_are_uninformative() -> None:
+    figure = np.zeros((2, 3, 2))
+    for name in ("follow", "meet", "avoid", "bring"):
+        assert lookup("verb", name)(figure, None, history_steps=1).tolist() == [0.0, 0.0]
+
+
+# ------------------------------------------------------------------ relations
+ROOM = Region(np.array([[10.0, -2], [14, -2], [14, 2], [10, 2]]))
+
+
+def score(name: str, *paths: np.ndarray) -> np.ndarray:
+    return lookup("relation", name)(np.stack(paths), ROOM)
+
+
+def resampled(points, k=16) -> np.ndarray:
+    points = np.asarray(points, dtype=float)
+    s = np.linspace(0, 1, k)
+    t = np.linspace(0, 1, len(points))
+    return np.stack([np.interp(s, t, points[:, 0]), np.interp(s, t, points[:, 1])], axis=-1)
+
+
+INTO = resampled([[0, 0], [12, 0]])
+SHORT = resampled([[0, 0], [4, 0]])
+THROUGH = resampled([[0, 0], [20, 0]])
+AWAY = resampled([[11, 0], [-5, 0]])
+OUT = resampled([[12, 0], [20, 0]])
+SIDE = resampled([[0, 3.0], [20, 3.0]])
+
+
+@pytest.mark.parametrize(
+    ("relation", "good", "bad"),
+    [
+        ("to", INTO, SHORT),
+        ("into", INTO, OUT),
+        ("in", INTO, SHORT),
+        ("at", INTO, THROUGH),
+        ("towards", resampled([[0, 0], [8, 0]]), AWAY),
+        ("near", INTO, AWAY),
+        ("from", OUT, INTO),
+        ("away from", AWAY, INTO),
+        ("out of", OUT, INTO),
+        ("past", SIDE, INTO),
+        ("through", THROUGH, INTO),
+        ("by", SIDE, SHORT),
+        ("across", THROUGH, SIDE),
+        ("down", resampled([[10.5, 0], [13.5, 0]]), SIDE),
+    ],
+)
+def test_relation_prefers_the_matching_path(relation, good, bad) -> None:
+    scores = score(relation, good, bad)
+    assert scores[0] > -1.0 > scores[1], (relation, scores)
+
+
+def test_to_formula() -> None:
+    # the end of SHORT is 6 m from the room: log sigmoid((0.25 - 6) / 0.25)
+    assert score("to", SHORT)[0] == pytest.approx(log_sigmoid((0.25 - 6.0) / 0.25))
+
+
+def test_around_needs_half_a_turn() -> None:
+    angle = np.linspace(0, 1.2 * np.pi, 16)
+    arc = np.stack([12 + 4 * np.cos(angle), 4 * np.sin(angle)], axis=-1)
+    scores = score("around", arc, SIDE)
+    assert scores[0] > -1.0 > scores[1]
+
+
+# ------------------------------------------------------------------ landmarks
+def test_normalise_folds_determiners_plurals_and_synonyms() -> None:
+    assert normalise("The Bathroom") == "restroom"
+    assert normalise("the elevators") == "elevator"
+    assert normalise("a kitchenette") == "kitchen"
+    assert normalise("the men's restroom") == "men restroom"
+
+
+def test_place_matches() -> None:
+    places = [
+        Entity("kitchen", "place", "kitchen", ("break room",)),
+        Entity("men's restroom", "place", "men's restroom"),
+        Entity("32-331", "place", "32-331", contents=("refrigerator",)),
+        Entity("copy room", "place", "copy room"),
+    ]
+    assert place_landmark("the kitchen", places).tolist() == [EXACT, UNMATCHED, HINT, UNMATCHED]
+    assert place_landmark("the break room", places)[0] == EXACT
+    assert place_landmark("the bathroom", places).tolist()[1] == HEAD
+    assert place_landmark("the copy area", places).tolist()[3] == math.log(0.3)
+    assert place_landmark("the moon", places).tolist() == [UNMATCHED] * 4
+
+
+def test_object_matches_class_and_synonym() -> None:
+    fridge = Entity("refrigerator 1", "object", "refrigerator 1", class_name="refrigerator")
+    couch = Entity("couch 1", "object", "couch 1", class_name="couch")
+    assert object_landmark("the fridge", [fridge, couch]).tolist() == [EXACT, UNMATCHED]
+    assert object_landmark("the sofas", [fridge, couch]).tolist() == [UNMATCHED, EXACT]
+
+
+def test_person_matches() -> None:
+    people = [
+        Entity("bob", "person", "bob", ("visitor",)),
+        Entity("ann", "person", "ann", speaker=True),
+    ]
+    assert person_landmark("Bob", people).tolist() == [EXACT, UNMATCHED]
+    assert person_landmark("the visitor", people).tolist() == [EXACT, UNMATCHED]
+    assert person_landmark("me", people).tolist() == [UNMATCHED, EXACT]
+    assert person_landmark("the person", people).tolist() == [GENERIC, GENERIC]
+    assert person_landmark("him", people).tolist() == [GENERIC, GENERIC]
+
+
+# ------------------------------------------------------------------ prior
+def test_reversals_are_counted_and_charged() -> None:
+    straight = line([0, 1, 2, 3, 4])
+    u_turn = line([0, 1, 2, 1, 0])
+    corner = np.array([[0, 0], [1, 0], [1, 1], [1, 2]], dtype=float)  # a 90 degree turn
+    assert reversal_count(np.stack([straight, u_turn])).tolist() == [0, 1]
+    assert reversal_count(corner[None]).tolist() == [0]
+    prior = robot_path_log_prior(np.stack([straight, u_turn]), history_steps=1, dt=1.0, speed=1.2)
+    assert prior.tolist() == [0.0, -REVERSAL_COST]
+
+
+def test_reversing_the_current_motion_costs() -> None:
+    history_then_back = line([0, 1, 2, 1, 0])  # history 0,1,2 then back
+    history_then_on = line([0, 1, 2, 3, 4])
+    prior = robot_path_log_prior(
+        np.stack([history_then_back, history_then_on]), history_steps=3, dt=1.0, speed=1.2
+    )
+    assert prior.tolist() == [-REVERSAL_COST, 0.0]
+
+
+def test_occupied_space_is_impossible() -> None:
+    def free(xy):
+        return ~((xy[..., 0] > 1.4) & (xy[..., 0] < 1.6))  # a thin wall at x = 1.5
+
+    paths = np.stack([line([0, 1.0, 1.2]), line([0, 1.0, 2.0])])
+    prior = robot_path_log_prior(paths, history_steps=1, dt=1.0, speed=1.2, is_free=free)
+    assert prior[0] == 0.0 and prior[1] == -np.inf
+
+
+def test_person_prior_prefers_their_observed_velocity() -> None:
+    seen = [0.0, 0.8, 1.6]
+    keep = line([*seen, 2.4, 3.2])
+    stop = line([*seen, 1.6, 1.6])
+    turn_back = line([*seen, 0.8, 0.0])
+    prior = person_path_log_prior(
+        np.stack([keep, stop, turn_back]), history_steps=3, dt=1.0, speed=0.8
+    )
+    # stop: |0 - 0.8|^2 / (2 * 0.4^2) = 2; turning back: 1.6^2 / 0.32 = 8, plus a reversal
+    assert prior.tolist() == pytest.approx([0.0, -2.0, -8.0 - REVERSAL_COST])
+
+
+def test_person_overspeed_is_penalised() -> None:
+    walk = line([0, 0.8, 1.6])
+    run = line([0, 3.0, 6.0])
+    prior = person_path_log_prior(np.stack([walk, run]), history_steps=1, dt=1.0, speed=0.8)
+    # no history: both differ from the (zero) observed velocity; running also over-speeds
+    assert prior[1] < prior[0] - 5
