@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import itertools
 import random
-import re
 import shutil
 import subprocess
 
@@ -13,103 +12,6 @@ import pytest
 from factorgraph_nl.errors import GraphError
 from factorgraph_nl.render_dot import to_dot
 from factorgraph_nl.spec import GraphSpec, SpecEdge, SpecNode
-
-_TOKEN = re.compile(r'\s*(?:(//[^\n]*)|("(?:[^"\\]|\\.)*")|(--|[{}\[\];,=])|([A-Za-z_][\w.]*))')
-
-
-def _tokens(text: str) -> list[str]:
-    out, position = [], 0
-    while position < len(text):
-        match = _TOKEN.match(text, position)
-        if match is None:
-            if text[position:].strip():
-                raise AssertionError(f"cannot tokenise DOT at {text[position : position + 30]!r}")
-            break
-        position = match.end()
-        if match.group(1):  # a comment
-            continue
-        token = match.group(2) or match.group(3) or match.group(4)
-        if token:
-            out.append(token)
-    return out
-
-
-def _unquote(token: str) -> str:
-    if not token.startswith('"'):
-        return token
-    # DOT keeps backslashes except before a quote; graphviz labels then read \\ and \n.
-    return re.sub(r"\\(.)", lambda m: {"n": "\n"}.get(m.group(1), m.group(1)), token[1:-1])
-
-
-def parse_dot(text: str) -> dict:
-    """Nodes {id: attrs}, edges and invisible hint edges [(a, b, attrs)], clusters."""
-    tokens = _tokens(text)
-    graph = {"nodes": {}, "edges": [], "hints": [], "clusters": {}, "name": None, "attrs": {}}
-    assert tokens[0] == "graph", "must be an undirected graph"
-    graph["name"] = _unquote(tokens[1])
-    assert tokens[2] == "{"
-    position = 3
-
-    def attributes(i: int) -> tuple[dict, int]:
-        attrs = {}
-        assert tokens[i] == "["
-        i += 1
-        while tokens[i] != "]":
-            key, eq, value = tokens[i], tokens[i + 1], tokens[i + 2]
-            assert eq == "="
-            attrs[_unquote(key)] = _unquote(value)
-            i += 3
-            if tokens[i] == ",":
-                i += 1
-        return attrs, i + 1
-
-    def block(i: int, cluster: str | None) -> int:
-        while tokens[i] != "}":
-            token = tokens[i]
-            if token == ";":
-                i += 1
-            elif token in ("graph", "node", "edge"):
-                attrs, i = attributes(i + 1)
-                if token == "graph" and cluster is None:
-                    graph["attrs"].update(attrs)
-            elif token == "subgraph":
-                name = _unquote(tokens[i + 1])
-                assert tokens[i + 2] == "{"
-                graph["clusters"][name] = {"label": None, "members": []}
-                i = block(i + 3, name)
-            elif token == "{":  # anonymous subgraph, e.g. { rank=same; ... }
-                i = block(i + 1, cluster)
-            elif tokens[i + 1] == "=":
-                if cluster is not None and token == "label":
-                    graph["clusters"][cluster]["label"] = _unquote(tokens[i + 2])
-                i += 3
-            elif tokens[i + 1] == "--":  # an edge statement, possibly a chain a -- b -- c
-                chain = [_unquote(token)]
-                while tokens[i + 1] == "--":
-                    chain.append(_unquote(tokens[i + 2]))
-                    i += 2
-                i += 1
-                attrs = {}
-                if tokens[i] == "[":
-                    attrs, i = attributes(i)
-                for a, b in itertools.pairwise(chain):
-                    key = "hints" if attrs.get("style") == "invis" else "edges"
-                    graph[key].append((a, b, attrs))
-            else:
-                node = _unquote(token)
-                i += 1
-                if tokens[i] == "[":
-                    attrs, i = attributes(i)
-                    assert node not in graph["nodes"], f"node {node} declared twice"
-                    graph["nodes"][node] = attrs
-                    if cluster is not None:
-                        graph["clusters"][cluster]["members"].append(node)
-        return i + 1
-
-    end = block(position, None)
-    assert end == len(tokens), "text after the closing brace"
-    return graph
-
 
 EXPECTED_CLUSTERS = {
     "one": {"cluster_sdc0": "SDC 1: (you) go to the kitchen"},
@@ -125,7 +27,7 @@ EXPECTED_CLUSTERS = {
 }
 
 
-def test_dot_round_trips_nodes_shapes_edges_and_clusters(spec: GraphSpec) -> None:
+def test_dot_round_trips_nodes_shapes_edges_and_clusters(spec: GraphSpec, parse_dot) -> None:
     parsed = parse_dot(to_dot(spec))
     assert parsed["name"] == "factor graph"
     assert parsed["attrs"]["label"] == spec.title
@@ -148,14 +50,14 @@ def test_dot_round_trips_nodes_shapes_edges_and_clusters(spec: GraphSpec) -> Non
     assert clustered.isdisjoint(node.id for node in spec.nodes if node.sdc is None)
 
 
-def test_cluster_labels_name_the_sdc_words(specs: dict[str, GraphSpec]) -> None:
+def test_cluster_labels_name_the_sdc_words(specs: dict[str, GraphSpec], parse_dot) -> None:
     for name, expected in EXPECTED_CLUSTERS.items():
         parsed = parse_dot(to_dot(specs[name]))
         labels = {key: value["label"] for key, value in parsed["clusters"].items()}
         assert labels == expected
 
 
-def test_factor_colours_differ_by_kind(three_sdc_spec: GraphSpec) -> None:
+def test_factor_colours_differ_by_kind(three_sdc_spec: GraphSpec, parse_dot) -> None:
     parsed = parse_dot(to_dot(three_sdc_spec))
     colour_of_kind: dict[str, set[str]] = {}
     for node in three_sdc_spec.factors:
@@ -164,7 +66,7 @@ def test_factor_colours_differ_by_kind(three_sdc_spec: GraphSpec) -> None:
     assert len({next(iter(c)) for c in colour_of_kind.values()}) == len(colour_of_kind) == 5
 
 
-def test_edges_are_written_from_the_upper_layer_down(three_sdc_spec: GraphSpec) -> None:
+def test_edges_are_written_from_the_upper_layer_down(three_sdc_spec: GraphSpec, parse_dot) -> None:
     parsed = parse_dot(to_dot(three_sdc_spec))
     nodes = {node.id: node for node in three_sdc_spec.nodes}
     for a, b, _ in parsed["edges"]:
@@ -177,7 +79,9 @@ def test_edges_are_written_from_the_upper_layer_down(three_sdc_spec: GraphSpec) 
             assert upper.is_variable and lower.kind == "prior"
 
 
-def test_layout_hints_chain_each_sdc_row_in_reading_order(three_sdc_spec: GraphSpec) -> None:
+def test_layout_hints_chain_each_sdc_row_in_reading_order(
+    three_sdc_spec: GraphSpec, parse_dot
+) -> None:
     parsed = parse_dot(to_dot(three_sdc_spec))
     factors = [f.id for f in three_sdc_spec.factors if f.sdc is not None]
     variables = [v.id for v in three_sdc_spec.variables if v.sdc is not None]
@@ -188,7 +92,7 @@ def test_layout_hints_chain_each_sdc_row_in_reading_order(three_sdc_spec: GraphS
     assert plain["hints"] == [] and plain["edges"] == parsed["edges"]
 
 
-def test_labels_are_escaped() -> None:
+def test_labels_are_escaped(parse_dot) -> None:
     tricky = 'the "big" room \\ φ Φ\nsecond line'
     spec = GraphSpec(
         'Say "hi" \\ now',
