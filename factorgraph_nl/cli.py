@@ -18,6 +18,7 @@ from factorgraph_nl.errors import FgnlError
 # name -> (module under factorgraph_nl._cli, one-line help). Adding a command is one line.
 COMMANDS: dict[str, tuple[str, str]] = {
     "demo": ("demo", "Run the built-in demo on the built-in office map."),
+    "graph": ("graph", "Render the factor graph of a command's first planning step."),
     "map": ("map", "Draw a map with its roadmap, places and objects."),
     "parse": ("parse", "Print the SDCs (figure, verb, relation, landmark) of a command."),
     "train": ("train", "Regenerate the trained parameter files, deterministically."),
