@@ -1,0 +1,8 @@
+# Willow Garage office, 2010-02-18 survey (turtlebot/turtlebot_apps, BSD; see NOTICE).
+# Converted losslessly from willow-2010-02-18-0.10.pgm to an 8-bit grayscale PNG.
+image: willow-2010.png
+resolution: 0.100000
+origin: [0.000000, 0.000000, 0.000000]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
