@@ -27,13 +27,14 @@ __all__ = [
     "match_phrases",
 ]
 
-FEATURE_VERSION = 2
+FEATURE_VERSION = 3
 
 
 def _words(text: str) -> frozenset[str]:
     return frozenset(text.split())
 
 
+_HONORIFICS = _words("mr. mrs. ms. dr. prof. mr mrs ms dr prof sir madam miss")
 _DETERMINERS = _words("the a an this that these those my your his her our their some")
 _JOINERS = _words("then next and after once finally first afterwards later also")
 _POLITE = _words("please could would can will you i want need like robot hey ok okay now kindly")
@@ -50,7 +51,13 @@ _FUNCTION = {
     **dict.fromkeys(
         _words("when once if while before until unless whenever as because since so"), "sub"
     ),
-    **dict.fromkeys(_words("i you he she we they it there here"), "subj"),
+    **dict.fromkeys(
+        _words(
+            "i you he she we they it u you're i'm it's we're they're you'll i'll you've "
+            "that's there's he's she's"
+        ),
+        "subj",
+    ),
     **dict.fromkeys(
         _words(
             "thanks thank please sorry hello hi hey ok okay um uh er well yes no great nice good "
@@ -183,6 +190,8 @@ def _word_features(tok: Token) -> dict[str, str]:
         feats["lex"] = "verb~"
     if low in PERSON_WORDS or singular in PERSON_WORDS or low.rstrip("s") in PERSON_WORDS:
         feats["person"] = "1"
+    elif low in _HONORIFICS:
+        feats["person"] = "title"
     if low in PLACE_WORDS or low.rstrip("s") in PLACE_WORDS:
         feats["place"] = "1"
     if low in PRONOUNS:
@@ -237,6 +246,31 @@ def command_features(tokens: list[Token]) -> list[list[str]]:
             row.append(f"mwverb={verb_at[i]}")
             if verb_at[i] == "I" and relation_at[i] != 0:
                 row.append("mwverb+rel")
+        # The start of a clause (after the start, a joiner, a comma, "please", "to"), and
+        # what follows it: where a verb goes, whatever the verb is.
+        before = words[i - 1] if i > 0 else None
+        if (
+            before is None
+            or any(k in before for k in ("join", "punct", "polite"))
+            or (before["low"] == "to")
+        ):
+            after = words[i + 1] if i + 1 < len(tokens) else None
+            nxt = (
+                "end"
+                if after is None
+                else "rel"
+                if relation_at[i + 1] > 0
+                else "det"
+                if "det" in after
+                else "pron"
+                if "pron" in after
+                else "title"
+                if "title" in after
+                else "punct"
+                if "punct" in after
+                else "other"
+            )
+            row += ["cstart", f"cstart|+1:{nxt}"]
         if i == 0:
             row.append("BOS")
         if i == len(tokens) - 1:

@@ -11,119 +11,46 @@ import numpy as np
 
 __all__ = ["SPLITS", "generate"]
 
+
+def _alts(text: str) -> list[str]:
+    return text.split("|")
+
+
 # --- vocabulary: (train, test) -------------------------------------------------------
 _NAMES = (
-    [
-        "Tom",
-        "Alice",
-        "Bob",
-        "Maria",
-        "Stefanie",
-        "Nick",
-        "Deb",
-        "Sarah",
-        "Kevin",
-        "Priya",
-        "Juan",
-        "Mei",
-        "Omar",
-        "Laura",
-        "Peter",
-        "Ana",
-        "James",
-        "Fatima",
-    ],
-    ["Hiroshi", "Greta", "Olu", "Dmitri", "Rosa", "Liam", "Ingrid", "Kwame", "Yusuf", "Chloe"],
+    _alts(
+        "Tom|Alice|Bob|Maria|Stefanie|Nick|Deb|Sarah|Kevin|Priya|Juan|Mei|Omar|Laura|"
+        "Peter|Ana|James|Fatima"
+    ),
+    _alts("Hiroshi|Greta|Olu|Dmitri|Rosa|Liam|Ingrid|Kwame|Yusuf|Chloe"),
 )
 _ROLES = (
-    [
-        "person",
-        "nurse",
-        "visitor",
-        "doctor",
-        "man",
-        "woman",
-        "guest",
-        "professor",
-        "student",
-        "patient",
-        "janitor",
-        "courier",
-        "boss",
-        "kid",
-        "guy",
-        "lady",
-        "manager",
-        "receptionist",
-        "two people",
-        "delivery person",
-        "tall man",
-        "woman in red",
-    ],
-    [
-        "plumber",
-        "intern",
-        "technician",
-        "new hire",
-        "security guard",
-        "old man",
-        "girl with the backpack",
-        "mail carrier",
-        "cleaner",
-        "lab assistant",
-    ],
+    _alts(
+        "person|nurse|visitor|doctor|man|woman|guest|professor|student|patient|janitor|"
+        "courier|boss|kid|guy|lady|manager|receptionist|two people|delivery person|"
+        "tall man|woman in red"
+    ),
+    _alts(
+        "plumber|intern|technician|new hire|security guard|old man|"
+        "girl with the backpack|mail carrier|cleaner|lab assistant"
+    ),
 )
 _DETS = (["the", "the", "the", "that", "this"], ["the", "the", "that"])
 _PLACES = (
-    [
-        "kitchen",
-        "restroom",
-        "bathroom",
-        "lounge",
-        "elevators",
-        "elevator",
-        "lobby",
-        "conference room",
-        "hallway",
-        "hall",
-        "exit",
-        "front door",
-        "stairs",
-        "copier",
-        "printer",
-        "break room",
-        "mail room",
-        "lab",
-        "office",
-        "reception desk",
-        "cafeteria",
-        "main entrance",
-        "living room",
-        "bedroom",
-        "water fountain",
-        "meeting room",
-        "supply closet",
-        "end of the hall",
-        "glass doors",
-        "coffee machine",
-    ],
-    [
-        "vending machine",
-        "server closet",
-        "atrium",
-        "loading dock",
-        "fire exit",
-        "pantry",
-        "library",
-        "robotics lab",
-        "bike rack",
-        "dining room",
-        "staircase",
-        "workshop",
-    ],
+    _alts(
+        "kitchen|restroom|bathroom|lounge|elevators|elevator|lobby|conference room|"
+        "hallway|hall|exit|front door|stairs|copier|printer|break room|mail room|lab|"
+        "office|reception desk|cafeteria|main entrance|living room|bedroom|"
+        "water fountain|meeting room|supply closet|end of the hall|glass doors|"
+        "coffee machine"
+    ),
+    _alts(
+        "vending machine|server closet|atrium|loading dock|fire exit|pantry|library|"
+        "robotics lab|bike rack|dining room|staircase|workshop"
+    ),
 )
 _ROOMS = (
-    ["32-331", "room 214", "room 110", "32-G882", "room 5", "suite 300", "36-212"],
+    _alts("32-331|room 214|room 110|32-G882|room 5|suite 300|36-212"),
     ["room 407", "34-501", "room 12", "office 9"],
 )
 _POSSESSIVE_PLACES = (
@@ -133,206 +60,83 @@ _POSSESSIVE_PLACES = (
 
 # --- verbs: annotated surface forms ---------------------------------------------------
 _GO = (
-    [
-        "go",
-        "go",
-        "go",
-        "walk",
-        "head",
-        "move",
-        "drive",
-        "navigate",
-        "travel",
-        "come",
-        "make your way",
-        "return",
-        "run",
-    ],
-    ["proceed", "go", "walk", "head", "roll", "move", "hurry"],
+    _alts("go|go|go|walk|head|move|drive|navigate|travel|come|make your way|return|run"),
+    _alts("proceed|go|walk|head|roll|move|hurry"),
 )
 _FOLLOW = (
-    ["follow", "follow", "follow", "trail", "tail", "chase", "go after", "keep up with"],
+    _alts("follow|follow|follow|trail|tail|chase|go after|keep up with"),
     ["follow", "shadow", "tail", "pursue", "stick with"],
 )
 _BRING = (
-    ["bring", "bring", "escort", "take", "lead", "guide", "walk", "accompany"],
+    _alts("bring|bring|escort|take|lead|guide|walk|accompany"),
     ["bring", "usher", "escort", "take", "guide"],
 )
 _AVOID = (
-    ["avoid", "avoid", "stay away from", "keep clear of", "keep away from", "dodge", "evade"],
+    _alts("avoid|avoid|stay away from|keep clear of|keep away from|dodge|evade"),
     ["avoid", "steer clear of", "stay clear of", "keep your distance from"],
 )
 _MEET = (
-    ["meet", "meet", "find", "join", "catch up with", "meet up with", "greet"],
+    _alts("meet|meet|find|join|catch up with|meet up with|greet"),
     ["meet", "intercept", "find", "join", "catch up with"],
 )
 _OTHER = (
-    [
-        "wait",
-        "stay",
-        "stop",
-        "park",
-        "turn",
-        "look",
-        "search",
-        "rest",
-        "halt",
-        "freeze",
-        "hover",
-        "sit",
-        "stand",
-        "charge",
-        "recharge",
-        "beep",
-        "watch",
-        "listen",
-        "relax",
-        "circle",
-        "patrol",
-        "dance",
-        "hold",
-        "return",
-    ],
+    _alts(
+        "wait|stay|stop|park|turn|look|search|rest|halt|freeze|hover|sit|stand|charge|"
+        "recharge|beep|watch|listen|relax|circle|patrol|dance|hold|return"
+    ),
     ["pause", "linger", "idle", "spin", "scout"],
 )
 
 _GO_RELATIONS = (
-    [
-        "to",
-        "to",
-        "to",
-        "into",
-        "towards",
-        "toward",
-        "past",
-        "through",
-        "down",
-        "in front of",
-        "next to",
-        "out of",
-        "away from",
-        "around",
-        "along",
-        "by",
-        "to the left of",
-        "to the right of",
-        "near",
-        "behind",
-        "in",
-    ],
-    ["to", "into", "towards", "past", "beside", "alongside", "inside", "up to", "across"],
+    _alts(
+        "to|to|to|into|towards|toward|past|through|down|in front of|next to|out of|"
+        "away from|around|along|by|to the left of|to the right of|near|behind|in"
+    ),
+    _alts("to|into|towards|past|beside|alongside|inside|up to|across"),
 )
 _AT_RELATIONS = (
-    ["at", "at", "in", "near", "by", "next to", "in front of", "outside"],
+    _alts("at|at|in|near|by|next to|in front of|outside"),
     ["at", "beside", "inside", "close to"],
 )
 _TO_RELATIONS = (["to", "to", "into", "towards", "back to"], ["to", "into", "all the way to"])
 _DIRECTIONS = (
-    ["forward", "back", "left", "right", "straight ahead", "backward"],
+    _alts("forward|back|left|right|straight ahead|backward"),
     ["forwards", "ahead", "backwards"],
 )
 
 # --- politeness and joiners -----------------------------------------------------------
 _PREFIXES = (
-    [
-        "",
-        "",
-        "",
-        "",
-        "please ",
-        "Please ",
-        "could [F you] please ",
-        "can [F you] ",
-        "Robot, ",
-        "robot, please ",
-        "I want [F you] to ",
-        "I need [F you] to ",
-        "would [F you] ",
-        "hey robot, ",
-        "okay, ",
-        "now ",
-        "go ahead and ",
-        "[F you] should ",
-        "[F you] need to ",
-        "it's time to ",
-        "your task is to ",
-        "do me a favour and ",
-        "if [F you] can, ",
-        "robot, can [F you] ",
-        "I would like [F you] to ",
-        "hey, ",
-        "alright, ",
-        "so, ",
-        "it is important that [F you] ",
-        "make sure to ",
-        "try to ",
-        "[F you] must ",
-        "it'd be nice if [F you] would ",
-        "right, ",
-    ],
-    [
-        "",
-        "",
-        "I'd like [F you] to ",
-        "would [F you] kindly ",
-        "Robot, could [F you] ",
-        "um, ",
-        "it would be great if [F you] could ",
-        "computer, ",
-    ],
+    _alts(
+        "please |Please |could [F you] please |can [F you] |Robot, |robot, please |"
+        "I want [F you] to |I need [F you] to |would [F you] |hey robot, |okay, |now |"
+        "go ahead and |[F you] should |[F you] need to |it's time to |your task is to |"
+        "do me a favour and |if [F you] can, |robot, can [F you] |"
+        "I would like [F you] to |hey, |alright, |so, |it is important that [F you] |"
+        "make sure to |try to |[F you] must |it'd be nice if [F you] would |right, "
+    ),
+    _alts(
+        "I'd like [F you] to |would [F you] kindly |Robot, could [F you] |um, |"
+        "it would be great if [F you] could |computer, "
+    ),
 )
 _SUFFIXES = (
-    [
-        ".",
-        ".",
-        "",
-        "",
-        " please.",
-        "!",
-        ", please",
-        " now.",
-        " right away.",
-        " quickly.",
-        " immediately.",
-        ", thank you very much.",
-        " if you can.",
-        " for me.",
-        " when you can.",
-        " at once.",
-        " asap.",
-        " carefully.",
-        " slowly please.",
-        ", ok?",
-        " and hurry.",
-        "?",
-        " without delay.",
-        " when you are ready.",
-    ],
+    _alts(
+        ".|.||| please.|!|, please| now.| right away.| quickly.| immediately.|"
+        ", thank you very much.| if you can.| for me.| when you can.| at once.| asap.|"
+        " carefully.| slowly please.|, ok?| and be quick.|?| without delay.|"
+        " when you are ready.| at 3pm.| at noon.| in five minutes.| in 10 minutes.|"
+        " tomorrow morning.| at 5 o'clock.| after lunch."
+    ),
     [".", "", " thanks.", ", thank you.", " as soon as possible."],
 )
 _JOINERS = (
-    [
-        ", then ",
-        ". Then ",
-        " and then ",
-        ", next ",
-        ". Next, ",
-        ". After that, ",
-        " and ",
-        ", and once you're there, ",
-        " then ",
-        "; then ",
-        ", and after that ",
-        ". Afterwards, ",
-        ". Once you get there, ",
-        ". When you arrive, ",
-        ", and when you're done, ",
-        ". As soon as you arrive, ",
-        ". After you are done, ",
-        " and then please ",
-        ", and if you can, ",
-        ". Once that is done, ",
-    ],
+    _alts(
+        ", then |. Then | and then |, next |. Next, |. After that, | and |"
+        ", and once you're there, | then |; then |, and after that |. Afterwards, |"
+        ". Once you get there, |. When you arrive, |, and when you're done, |"
+        ". As soon as you arrive, |. After you are done, | and then please |"
+        ", and if you can, |. Once that is done, "
+    ),
     [". When you get there, ", ", after which ", " and afterwards ", ". Later, ", ", and finally "],
 )
 

@@ -116,8 +116,6 @@ _DIRECTION_WORDS = {
     "away",
     "up",
     "down",
-    "here",
-    "there",
 }
 
 

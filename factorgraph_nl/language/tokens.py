@@ -13,7 +13,11 @@ __all__ = ["Token", "lemmatise", "tokenise"]
 
 # Room numbers ("32-331", "room 2.14") and contractions stay one token; any other
 # non-space, non-word character is a token of its own.
-_TOKEN = re.compile(r"\d+(?:[-.]\d+)*[a-zA-Z]?|\w+(?:['’]\w+)*(?:-\w+)*|[^\w\s]", re.UNICODE)
+_TOKEN = re.compile(
+    r"(?:Mr|Mrs|Ms|Dr|Prof|St|Sr|Jr|Mt)\.(?=\s)"  # a title keeps its period: "Dr. Lee"
+    r"|\d+(?:[-.]\d+)*[a-zA-Z]?|\w+(?:['’]\w+)*(?:-\w+)*|[^\w\s]",
+    re.UNICODE,
+)
 
 
 @dataclass(frozen=True)
@@ -41,8 +45,8 @@ def tokenise(text: str) -> list[Token]:
 
     Examples
     --------
-    >>> [t.text for t in tokenise("Go to 32-331, then meet Tom's boss.")]
-    ['Go', 'to', '32-331', ',', 'then', 'meet', "Tom's", 'boss', '.']
+    >>> [t.text for t in tokenise("Go to 32-331, then meet Dr. Lee's boss.")]
+    ['Go', 'to', '32-331', ',', 'then', 'meet', 'Dr.', "Lee's", 'boss', '.']
     """
     return [Token(m.group(), m.start(), m.end()) for m in _TOKEN.finditer(text)]
 

@@ -11,6 +11,8 @@ import os
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from factorgraph_nl._io import atomic_output
 from factorgraph_nl.language.corpus import AnnotatedCommand, read_corpus
 from factorgraph_nl.language.features import FEATURE_VERSION, command_features
@@ -22,7 +24,15 @@ from factorgraph_nl.language.model import (
     sha256_of,
 )
 
-__all__ = ["TEST_FILES", "TRAINING_PARAMS", "TRAIN_FILES", "build_corpus", "load_split", "train"]
+__all__ = [
+    "AUGMENT",
+    "TEST_FILES",
+    "TRAINING_PARAMS",
+    "TRAIN_FILES",
+    "build_corpus",
+    "load_split",
+    "train",
+]
 
 TRAIN_FILES = ("handwritten_train.txt", "generated_train.txt", "huric_train.txt")
 #: Held out, never trained on: hand annotations and grammar commands of held-out families.
@@ -30,6 +40,11 @@ TEST_FILES = ("handwritten_test.txt", "generated_test.txt")
 HURIC_TEST_FILE = "huric_test.txt"
 GENERATED_COUNTS = {"train": 700, "test": 250}
 GENERATED_SEEDS = {"train": 20100, "test": 20101}
+#: Word dropout: for this share of training commands, add a copy in which the tokens of one
+#: field (verb or landmark, chosen with the seeded generator) lose their word-identity
+#: features, so the CRF also learns from context where a verb or landmark goes.
+AUGMENT: dict[str, Any] = {"rate": 0.5, "fields": ("V", "L"), "seed": 2010}
+_IDENTITY = ("low=", "lemma=", "p2=", "p3=", "s2=", "s3=", "-1|0:", "0|+1:", "lex=", "mwverb")
 TRAINING_PARAMS: dict[str, Any] = {
     "c1": 0.05,
     "c2": 0.02,
@@ -123,6 +138,14 @@ def build_corpus(
     return counts
 
 
+def _drop_identity(features: list[list[str]], hidden: set[int]) -> list[list[str]]:
+    """A copy of the features where the ``hidden`` tokens look like unknown words."""
+    return [
+        [f for f in row if not f.startswith(_IDENTITY)] + ["unk"] if i in hidden else row
+        for i, row in enumerate(features)
+    ]
+
+
 def train(
     out_dir: str | Path | None = None,
     *,
@@ -146,8 +169,16 @@ def train(
         build_corpus(data)
     commands = load_split(TRAIN_FILES, data)
     trainer = pycrfsuite.Trainer(algorithm="lbfgs", verbose=False)
+    rng = np.random.default_rng(AUGMENT["seed"])
+    augmented = 0
     for command in commands:
-        trainer.append(command_features(list(command.tokens)), list(command.tags))
+        features = command_features(list(command.tokens))
+        trainer.append(features, list(command.tags))
+        if rng.random() < AUGMENT["rate"]:
+            field = AUGMENT["fields"][int(rng.integers(len(AUGMENT["fields"])))]
+            hidden = {i for i, tag in enumerate(command.tags) if tag[2:] == field}
+            trainer.append(_drop_identity(features, hidden), list(command.tags))
+            augmented += 1
     trainer.set_params(TRAINING_PARAMS)
     model_path = out / MODEL_NAME
     with atomic_output(model_path) as tmp:
@@ -169,7 +200,8 @@ def train(
             "tokens": sum(len(c.tokens) for c in commands),
             "algorithm": "lbfgs",
             "params": TRAINING_PARAMS,
-            "seed": "no randomness: L-BFGS over the corpus in file order",
+            "augment": {**AUGMENT, "fields": list(AUGMENT["fields"]), "copies": augmented},
+            "order": "corpus files in TRAIN_FILES order, lines in file order; L-BFGS",
         },
         "vocabulary": vocabulary,
     }
