@@ -202,7 +202,8 @@ class RouteQueries:
         path = np.vstack([start, middle, goal])
         keep = np.ones(len(path), dtype=bool)
         keep[1:] = np.any(np.diff(path, axis=0) != 0.0, axis=1)
-        return path[keep]
+        path = path[keep]
+        return path if len(path) >= 2 else np.vstack([start, goal])  # both ends, even if equal
 
     def _link_path(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """a to b: straight when free (the usual link), else a grid path (grid-linked entries)."""

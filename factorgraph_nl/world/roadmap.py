@@ -170,6 +170,13 @@ def build_roadmap(
         min_cycle_px=max(min_spur_length, 2.0 * robot_radius) / resolution,
         max_link_px=max(2.5, 0.4 / resolution),  # junctions this close are one crossing
     )
+    if not topo.edges:
+        raise MapError(
+            "free space is too small for a roadmap (no pathlet is left)",
+            value=f"robot radius {robot_radius} m",
+            source=occupancy_map.source or occupancy_map.name,
+            fix="use a smaller robot radius or min_spur_length, or a map with corridors",
+        )
     kept, others = _largest_component(topo)
     dropped = []
     for nodes in others:

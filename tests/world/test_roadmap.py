@@ -303,3 +303,30 @@ def test_real_map_roadmaps(folder: str) -> None:
             ]
         )
         assert roadmap.is_free(samples).all()
+
+
+def test_a_rotated_map_gives_the_same_roadmap_rotated() -> None:
+    plain = two_rooms(0.1, door=0.8)
+    yaw = 0.5
+    rotated = OccupancyMap.from_array(plain.grid, resolution=0.1, origin=(3.0, -1.0, yaw))
+    flat, turned = build_roadmap(plain), build_roadmap(rotated)
+    assert len(flat.pathlets) == len(turned.pathlets)
+    # rotate the plain map's node positions by hand: R(yaw) @ xy + origin
+    c, s = np.cos(yaw), np.sin(yaw)
+    expected = flat.nodes_xy() @ np.array([[c, s], [-s, c]]) + [3.0, -1.0]
+    np.testing.assert_allclose(turned.nodes_xy(), expected, atol=1e-9)
+    start = rotated.cell_to_world(np.array([20, 20]))
+    goal = rotated.cell_to_world(np.array([40, 100]))
+    path = turned.route(start, goal)
+    assert_polyline_free(turned, path)
+
+
+def test_route_to_the_same_point_has_two_points() -> None:
+    roadmap = build_roadmap(two_rooms(0.1, door=0.8))
+    assert roadmap.route([2.0, 2.0], [2.0, 2.0]).tolist() == [[2.0, 2.0], [2.0, 2.0]]
+
+
+def test_a_room_too_small_for_any_pathlet_is_a_map_error() -> None:
+    square = grid_from_boxes((2.5, 2.5), 0.1, [(0.5, 2.0, 0.5, 2.0)])
+    with pytest.raises(MapError, match="too small for a roadmap"):
+        build_roadmap(square)
