@@ -275,6 +275,8 @@ class Person:
             self._crumbs.append(robot_xy.copy())
         path = np.vstack([self.xy, *self._crumbs])
         budget = min(self.speed * dt, max(polyline_length(path) - FOLLOW_GAP, 0.0))
+        if np.linalg.norm(robot_xy - self.xy) <= FOLLOW_GAP:
+            budget = 0.0  # the robot came back towards us: do not walk into it
         rest = self._walk(path, budget)
         if rest is None:  # the straight join to the track is blocked: take the roadmap
             try:
