@@ -33,25 +33,29 @@ class Topology:
     nodes: dict[int, tuple[int, int]]
     edges: dict[int, tuple[int, int, np.ndarray]]
     incident: dict[int, set[int]] = field(default_factory=dict)
+    _lengths: dict[int, float] = field(default_factory=dict)
     _next_key: int = 0
 
     def __post_init__(self) -> None:
         self.incident = {node: set() for node in self.nodes}
-        for key, (u, v, _) in self.edges.items():
+        for key, (u, v, rc) in self.edges.items():
             self.incident[u].add(key)
             self.incident[v].add(key)
+            self._lengths[key] = _length(rc)
         self._next_key = max(self.edges, default=-1) + 1
 
     def add_edge(self, u: int, v: int, rc: np.ndarray) -> int:
         key = self._next_key
         self._next_key += 1
         self.edges[key] = (u, v, rc)
+        self._lengths[key] = _length(rc)
         self.incident[u].add(key)
         self.incident[v].add(key)
         return key
 
     def remove_edge(self, key: int) -> None:
         u, v, _ = self.edges.pop(key)
+        del self._lengths[key]
         self.incident[u].discard(key)
         self.incident[v].discard(key)
 
@@ -65,7 +69,7 @@ class Topology:
         return sum(2 if self.edges[k][0] == self.edges[k][1] else 1 for k in self.incident[node])
 
     def length(self, key: int) -> float:
-        return _length(self.edges[key][2])
+        return self._lengths[key]
 
     def chain_from(self, key: int, node: int) -> np.ndarray:
         """The edge's pixels oriented to start at ``node``."""
