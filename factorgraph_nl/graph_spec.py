@@ -59,7 +59,7 @@ def to_spec(graph: GroundingGraph) -> GraphSpec:
     for factor in graph.factors:
         if factor.kind == "prior":
             who = factor.variables[0]
-            label = "prior" if who == "robot_path" else f"prior ({_variable_text(who)[0][8:-1]})"
+            label = "prior" if who == "robot_path" else f"prior ({who[len('person_path[') : -1]})"
             symbol = "p(s_1..s_T)"
         else:
             label = factor.phrase or factor.family or factor.kind

@@ -126,14 +126,16 @@ def _landmark_query(sdc: SDC) -> str:
 
 
 def _verb_name(sdc: SDC) -> str | None:
-    candidates = [n for n in (sdc.verb_name, sdc.verb_lemma) if n]
+    # The lemma wins when a family is declared for it (a user's "approach" beats the
+    # parser's normalisation to "meet"); otherwise the normalised verb name.
+    candidates = [n for n in (sdc.verb_lemma, sdc.verb_name) if n]
     if not candidates:
         return None
     registered = set(names("verb"))
     for name in candidates:
         if name.lower() in registered:
             return name.lower()
-    lookup("verb", candidates[0])  # raises UnknownNameError listing the verbs
+    lookup("verb", sdc.verb_name or candidates[0])  # raises UnknownNameError listing verbs
     return None
 
 

@@ -20,6 +20,11 @@ Signatures (all arrays are float, time runs along axis 1, history first then fut
 - relation: ``fn(path (N,K,2), landmark: Region, **context) -> (N,)``
 - landmark, figure: ``fn(phrase: str, entities: Sequence[Entity], **context) -> (E,)``
 
+User modules are loaded by importing them; for the command line, list them (``.py``
+files or importable module names, separated by ``os.pathsep``) in the environment
+variable ``FGNL_PLUGINS``, or expose them as entry points in the group
+``factorgraph_nl.families`` of an installed package. Both are loaded with the built-ins.
+
 The keyword context a function may ask for (it receives only the names it declares,
 or everything when it takes ``**kwargs``): ``dt`` (seconds per state), ``history_steps``
 (how many leading states are history; the last of them is the current state),
@@ -29,9 +34,14 @@ or everything when it takes ``**kwargs``): ``dt`` (seconds per state), ``history
 from __future__ import annotations
 
 import importlib
+import importlib.metadata
+import importlib.util
 import inspect
+import os
+import sys
 from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 from factorgraph_nl.errors import GraphError, UnknownNameError
@@ -42,6 +52,7 @@ __all__ = [
     "Family",
     "figure",
     "landmark",
+    "load_plugin",
     "lookup",
     "names",
     "register",
@@ -110,6 +121,16 @@ def _accepted_context(function: Callable[..., Any]) -> frozenset[str]:
     return frozenset(p.name for p in params if p.name in CONTEXT_NAMES)
 
 
+def _same_function(a: Callable[..., Any], b: Callable[..., Any]) -> bool:
+    # The same definition imported twice (by module name, or from its file path).
+    if getattr(a, "__qualname__", None) != getattr(b, "__qualname__", None):
+        return False
+    if a.__module__ == b.__module__:
+        return True
+    code_a, code_b = getattr(a, "__code__", None), getattr(b, "__code__", None)
+    return code_a is not None and code_b is not None and code_a.co_filename == code_b.co_filename
+
+
 def _normal(name: str) -> str:
     return " ".join(str(name).lower().split())
 
@@ -144,10 +165,7 @@ def register(
     registry = _REGISTRIES[kind]
     for key in (_normal(name), *(_normal(a) for a in aliases)):
         old = registry.get(key)
-        same = old is not None and (
-            old.function.__module__ == function.__module__
-            and old.function.__qualname__ == function.__qualname__
-        )
+        same = old is not None and _same_function(old.function, function)
         if old is not None and not same and not replace:
             raise GraphError(
                 f"{kind} already registered",
@@ -203,12 +221,57 @@ landmark = _decorator("landmark")
 figure = _decorator("figure")
 
 
+#: Environment variable listing user modules (files or module names) to load.
+PLUGINS_VARIABLE = "FGNL_PLUGINS"
+_ENTRY_POINT_GROUP = "factorgraph_nl.families"
+
+
+def load_plugin(spec: str) -> None:
+    """Import a user module that declares families: a ``.py`` file path or a module name.
+
+    Examples
+    --------
+    >>> load_plugin("factorgraph_nl.models.verbs")
+    >>> load_plugin("no/such/file.py")
+    Traceback (most recent call last):
+    ...
+    factorgraph_nl.errors.GraphError: plugin file not found 'no/such/file.py'; fix: ...
+    """
+    if spec.endswith(".py") or os.sep in spec:
+        path = Path(spec).expanduser()
+        if not path.is_file():
+            raise GraphError(
+                "plugin file not found",
+                value=spec,
+                fix=f"list existing .py files or module names in {PLUGINS_VARIABLE}",
+            )
+        # Executed afresh each time: re-declaring the same functions is allowed, and a
+        # family unregistered since the last load comes back.
+        name = f"fgnl_plugin_{path.stem}"
+        module_spec = importlib.util.spec_from_file_location(name, path)
+        module = importlib.util.module_from_spec(module_spec)
+        sys.modules[name] = module
+        module_spec.loader.exec_module(module)
+        return
+    try:
+        importlib.import_module(spec)
+    except ImportError as err:
+        raise GraphError(
+            "plugin module cannot be imported", value=spec, fix=f"check {PLUGINS_VARIABLE}: {err}"
+        ) from None
+
+
 def _load_builtins() -> None:
     global _builtins_loaded
     if not _builtins_loaded:
         _builtins_loaded = True
         for module in _BUILTIN_MODULES:
             importlib.import_module(module)
+        for entry in importlib.metadata.entry_points(group=_ENTRY_POINT_GROUP):
+            entry.load()
+        for spec in os.environ.get(PLUGINS_VARIABLE, "").split(os.pathsep):
+            if spec.strip():
+                load_plugin(spec.strip())
 
 
 def names(kind: str) -> list[str]:

@@ -210,6 +210,7 @@ def test_to_spec_mirrors_the_graph(follow_graph) -> None:
     assert edges == {(f.name, v) for f in follow_graph.factors for v in f.variables}
     assert factors["sdc0.verb"].label == "follow" and factors["sdc0.verb"].sdc == 0
     assert factors["sdc1.landmark"].label == "the kitchen"
+    assert factors["prior.person_path[person]"].label == "prior (person)"
     assert variables["robot_path"].kind == "state" and variables["landmark[1]"].sdc == 1
 
 
