@@ -149,9 +149,8 @@ def render(spec: GraphSpec, out_path: str | os.PathLike[str], *, engine: str = "
         )
     if engine == "graphviz" and suffix != ".dot" and not graphviz_available():
         raise FgnlError(
-            "graphviz 'dot' is not on PATH",
-            value=engine,
-            fix="install graphviz or use the matplotlib engine",
+            "the graphviz engine needs graphviz's 'dot' program on PATH",
+            fix="install graphviz, or use the auto or matplotlib engine",
         )
     spec.validate()
     dot_text = to_dot(spec)
