@@ -107,7 +107,7 @@ def test_graphviz_insisted_on_but_failing_leaves_no_file(tmp_path, monkeypatch, 
 
 
 def test_graphviz_insisted_on_but_missing(tmp_path, spec, no_graphviz) -> None:
-    with pytest.raises(FgnlError, match="needs graphviz.s .dot. program on PATH"):
+    with pytest.raises(FgnlError, match=r"needs graphviz.s .dot. program on PATH"):
         render(spec, tmp_path / "g.svg", engine="graphviz")
     with pytest.raises(FgnlError, match="valid choices: auto, graphviz, matplotlib"):
         render(spec, tmp_path / "g.svg", engine="neato")
