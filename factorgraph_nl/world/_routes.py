@@ -20,6 +20,7 @@ from factorgraph_nl.world.skeleton import four_connect
 __all__ = ["RouteQueries"]
 
 _LINK_CANDIDATES = 400  # nearest pathlet samples tried when linking a point to the roadmap
+MAX_SNAP = 1.0  # metres: how far a point in a wall may be moved onto reachable free space
 
 
 class RouteQueries:
@@ -32,6 +33,23 @@ class RouteQueries:
     clearance_map: np.ndarray
     reachable: np.ndarray
     _cache: dict
+
+    def _entry_point(self, name: str, xy: np.ndarray) -> np.ndarray:
+        """xy itself when reachable, else the nearest reachable cell centre if close enough."""
+        if self._mask_at(self.reachable, xy):
+            return xy
+        nearest = self._nearest_reachable(xy)
+        in_other_part = bool(self._mask_at(self.free_mask, xy))
+        if in_other_part or np.linalg.norm(nearest - xy) > MAX_SNAP:
+            where = "free space the roadmap does not reach" if in_other_part else "an obstacle"
+            raise MapError(
+                f"route {name} is in {where}",
+                value=f"({xy[0]:.2f}, {xy[1]:.2f})",
+                source=self.map.name,
+                fix="choose a point in the free space connected to the corridors "
+                "(Roadmap.reachable; Roadmap.free_point_in finds one in a place)",
+            )
+        return nearest
 
     def _nearest_reachable(self, xy: np.ndarray) -> np.ndarray:
         """Centre of the reachable cell nearest to a point's cell (the point may be in a wall)."""
@@ -164,7 +182,9 @@ class RouteQueries:
         """A collision-free polyline from start to goal through the roadmap (shortcut greedily).
 
         A point outside inflated free space (e.g. touching a wall) is first joined to the
-        nearest reachable cell by a straight segment that is not checked.
+        nearest reachable cell, at most ``MAX_SNAP`` metres away, by a straight segment that
+        is not checked. A point in free space that the roadmap cannot reach (a room behind a
+        too-narrow door), or farther than that from it, raises MapError.
 
         Examples
         --------
@@ -186,10 +206,7 @@ class RouteQueries:
                 )
             ends.append(xy)
         start, goal = ends
-        inner_start = start if self._mask_at(self.reachable, start) else None
-        inner_goal = goal if self._mask_at(self.reachable, goal) else None
-        a = inner_start if inner_start is not None else self._nearest_reachable(start)
-        b = inner_goal if inner_goal is not None else self._nearest_reachable(goal)
+        a, b = self._entry_point("start", start), self._entry_point("goal", goal)
         if self.segment_is_free(a, b):
             middle = np.vstack([a, b])
         else:

@@ -330,3 +330,21 @@ def test_a_room_too_small_for_any_pathlet_is_a_map_error() -> None:
     square = grid_from_boxes((2.5, 2.5), 0.1, [(0.5, 2.0, 0.5, 2.0)])
     with pytest.raises(MapError, match="too small for a roadmap"):
         build_roadmap(square)
+
+
+def test_route_refuses_points_the_roadmap_cannot_reach() -> None:
+    occupancy_map = grid_from_boxes(
+        (12.0, 6.0), 0.1, [(0.5, 7.9, 0.5, 5.5), (8.1, 11.5, 0.5, 5.5), (7.8, 8.2, 2.75, 3.25)]
+    )
+    roadmap = build_roadmap(occupancy_map)  # the 0.5 m door is too narrow: right room dropped
+    with pytest.raises(MapError, match="route goal is in free space the roadmap does not reach"):
+        roadmap.route([2.0, 2.0], [10.0, 3.0])
+    # in the plus-shaped corridor, the robot's centre fits only within x, y in [2.35, 2.65]
+    # on the arms (by hand: 0.3 m from the 1 m wide walls); (0.5, 0.5) is 1.85 m from that
+    plus = build_roadmap(
+        grid_from_boxes((5.0, 5.0), 0.1, [(0.2, 4.8, 2.0, 3.0), (2.0, 3.0, 0.2, 4.8)])
+    )
+    with pytest.raises(MapError, match="route start is in an obstacle"):
+        plus.route([0.5, 0.5], [2.5, 2.5])
+    path = plus.route([0.5, 2.05], [4.0, 2.5])  # 0.3 m off the reachable band: snapped onto it
+    assert path[0].tolist() == [0.5, 2.05] and plus.is_free(path[1])
