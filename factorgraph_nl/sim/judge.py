@@ -34,14 +34,13 @@ clause at its own start and must hold to the end.
 from __future__ import annotations
 
 import functools
-import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
-from factorgraph_nl.sim.regions import Region
+from factorgraph_nl.sim.landmarks import Landmarks
 from factorgraph_nl.sim.rules import RELATION_RULES, Check, Segment, Thresholds, relation_check
 from factorgraph_nl.sim.trace import Grounding, Trace
 from factorgraph_nl.sim.verbs import avoid_check, bring_check, follow_check, meet_check
@@ -71,20 +70,6 @@ VERB_SYNONYMS: dict[str, str] = {
     **dict.fromkeys(["meet", "find", "join", "greet", "intercept", "approach"], "meet"),
 }
 _BRING_WITH_PERSON = frozenset({"walk", "drive", "take", "get", "move"})
-_PERSON_TEXT = frozenset({"person", "people", "man", "woman", "guy", "lady", "someone"})
-_SPEAKER_WORDS = frozenset({"me", "myself", "us"})
-_PRONOUNS = frozenset({"him", "her", "them"})
-_ARTICLE = re.compile(r"^(the|a|an|my|your|our|this|that)\s+")
-
-
-@functools.cache
-def _person_words() -> frozenset[str]:
-    try:
-        from factorgraph_nl.language.lexicon import PERSON_WORDS
-
-        return _PERSON_TEXT | frozenset(PERSON_WORDS)
-    except Exception:  # the language package is optional for judging
-        return _PERSON_TEXT
 
 
 @functools.cache
@@ -223,93 +208,7 @@ class _Clause:
     destination: tuple[int, str | None, str] | None = None  # (sdc index, relation, landmark)
 
 
-class _Landmarks:
-    """Resolves landmark phrases to regions and people's tracks."""
-
-    def __init__(
-        self,
-        motion: Motion,
-        places: Any,
-        groundings: Sequence[Grounding],
-        speaker: str | None = None,
-    ) -> None:
-        self.motion = motion
-        self.speaker = speaker
-        self.groundings = {g.sdc: g for g in reversed(list(groundings))}
-        if hasattr(places, "places") and hasattr(places, "roadmap"):  # a World
-            places = places.places
-        self.places = places
-
-    def _place(self, name: str) -> Any:
-        if self.places is None:
-            return None
-        if isinstance(self.places, Mapping):
-            return self.places.get(name)
-        try:
-            return self.places.place(name)
-        except Exception:  # an unknown name is a failed clause, not a crash
-            return None
-
-    def _object_region(self, name: str, radius: float) -> Region | None:
-        objects = getattr(self.places, "objects", ()) or ()
-        found = [o for o in objects if o.name == name] or [
-            o for o in objects if o.class_name == name
-        ]
-        if not found:
-            return None
-        xy = np.asarray(found[0].xy, dtype=float)
-        for place in getattr(self.places, "places", ()) or ():
-            if bool(np.asarray(place.contains(xy)).reshape(-1)[0]):
-                return Region.of_place(place)
-        return Region.disc(name, xy, radius)
-
-    def sole_person(self) -> str | None:
-        """The only person, or the only one besides the speaker."""
-        names = list(self.motion.people)
-        if len(names) == 1:
-            return names[0]
-        others = [name for name in names if name != self.speaker]
-        return others[0] if self.speaker in names and len(others) == 1 else None
-
-    def person(self, index: int, text: str | None) -> str | None:
-        """The person an SDC's landmark names, if it names one."""
-        grounding = self.groundings.get(index)
-        if grounding is not None:
-            return grounding.name if grounding.kind == "person" else None
-        if text is None:
-            return None
-        bare = _ARTICLE.sub("", text.strip().lower())
-        if bare in self.motion.people:
-            return bare
-        words = bare.split()
-        if bare in _SPEAKER_WORDS:
-            return self.speaker if self.speaker in self.motion.people else self.sole_person()
-        if bare in _PRONOUNS or (words and words[-1] in _person_words()):
-            return self.sole_person()
-        return None
-
-    def region(self, index: int, text: str | None, th: Thresholds) -> Region | None:
-        """The region an SDC's landmark names (a person becomes a moving disc)."""
-        person = self.person(index, text)
-        if person is not None:
-            track = self.motion.people.get(person)
-            return None if track is None else Region.moving(person, track, th.person_radius)
-        grounding = self.groundings.get(index)
-        names = [grounding.name] if grounding is not None else []
-        if text is not None:
-            names.append(_ARTICLE.sub("", text.strip().lower()))
-        for name in names:
-            if grounding is None or grounding.kind == "place":
-                place = self._place(name)
-                if place is not None:
-                    return Region.of_place(place)
-            found = self._object_region(name, th.object_radius)
-            if found is not None:
-                return found
-        return None
-
-
-def _clauses(sdcs: Sequence[Mapping[str, Any]], landmarks: _Landmarks) -> list[_Clause]:
+def _clauses(sdcs: Sequence[Mapping[str, Any]], landmarks: Landmarks) -> list[_Clause]:
     clauses: list[_Clause] = []
     for k, sdc in enumerate(sdcs):
         lemma, relation, landmark = sdc.get("verb"), sdc.get("relation"), sdc.get("landmark")
@@ -329,7 +228,7 @@ def _clauses(sdcs: Sequence[Mapping[str, Any]], landmarks: _Landmarks) -> list[_
     return clauses
 
 
-def _check(clause: _Clause, verb: str, seg: Segment, lm: _Landmarks, motion: Motion) -> Check:
+def _check(clause: _Clause, verb: str, seg: Segment, lm: Landmarks, motion: Motion) -> Check:
     th = seg.thresholds
     k = clause.sdcs[0]
 
@@ -396,6 +295,7 @@ def judge(
 
     Examples
     --------
+    >>> from factorgraph_nl.sim.regions import Region
     >>> kitchen = Region.disc("kitchen", (10.0, 0.0), 2.0)   # anything with contains/distance
     >>> t = np.arange(11.0)
     >>> motion = Motion(t, np.stack([t, 0 * t], axis=1))
@@ -415,7 +315,7 @@ def judge(
             places = _default_places(trace.map)
     else:
         motion = trace
-    landmarks = _Landmarks(motion, places, groundings or (), speaker)
+    landmarks = Landmarks(motion, places, groundings or (), speaker)
     clauses = _clauses(sdcs or (), landmarks)
     results: list[ClauseResult] = []
     start: int | None = 0

@@ -25,7 +25,7 @@ Every problem is a one-line :class:`~factorgraph_nl.errors.ScenarioError`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -33,7 +33,8 @@ import numpy as np
 import yaml
 
 from factorgraph_nl.errors import FgnlError, ScenarioError
-from factorgraph_nl.sim.people import BEHAVIOR_KINDS, BehaviorSpec
+from factorgraph_nl.sim._scenario_parse import SCHEMA, Location, parse_scenario
+from factorgraph_nl.sim.people import BehaviorSpec
 from factorgraph_nl.sim.rules import Thresholds
 from factorgraph_nl.sim.simulation import DEFAULT_DT
 
@@ -49,15 +50,9 @@ __all__ = [
     "load_scenario",
 ]
 
-SCHEMA = "factorgraph_nl/scenario@1"
-Location = str | tuple[float, float]
-_TOP_KEYS = ("schema", "map", "places", "command", "robot", "people", "limits", "judge", "seed")
-_PERSON_KEYS = ("name", "at", "xy", "behavior", "speaker", "vanish_at")
-_BEHAVIOR_KEYS = ("kind", "goal", "via", "speed", "delay", "when_reached")
 #: The shipped scenario ``default_scenario`` starts from.
 DEFAULT_SCENARIO = "willow_default"
 _SCENARIO_DIR = Path(__file__).resolve().parent.parent / "data" / "scenarios"
-_MAX_SPEED = 3.0  # m/s: faster than any walker; catches unit mistakes
 
 
 @dataclass(frozen=True)
@@ -143,7 +138,7 @@ class Scenario:
         >>> Scenario.from_dict({"schema": SCHEMA, "robot": {"at": "lounge"}}).map
         'willow'
         """
-        scenario = _parse(data, Path(base_dir) if base_dir else Path.cwd(), source)
+        scenario = parse_scenario(data, Path(base_dir) if base_dir else Path.cwd(), source)
         if check_world:
             scenario.validate(scenario.load_world() if world is None else world)
         return scenario
@@ -314,157 +309,3 @@ def builtin_scenario_path(name: str) -> Path:
             "unknown built-in scenario", value=name, choices=builtin_scenario_names()
         )
     return path
-
-
-# -- parsing --------------------------------------------------------------------------------
-
-
-def _parse(data: Any, base: Path, source: str) -> Scenario:
-    src = source or None
-
-    def fail(what: str, value: object = None, choices: Any = None, fix: str | None = None) -> None:
-        raise ScenarioError(what, value=value, choices=choices, fix=fix, source=src)
-
-    def number(
-        value: Any, what: str, *, positive: bool = True, upper: float | None = None
-    ) -> float:
-        ok = isinstance(value, int | float) and not isinstance(value, bool) and np.isfinite(value)
-        if not ok or (positive and value <= 0) or (not positive and value < 0):
-            sign = "a positive" if positive else "a non-negative"
-            fail(f"{what} must be {sign} number", value, fix=f"give {what} as {sign} number")
-        if upper is not None and value > upper:
-            fail(f"{what} is too large", value, fix=f"give at most {upper}")
-        return float(value)
-
-    def keys(mapping: Any, allowed: tuple[str, ...], what: str) -> dict[str, Any]:
-        if not isinstance(mapping, dict):
-            fail(f"{what} must be a mapping", mapping)
-        for key in mapping:
-            if key not in allowed:
-                fail(f"unknown {what} key", key, allowed, fix=f"use only the {what} keys listed")
-        return mapping
-
-    def location(mapping: dict[str, Any], what: str) -> Location:
-        at, xy = mapping.get("at"), mapping.get("xy")
-        if (at is None) == (xy is None):
-            fail(f"{what} needs exactly one of 'at' (a place) or 'xy' ([x, y])", mapping)
-        return point(at if xy is None else xy, what)
-
-    def point(value: Any, what: str) -> Location:
-        if isinstance(value, str) and value.strip():
-            return value.strip().lower()
-        is_pair = isinstance(value, list | tuple) and len(value) == 2
-        if not is_pair or not all(
-            isinstance(v, int | float) and not isinstance(v, bool) for v in value
-        ):
-            fail(f"{what} must be a place name or [x, y]", value)
-        return (float(value[0]), float(value[1]))
-
-    if not isinstance(data, dict):
-        fail("scenario must be a YAML mapping", type(data).__name__)
-    if data.get("schema") != SCHEMA:
-        fail(
-            "unknown scenario schema",
-            data.get("schema"),
-            [SCHEMA],
-            fix=f"start with schema: {SCHEMA}",
-        )
-    keys(data, _TOP_KEYS, "scenario")
-    map_ref = _map_ref(data.get("map", "willow"), base, fail)
-    places = data.get("places")
-    if places is not None:
-        if not isinstance(places, str) or not (base / places).is_file():
-            fail("places file not found", places, fix="give a path relative to the scenario file")
-        places = str((base / places).resolve())
-    command = data.get("command")
-    if command is not None and not isinstance(command, str):
-        fail("command must be a string", command)
-    robot = location(keys(data.get("robot"), ("at", "xy"), "robot"), "robot start")
-    people = data.get("people") or []
-    if not isinstance(people, list):
-        fail("people must be a list", people)
-    specs: list[PersonSpec] = []
-    for entry in people:
-        entry = keys(entry, _PERSON_KEYS, "person")
-        name = entry.get("name")
-        if not isinstance(name, str) or not name.strip():
-            fail("every person needs a name", entry)
-        name = name.strip().lower()
-        if name in [s.name for s in specs]:
-            fail("duplicate person name", name, fix="give every person a different name")
-        what = f"person {name!r}"
-        raw = keys(entry.get("behavior") or {"kind": "stay"}, _BEHAVIOR_KEYS, f"{what} behaviour")
-        kind = raw.get("kind")
-        if kind not in BEHAVIOR_KINDS:
-            fail("unknown behaviour kind", kind, BEHAVIOR_KINDS, fix=f"give {what} a valid kind")
-        if kind == "walk_to" and raw.get("goal") is None:
-            fail(f"{what} walk_to needs a goal", raw, fix="add goal: PLACE or [x, y]")
-        via = raw.get("via") or []
-        if kind == "waypoints" and (not isinstance(via, list) or not via):
-            fail(f"{what} waypoints needs a non-empty via list", via)
-        if raw.get("when_reached") not in (None, "follow_robot"):
-            fail("unknown when_reached", raw.get("when_reached"), ["follow_robot"])
-        speed = raw.get("speed")
-        behavior = BehaviorSpec(
-            kind=kind,
-            goal=None if raw.get("goal") is None else point(raw["goal"], f"{what} goal"),
-            via=tuple(point(v, f"{what} via point") for v in via),
-            speed=None if speed is None else number(speed, f"{what} speed", upper=_MAX_SPEED),
-            delay=number(raw.get("delay", 0), f"{what} delay", positive=False),
-            when_reached=raw.get("when_reached"),
-        )
-        vanish = entry.get("vanish_at")
-        specs.append(
-            PersonSpec(
-                name=name,
-                at=location(entry, f"{what} start"),
-                behavior=behavior,
-                speaker=bool(entry.get("speaker", False)),
-                vanish_at=None
-                if vanish is None
-                else number(vanish, f"{what} vanish_at", positive=False),
-            )
-        )
-    speakers = [s.name for s in specs if s.speaker]
-    if len(speakers) > 1:
-        fail("more than one speaker", speakers, fix="mark at most one person speaker: true")
-    limits_raw = keys(data.get("limits") or {}, ("max_time", "dt"), "limits")
-    limits = Limits(
-        max_time=number(limits_raw.get("max_time", 240.0), "limits.max_time"),
-        dt=number(limits_raw.get("dt", DEFAULT_DT), "limits.dt", upper=1.0),
-    )
-    judge_raw = keys(data.get("judge") or {}, tuple(f.name for f in fields(Thresholds)), "judge")
-    judge = Thresholds(**{k: number(v, f"judge.{k}") for k, v in judge_raw.items()})
-    seed = data.get("seed", 0)
-    if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
-        fail("seed must be a non-negative integer", seed)
-    return Scenario(
-        map=map_ref,
-        robot_at=robot,
-        command=command,
-        places=places,
-        people=tuple(specs),
-        limits=limits,
-        judge=judge,
-        seed=seed,
-        source=source,
-    )
-
-
-def _map_ref(value: Any, base: Path, fail: Any) -> str:
-    from factorgraph_nl.world.maps import builtin_map_names
-
-    names = builtin_map_names()
-    if not isinstance(value, str) or not value:
-        fail("map must be a built-in name or a YAML path", value, names)
-    if value in names:
-        return value
-    path = base / value
-    if not path.is_file():
-        fail(
-            "map not found",
-            value,
-            names,
-            fix="give a built-in name or a path relative to the scenario",
-        )
-    return str(path.resolve())
