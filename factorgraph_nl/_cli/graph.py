@@ -20,9 +20,9 @@ from factorgraph_nl.errors import FgnlError, UnknownNameError
 _UNMATCHED = re.compile(r"no place, object or person matches '(?P<phrase>.*?)'")
 
 
-def _check_out_path(out_path: str) -> None:
+def _check_out_path(out_path: str, engine: str) -> None:
     # Fail before the (slow) world is loaded; render() checks again when writing.
-    from factorgraph_nl.render import SUFFIXES
+    from factorgraph_nl.render import SUFFIXES, graphviz_available
 
     target = Path(out_path)
     if target.suffix.lower() not in SUFFIXES:
@@ -37,6 +37,11 @@ def _check_out_path(out_path: str) -> None:
             "output folder does not exist",
             value=str(target.parent),
             fix="create the folder first or choose another --out path",
+        )
+    if engine == "graphviz" and target.suffix.lower() != ".dot" and not graphviz_available():
+        raise FgnlError(
+            "the graphviz engine needs graphviz's 'dot' program on PATH",
+            fix="install graphviz, or use --engine auto or --engine matplotlib",
         )
 
 
@@ -107,7 +112,7 @@ def first_step_graph(command_text: str, scenario_path: str | None = None) -> Any
 )
 def command(command_text: str, scenario_path: str | None, out_path: str, engine: str) -> None:
     """Render the factor graph of COMMAND's first planning step (SVG, PNG or DOT)."""
-    _check_out_path(out_path)
+    _check_out_path(out_path, engine)
     graph = first_step_graph(command_text, scenario_path)
     from factorgraph_nl.render import render
 

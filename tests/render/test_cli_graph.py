@@ -116,3 +116,11 @@ def test_missing_scenario_is_exit_2(tmp_path, capsys) -> None:
     assert code == 2
     assert "scenario file not found" in capsys.readouterr().err
     assert not (tmp_path / "g.dot").exists()
+
+
+def test_graphviz_engine_without_graphviz_fails_fast(tmp_path, monkeypatch, capsys) -> None:
+    monkeypatch.setattr(render_module.shutil, "which", lambda name: None)
+    out = tmp_path / "g.svg"
+    assert main(["graph", "Go to the kitchen.", "--engine", "graphviz", "--out", str(out)]) == 2
+    assert "needs graphviz's 'dot' program" in capsys.readouterr().err
+    assert not out.exists()
