@@ -39,7 +39,7 @@ places:
   # the long north-south corridor in the middle
   - name: central hallway
     aliases: [central corridor]
-    polygon: [[31.3, 10], [32.9, 10], [32.9, 34.5], [31.3, 34.5]]
+    polygon: [[31.3, 14.5], [32.9, 14.5], [32.9, 34.5], [31.3, 34.5]]
   # the north-south corridor on the east side
   - name: east hallway
     aliases: [east corridor]
@@ -55,7 +55,7 @@ places:
   # the large cluttered open area in the south-west
   - name: robot lab
     aliases: [lab]
-    polygon: [[19.8, 9.6], [23.5, 9.6], [25.5, 13.8], [27.3, 13.8], [27.3, 21.8], [19.8, 21.8]]
+    polygon: [[20, 9.7], [23.5, 9.7], [25.5, 13.8], [27.3, 13.8], [27.3, 21.8], [20, 21.8]]
   # the narrow room east of the kitchen
   - name: copy room
     aliases: [printer room, print room]
