@@ -1,11 +1,22 @@
 """The topological roadmap of a map (the paper's Fig. 4): junctions, ends, and pathlets.
 
-Obstacles (and UNKNOWN cells) are inflated by the robot radius, the remaining free space is
-skeletonised, the skeleton is traced into pixel chains, spurs shorter than
-``min_spur_length`` are pruned, and each chain becomes a :class:`Pathlet` whose polyline (in
-metres, simplified to about 0.1 m) stays in inflated free space. The largest connected
-component is kept; what was dropped is recorded in :attr:`Roadmap.dropped` and
-:attr:`Roadmap.warnings`. Queries (nearest node / pathlet, routes, free points) live in
+How it is built (:mod:`factorgraph_nl.world.skeleton`, :mod:`factorgraph_nl.world._topology`):
+
+1. Everything not FREE is an obstacle (UNKNOWN too), except UNKNOWN specks of at most
+   0.1 m^2 inside free space (unscanned dots in laser maps). A cell is free for the robot when
+   its centre is at least ``robot_radius`` from every obstacle cell centre (Euclidean distance
+   transform), so a 0.8 m door stays open for a 0.3 m robot at 0.1 and 0.05 m/px.
+2. A binary opening (radius 0.1 m) removes slivers that would grow spurs; pieces it cut that
+   joined two parts (necks such as narrow doors) are put back.
+3. The result is skeletonised (scikit-image), traced into junction clusters, ends and pixel
+   chains, spurs shorter than ``min_spur_length`` are pruned, junctions closer than 0.4 m are
+   merged, and chain nodes are joined.
+4. Each chain becomes a :class:`Pathlet`: a polyline in metres simplified to about 0.1 m
+   (Douglas-Peucker) whose every segment is checked cell by cell to stay in free space.
+5. The largest connected component (by length) is kept; the others are listed in
+   :attr:`Roadmap.dropped` and summed up in :attr:`Roadmap.warnings` / :meth:`Roadmap.summary`.
+
+Queries (nearest node / pathlet, routes, free points in places) live in
 :mod:`factorgraph_nl.world._queries` and :mod:`factorgraph_nl.world._routes`.
 """
 
@@ -184,7 +195,9 @@ def build_roadmap(
         rc = np.array([topo.nodes[n] for n in nodes])
         xy = occupancy_map.cell_to_world(rc.mean(axis=0))
         length = sum(topo.length(k) for k in keys) * resolution
-        dropped.append(DroppedComponent(len(nodes), len(keys), length, (xy[0], xy[1])))
+        dropped.append(
+            DroppedComponent(len(nodes), len(keys), float(length), (float(xy[0]), float(xy[1])))
+        )
     dropped.sort(key=lambda d: -d.length)
 
     node_ids = {old: new for new, old in enumerate(sorted(kept))}
