@@ -110,12 +110,19 @@ def draw_world(world: World, out_path: str | Path) -> None:
     Examples
     --------
     >>> import tempfile, pathlib
-    >>> from factorgraph_nl.world import load_world
-    >>> out = pathlib.Path(tempfile.mkdtemp()) / "willow.png"
-    >>> draw_world(load_world("willow"), out)
-    >>> out.read_bytes()[:4] == b"\\x89PNG"
-    True
-    >>> draw_world(load_world("willow"), "map.gif")
+    >>> from factorgraph_nl.world import World
+    >>> from factorgraph_nl.world.maps import OccupancyMap
+    >>> from factorgraph_nl.world.places import Places
+    >>> from factorgraph_nl.world.roadmap import build_roadmap
+    >>> from factorgraph_nl.world.visibility import Visibility
+    >>> grid = np.full((12, 40), 100, dtype=np.int8); grid[1:11, 1:39] = 0
+    >>> hall = OccupancyMap.from_array(grid, resolution=0.1, name="hall")
+    >>> world = World("hall", hall, build_roadmap(hall), Places.empty(), Visibility(hall))
+    >>> out = pathlib.Path(tempfile.mkdtemp()) / "hall.png"
+    >>> draw_world(world, out)
+    >>> out.read_bytes()[1:4]
+    b'PNG'
+    >>> draw_world(world, "map.gif")
     Traceback (most recent call last):
     ...
     factorgraph_nl.errors.FgnlError: unknown picture format '.gif'; valid choices: ...
