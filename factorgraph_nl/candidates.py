@@ -87,12 +87,24 @@ class CandidateConfig:
 
     @property
     def future_steps(self) -> int:
-        """F, the number of planned states after the current one."""
+        """F, the number of planned states after the current one.
+
+        Examples
+        --------
+        >>> CandidateConfig(horizon_seconds=3, dt=1).future_steps
+        3
+        """
         return max(1, round(self.horizon_seconds / self.dt))
 
     @property
     def history_steps_kept(self) -> int | None:
-        """How many history states are kept (the current one included), or None for all."""
+        """How many history states are kept (the current one included), or None for all.
+
+        Examples
+        --------
+        >>> CandidateConfig(history_seconds=10, dt=0.5).history_steps_kept
+        21
+        """
         if self.history_seconds is None:
             return None
         return 1 + round(self.history_seconds / self.dt)

@@ -197,5 +197,11 @@ class PersonObservation:
 
     @property
     def position(self) -> np.ndarray:
-        """The current (last observed) position."""
+        """The current (last observed) position.
+
+        Examples
+        --------
+        >>> PersonObservation("a", np.array([[0.0, 0], [1, 2]])).position.tolist()
+        [1.0, 2.0]
+        """
         return self.observed[-1]

@@ -58,7 +58,13 @@ class Factor:
 
     @property
     def label(self) -> str:
-        """How a picture names the factor: ``verb "follow"``, ``landmark "the kitchen"``."""
+        """How a picture names the factor: ``verb "follow"``, ``landmark "the kitchen"``.
+
+        Examples
+        --------
+        >>> VerbFactor("sdc0.verb", "verb", 0, ("figure[0]",), "follow", "Follow").label
+        'verb "Follow"'
+        """
         words = self.phrase or self.family
         return f'{self.kind} "{words}"' if words else self.kind
 
@@ -77,7 +83,15 @@ class Factor:
         return graph.log_table(self)
 
     def compute(self, graph: GroundingGraph) -> np.ndarray:
-        """Compute the table afresh (the graph calls this; use :meth:`log_table`)."""
+        """Compute the table afresh (the graph calls this; use :meth:`log_table`).
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> g = example_graph()
+        >>> np.array_equal(g.factors[1].compute(g), g.log_table(g.factors[1]))
+        True
+        """
         raise NotImplementedError
 
 
@@ -99,7 +113,15 @@ class TableFactor(Factor):
 
 @dataclass(frozen=True)
 class FigureFactor(Factor):
-    """p(f_k | s_φk): how well the figure phrase (``query``; None if implicit) names each figure."""
+    """p(f_k | s_φk): how well the figure phrase (``query``; None if implicit) names each figure.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import example_graph
+    >>> g = example_graph()
+    >>> g.factors[0].query, g.log_table(g.factors[0]).tolist()
+    (None, [0.0])
+    """
 
     query: str | None = None
 
@@ -113,6 +135,14 @@ class LandmarkFactor(Factor):
     """p(l_k | s_φk): how well the landmark phrase names each candidate entity.
 
     ``query`` is the text matched: the phrase itself, or what a pronoun refers to.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import example_graph
+    >>> g = example_graph()
+    >>> landmark = next(f for f in g.factors if f.name == "sdc1.landmark")
+    >>> np.exp(g.log_table(landmark)).round(2).tolist()  # "the kitchen" ~ kitchen
+    [0.9]
     """
 
     query: str = ""
@@ -124,7 +154,16 @@ class LandmarkFactor(Factor):
 
 @dataclass(frozen=True)
 class PriorFactor(Factor):
-    """p(s_1..s_T) for one mover: ``family`` is "robot" or "person"."""
+    """p(s_1..s_T) for one mover: ``family`` is "robot" or "person".
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import example_graph
+    >>> g = example_graph()
+    >>> prior = next(f for f in g.factors if f.name == "prior.robot_path")
+    >>> bool(np.isfinite(g.log_table(prior)).all())  # roadmap paths stay out of walls
+    True
+    """
 
     def compute(self, graph: GroundingGraph) -> np.ndarray:
         paths = graph.paths(self.variables[0])
@@ -175,7 +214,15 @@ def _place(sub: np.ndarray, sub_vars: tuple[str, ...], variables: tuple[str, ...
 
 @dataclass(frozen=True)
 class VerbFactor(Factor):
-    """p(v_k | s_φk): the verb family on the figure's and landmark's whole state sequences."""
+    """p(v_k | s_φk): the verb family on the figure's and landmark's whole state sequences.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import example_graph
+    >>> g = example_graph()
+    >>> g.factors[1].variables
+    ('figure[0]', 'landmark[0]', 'robot_path', 'person_path[person]')
+    """
 
     def compute(self, graph: GroundingGraph) -> np.ndarray:
         family = lookup("verb", self.family)
@@ -225,7 +272,16 @@ def _verb_scores(graph, family, figure: Entity, landmark: Entity | None):
 
 @dataclass(frozen=True)
 class RelationFactor(Factor):
-    """p(sr_k | s_φk): the relation family on the chosen piece of the figure's path."""
+    """p(sr_k | s_φk): the relation family on the chosen piece of the figure's path.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import example_graph
+    >>> g = example_graph()
+    >>> relation = next(f for f in g.factors if f.kind == "relation")
+    >>> relation.variables, g.log_table(relation).shape
+    (('figure[1]', 'landmark[1]', 'segment[1]', 'robot_path'), (1, 1, 4, 10))
+    """
 
     def compute(self, graph: GroundingGraph) -> np.ndarray:
         family = lookup("relation", self.family)

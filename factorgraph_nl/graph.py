@@ -37,7 +37,15 @@ __all__ = ["Evidence", "GroundingGraph"]
 
 @dataclass(frozen=True, eq=False)
 class Evidence:
-    """What the graph observed: the robot's history and people, and the candidate paths."""
+    """What the graph observed: the robot's history and people, and the candidate paths.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import example_graph
+    >>> e = example_graph().evidence
+    >>> e.history.tolist(), sorted(e.people), len(e.robot), sorted(e.person_paths)
+    ([[2.0, 1.0]], ['person'], 10, ['person'])
+    """
 
     history: np.ndarray  # (H, 2), the last row is the robot's current position
     people: Mapping[str, PersonObservation]
@@ -325,44 +333,110 @@ class GroundingGraph:
     # ----------------------------------------------------------------- access
     @property
     def variables(self) -> Mapping[str, Variable]:
-        """Variables by name (read-only)."""
+        """Variables by name (read-only).
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> example_graph().variables["landmark[1]"]
+        Variable(name='landmark[1]', kind='correspondence', labels=('kitchen',))
+        """
         return self._variables
 
     @property
     def factors(self) -> tuple[Factor, ...]:
-        """Factors, per SDC (figure, verb, relation, landmark), then the priors."""
+        """Factors, per SDC (figure, verb, relation, landmark), then the priors.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> [f.name for f in example_graph().factors][-2:]
+        ['prior.robot_path', 'prior.person_path[person]']
+        """
         return self._factors
 
     @property
     def evidence(self) -> Evidence:
-        """The history, people and candidate paths (GraphError for hand-made graphs)."""
+        """The history, people and candidate paths (GraphError for hand-made graphs).
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> example_graph().evidence.robot.labels[0]
+        'stay'
+        """
         return self._require_grounding()[1]
 
     @property
     def sdcs(self) -> tuple[SDC, ...]:
+        """The SDCs the graph grounds (empty for hand-made graphs).
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> [s.verb_name for s in example_graph().sdcs]
+        ['follow', 'go']
+        """
         return self._grounding.sdcs if self._grounding else ()
 
     @property
     def world(self) -> Any:
+        """The world the graph is grounded in (None for hand-made graphs).
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> example_graph().world.name
+        'corridor'
+        """
         return self._grounding.world if self._grounding else None
 
     @property
     def config(self) -> CandidateConfig:
+        """The candidate configuration the graph was built with.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> example_graph().config.max_paths
+        12
+        """
         return self._grounding.config if self._grounding else CandidateConfig()
 
     @property
     def entities(self) -> Mapping[str, Entity]:
-        """Every entity a phrase may ground to, by label (with its kind)."""
+        """Every entity a phrase may ground to, by label (with its kind).
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> [(e.label, e.kind) for e in example_graph().entities.values()][:3]
+        [('you', 'robot'), ('person', 'person'), ('office', 'place')]
+        """
         return self._grounding.entities if self._grounding else MappingProxyType({})
 
     @property
     def warnings(self) -> tuple[str, ...]:
-        """User-visible grounding warnings (phrases that matched nothing)."""
+        """User-visible grounding warnings (phrases that matched nothing).
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> example_graph().warnings
+        ()
+        """
         return self._grounding.warnings if self._grounding else ()
 
     @property
     def family_context(self) -> dict[str, Any]:
-        """The keyword context offered to factor families."""
+        """The keyword context offered to factor families.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> sorted(example_graph().family_context)
+        ['dt', 'history_steps', 'visibility', 'world']
+        """
         robot = self._evidence.robot if self._evidence else None
         world = self.world
         return {
@@ -373,7 +447,14 @@ class GroundingGraph:
         }
 
     def paths(self, variable: str) -> PathSet:
-        """The candidate paths behind a state variable."""
+        """The candidate paths behind a state variable.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> example_graph().paths("person_path[person]").states.shape
+        (3, 16, 2)
+        """
         evidence = self.evidence
         if variable == "robot_path":
             return evidence.robot
@@ -387,7 +468,15 @@ class GroundingGraph:
         )
 
     def state_variable_of(self, entity: Entity) -> str | None:
-        """The state variable of a moving entity (None for places and objects)."""
+        """The state variable of a moving entity (None for places and objects).
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> g = example_graph()
+        >>> g.state_variable_of(g.entities["person"]), g.state_variable_of(g.entities["kitchen"])
+        ('person_path[person]', None)
+        """
         if entity.kind == "robot":
             return "robot_path"
         if entity.kind == "person":
@@ -395,16 +484,38 @@ class GroundingGraph:
         return None
 
     def domain_entities(self, variable: str) -> list[Entity]:
-        """The entities a correspondence variable ranges over, in label order."""
+        """The entities a correspondence variable ranges over, in label order.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> [e.kind for e in example_graph().domain_entities("landmark[0]")]
+        ['person']
+        """
         return [self.entities[label] for label in self._variables[variable].labels]
 
     def factors_of(self, variable: str) -> tuple[Factor, ...]:
-        """The factors that touch ``variable``."""
+        """The factors that touch ``variable``.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> [f.name for f in example_graph().factors_of("segment[1]")]
+        ['sdc1.relation']
+        """
         return tuple(f for f in self._factors if variable in f.variables)
 
     # ----------------------------------------------------------------- tables and costs
     def log_table(self, factor: Factor) -> np.ndarray:
-        """The factor's log-potential table, computed once per evidence and cached."""
+        """The factor's log-potential table, computed once per evidence and cached.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> g = example_graph()
+        >>> g.log_table(g.factors[1]).shape  # figure, landmark, robot_path, person_path
+        (1, 1, 10, 3)
+        """
         table = self._cache.get(factor.name)
         if table is None:
             table = np.array(factor.compute(self), dtype=float)
@@ -425,11 +536,26 @@ class GroundingGraph:
         return table
 
     def tables(self) -> dict[str, np.ndarray]:
-        """Every factor's table, by factor name (computes all of them)."""
+        """Every factor's table, by factor name (computes all of them).
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> len(example_graph().tables())
+        9
+        """
         return {f.name: self.log_table(f) for f in self._factors}
 
     def index(self, assignment: Mapping[str, int | str]) -> dict[str, int]:
-        """An assignment of every variable as indices (labels are looked up)."""
+        """An assignment of every variable as indices (labels are looked up).
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> g = example_graph()
+        >>> g.index({**{v: 0 for v in g.variables}, "segment[1]": "whole"})["segment[1]"]
+        3
+        """
         missing = [v for v in self._variables if v not in assignment]
         if missing:
             raise GraphError("assignment misses variables", value=missing)
@@ -447,7 +573,15 @@ class GroundingGraph:
         return out
 
     def factor_costs(self, assignment: Mapping[str, int | str]) -> dict[str, float]:
-        """Each factor's cost (minus its log-potential) under ``assignment``."""
+        """Each factor's cost (minus its log-potential) under ``assignment``.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> g = example_graph()
+        >>> g.factor_costs({v: 0 for v in g.variables})["sdc0.figure"]
+        0.0
+        """
         index = self.index(assignment)
         return {
             f.name: 0.0 - float(self.log_table(f)[tuple(index[v] for v in f.variables)])
@@ -455,22 +589,53 @@ class GroundingGraph:
         }
 
     def cost(self, assignment: Mapping[str, int | str]) -> float:
-        """The total cost: ``math.fsum`` of the factor costs (exact, order-free)."""
+        """The total cost: ``math.fsum`` of the factor costs (exact, order-free).
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> g = example_graph()
+        >>> a = {v: 0 for v in g.variables}
+        >>> g.cost(a) == math.fsum(g.factor_costs(a).values())
+        True
+        """
         return math.fsum(self.factor_costs(assignment).values())
 
     def plan(self, assignment: Mapping[str, int | str], *, backend: str = "") -> Plan:
-        """The :class:`Plan` of a full assignment (what every backend returns)."""
+        """The :class:`Plan` of a full assignment (what every backend returns).
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> g = example_graph()
+        >>> g.plan({v: 0 for v in g.variables}).assignment["robot_path"]
+        'stay'
+        """
         return Plan.from_graph(self, self.index(assignment), backend=backend)
 
     def best_plan_exhaustive(self, max_entries: int = 10**7) -> Plan:
-        """The exact optimum by brute force (small graphs; see ``testing.exhaustive_argmin``)."""
+        """The exact optimum by brute force (small graphs; see ``testing.exhaustive_argmin``).
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> example_graph().best_plan_exhaustive().assignment["landmark[1]"]
+        'kitchen'
+        """
         from factorgraph_nl.testing import exhaustive_argmin
 
         return exhaustive_argmin(self, max_entries=max_entries)
 
     # ----------------------------------------------------------------- views
     def summary(self) -> str:
-        """Variables with their domain sizes, and factors with the variables they touch."""
+        """Variables with their domain sizes, and factors with the variables they touch.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> print(example_graph().summary().splitlines()[0])
+        GroundingGraph: Follow the person, then go to the kitchen.
+        """
         lines = [f"GroundingGraph: {self.title}" if self.title else "GroundingGraph"]
         lines.append(f"  {len(self._variables)} variables:")
         for v in self._variables.values():
@@ -486,13 +651,27 @@ class GroundingGraph:
         return f"<GroundingGraph {len(self._factors)} factors; {sizes}>"
 
     def to_pgmpy(self) -> Any:
-        """A pgmpy DiscreteMarkovNetwork over this graph's variables (imported lazily)."""
+        """A pgmpy DiscreteMarkovNetwork over this graph's variables (imported lazily).
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> len(example_graph().to_pgmpy().get_factors())
+        9
+        """
         from factorgraph_nl.pgmpy_export import to_pgmpy
 
         return to_pgmpy(self)
 
     def to_spec(self) -> Any:
-        """The plain :class:`factorgraph_nl.spec.GraphSpec` a renderer draws."""
+        """The plain :class:`factorgraph_nl.spec.GraphSpec` a renderer draws.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> example_graph().to_spec().sdc_words(1)
+        '(you) go to the kitchen'
+        """
         from factorgraph_nl.graph_spec import to_spec
 
         return to_spec(self)

@@ -41,7 +41,13 @@ OBJECT_RADIUS = 0.5  # metres: the extent given to a detected object
 
 
 class GroundingWarning(UserWarning):
-    """A phrase matched nothing in the world (it grounds with a low probability)."""
+    """A phrase matched nothing in the world (it grounds with a low probability).
+
+    Examples
+    --------
+    >>> issubclass(GroundingWarning, UserWarning)
+    True
+    """
 
 
 def world_entities(world: Any) -> list[Entity]:
@@ -103,7 +109,13 @@ def normalise_people(people: Any) -> dict[str, PersonObservation]:
 
 
 class StructurePlan:
-    """The variables' correspondence domains and the factors of a command."""
+    """The variables' correspondence domains and the factors of a command.
+
+    Examples
+    --------
+    >>> StructurePlan().factors
+    []
+    """
 
     def __init__(self) -> None:
         self.domains: dict[str, tuple[str, ...]] = {}

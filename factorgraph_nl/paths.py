@@ -124,12 +124,24 @@ class PathSet:
 
     @property
     def future(self) -> np.ndarray:
-        """The planned states after the current one: (N, F, 2)."""
+        """The planned states after the current one: (N, F, 2).
+
+        Examples
+        --------
+        >>> PathSet.from_states(np.zeros((3, 2)), np.ones((1, 4, 2)), dt=1.0).future.shape
+        (1, 4, 2)
+        """
         return self.states[:, self.history_steps :]
 
     @property
     def depth(self) -> int:
-        """D, the number of pathlet slots (the segment axis has D + 1 entries)."""
+        """D, the number of pathlet slots (the segment axis has D + 1 entries).
+
+        Examples
+        --------
+        >>> PathSet.from_states(np.zeros((1, 2)), np.ones((1, 4, 2)), dt=1.0, depth=3).depth
+        3
+        """
         return self.pathlets.shape[1]
 
     def select(self, index: np.ndarray | list[int]) -> PathSet:

@@ -23,7 +23,26 @@ from factorgraph_nl.plan import Plan
 from factorgraph_nl.sdc import SDC, Phrase
 from factorgraph_nl.variables import Variable
 
-__all__ = ["corridor_world", "exhaustive_argmin", "joint_cost_table", "random_graph", "sdc"]
+__all__ = [
+    "corridor_world",
+    "exact_argmin",
+    "example_graph",
+    "exhaustive_argmin",
+    "joint_cost_table",
+    "random_graph",
+    "sdc",
+]
+
+
+def _cost_on_axes(graph: GroundingGraph, factor, axes: list[str]) -> np.ndarray:
+    """Minus the factor's table, transposed and expanded onto ``axes``."""
+    table = graph.log_table(factor)
+    order = sorted(range(len(factor.variables)), key=lambda i: axes.index(factor.variables[i]))
+    moved = np.transpose(table, order)
+    expand = [1] * len(axes)
+    for i in order:
+        expand[axes.index(factor.variables[i])] = table.shape[i]
+    return 0.0 - moved.reshape(expand)
 
 
 def joint_cost_table(graph: GroundingGraph, max_entries: int = 10**7) -> np.ndarray:
@@ -47,13 +66,7 @@ def joint_cost_table(graph: GroundingGraph, max_entries: int = 10**7) -> np.ndar
         )
     total = np.zeros(shape)
     for factor in graph.factors:
-        table = graph.log_table(factor)
-        order = sorted(range(len(factor.variables)), key=lambda i: names.index(factor.variables[i]))
-        moved = np.transpose(table, order)
-        expand = [1] * len(names)
-        for i in order:
-            expand[names.index(factor.variables[i])] = table.shape[i]
-        total = total - moved.reshape(expand)
+        total = total + _cost_on_axes(graph, factor, names)
     return total
 
 
@@ -75,6 +88,98 @@ def exhaustive_argmin(graph: GroundingGraph, max_entries: int = 10**7) -> Plan:
     index = np.unravel_index(flat, table.shape)
     assignment = {name: int(i) for name, i in zip(graph.variables, index, strict=True)}
     return graph.plan(assignment, backend="exhaustive")
+
+
+def _correspondence_groups(graph: GroundingGraph) -> list[tuple[list[str], list]]:
+    # Correspondence variables joined by a factor form a group (in a built graph: one SDC).
+    parent = {v: v for v, var in graph.variables.items() if var.kind == "correspondence"}
+
+    def root(v: str) -> str:
+        while parent[v] != v:
+            v = parent[v]
+        return v
+
+    for factor in graph.factors:
+        corr = [v for v in factor.variables if v in parent]
+        for v in corr[1:]:
+            parent[root(v)] = root(corr[0])
+    groups: dict[str, tuple[list[str], list]] = {}
+    for v in parent:
+        groups.setdefault(root(v), ([], []))[0].append(v)
+    for factor in graph.factors:
+        corr = [v for v in factor.variables if v in parent]
+        if corr:
+            groups[root(corr[0])][1].append(factor)
+    return list(groups.values())
+
+
+def exact_argmin(graph: GroundingGraph, max_entries: int = 10**7) -> Plan:
+    """The exact optimum, eliminating each group of correspondence variables first.
+
+    Φ of one SDC touches only that SDC's factors, so for every joint state the best Φ is
+    found SDC by SDC (Alg. 1's inner minimisation), and only the state variables are
+    searched jointly. Same optimum as :func:`exhaustive_argmin`, on far larger graphs.
+
+    Examples
+    --------
+    >>> g = random_graph(np.random.default_rng(5), variables=4, factors=5)
+    >>> exact_argmin(g).cost == exhaustive_argmin(g).cost
+    True
+    """
+    states = [v for v, var in graph.variables.items() if var.kind == "state"]
+    shape = tuple(graph.variables[v].size for v in states)
+    if int(np.prod(shape, dtype=float)) > max_entries:
+        raise GraphError(
+            "joint state table too large for exact search",
+            value=int(np.prod(shape, dtype=float)),
+            fix=f"use at most {max_entries} joint candidate paths, or another backend",
+        )
+    total = np.zeros(shape)
+    in_groups = set()
+    choices = []
+    for corr, factors in _correspondence_groups(graph):
+        axes = states + corr
+        cost = np.zeros(shape + tuple(graph.variables[v].size for v in corr))
+        for factor in factors:
+            cost = cost + _cost_on_axes(graph, factor, axes)
+            in_groups.add(factor.name)
+        flat = cost.reshape((*shape, -1))
+        best = flat.argmin(axis=-1)
+        total = total + np.take_along_axis(flat, best[..., None], axis=-1)[..., 0]
+        choices.append((corr, best, cost.shape[len(states) :]))
+    for factor in graph.factors:
+        if factor.name not in in_groups:
+            total = total + _cost_on_axes(graph, factor, states)
+    state_index = np.unravel_index(int(np.argmin(total)), shape) if states else ()
+    assignment = {v: int(i) for v, i in zip(states, state_index, strict=True)}
+    for corr, best, corr_shape in choices:
+        picked = np.unravel_index(int(best[tuple(state_index)]), corr_shape)
+        assignment.update({v: int(i) for v, i in zip(corr, picked, strict=True)})
+    return graph.plan(assignment, backend="exact")
+
+
+@functools.lru_cache(maxsize=1)
+def example_graph() -> GroundingGraph:
+    """A small graph for examples: "follow the person" then "go to the kitchen".
+
+    On :func:`corridor_world`, robot at (2, 1), a person walking east from (4.2, 1).
+
+    Examples
+    --------
+    >>> g = example_graph()
+    >>> [f.name for f in g.factors][:3]
+    ['sdc0.figure', 'sdc0.verb', 'sdc0.landmark']
+    """
+    from factorgraph_nl.candidates import CandidateConfig
+
+    return GroundingGraph.build(
+        [sdc("follow", None, "the person"), sdc("go", "to", "the kitchen")],
+        corridor_world(),
+        history=[2.0, 1.0],
+        people={"person": [[4.2, 1.0], [5.0, 1.0]]},
+        candidates=CandidateConfig(depth=2, max_paths=12, horizon_seconds=15, max_person_paths=3),
+        command="Follow the person, then go to the kitchen.",
+    )
 
 
 def random_graph(

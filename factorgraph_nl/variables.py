@@ -45,12 +45,24 @@ class Variable:
 
     @property
     def size(self) -> int:
-        """The domain size."""
+        """The domain size.
+
+        Examples
+        --------
+        >>> Variable("x", "state", ("a", "b")).size
+        2
+        """
         return len(self.labels)
 
     @property
     def sdc(self) -> int | None:
-        """The SDC index in a name like ``landmark[2]`` (None for state variables)."""
+        """The SDC index in a name like ``landmark[2]`` (None for state variables).
+
+        Examples
+        --------
+        >>> Variable("segment[2]", "correspondence", ("whole",)).sdc
+        2
+        """
         head, _, rest = self.name.partition("[")
         if head in ("figure", "landmark", "segment") and rest.rstrip("]").isdigit():
             return int(rest.rstrip("]"))

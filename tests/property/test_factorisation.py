@@ -14,7 +14,13 @@ from factorgraph_nl.candidates import CandidateConfig
 from factorgraph_nl.factors import TableFactor
 from factorgraph_nl.graph import GroundingGraph
 from factorgraph_nl.paths import PathSet
-from factorgraph_nl.testing import corridor_world, exhaustive_argmin, random_graph, sdc
+from factorgraph_nl.testing import (
+    corridor_world,
+    exact_argmin,
+    exhaustive_argmin,
+    random_graph,
+    sdc,
+)
 from factorgraph_nl.variables import Variable
 
 FAST = settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -70,7 +76,16 @@ def test_exhaustive_argmin_is_the_brute_force_minimum(seed) -> None:
     g = random_graph(rng, variables=int(rng.integers(1, 4)), factors=int(rng.integers(1, 5)))
     sizes = [range(v.size) for v in g.variables.values()]
     brute = min(g.cost(dict(zip(g.variables, a, strict=True))) for a in itertools.product(*sizes))
-    assert exhaustive_argmin(g).cost == brute
+    # argmins sum tables in another order than fsum: equal up to rounding on near-ties
+    assert exhaustive_argmin(g).cost == pytest.approx(brute, rel=1e-12, abs=1e-12)
+    assert exact_argmin(g).cost == pytest.approx(brute, rel=1e-12, abs=1e-12)
+
+
+@SLOW
+@given(st.lists(st.sampled_from(range(len(SDC_POOL))), min_size=1, max_size=2))
+def test_exact_argmin_agrees_with_exhaustive_on_grounded_graphs(picked) -> None:
+    g = build([SDC_POOL[i] for i in picked])
+    assert exact_argmin(g).cost == pytest.approx(exhaustive_argmin(g).cost, rel=1e-12)
 
 
 @FAST
@@ -84,7 +99,7 @@ def test_factor_order_changes_no_cost(seed, shuffler) -> None:
     for _ in range(5):
         assignment = random_assignment(g, rng)
         assert shuffled.cost(assignment) == g.cost(assignment)
-    assert exhaustive_argmin(shuffled).cost == exhaustive_argmin(g).cost
+    assert exhaustive_argmin(shuffled).cost == pytest.approx(exhaustive_argmin(g).cost, rel=1e-12)
 
 
 @SLOW
