@@ -23,6 +23,8 @@ def atomic_output(path: str | os.PathLike[str]) -> Iterator[Path]:
     ...     _ = tmp.write_text("hello")
     >>> target.read_text()
     'hello'
+    >>> oct(target.stat().st_mode & 0o044)  # readable by others, as files usually are
+    '0o44'
     """
     target = Path(path)
     if target.parent and not target.parent.exists():
@@ -38,6 +40,10 @@ def atomic_output(path: str | os.PathLike[str]) -> Iterator[Path]:
     tmp = Path(tmp_name)
     try:
         yield tmp
+        # mkstemp creates 0600 files; give the result the usual umask-based mode.
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
         os.replace(tmp, target)
     finally:
         if tmp.exists():
