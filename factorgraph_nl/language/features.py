@@ -27,7 +27,7 @@ __all__ = [
     "match_phrases",
 ]
 
-FEATURE_VERSION = 3
+FEATURE_VERSION = 4
 
 
 def _words(text: str) -> frozenset[str]:
@@ -164,7 +164,7 @@ def match_phrases(lowers: list[str], phrases: tuple[str, ...]) -> list[int]:
     return out
 
 
-def _word_features(tok: Token) -> dict[str, str]:
+def _word_features(tok: Token, after_determiner: bool = False) -> dict[str, str]:
     w = tok.text
     low = tok.lower
     lemma = lemmatise(low) if low.isalpha() else low
@@ -204,8 +204,8 @@ def _word_features(tok: Token) -> dict[str, str]:
         feats["polite"] = "1"
     if low in _FUNCTION:
         feats["func"] = _FUNCTION[low]
-    elif low.endswith("ly") and len(low) > 4:
-        feats["func"] = "adverb"
+    elif low.endswith("ly") and len(low) > 4 and not after_determiner:
+        feats["func"] = "adverb"  # "slowly", but not "the orderly"
     if "lex" not in feats and fuzzy_relation(low):
         feats["rel~"] = "1"
     return feats
@@ -222,7 +222,9 @@ def command_features(tokens: list[Token]) -> list[list[str]]:
     (True, True, True)
     """
     lowers = [t.lower for t in tokens]
-    words = [_word_features(t) for t in tokens]
+    words = [
+        _word_features(t, i > 0 and lowers[i - 1] in _DETERMINERS) for i, t in enumerate(tokens)
+    ]
     relation_at = match_phrases(lowers, RELATIONS)
     # multi-word verbs ("keep clear of"): B on the first word, I on the rest
     verb_at = [""] * len(tokens)

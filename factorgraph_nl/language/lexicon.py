@@ -21,6 +21,10 @@ __all__ = [
 ]
 
 
+def _alts(text: str) -> list[str]:
+    return text.split("|")
+
+
 def _words(text: str) -> frozenset[str]:
     return frozenset(text.split())
 
@@ -28,114 +32,41 @@ def _words(text: str) -> frozenset[str]:
 #: Verb lemma -> modelled verb, where the meaning is the same (the issue's table).
 VERB_NAMES: dict[str, str] = {
     **dict.fromkeys(
-        [
-            "go",
-            "walk",
-            "head",
-            "move",
-            "proceed",
-            "drive",
-            "come",
-            "navigate",
-            "travel",
-            "run",
-            "return",
-            "reach",
-            "roll",
-            "hurry",
-            "wander",
-            "get to",
-            "make your way",
-            "make way",
-        ],
+        _alts(
+            "go|walk|head|move|proceed|drive|come|navigate|travel|run|return|reach|roll|"
+            "hurry|wander|get to|make your way|make way"
+        ),
         "go",
     ),
     **dict.fromkeys(
-        [
-            "follow",
-            "trail",
-            "tail",
-            "chase",
-            "shadow",
-            "pursue",
-            "stalk",
-            "go after",
-            "come after",
-            "stay behind",
-            "keep up with",
-            "stick with",
-            "go along with",
-        ],
+        _alts(
+            "follow|trail|tail|chase|shadow|pursue|stalk|go after|come after|"
+            "stay behind|stay close to|keep close to|stay with|keep up with|"
+            "stick with|go along with"
+        ),
         "follow",
     ),
     **dict.fromkeys(
-        [
-            "bring",
-            "escort",
-            "take",
-            "lead",
-            "guide",
-            "fetch",
-            "carry",
-            "deliver",
-            "accompany",
-            "get",
-            "show",
-            "walk",
-            "usher",
-            "drive",
-            "go get",
-            "go fetch",
-            "come get",
-            "pick up",
-            "grab",
-            "collect",
-        ],
+        _alts(
+            "bring|escort|take|lead|guide|fetch|carry|deliver|accompany|get|show|walk|"
+            "usher|drive|go get|go fetch|come get|pick up|grab|collect"
+        ),
         "bring",
     ),
     **dict.fromkeys(
-        [
-            "avoid",
-            "evade",
-            "dodge",
-            "elude",
-            "stay away from",
-            "keep clear of",
-            "keep away from",
-            "steer clear of",
-            "keep your distance from",
-            "stay clear of",
-            "keep off",
-            "get away from",
-            "run away from",
-            "flee",
-            "flee from",
-            "escape",
-            "escape from",
-            "stay out of the way of",
-            "keep out of the way of",
-        ],
+        _alts(
+            "avoid|evade|dodge|elude|stay away from|keep clear of|keep away from|"
+            "steer clear of|keep your distance from|stay clear of|keep off|"
+            "get away from|run away from|flee|flee from|escape|escape from|"
+            "stay out of the way of|keep out of the way of"
+        ),
         "avoid",
     ),
     **dict.fromkeys(
-        [
-            "meet",
-            "find",
-            "join",
-            "catch up with",
-            "meet up with",
-            "catch",
-            "intercept",
-            "greet",
-            "approach",
-            "go meet",
-            "come meet",
-            "locate",
-            "go find",
-            "come find",
-            "go see",
-            "come see",
-        ],
+        _alts(
+            "meet|find|join|catch up with|meet up with|catch|intercept|greet|approach|"
+            "go meet|come meet|locate|go find|come find|go see|come see"
+        ),
         "meet",
     ),
 }
@@ -143,196 +74,45 @@ VERB_NAMES: dict[str, str] = {
 # "move the chair"); the segmenter says when the verb has one. Their default is go.
 VERB_NAMES["walk"] = "go"
 VERB_NAMES["drive"] = "go"
-VERBS_BRING_WITH_OBJECT = frozenset({"walk", "drive", "take", "get", "move", "roll"})
+VERBS_BRING_WITH_OBJECT = frozenset(_words("walk drive take get move roll"))
 # "come with me", "go with the nurse": accompanying a person is following them.
-VERBS_FOLLOW_WITH = frozenset({"come", "go", "walk", "move", "head", "stay", "keep"})
+VERBS_FOLLOW_WITH = frozenset(_words("come go walk move head stay keep"))
 
 #: Verbs whose words run past the first token (tagged V as a whole, see docs/language.md).
 MULTIWORD_VERBS: tuple[str, ...] = tuple(sorted((v for v in VERB_NAMES if " " in v), key=len))
 
 #: Single words the CRF sees as "motion verb" (lexicon feature).
-MOTION_VERBS: frozenset[str] = frozenset(w for v in VERB_NAMES for w in [v.split()[0]]) | {
-    "turn",
-    "wait",
-    "stop",
-    "stand",
-    "park",
-    "enter",
-    "exit",
-    "leave",
-    "cross",
-    "pass",
-    "circle",
-    "search",
-    "look",
-    "grab",
-    "put",
-    "place",
-    "open",
-    "close",
-    "inspect",
-    "check",
-    "give",
-    "tell",
-    "ask",
-    "stay",
-    "keep",
-    "steer",
-    "make",
-    "pick",
-    "remove",
-    "clean",
-    "switch",
-    "wander",
-    "patrol",
-    "hand",
-    "throw",
-    "bump",
-    "push",
-    "pull",
-    "rotate",
-    "face",
-}
+MOTION_VERBS: frozenset[str] = frozenset(w for v in VERB_NAMES for w in [v.split()[0]]) | _words(
+    "turn wait stop stand park enter exit leave cross pass circle search look "
+    "grab put place open close inspect check give tell ask stay keep steer make "
+    "pick remove clean switch wander patrol hand throw bump push pull rotate face"
+)
 
 #: Every verb lemma the lemmatiser may restore a silent "e" or a doubled consonant for.
-KNOWN_VERBS: frozenset[str] = MOTION_VERBS | {
-    "escape",
-    "evade",
-    "dodge",
-    "chase",
-    "guide",
-    "usher",
-    "approach",
-    "return",
-    "arrive",
-    "move",
-    "leave",
-    "lose",
-    "use",
-    "see",
-    "be",
-    "have",
-    "do",
-    "like",
-    "want",
-    "need",
-    "drive",
-    "come",
-    "take",
-    "make",
-    "give",
-    "close",
-    "place",
-    "face",
-    "rotate",
-    "navigate",
-    "proceed",
-    "locate",
-    "trail",
-    "tail",
-    "join",
-    "accompany",
-    "deliver",
-    "wave",
-    "dance",
-    "hurry",
-    "carry",
-    "shadow",
-    "pursue",
-    "stalk",
-    "greet",
-    "intercept",
-    "collect",
-    "elude",
-}
+KNOWN_VERBS: frozenset[str] = MOTION_VERBS | _words(
+    "escape evade dodge chase guide usher approach return arrive move leave lose "
+    "use see be have do like want need drive come take make give close place face "
+    "rotate navigate proceed locate trail tail join accompany deliver wave dance "
+    "hurry carry shadow pursue stalk greet intercept collect elude"
+)
 
 #: Relation phrases (lower case, longest first). Multi-word ones are matched as one.
 RELATIONS: tuple[str, ...] = tuple(
     sorted(
-        {
-            "to",
-            "into",
-            "in",
-            "at",
-            "towards",
-            "toward",
-            "away from",
-            "past",
-            "through",
-            "down",
-            "up",
-            "along",
-            "across",
-            "around",
-            "by",
-            "near",
-            "next to",
-            "beside",
-            "behind",
-            "in front of",
-            "out of",
-            "to the left of",
-            "to the right of",
-            "on the left of",
-            "on the right of",
-            "left of",
-            "right of",
-            "from",
-            "out",
-            "inside",
-            "outside",
-            "onto",
-            "on",
-            "over",
-            "under",
-            "between",
-            "beyond",
-            "until",
-            "till",
-            "as far as",
-            "all the way to",
-            "back to",
-            "up to",
-            "close to",
-            "far from",
-            "in the direction of",
-            "alongside",
-            "outside of",
-            "inside of",
-            "on top of",
-            "into the",
-            "via",
-            "round",
-            "within",
-            "opposite",
-            "among",
-            "after",
-            "with",
-            "forward",
-            "forwards",
-            "backward",
-            "backwards",
-            "back",
-            "left",
-            "right",
-            "straight",
-            "ahead",
-            "straight ahead",
-            "down the hall to",
-            "out of the way of",
-            "nearby",
-            "near to",
-            "close by",
-            "away",
-            "upstairs",
-            "downstairs",
-            "home",
-            "over to",
-            "before",
-            "for",
-            "from behind",
-        }
-        - {"into the"},
+        set(
+            _alts(
+                "to|into|in|at|towards|toward|away from|past|through|down|up|along|across|"
+                "around|by|near|next to|beside|behind|in front of|out of|to the left of|"
+                "to the right of|on the left of|on the right of|left of|right of|from|out|"
+                "inside|outside|onto|on|over|under|between|beyond|until|till|as far as|"
+                "all the way to|back to|up to|close to|far from|in the direction of|"
+                "alongside|outside of|inside of|on top of|via|round|within|opposite|among|"
+                "after|with|forward|forwards|backward|backwards|back|left|right|straight|"
+                "ahead|straight ahead|down the hall to|out of the way of|nearby|near to|"
+                "close by|away|upstairs|downstairs|home|over to|before|for|from behind|"
+                "closer to|closer"
+            )
+        ),
         key=lambda r: (-len(r.split()), r),
     )
 )
@@ -360,6 +140,8 @@ RELATION_NAMES: dict[str, str] = {
     "up to": "to",
     "as far as": "to",
     "back to": "to",
+    "closer to": "towards",
+    "closer": "towards",
     "over to": "to",
     "onto": "on",
     "round": "around",

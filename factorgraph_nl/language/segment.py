@@ -29,6 +29,7 @@ _ORDER = {"F": 0, "V": 1, "R": 2, "L": 3}
 _ATTR = {"F": "figure", "V": "verb", "R": "relation", "L": "landmark"}
 _THIRD_PERSON = frozenset({"him", "her", "them"})
 _SPEAKER = frozenset({"me", "us", "myself"})
+_TURN_VERBS = frozenset({"take", "make", "hang"})
 
 
 def spans_from_tags(tags: list[str]) -> list[tuple[str, int, int]]:
@@ -154,6 +155,12 @@ def build_sdcs(text: str, tokens: list[Token], tags: list[str]) -> tuple[SDC, ..
                 direct_object="R" not in group and landmark is not None,
                 with_person=with_person,
             )
+            if (
+                verb_lemma in _TURN_VERBS
+                and landmark is not None
+                and (landmark.lower.split()[-1] in ("left", "right"))
+            ):
+                verb_name = "turn"  # "take a left", "make the second right": a turn, not bring
             if verb_name not in VERB_NAMES.values():
                 notes.append(f"verb {verb_lemma!r} is not one of the five modelled verbs")
         if "R" in group:

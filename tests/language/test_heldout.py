@@ -16,7 +16,7 @@ def _heldout():
 
 def test_heldout_exact_sdc_accuracy_at_least_090() -> None:
     result = _heldout()
-    assert result["sdcs"] >= 600
+    assert result["sdcs"] >= 800
     assert result["exact_sdc"] >= 0.90, result["failures"][:10]
     assert result["exact_command"] >= 0.85
 
@@ -49,7 +49,7 @@ def test_corpus_is_large_and_varied() -> None:
     train = load_split(TRAIN_FILES)
     assert len(train) >= 1000
     hand = load_split(("handwritten_train.txt", "handwritten_test.txt"))
-    assert len(hand) >= 150
+    assert len(hand) >= 400
     verbs = {
         t.lower for c in train for t, tag in zip(c.tokens, c.tags, strict=True) if tag == "B-V"
     }
