@@ -48,7 +48,9 @@ class CandidateConfig:
     max_landmarks : int
         The most entities a landmark (or figure) variable ranges over.
     landmark_margin : float
-        Entities scoring this many nats below the best match are dropped from the domain.
+        Entities scoring more than this many nats below the best match are dropped from
+        the domain (1.2 keeps head-noun and shared-word matches beside an exact one, and
+        drops object-room hints when some place is named by the phrase).
 
     Examples
     --------
@@ -71,7 +73,7 @@ class CandidateConfig:
     history_seconds: float | None = 30.0
     segment_points: int = 16
     max_landmarks: int = 8
-    landmark_margin: float = 6.0
+    landmark_margin: float = 1.2
 
     def __post_init__(self) -> None:
         for name in ("dt", "horizon_seconds", "robot_speed", "person_speed"):

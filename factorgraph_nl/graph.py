@@ -323,6 +323,31 @@ class GroundingGraph:
         )
         return self._assemble(grounding, self._factors, new, self._evidence_free_cache())
 
+    def subgraph(self, sdcs: Iterable[int]) -> GroundingGraph:
+        """The graph of some SDCs only (Alg. 2 ranks plans by SDC_1..SDC_c), same evidence.
+
+        Keeps those SDCs' factors, the robot's prior and the prior of every person a kept
+        factor still touches; shares the cached tables, so it costs nothing to make.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> first = example_graph().subgraph([0])
+        >>> [f.name for f in first.factors]  # doctest: +NORMALIZE_WHITESPACE
+        ['sdc0.figure', 'sdc0.verb', 'sdc0.landmark', 'prior.robot_path',
+         'prior.person_path[person]']
+        """
+        keep = set(sdcs)
+        factors = [f for f in self._factors if f.sdc in keep]
+        touched = {v for f in factors for v in f.variables} | {"robot_path"}
+        factors += [f for f in self._factors if f.sdc is None and set(f.variables) <= touched]
+        variables = [v for name, v in self._variables.items() if name in touched]
+        graph = GroundingGraph(
+            variables, factors, title=self.title, grounding=self._grounding, evidence=self._evidence
+        )
+        graph._cache = self._cache  # same evidence, same tables
+        return graph
+
     def _require_grounding(self) -> tuple[_Grounding, Evidence]:
         if self._grounding is None or self._evidence is None:
             raise GraphError(

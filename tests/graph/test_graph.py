@@ -220,3 +220,22 @@ def test_people_not_referred_to_are_left_out(world) -> None:
         g = build(world, [sdc("go", "to", "the kitchen")], people=PERSON)
     assert "person_path[person]" not in g.variables
     assert g.variables["landmark[0]"].labels == ("kitchen",)
+
+
+def test_subgraph_keeps_some_sdcs_and_their_costs(follow_graph) -> None:
+    first = follow_graph.subgraph([0])
+    assert [f.name for f in first.factors] == [
+        "sdc0.figure",
+        "sdc0.verb",
+        "sdc0.landmark",
+        "prior.robot_path",
+        "prior.person_path[person]",
+    ]
+    assert "segment[1]" not in first.variables
+    second = follow_graph.subgraph([1])
+    assert "person_path[person]" not in second.variables  # "to the kitchen" needs no person
+    assignment = {name: 0 for name in follow_graph.variables}
+    full = follow_graph.factor_costs(assignment)
+    for part in (first, second):
+        costs = part.factor_costs({n: assignment[n] for n in part.variables})
+        assert all(full[name] == cost for name, cost in costs.items())
