@@ -16,16 +16,18 @@ How it is computed (a Python ray loop is ~200x too slow):
   therefore an exact cell traversal (Amanatides-Woo), up to floating-point ties at corners.
 * Landmark maps (``visible_from(target)``): K rays from the target's centre, spaced so neighbouring
   rays are at most 0.45 cell apart at the far corner of the grid, each walked exactly as above to
-  its first blocking cell (its "depth"). A cell is visible when it is reached by both rays that
-  bracket its direction (and hidden when hidden from both); the few cells where the two rays
-  disagree (shadow edges, typically tens per map) are resolved by the exact pair walk. The
-  remaining approximation: a line can slip between two blockers that each cut off one bracketing
-  ray but not the line itself (grazing two corners at once). Only cells within the deepest ray
-  are examined.
+  its first blocking cell (its "depth"); rays are added coarse to fine, each new one walked only
+  from where its neighbours prove it clear (see ``_all_ray_depths``). A cell is visible when it
+  is reached by both rays that bracket its direction, hidden when hidden from both; the few
+  cells where the two disagree (shadow edges, typically tens per map) are resolved by the exact
+  pair walk. The remaining approximation: a line can slip between two blockers that each cut
+  off one bracketing ray but not the line itself (grazing two corners at once). Only cells
+  within the deepest ray are examined.
 
 Against an exact integer reference (tests/world/test_visibility.py) both agreed on 100% of 20,000
-short random pairs and 10,000 map cells on willow. On willow (2 cores): one map ~40 ms, 100k
-pair queries ~0.2 s, 100k queries against one cached map ~20 ms. Maps are built lazily, cached
+short random pairs and 10,000 map cells on willow. On willow (2 cores): one map ~25 ms, 100k
+pair queries ~0.2-0.4 s, 100k queries against one cached map ~20-30 ms; on the 1654 x 1169
+tuw-freihaus-eg plan (large open areas) one map takes 50-450 ms. Maps are built lazily, cached
 per target cell (least recently used first out), and read-only.
 """
 
@@ -169,9 +171,15 @@ def _entry(origin: np.ndarray, direction: np.ndarray, rc: np.ndarray) -> np.ndar
     return np.where(enter <= leave, np.maximum(enter, 0.0), np.nan)
 
 
-def _ray_depths(blocked: np.ndarray, origin: np.ndarray, angles: np.ndarray) -> np.ndarray:
-    """Distance from ``origin`` along each ray to its first blocking cell (not its own cell)."""
+def _ray_depths(
+    blocked: np.ndarray, origin: np.ndarray, angles: np.ndarray, start: np.ndarray | None = None
+) -> np.ndarray:
+    """Distance from ``origin`` along each ray to its first blocking cell (not its own cell).
+
+    ``start`` (per ray) is a distance up to which the ray is already known to be clear.
+    """
     directions = np.stack([np.cos(angles), np.sin(angles)], axis=-1)
+    start = np.zeros(len(angles)) if start is None else start
     depth = np.full(len(angles), np.inf)
     own = np.floor(origin).astype(np.int64)
     active = np.arange(len(angles))
@@ -179,8 +187,8 @@ def _ray_depths(blocked: np.ndarray, origin: np.ndarray, angles: np.ndarray) -> 
     for size in _block_sizes():
         if not active.size:
             break
-        js = np.arange(first - 1, first + size, dtype=np.float64) * _STEP
-        points = origin + js[None, :, None] * directions[active, None, :]
+        js = start[active, None] + np.arange(first - 1, first + size) * _STEP
+        points = origin + js[..., None] * directions[active, None, :]
         cells = _cells_of(blocked, points)
         # where a step first enters a blocking cell: 2 * step + 1 for the sample's own cell,
         # 2 * step for the cell passed between diagonal samples (it comes first)
@@ -202,7 +210,7 @@ def _ray_depths(blocked: np.ndarray, origin: np.ndarray, angles: np.ndarray) -> 
             between_rc[rows, at] = rc
             # squeezing through a closed corner: stop just before it, so that the diagonal
             # cell behind it is not reached
-            corner_at[rows[tie], at[tie]] = js[at[tie]] + t[tie] * _STEP - 1e-7
+            corner_at[rows[tie], at[tie]] = js[rows[tie], at[tie]] + t[tie] * _STEP - 1e-7
         best = order.min(axis=1)
         hit = best < 2 * size + 2
         rows = np.flatnonzero(hit)
@@ -215,9 +223,38 @@ def _ray_depths(blocked: np.ndarray, origin: np.ndarray, angles: np.ndarray) -> 
             ray = active[rows]
             d = _entry(origin, directions[ray], hit_rc)
             d = np.where(via_between & ~np.isnan(corner_at[rows, at]), corner_at[rows, at], d)
-            depth[ray] = np.where(np.isnan(d), js[at], d)
+            depth[ray] = np.where(np.isnan(d), js[rows, at], d)
         first += size
         active = active[~hit]
+    return depth
+
+
+def _all_ray_depths(blocked: np.ndarray, origin: np.ndarray, min_rays: int) -> np.ndarray:
+    """Depths of K >= min_rays evenly spaced rays (angle k * 2 pi / K), found coarse to fine.
+
+    A coarse set of rays is walked from the origin; then each level adds the rays halfway
+    between, and a new ray need only be walked from a little before the shorter depth of its
+    two neighbours: any blocking cell it met earlier, at range r, spans more angle than the
+    neighbours' spacing while r < 0.5 / tan(spacing / 2) - 1.5, so a neighbour would have met it
+    by r + 1.42. Exact, and in open space many times cheaper than walking every ray in full.
+    """
+    levels = max(0, math.floor(math.log2(max(min_rays, 1) / 256)))
+    coarse = math.ceil(min_rays / 2**levels)
+    n_rays = coarse * 2**levels
+    spacing = 2 * math.pi / n_rays
+    index = np.arange(coarse) * 2**levels  # final ray indices, so angles match the final set
+    depth = _ray_depths(blocked, origin, index * spacing)
+    for level in range(1, levels + 1):
+        stride = 2 ** (levels - level)  # final-index distance between rays at this level
+        new = np.arange(coarse * 2 ** (level - 1)) * 2 * stride + stride
+        neighbours = np.minimum(depth, np.roll(depth, -1))  # the rays either side of each new one
+        gap = 2 * stride * spacing
+        trusted = 0.5 / math.tan(gap / 2) - 1.5
+        start = np.clip(np.minimum(neighbours, trusted) - 2.0, 0.0, None)
+        new_depth = _ray_depths(blocked, origin, new * spacing, start)
+        merged = np.empty(2 * len(depth))
+        merged[0::2], merged[1::2] = depth, new_depth
+        depth = merged
     return depth
 
 
@@ -298,9 +335,10 @@ class Visibility:
         corners = np.array([[1, 1], [1, self._rows + 1], [self._cols + 1, 1]], dtype=float)
         corners = np.vstack([corners, [[self._cols + 1, self._rows + 1]]])
         reach = float(np.max(np.hypot(*(corners - origin).T)))
-        n_rays = max(64, math.ceil(2 * math.pi * reach / _RAY_SPACING))
+        wanted = max(64, math.ceil(2 * math.pi * reach / _RAY_SPACING))
+        depth = _all_ray_depths(self._blocked, origin, wanted)
+        n_rays = len(depth)
         spacing = 2 * math.pi / n_rays
-        depth = _ray_depths(self._blocked, origin, np.arange(n_rays) * spacing)
 
         # only cells within the deepest ray (plus the 0.71 cell a ray may enter before a centre)
         # can be seen: look at that box only
