@@ -8,7 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from factorgraph_nl.errors import LanguageError
-from factorgraph_nl.language.features import command_features, fuzzy_verb
+from factorgraph_nl.language.features import command_features, fuzzy_relation, fuzzy_verb
 from factorgraph_nl.language.lexicon import (
     KNOWN_VERBS,
     PERSON_WORDS,
@@ -33,6 +33,11 @@ def _words(text: str) -> frozenset[str]:
     return frozenset(text.split())
 
 
+# Function words of other European languages that are not English words.
+_FOREIGN = _words(
+    "la el los las il gli les der das und bitte por favor para della del zur zum nach een "
+    "het naar du des et y à ich sie vous usted favore prego nella dans avec mit auf"
+)
 _FIX = "give an English command with a verb, like 'go to the kitchen'"
 # Words that carry no SDC field but are understood (politeness, joiners, fillers).
 _FILLER = _words(
@@ -97,7 +102,6 @@ def tag_command(text: str, model_dir: str | Path | None = None) -> tuple[list[To
     >>> tags
     ['B-V', 'B-L']
     """
-    # NFC keeps character offsets meaningful for composed accents; spans index the NFC text.
     tokens = tokenise(text)
     return tokens, load_tagger(model_dir).tag(command_features(tokens))
 
@@ -111,7 +115,9 @@ def _understood(word: str, vocabulary: frozenset[str]) -> bool:
         or low in PLACE_WORDS
         or low in PRONOUNS
         or low in KNOWN_VERBS
+        or lemmatise(low) in KNOWN_VERBS
         or lemmatise(low) in VERB_NAMES
+        or fuzzy_relation(low) is not None
         or any(low in r.split() for r in RELATIONS)
         or any(ch.isdigit() for ch in low)
     )
@@ -130,8 +136,9 @@ def parse_command(text: str, *, model_dir: str | Path | None = None) -> ParseRes
     Raises
     ------
     LanguageError
-        On empty text, only punctuation, text with no verb, text in which no word is
-        understood, or text over :data:`MAX_COMMAND_CHARS` characters.
+        On empty text, only punctuation, text with no verb, text whose verb and most
+        words are unknown (another language), or text over :data:`MAX_COMMAND_CHARS`
+        characters.
 
     Examples
     --------
@@ -167,6 +174,19 @@ def parse_command(text: str, *, model_dir: str | Path | None = None) -> ParseRes
     if not verbs:
         raise LanguageError("no verb found in command", value=text, fix=_FIX)
     known = [t for t in words if _understood(t.text, vocabulary) or fuzzy_verb(t.text)]
-    if not known:
-        raise LanguageError("no word of the command is understood", value=text, fix=_FIX)
+    verb_known = any(
+        _understood(s.verb.text.split()[0], vocabulary) or fuzzy_verb(s.verb.text.split()[0])
+        for s in verbs
+    )
+    # Most other languages have no verb the tagger trusts; those that do ("ve a la cocina")
+    # have an unknown verb, mostly unknown words, and often a foreign function word.
+    foreign = any(t.lower in _FOREIGN for t in words)
+    if not verb_known and (
+        4 * len(known) < len(words) or (foreign and 2 * len(known) < len(words))
+    ):
+        raise LanguageError(
+            "command not understood (is it English?); unknown words",
+            value=", ".join(unknown) or text,
+            fix=_FIX,
+        )
     return ParseResult(command=text, sdcs=sdcs, unknown_words=unknown)

@@ -205,6 +205,9 @@ def train(
         },
         "vocabulary": vocabulary,
     }
+    from factorgraph_nl.language.model import _load_cached
+
+    _load_cached.cache_clear()  # a model loaded earlier from this folder is now stale
     with atomic_output(out / SIDECAR_NAME) as tmp:
         tmp.write_text(json.dumps(sidecar, indent=1, sort_keys=True) + "\n", encoding="utf-8")
         tmp.chmod(0o644)

@@ -111,6 +111,8 @@ def test_unknown_words_are_reported() -> None:
         "---",
         "the kitchen",
         "Geh bitte in die Küche",
+        "Ve a la cocina por favor",
+        "Sigue a la persona hasta la cocina",
         "请去厨房",
         "x" * (MAX_COMMAND_CHARS + 1),
         "go " * 5000,
@@ -121,6 +123,12 @@ def test_bad_input_raises_one_line_language_error(text: str) -> None:
         parse_command(text)
     assert "\n" not in str(info.value)
     assert "fix:" in str(info.value)
+
+
+def test_other_language_with_a_verb_like_word_is_a_partial_parse_that_says_so() -> None:
+    result = parse_command("vai in cucina")
+    assert "vai" in result.unknown_words
+    assert not result.sdcs[0].verb_modelled
 
 
 def test_non_text_is_refused() -> None:
