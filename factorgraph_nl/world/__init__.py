@@ -45,7 +45,7 @@ class World:
     visibility: Visibility
 
     def summary(self) -> str:
-        """One line: map size and resolution, pathlet, place and object counts.
+        """One line: map size and resolution, pathlet, place and object counts, roadmap warnings.
 
         Examples
         --------
@@ -58,8 +58,11 @@ class World:
             f"{len(self.roadmap.pathlets)} pathlets, "
         )
         if not self.places.source:
-            return text + "no places file (0 places, 0 objects)"
-        return text + f"{len(self.places.places)} places, {len(self.places.objects)} objects"
+            text += "no places file (0 places, 0 objects)"
+        else:
+            text += f"{len(self.places.places)} places, {len(self.places.objects)} objects"
+        # What the roadmap dropped (unreachable free-space components) is worth seeing.
+        return "; ".join([text, *self.roadmap.warnings])
 
 
 def _looks_like_path(text: str) -> bool:
