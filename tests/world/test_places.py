@@ -290,7 +290,9 @@ def test_load_world_uses_the_places_beside_the_map(tmp_path: Path) -> None:
     world = load_world(str(beside))
     assert world.name == "office"
     assert world.places.names() == ["west room"]
-    assert world.summary().endswith("1 places, 1 objects")
+    summary = world.summary()
+    assert "1 places, 1 objects" in summary
+    assert all(warning in summary for warning in world.roadmap.warnings)
     assert load_world(str(beside)) is world  # cached
     # an explicit places file wins over the one beside the map
     explicit = tmp_path / "explicit.yaml"
@@ -326,3 +328,9 @@ def test_load_world_names_and_radius() -> None:
     assert world.places.source.endswith("willow.places.yaml")
     assert world.roadmap.robot_radius == 0.3
     assert world.visibility.map is world.map
+
+
+def test_summary_shows_dropped_roadmap_components() -> None:
+    world = load_world("willow")
+    assert world.roadmap.dropped, "willow has rooms behind too-narrow doors"
+    assert "dropped" in world.summary()
