@@ -33,13 +33,14 @@ or everything when it takes ``**kwargs``): ``dt`` (seconds per state), ``history
 
 from __future__ import annotations
 
+import contextlib
 import importlib
 import importlib.metadata
 import importlib.util
 import inspect
 import os
 import sys
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -50,6 +51,7 @@ __all__ = [
     "CONTEXT_NAMES",
     "KINDS",
     "Family",
+    "builtin_families",
     "figure",
     "landmark",
     "load_plugin",
@@ -74,6 +76,9 @@ _BUILTIN_MODULES = (
     "factorgraph_nl.models.figure",
 )
 _builtins_loaded = False
+# The first registration of every name by a built-in module, kept so tests (and users)
+# can go back to the geometric built-ins after learned models replaced them.
+_BUILTINS: dict[str, dict[str, Family]] = {kind: {} for kind in KINDS}
 
 
 @dataclass(frozen=True)
@@ -107,8 +112,8 @@ class Family:
 
         Examples
         --------
-        >>> lookup("verb", "follow").description
-        'The figure stays within a few metres of the landmark (a person) ...'
+        >>> lookup("landmark", "place").description
+        'log p(phrase | place): name/alias match, else a hint from the objects inside.'
         """
         doc = inspect.getdoc(self.function) or self.name
         return doc.strip().splitlines()[0]
@@ -173,6 +178,8 @@ def register(
                 fix=f"choose another name or pass replace=True to @{kind}(...)",
             )
         registry[key] = family
+        if function.__module__.startswith(_BUILTIN_MODULES):
+            _BUILTINS[kind].setdefault(key, family)
     return family
 
 
@@ -272,6 +279,31 @@ def _load_builtins() -> None:
         for spec in os.environ.get(PLUGINS_VARIABLE, "").split(os.pathsep):
             if spec.strip():
                 load_plugin(spec.strip())
+
+
+@contextlib.contextmanager
+def builtin_families() -> Iterator[None]:
+    """Within the block, every built-in name maps to its geometric built-in family again.
+
+    Learned models register over the built-in names (``replace=True``); this restores the
+    hand-written families for the block, then puts everything back as it was.
+
+    Examples
+    --------
+    >>> with builtin_families():
+    ...     lookup("verb", "go").module
+    'factorgraph_nl.models.verbs.go'
+    """
+    _load_builtins()
+    saved = {kind: dict(registry) for kind, registry in _REGISTRIES.items()}
+    try:
+        for kind, families in _BUILTINS.items():
+            _REGISTRIES[kind].update(families)
+        yield
+    finally:
+        for kind, registry in saved.items():
+            _REGISTRIES[kind].clear()
+            _REGISTRIES[kind].update(registry)
 
 
 def names(kind: str) -> list[str]:

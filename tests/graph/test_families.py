@@ -28,7 +28,14 @@ from factorgraph_nl.models.prior import (
     reversal_count,
     robot_path_log_prior,
 )
-from factorgraph_nl.models.registry import lookup
+from factorgraph_nl.models.registry import builtin_families, lookup
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _geometric_families():
+    # Learned models may have replaced the built-in names; these tests pin the geometric ones.
+    with builtin_families():
+        yield
 
 
 def log_sigmoid(x: float) -> float:

@@ -13,9 +13,17 @@ from factorgraph_nl.entities import PersonObservation
 from factorgraph_nl.errors import GraphError, UnknownNameError
 from factorgraph_nl.graph import GroundingGraph
 from factorgraph_nl.grounding import GroundingWarning
-from factorgraph_nl.models.registry import lookup
+from factorgraph_nl.models.registry import builtin_families, lookup
 from factorgraph_nl.paths import PathSet
 from factorgraph_nl.testing import corridor_world, exhaustive_argmin, sdc
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _geometric_families():
+    # Learned models may have replaced the built-in names; these tests pin the geometric ones.
+    with builtin_families():
+        yield
+
 
 CONFIG = CandidateConfig(depth=3, max_paths=30, horizon_seconds=20.0, max_person_paths=5)
 ROBOT = [2.0, 1.0]

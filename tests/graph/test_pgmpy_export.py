@@ -11,8 +11,17 @@ import pytest
 
 from factorgraph_nl.candidates import CandidateConfig
 from factorgraph_nl.graph import GroundingGraph
+from factorgraph_nl.models.registry import builtin_families
 from factorgraph_nl.pgmpy_export import factor_offsets
 from factorgraph_nl.testing import corridor_world, joint_cost_table, random_graph, sdc
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _geometric_families():
+    # Learned models may have replaced the built-in names; these tests pin the geometric ones.
+    with builtin_families():
+        yield
+
 
 pytest.importorskip("pgmpy")
 

@@ -7,7 +7,16 @@ import pytest
 
 from factorgraph_nl.candidates import CandidateConfig
 from factorgraph_nl.graph import GroundingGraph
+from factorgraph_nl.models.registry import builtin_families
 from factorgraph_nl.testing import exhaustive_argmin, sdc
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _geometric_families():
+    # Learned models may have replaced the built-in names; these tests pin the geometric ones.
+    with builtin_families():
+        yield
+
 
 COMMAND = "Follow the person to the kitchen, then go to the restroom."
 

@@ -13,6 +13,7 @@ from hypothesis import strategies as st
 from factorgraph_nl.candidates import CandidateConfig
 from factorgraph_nl.factors import TableFactor
 from factorgraph_nl.graph import GroundingGraph
+from factorgraph_nl.models.registry import builtin_families
 from factorgraph_nl.paths import PathSet
 from factorgraph_nl.testing import (
     corridor_world,
@@ -22,6 +23,14 @@ from factorgraph_nl.testing import (
     sdc,
 )
 from factorgraph_nl.variables import Variable
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _geometric_families():
+    # Learned models may have replaced the built-in names; these tests pin the geometric ones.
+    with builtin_families():
+        yield
+
 
 FAST = settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 SLOW = settings(max_examples=8, deadline=None, suppress_health_check=[HealthCheck.too_slow])
