@@ -21,6 +21,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "graph": ("graph", "Render the factor graph of a command's first planning step."),
     "map": ("map", "Draw a map with its roadmap, places and objects."),
     "parse": ("parse", "Print the SDCs (figure, verb, relation, landmark) of a command."),
+    "roc": ("roc", "ROC curves of the verb and relation models on the held-out map."),
     "train": ("train", "Regenerate the trained parameter files, deterministically."),
 }
 

@@ -18,6 +18,7 @@ from factorgraph_nl.errors import FgnlError
 # part name -> "module:function". Adding a trainable part is one line.
 TRAINERS: dict[str, str] = {
     "language": "factorgraph_nl.language.training:train",
+    "models": "factorgraph_nl.models.training:train",
 }
 
 

@@ -1,0 +1,252 @@
+"""Learned verb and relation families, loaded lazily from the shipped parameter files.
+
+Importing this module registers, with ``replace=True`` and under the geometric built-ins'
+names and aliases, one family per verb (go, follow, meet, avoid, bring) and per spatial
+relation. Each turns its inputs into the features it was trained on (Table 2 verb features
+with temporal thirds, or relation geometry) and returns ``log p(name = True | features)``
+from the classifier's ``predict_log_proba``.
+
+Which variant scores is chosen by the ``FGNL_MODELS`` environment variable, read when this
+module is imported, or at run time by :func:`use_models`:
+
+============  ================================================================
+``shipped``   (default) per model, the classifier with the better held-out log loss
+``logistic``  the calibrated logistic regression for every model
+``naive_bayes``  the paper's naive Bayes for every model
+``geometric``  the hand-written geometric families of models.verbs / models.relations
+============  ================================================================
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+
+from factorgraph_nl.errors import FgnlError, ModelFileError
+from factorgraph_nl.models.classifiers import classifier_from_dict
+from factorgraph_nl.models.features import VerbFeatureConfig, verb_features
+from factorgraph_nl.models.geometry import relation_features
+from factorgraph_nl.models.paramfile import params_dir, read_params
+from factorgraph_nl.models.registry import lookup, names, register
+
+__all__ = [
+    "RELATIONS",
+    "VARIANTS",
+    "VERBS",
+    "current_variant",
+    "load_models",
+    "resample_in_time",
+    "use_models",
+]
+
+VERBS: tuple[str, ...] = ("go", "follow", "meet", "avoid", "bring")
+RELATIONS: tuple[str, ...] = (
+    "to",
+    "towards",
+    "from",
+    "away from",
+    "past",
+    "through",
+    "across",
+    "along",
+    "around",
+    "into",
+    "out of",
+    "in",
+    "near",
+    "by",
+    "down",
+)
+VARIANTS: tuple[str, ...] = ("shipped", "logistic", "naive_bayes", "geometric")
+VERB_FILE, RELATION_FILE = "verbs.json", "relations.json"
+
+_state: dict[str, object] = {"variant": "shipped", "dir": None}
+_geometric: dict[tuple[str, str], tuple[object, tuple[str, ...]]] = {}
+
+
+def resample_in_time(paths: np.ndarray, dt: float, target_dt: float) -> np.ndarray:
+    """Resample (N, T, 2) paths from step ``dt`` to ``target_dt``, keeping the last state.
+
+    The new steps are ``t_end, t_end - target_dt, ...`` back to the start (linear
+    interpolation), so the current and final states are always samples.
+
+    Examples
+    --------
+    >>> path = np.arange(5.0)[None, :, None].repeat(2, axis=2)   # 0..4 at dt 0.5
+    >>> resample_in_time(path, 0.5, 1.0)[0, :, 0].tolist()
+    [0.0, 2.0, 4.0]
+    """
+    paths = np.asarray(paths, dtype=np.float64)
+    if abs(dt - target_dt) < 1e-9:
+        return paths
+    n_steps = paths.shape[1]
+    end = (n_steps - 1) * dt
+    times = end - target_dt * np.arange(int(np.floor(end / target_dt + 1e-9)) + 1)[::-1]
+    position = np.clip(times / dt, 0.0, n_steps - 1)
+    low = np.floor(position).astype(int)
+    high = np.minimum(low + 1, n_steps - 1)
+    frac = (position - low)[None, :, None]
+    return paths[:, low] * (1.0 - frac) + paths[:, high] * frac
+
+
+def _directory() -> Path:
+    return Path(_state["dir"]) if _state["dir"] else params_dir()
+
+
+@lru_cache(maxsize=8)
+def _load(directory: str, filename: str, kind: str) -> dict:
+    payload = read_params(Path(directory) / filename, kind)
+    try:
+        models = {
+            name: {k: classifier_from_dict(entry[k]) for k in ("naive_bayes", "logistic")}
+            | {"shipped": entry["shipped"]}
+            for name, entry in payload["models"].items()
+        }
+    except (KeyError, TypeError) as exc:
+        raise ModelFileError(
+            "parameter file lacks a model field",
+            value=str(exc),
+            fix="run fgnl train",
+            source=str(Path(directory) / filename),
+        ) from None
+    return {"payload": payload, "models": models}
+
+
+def load_models(kind: str) -> dict:
+    """The loaded ``"verb"`` or ``"relation"`` parameter file: payload and classifiers.
+
+    Examples
+    --------
+    >>> sorted(load_models("verb")["models"]) == sorted(VERBS)
+    True
+    """
+    filename = VERB_FILE if kind == "verb" else RELATION_FILE
+    return _load(str(_directory()), filename, f"{kind}-models")
+
+
+def _classifier(kind: str, name: str):
+    models = load_models(kind)["models"][name]
+    variant = _state["variant"]
+    return models[models["shipped"] if variant == "shipped" else variant]
+
+
+def _verb_config(payload: dict) -> VerbFeatureConfig:
+    return VerbFeatureConfig(**payload["feature_config"])
+
+
+def _verb_family(name: str) -> Callable:
+    def family(figure, landmark, *, dt: float, visibility=None) -> np.ndarray:
+        loaded = load_models("verb")
+        payload = loaded["payload"]
+        figure = np.asarray(figure, dtype=np.float64)
+        if landmark is None:
+            if name != "go":  # a verb about a person with no person: uninformative
+                return np.zeros(len(figure))
+            landmark = np.broadcast_to(figure[:, -1:], figure.shape)  # go: heading to its end
+        landmark = np.broadcast_to(np.asarray(landmark, dtype=np.float64), figure.shape)
+        target = float(payload["feature_dt"])
+        figure_r = resample_in_time(figure, float(dt), target)
+        landmark_r = resample_in_time(landmark, float(dt), target)
+        if figure_r.shape[1] < 2:
+            figure_r, landmark_r, target = figure, landmark, float(dt)
+        features = verb_features(
+            figure_r, landmark_r, dt=target, visibility=visibility, config=_verb_config(payload)
+        )
+        return _classifier("verb", name).predict_log_proba(features)[:, 1]
+
+    family.__name__ = family.__qualname__ = f"learned_{name.replace(' ', '_')}"
+    family.__doc__ = (
+        f'Learned "{name}": log p({name} | Table 2 features) from the trained classifier.\n\n'
+        "The paths are resampled to the training time step, turned into the averaged\n"
+        "Table 2 booleans with temporal thirds, and scored by the shipped classifier."
+    )
+    return family
+
+
+def _relation_family(name: str) -> Callable:
+    def family(path, landmark) -> np.ndarray:
+        path = np.asarray(path, dtype=np.float64)
+        features = relation_features(path, landmark.polygon, landmark.centroid)
+        return _classifier("relation", name).predict_log_proba(features)[:, 1]
+
+    family.__name__ = family.__qualname__ = f"learned_{name.replace(' ', '_')}"
+    family.__doc__ = (
+        f'Learned "{name}": log p({name} | path geometry against the landmark region).\n\n'
+        "The relation geometry features of the path (resampled by the graph) are scored\n"
+        "by the shipped classifier."
+    )
+    return family
+
+
+def _aliases_of(kind: str, name: str) -> tuple[str, ...]:
+    try:
+        old = lookup(kind, name)
+    except FgnlError:
+        return ()
+    return tuple(n for n in names(kind) if n != name and lookup(kind, n) is old)
+
+
+def _remember_geometric() -> None:
+    for kind, group in (("verb", VERBS), ("relation", RELATIONS)):
+        for name in group:
+            if (kind, name) in _geometric:
+                continue
+            try:
+                family = lookup(kind, name)
+            except FgnlError:
+                continue
+            if not family.function.__name__.startswith("learned_"):
+                _geometric[(kind, name)] = (family.function, _aliases_of(kind, name))
+
+
+def use_models(variant: str, *, directory: str | Path | None = None) -> None:
+    """Switch every verb and relation family to ``variant`` (see the module docstring).
+
+    ``directory`` reads the parameter files from another folder (``fgnl train --out-dir``).
+
+    Examples
+    --------
+    >>> use_models("geometric")
+    >>> lookup("verb", "follow").function.__module__
+    'factorgraph_nl.models.verbs.follow'
+    >>> use_models("shipped")
+    >>> lookup("verb", "follow").function.__name__
+    'learned_follow'
+    """
+    if variant not in VARIANTS:
+        raise FgnlError(
+            "unknown model variant",
+            value=variant,
+            choices=VARIANTS,
+            fix="set FGNL_MODELS (or call use_models) with a valid variant",
+        )
+    _remember_geometric()
+    _state["variant"] = variant
+    _state["dir"] = str(directory) if directory is not None else None
+    for kind, group in (("verb", VERBS), ("relation", RELATIONS)):
+        for name in group:
+            function, aliases = _geometric.get((kind, name), (None, ()))
+            if variant == "geometric":
+                if function is not None:
+                    register(kind, name, function, aliases=aliases, replace=True)
+                continue
+            maker = _verb_family if kind == "verb" else _relation_family
+            register(kind, name, maker(name), aliases=aliases, replace=True)
+
+
+def current_variant() -> str:
+    """The variant in use.
+
+    Examples
+    --------
+    >>> current_variant() in VARIANTS
+    True
+    """
+    return str(_state["variant"])
+
+
+use_models(os.environ.get("FGNL_MODELS", "shipped").strip().lower() or "shipped")
