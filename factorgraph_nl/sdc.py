@@ -57,6 +57,12 @@ class SDC:
     landmark_refers_to : str or None
         For a pronoun landmark, the phrase it resolves to ("him" -> "the visitor");
         ``"speaker"`` for "me".
+    notes : tuple of str
+        What the extractor noticed: a corrected typo, an unmodelled verb, an unresolved
+        pronoun, a negation.
+    negated : bool
+        The verb is negated ("don't follow the nurse"). No factor models negation: a
+        planner should refuse such an SDC rather than obey its positive reading.
 
     Examples
     --------
@@ -78,6 +84,7 @@ class SDC:
     relation_name: str | None = None
     landmark_refers_to: str | None = None
     notes: tuple[str, ...] = field(default=(), compare=False)
+    negated: bool = False
 
     @property
     def verb_modelled(self) -> bool:

@@ -30,6 +30,8 @@ def format_table(result) -> str:  # type: ignore[no-untyped-def]
             verb += f" ({sdc.verb_name})"
         elif sdc.verb is not None and not sdc.verb_modelled:
             verb += " (unmodelled)"
+        if sdc.negated:
+            verb = "NOT " + verb
         landmark = _cell(data["landmark"])
         if sdc.landmark_refers_to is not None:
             landmark += f" -> {sdc.landmark_refers_to}"

@@ -22,6 +22,7 @@ from factorgraph_nl.language.tokens import Token, lemmatise
 __all__ = [
     "FEATURE_VERSION",
     "command_features",
+    "feature_fingerprint",
     "fuzzy_relation",
     "fuzzy_verb",
     "match_phrases",
@@ -66,6 +67,40 @@ _FUNCTION = {
         "disc",
     ),
 }
+
+
+def feature_fingerprint() -> str:
+    """SHA-256 of everything the features read besides the text: the feature version and
+    the lexicons. The model sidecar stores it; a model trained on other lexicons is refused.
+
+    Examples
+    --------
+    >>> len(feature_fingerprint())
+    64
+    """
+    import hashlib
+    import json
+
+    from factorgraph_nl.language import lexicon
+
+    tables = {
+        "version": FEATURE_VERSION,
+        "verbs": sorted(VERB_NAMES.items()),
+        "motion": sorted(MOTION_VERBS),
+        "relations": list(RELATIONS),
+        "person": sorted(PERSON_WORDS),
+        "place": sorted(PLACE_WORDS),
+        "pronouns": sorted(PRONOUNS.items()),
+        "known": sorted(lexicon.KNOWN_VERBS),
+        "closed": [
+            sorted(_DETERMINERS),
+            sorted(_JOINERS),
+            sorted(_POLITE),
+            sorted(_FUNCTION.items()),
+            sorted(_HONORIFICS),
+        ],
+    }
+    return hashlib.sha256(json.dumps(tables, sort_keys=True).encode()).hexdigest()
 
 
 def _shape(word: str) -> str:

@@ -40,7 +40,7 @@ VERB_NAMES: dict[str, str] = {
     ),
     **dict.fromkeys(
         _alts(
-            "follow|trail|tail|chase|shadow|pursue|stalk|go after|come after|"
+            "follow|trail|tail|chase|shadow|pursue|stalk|go after|come after|chase after|run after|"
             "stay behind|stay close to|keep close to|stay with|keep up with|"
             "stick with|go along with"
         ),
@@ -58,7 +58,7 @@ VERB_NAMES: dict[str, str] = {
             "avoid|evade|dodge|elude|stay away from|keep clear of|keep away from|"
             "steer clear of|keep your distance from|stay clear of|keep off|"
             "get away from|run away from|flee|flee from|escape|escape from|"
-            "stay out of the way of|keep out of the way of"
+            "stay out of the way of|keep out of the way of|get out of the way of"
         ),
         "avoid",
     ),

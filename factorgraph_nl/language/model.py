@@ -17,7 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from factorgraph_nl.errors import ModelFileError
-from factorgraph_nl.language.features import FEATURE_VERSION
+from factorgraph_nl.language.features import FEATURE_VERSION, feature_fingerprint
 
 __all__ = [
     "MODEL_NAME",
@@ -141,6 +141,12 @@ def _load_cached(folder: str) -> Tagger:
         raise ModelFileError(
             f"language model was trained on feature version {metadata.get('feature_version')}"
             f" but this code computes version {FEATURE_VERSION}",
+            value=str(model),
+            fix=_FIX,
+        )
+    if metadata.get("feature_fingerprint") != feature_fingerprint():
+        raise ModelFileError(
+            "language model was trained with other lexicons than this code has",
             value=str(model),
             fix=_FIX,
         )

@@ -46,7 +46,7 @@ _FILLER = _words(
     "a an to be able go for me us let let's it's is are do just quickly slowly fast "
     "carefully immediately right away again too as well soon possible if mind would you "
     "thanks thank sir madam hello hi um uh well alright all your my yourself until get "
-    "while wait before this that there's here continue keep"
+    "while wait before this that there's here continue keep don't dont not never but i'm"
 )
 
 

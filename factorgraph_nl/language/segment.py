@@ -74,6 +74,29 @@ def _verb_lemma(words: list[str]) -> tuple[str, str | None]:
     return lemma, None
 
 
+_NEGATORS = frozenset({"don't", "dont", "don’t", "not", "never", "no"})
+_SKIPPABLE = frozenset({"please", "ever", "you", "just", "do", "to", "kindly"})
+
+
+def _is_negated(tokens: list[Token], verb_start: int) -> bool:
+    """Whether a negator comes just before the verb: "don't follow", "please do not go".
+
+    Examples
+    --------
+    >>> from factorgraph_nl.language.tokens import tokenise
+    >>> toks = tokenise("Please do not follow him")
+    >>> _is_negated(toks, 3), _is_negated(tokenise("follow him"), 0)
+    (True, False)
+    """
+    for i in range(verb_start - 1, max(verb_start - 4, -1), -1):
+        low = tokens[i].lower
+        if low in _NEGATORS:
+            return True
+        if low not in _SKIPPABLE:
+            return False
+    return False
+
+
 def is_person(phrase: Phrase | None) -> bool:
     """Whether a landmark phrase names a person: a role noun, a pronoun, or a proper name.
 
@@ -140,11 +163,15 @@ def build_sdcs(text: str, tokens: list[Token], tags: list[str]) -> tuple[SDC, ..
                     notes.append(f"pronoun {landmark.text!r} has no earlier person to refer to")
             elif is_person(landmark):
                 last_person = landmark
+        negated = False
         if "V" in group:
             a, b = group["V"]
             verb_lemma, note = _verb_lemma([t.text for t in tokens[a:b]])
             if note:
                 notes.append(note)
+            negated = _is_negated(tokens, a)
+            if negated:
+                notes.append(f"the verb {verb_lemma!r} is negated; negation is not modelled")
             with_person = (
                 "R" in group
                 and fields["relation"].lower == "with"
@@ -173,6 +200,7 @@ def build_sdcs(text: str, tokens: list[Token], tags: list[str]) -> tuple[SDC, ..
                 relation_name=relation_name,
                 landmark_refers_to=refers_to,
                 notes=tuple(notes),
+                negated=negated,
             )
         )
     return tuple(sdcs)

@@ -15,7 +15,11 @@ import numpy as np
 
 from factorgraph_nl._io import atomic_output
 from factorgraph_nl.language.corpus import AnnotatedCommand, read_corpus
-from factorgraph_nl.language.features import FEATURE_VERSION, command_features
+from factorgraph_nl.language.features import (
+    FEATURE_VERSION,
+    command_features,
+    feature_fingerprint,
+)
 from factorgraph_nl.language.model import (
     MODEL_NAME,
     SIDECAR_NAME,
@@ -190,6 +194,7 @@ def train(
         "model_file": MODEL_NAME,
         "sha256": sha256_of(model_path),
         "feature_version": FEATURE_VERSION,
+        "feature_fingerprint": feature_fingerprint(),
         "training": {
             "files": {
                 name: sha256_of(data / "corpus" / name)

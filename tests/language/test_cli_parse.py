@@ -62,3 +62,8 @@ def test_train_unknown_part_exit_2(capsys) -> None:
     assert main(["train", "--only", "nonsense"]) == 2
     err = capsys.readouterr().err
     assert "nonsense" in err and "language" in err
+
+
+def test_parse_table_marks_negation(capsys) -> None:
+    assert main(["parse", "Don't follow the nurse"]) == 0
+    assert "NOT follow" in capsys.readouterr().out

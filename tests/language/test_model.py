@@ -53,7 +53,11 @@ def test_corrupt_model_is_refused_with_the_fix(tmp_path: Path) -> None:
 
 @pytest.mark.parametrize(
     ("key", "value", "words"),
-    [("schema", "other@9", "schema"), ("feature_version", -1, "feature version")],
+    [
+        ("schema", "other@9", "schema"),
+        ("feature_version", -1, "feature version"),
+        ("feature_fingerprint", "0" * 64, "other lexicons"),
+    ],
 )
 def test_wrong_sidecar_is_refused(tmp_path: Path, key: str, value: object, words: str) -> None:
     folder = _copy(tmp_path)

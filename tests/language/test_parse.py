@@ -134,3 +134,11 @@ def test_other_language_with_a_verb_like_word_is_a_partial_parse_that_says_so() 
 def test_non_text_is_refused() -> None:
     with pytest.raises(LanguageError):
         parse_command(None)  # type: ignore[arg-type]
+
+
+def test_negated_verbs_are_flagged_not_obeyed_silently() -> None:
+    result = parse_command("Go to the kitchen but don't go through the lounge")
+    assert [s.negated for s in result.sdcs if s.verb] == [False, True]
+    assert "don't" not in result.unknown_words
+    (sdc,) = [s for s in parse_command("Please do not follow the nurse").sdcs if s.verb]
+    assert sdc.negated and any("negated" in note for note in sdc.notes)
