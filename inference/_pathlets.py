@@ -1,0 +1,108 @@
+"""Robot paths beyond the graph's breadth-first candidates, built from the roadmap.
+
+Beam search and max-product grow their own pathlet sequences and need them as a
+:class:`~factorgraph_nl.paths.PathSet` the graph can score. Paths start exactly as the
+graph's candidates do (join the nearest pathlet, travel part of it to a node, then
+whole pathlets), through the same construction in :mod:`factorgraph_nl.candidates`, so
+a path found here and one of the graph's with the same pathlets have the same label and
+the same states.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from factorgraph_nl import candidates as _candidates
+
+if TYPE_CHECKING:
+    from factorgraph_nl.graph import GroundingGraph
+    from factorgraph_nl.paths import PathSet
+
+__all__ = ["extend", "path_length", "reach", "roots", "to_path_set"]
+
+
+def roots(graph: GroundingGraph) -> list[Any]:
+    """The robot's first moves: onto the nearest pathlet and along it to either end.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import example_graph
+    >>> len(roots(example_graph())) >= 1
+    True
+    """
+    xy = graph.evidence.history[-1]
+    return _candidates._roots(graph.world.roadmap, xy)
+
+
+def extend(graph: GroundingGraph, path: Any) -> list[Any]:
+    """Every one-pathlet extension of ``path`` (no straight reversal except at dead ends).
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import example_graph
+    >>> g = example_graph()
+    >>> all(len(c.pieces) == len(roots(g)[0].pieces) + 1 for c in extend(g, roots(g)[0]))
+    True
+    """
+    return _candidates._extend(graph.world.roadmap, path, True)
+
+
+def path_length(path: Any) -> float:
+    """Arc length of a partial path (m).
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import example_graph
+    >>> path_length(roots(example_graph())[0]) > 0
+    True
+    """
+    if path.ends:
+        return float(path.ends[-1])
+    poly = np.vstack(path.parts)
+    return float(np.linalg.norm(np.diff(poly, axis=0), axis=-1).sum())
+
+
+def reach(graph: GroundingGraph) -> float:
+    """How far the robot can travel within the graph's horizon (m).
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import example_graph
+    >>> round(reach(example_graph()), 1)
+    18.0
+    """
+    config = graph.config
+    return config.robot_speed * config.dt * config.future_steps
+
+
+def label(path: Any) -> str:
+    """The candidate label of a path ("+12,-40"), as the graph's candidates are labelled.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import example_graph
+    >>> g = example_graph()
+    >>> label(roots(g)[0]) in g.variables["robot_path"].labels
+    True
+    """
+    return _candidates._label(path.pieces)
+
+
+def to_path_set(graph: GroundingGraph, paths: list[Any], depth: int) -> PathSet:
+    """ "stay" plus ``paths`` as the robot's candidates, with ``depth`` pathlet slots.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import example_graph
+    >>> g = example_graph()
+    >>> ps = to_path_set(g, roots(g), depth=4)
+    >>> ps.labels[0], ps.depth, ps.states.shape[1] == g.paths("robot_path").states.shape[1]
+    ('stay', 4, True)
+    """
+    evidence = graph.evidence
+    config = graph.config
+    return _candidates._assemble(
+        list(paths), evidence.history[-1], evidence.history, config.robot_speed, depth, config
+    )

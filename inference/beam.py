@@ -1,0 +1,193 @@
+"""Beam search: the same cost as enumeration, searched far deeper for the same budget.
+
+On a graph built from a command, the beam grows the robot's paths pathlet by pathlet
+from the current position (its own candidates, beyond the graph's breadth-first ones):
+each level extends every path in the beam by every next pathlet, scores all of them
+exactly as :class:`~factorgraph_nl.inference.enumerate.Enumerate` does (every person
+path, Φ minimised per SDC, the robot stopping where the path ends) and keeps the
+``width`` best. Paths that already reach the horizon are not extended. ``width`` and
+``depth`` are parameters; ``width x branching x depth`` paths are scored, where
+breadth-first enumeration of the same number stops a few pathlets out. The plan it
+returns is over ``graph.with_candidates(robot=...)``: the same factors and evidence,
+the robot path being the one the beam found.
+
+On any other graph (hand-made tables) it is a beam over variables: assign one variable
+at a time, rank partial assignments by the cost of the factors they fix plus, for every
+other factor, its minimum over the unassigned variables (a lower bound), and keep the
+``width`` best. With a beam as wide as the largest level this is exact.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from factorgraph_nl.inference import _pathlets
+from factorgraph_nl.inference._scoring import state_costs
+from factorgraph_nl.inference.enumerate import has_paths, person_pairs
+from factorgraph_nl.inference.registry import UNLIMITED, Budget, BudgetClock, backend, report
+
+if TYPE_CHECKING:
+    from factorgraph_nl.graph import GroundingGraph
+    from factorgraph_nl.plan import Plan
+
+__all__ = ["BeamSearch", "variable_beam"]
+
+
+@backend("beam")
+@dataclass
+class BeamSearch:
+    """Beam search over pathlet extensions (built graphs) or over variables (others).
+
+    Parameters
+    ----------
+    width : int
+        Paths (or partial assignments) kept per level.
+    depth : int
+        Pathlets the robot's paths may extend beyond the one they start on.
+    extend : bool
+        False: search the graph's own candidates only (a beam over its variables).
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import example_graph, random_graph
+    >>> g = random_graph(np.random.default_rng(2), variables=4, factors=4)
+    >>> BeamSearch(width=81).plan(g).cost == g.best_plan_exhaustive().cost
+    True
+    >>> deep = BeamSearch(width=8, depth=6).plan(example_graph())
+    >>> deep.cost <= example_graph().best_plan_exhaustive().cost + 1e-9
+    True
+    """
+
+    name: str = "beam"
+    width: int = 256
+    depth: int = 16
+    extend: bool = True
+
+    def plan(self, graph: GroundingGraph, *, budget: Budget = UNLIMITED) -> Plan:
+        """The best plan the beam finds within ``budget``.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> BeamSearch(width=4, depth=3).plan(example_graph()).backend
+        'beam'
+        """
+        clock = budget.start()
+        if self.extend and has_paths(graph):
+            return self._pathlet_beam(graph, clock)
+        assignment = variable_beam(graph, self.width, clock)
+        report(candidates=clock.candidates, note=f"beam over variables, width {self.width}")
+        return graph.plan(assignment, backend=self.name)
+
+    # ----------------------------------------------------------------- built graphs
+    def _pathlet_beam(self, graph: GroundingGraph, clock: BudgetClock) -> Plan:
+        slots = self.depth + 1
+        horizon = _pathlets.reach(graph)
+        pairs = person_pairs(graph)
+        frontier = _pathlets.roots(graph)
+        scored_paths = [p for p in frontier if p.pieces]
+        frontier = [p for p in frontier if not p.pieces] + scored_paths
+        seen = {p.pieces for p in scored_paths}
+        best = (math.inf, None, None)  # cost, path, assignment labels
+        level_paths = scored_paths
+        levels = 0
+        while True:
+            best, order = self._score(graph, level_paths, slots, best, clock, pairs)
+            if clock.exhausted() or levels >= self.depth:
+                break
+            keep = [level_paths[i] for i in order[: self.width]]
+            # Pieceless roots (the robot is at a node) still have to grow.
+            keep += [p for p in frontier if not p.pieces and levels == 0]
+            growing = [p for p in keep if _pathlets.path_length(p) < horizon]
+            children = []
+            for path in growing:
+                for child in _pathlets.extend(graph, path):
+                    if child.pieces not in seen and len(child.pieces) <= slots:
+                        seen.add(child.pieces)
+                        children.append(child)
+            left = clock.remaining_candidates()
+            if left is not None:
+                children = children[: max(0, left // pairs)]
+            if not children:
+                break
+            level_paths, frontier = children, children
+            levels += 1
+        report(
+            candidates=clock.candidates,
+            note=f"beam width {self.width}, {levels} levels past the first pathlet",
+            depth_reached=levels,
+        )
+        _, path, _ = best
+        view = graph.with_candidates(
+            robot=_pathlets.to_path_set(graph, [path] if path else [], slots)
+        )
+        scored = state_costs(view)
+        return view.plan(scored.argmin(), backend=self.name)
+
+    def _score(self, graph, paths, slots, best, clock, pairs):
+        view = graph.with_candidates(robot=_pathlets.to_path_set(graph, paths, slots))
+        scored = state_costs(view)
+        clock.charge(len(paths) * pairs + pairs)
+        per_path = scored.per_robot_path()
+        i = int(np.argmin(per_path))
+        if per_path[i] < best[0]:
+            path = None if i == 0 else paths[i - 1]  # candidate 0 is "stay"
+            best = (float(per_path[i]), path, None)
+        order = np.argsort(per_path[1:], kind="stable")
+        return best, order
+
+
+def _reduced(
+    graph: GroundingGraph, order: list[str]
+) -> list[list[tuple[tuple[int, ...], np.ndarray]]]:
+    # For each factor and each number of assigned variables, its cost minimised over the
+    # variables not yet assigned: (positions of its assigned variables, table over them).
+    reduced = []
+    for factor in graph.factors:
+        cost = 0.0 - np.asarray(graph.log_table(factor), dtype=float)
+        rows = []
+        for assigned in range(len(order) + 1):
+            keep = [i for i, v in enumerate(factor.variables) if order.index(v) < assigned]
+            drop = tuple(i for i in range(len(factor.variables)) if i not in keep)
+            table = cost.min(axis=drop) if drop else cost
+            positions = tuple(order.index(factor.variables[i]) for i in keep)
+            rows.append((positions, table))
+        reduced.append(rows)
+    return reduced
+
+
+def variable_beam(graph: GroundingGraph, width: int, clock: BudgetClock) -> dict[str, int]:
+    """Beam search over the variables of any graph; the best full assignment found.
+
+    When the budget runs out, the remaining variables are assigned greedily (width 1).
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import random_graph
+    >>> g = random_graph(np.random.default_rng(0), variables=3, factors=3)
+    >>> a = variable_beam(g, 27, Budget().start())
+    >>> g.cost(a) == g.best_plan_exhaustive().cost
+    True
+    """
+    # Large domains first: they are the ones a narrow beam must not commit to blindly.
+    order = sorted(graph.variables, key=lambda v: -graph.variables[v].size)
+    reduced = _reduced(graph, order)
+    beam = np.zeros((1, 0), dtype=int)
+    for step, name in enumerate(order):
+        size = graph.variables[name].size
+        keep = width if not clock.exhausted() else 1
+        grown = np.concatenate(
+            [np.repeat(beam, size, axis=0), np.tile(np.arange(size), len(beam))[:, None]], axis=1
+        )
+        score = np.zeros(len(grown))
+        for rows in reduced:
+            positions, table = rows[step + 1]
+            score = score + (table[tuple(grown[:, p] for p in positions)] if positions else table)
+        clock.charge(len(grown))
+        chosen = np.argsort(score, kind="stable")[:keep]
+        beam = grown[chosen]
+    return {name: int(beam[0, i]) for i, name in enumerate(order)}

@@ -1,0 +1,213 @@
+"""Max-product in log space (max-sum): exact where the factors decompose.
+
+On a graph built from a command (``max_product``'s reason to exist), the robot's path is
+a chain of pathlet variables, solved exactly by :func:`~factorgraph_nl.inference._chain.
+solve_chain` with "which SDCs are grounded so far" as part of the chain state.
+
+What is exact, and what is approximated
+----------------------------------------
+*Exact* (max-sum over the chain, any horizon in pathlets): the relation factors of SDCs
+whose figure is the robot and whose landmark is a place, an object or absent, each
+grounded on one pathlet of the path (segment ``pathlet d``), minimised over the
+landmark with the landmark phrase's cost, plus the dead-end reversal cost of the prior.
+
+*Not decomposable*: verb factors (they score the whole robot path against a whole
+person path), relations grounded on the ``whole`` path or on a person, the rest of the
+prior on timed states, and where the time horizon cuts the last pathlet. ``can_run``
+refuses a graph in which no SDC decomposes (e.g. "follow the person": nothing to
+maximise over pathlets). Otherwise the approximation is **exact re-scoring of the chain's
+best paths**: the ``rescore`` cheapest chain states (all decomposable SDCs grounded
+first) give their Viterbi paths, and those paths are scored with every factor of the
+graph, exactly as enumeration scores candidates (every person path, Φ minimised).
+The plan is the best of them, over ``graph.with_candidates(robot=...)``. The error is
+zero when the non-decomposable factors do not change the ranking of the chain's best
+paths; tests bound it on small graphs against enumeration of every path.
+
+On a graph of plain tables (no paths) it is exact variable elimination (min-sum with
+back-pointers, greedy smallest-table order), refused when a table would exceed
+``max_table`` entries.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from factorgraph_nl.errors import BackendError
+from factorgraph_nl.inference import _pathlets
+from factorgraph_nl.inference._chain import decomposable_sdcs, solve_chain
+from factorgraph_nl.inference._scoring import state_costs
+from factorgraph_nl.inference.enumerate import has_paths, person_pairs
+from factorgraph_nl.inference.registry import UNLIMITED, Budget, backend, report
+
+if TYPE_CHECKING:
+    from factorgraph_nl.graph import GroundingGraph
+    from factorgraph_nl.plan import Plan
+
+__all__ = ["MaxProduct", "eliminate"]
+
+
+@backend("max_product")
+@dataclass
+class MaxProduct:
+    """Max-sum over the pathlet chain (built graphs) or variable elimination (tables).
+
+    Parameters
+    ----------
+    horizon : int
+        Pathlets in the chain after the first move.
+    rescore : int
+        Chain paths re-scored exactly with every factor.
+    max_table : int
+        Largest intermediate table variable elimination may build.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import example_graph, random_graph
+    >>> g = random_graph(np.random.default_rng(3), variables=4, factors=5)
+    >>> MaxProduct().plan(g).cost == g.best_plan_exhaustive().cost
+    True
+    >>> MaxProduct(horizon=6).plan(example_graph()).assignment["landmark[1]"]
+    'kitchen'
+    """
+
+    name: str = "max_product"
+    horizon: int = 30
+    rescore: int = 200
+    max_table: int = 10**7
+
+    def can_run(self, graph: GroundingGraph) -> bool | str:
+        """True, or why max-sum would not be exact enough (or too big) here.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import corridor_world, sdc
+        >>> from factorgraph_nl.graph import GroundingGraph
+        >>> from factorgraph_nl.candidates import CandidateConfig
+        >>> g = GroundingGraph.build([sdc("follow", None, "the person")], corridor_world(),
+        ...     history=[2.0, 1.0], people={"person": [[5.0, 1.0]]},
+        ...     candidates=CandidateConfig(depth=2, max_paths=10, horizon_seconds=8))
+        >>> MaxProduct().can_run(g)
+        'max_product: no SDC decomposes over pathlets (verb factors score whole ...'
+        """
+        if has_paths(graph):
+            if not decomposable_sdcs(graph):
+                return (
+                    "max_product: no SDC decomposes over pathlets (verb factors score whole "
+                    "person paths); use enumerate or beam"
+                )
+            return True
+        biggest = _elimination_order(graph)[1]
+        if biggest > self.max_table:
+            return (
+                f"max_product: elimination needs a table of {biggest} entries (> {self.max_table})"
+            )
+        return True
+
+    def plan(self, graph: GroundingGraph, *, budget: Budget = UNLIMITED) -> Plan:
+        """The max-sum plan (see the module docstring for what is exact).
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import random_graph
+        >>> MaxProduct().plan(random_graph(np.random.default_rng(0))).backend
+        'max_product'
+        """
+        ok = self.can_run(graph)
+        if ok is not True:
+            raise BackendError("max_product cannot plan on this graph", value=ok, fix="use beam")
+        if not has_paths(graph):
+            assignment = eliminate(graph)
+            report(candidates=0, note="exact variable elimination")
+            return graph.plan(assignment, backend=self.name)
+        clock = budget.start()
+        sdcs = decomposable_sdcs(graph)
+        chain = solve_chain(graph, sdcs, horizon=self.horizon)
+        pairs = person_pairs(graph)
+        count = self.rescore
+        left = clock.remaining_candidates()
+        if left is not None:
+            count = max(1, min(count, left // pairs - 1))
+        paths, seen = [], set()
+        for depth, state, mask in chain.best_states(4 * count):
+            if len(paths) >= count or (budget.max_seconds and clock.exhausted()):
+                break
+            path = chain.path(graph, depth, state, mask)
+            if path.pieces and path.pieces not in seen:
+                seen.add(path.pieces)
+                paths.append(path)
+        slots = max([len(p.pieces) for p in paths] + [1])
+        view = graph.with_candidates(robot=_pathlets.to_path_set(graph, paths, slots))
+        scored = state_costs(view)
+        clock.charge(len(view.variables["robot_path"].labels) * pairs)
+        report(
+            candidates=clock.candidates,
+            note=f"chain of {len(chain.cost) - 1} pathlets, SDCs {sdcs} exact; "
+            f"{len(paths)} paths re-scored with every factor",
+        )
+        return view.plan(scored.argmin(), backend=self.name)
+
+
+def _elimination_order(graph: GroundingGraph) -> tuple[list[str], int]:
+    scopes = [set(f.variables) for f in graph.factors]
+    sizes = {v: var.size for v, var in graph.variables.items()}
+    order, biggest = [], 1
+    remaining = set(graph.variables)
+    while remaining:
+
+        def table_size(v: str, scopes: list[set[str]] = scopes) -> int:
+            joined = set().union(*(s for s in scopes if v in s)) | {v}
+            return int(np.prod([sizes[u] for u in joined], dtype=float))
+
+        v = min(sorted(remaining), key=table_size)
+        biggest = max(biggest, table_size(v))
+        joined = set().union(*(s for s in scopes if v in s)) - {v}
+        scopes = [s for s in scopes if v not in s] + [joined]
+        order.append(v)
+        remaining.discard(v)
+    return order, biggest
+
+
+def eliminate(graph: GroundingGraph) -> dict[str, int]:
+    """Exact min-sum variable elimination; the optimal assignment as indices.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import random_graph
+    >>> g = random_graph(np.random.default_rng(7), variables=4, factors=6)
+    >>> g.cost(eliminate(g)) == g.best_plan_exhaustive().cost
+    True
+    """
+    # Each factor: (variables, cost table with one axis per variable).
+    tables = [
+        (tuple(f.variables), 0.0 - np.asarray(graph.log_table(f), dtype=float))
+        for f in graph.factors
+    ]
+    order, _ = _elimination_order(graph)
+    eliminated = []
+    for v in order:
+        touching = [t for t in tables if v in t[0]]
+        tables = [t for t in tables if v not in t[0]]
+        scope = sorted(set().union(*(set(s) for s, _ in touching)) | {v})
+        joint = np.zeros([graph.variables[u].size for u in scope])
+        for variables, table in touching:
+            joint = joint + _expand(table, variables, scope)
+        axis = scope.index(v)
+        rest = tuple(u for u in scope if u != v)
+        eliminated.append((v, rest, np.argmin(joint, axis=axis)))
+        tables.append((rest, np.min(joint, axis=axis)))
+    assignment: dict[str, int] = {}
+    for v, rest, best in reversed(eliminated):
+        assignment[v] = int(best[tuple(assignment[u] for u in rest)])
+    return assignment
+
+
+def _expand(table: np.ndarray, variables: tuple[str, ...], scope: list[str]) -> np.ndarray:
+    order = sorted(range(len(variables)), key=lambda i: scope.index(variables[i]))
+    moved = np.transpose(table, order) if variables else table
+    shape = [1] * len(scope)
+    for i in order:
+        shape[scope.index(variables[i])] = table.shape[i]
+    return moved.reshape(shape)
