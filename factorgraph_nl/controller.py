@@ -1,0 +1,433 @@
+"""The closed loop: the paper's Algorithm 2 over a :class:`~factorgraph_nl.sim.Simulation`.
+
+Every ``replan_period`` simulated seconds the controller grounds the active clauses in a
+:class:`~factorgraph_nl.graph.GroundingGraph` built on the robot's history H and the people
+seen so far, plans with the chosen backend, and then drives the plan's path with
+``Robot.achieve_state`` (one simulation step at a time) until the next re-plan. The graph
+is built anew when the set of active clauses (or of people seen) changes, and otherwise
+re-instantiated with :meth:`GroundingGraph.with_evidence`.
+
+Which clauses are active (``c`` of Alg. 2): clause ``c`` and, when it has no verb of its
+own (a destination clause continuing the one before: "follow the person | to the
+lounge"), up to ``earlier_sdcs`` clauses before it, scored on the part of the history
+since they began (the paper's "consider both the current SDC and the previous SDCs"). A
+clause with its own verb starts a new task: the finished ones before it are not scored
+again (a "to the kitchen" already done would otherwise pull the robot back there).
+
+Clause ``c`` is done, and the controller moves on (or, after the last clause, stops with
+status ``completed``), when
+
+* **inflection**: the costs of the ``inflection_k`` most recent plans of this clause rise
+  monotonically (each higher than the one before, by ``inflection_rise`` nats in all): the
+  best future looks less and less like the clause (Alg. 2, Fig. 5); or
+* **settled**: over the ``inflection_k`` most recent plans the best plan's cost has stopped
+  falling (no re-plan lowered it by more than ``tolerance`` nats).
+
+Both rules also ask that the history has converged: the cost of *staying put from now
+on* (the clause scored on what the robot has already done) changed by at most
+``tolerance`` between those plans. While it still falls the robot is closing in; while it
+rises the robot is in the middle of something the plan will make good later. Without it
+the rules fire on the noise of the best plan. Both rules also wait for the people the
+clause is about to stand still (a followed person who is walking has not arrived), and a
+``follow`` clause waits until its person has walked at least ``lead_distance`` since the
+clause began (following someone who has not moved yet is not done, it has not started).
+
+The robot never sees the judge; these two rules, on the model's own costs, decide. An
+``avoid`` clause without a destination is a standing order: at ``max_time`` it counts as
+completed rather than timed out. The run fails, with a reason, when a landmark phrase
+matches nothing in the scene (an unknown person or place), when a grounded landmark
+cannot be reached on the roadmap, or when no plan has a finite cost.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from factorgraph_nl.candidates import CandidateConfig
+from factorgraph_nl.errors import FgnlError
+from factorgraph_nl.graph import GroundingGraph
+from factorgraph_nl.models.landmarks import UNMATCHED
+from factorgraph_nl.planning import DEFAULT_BACKEND, solve
+from factorgraph_nl.prediction import moved_within, observe_people
+from factorgraph_nl.sdc import SDC
+
+#: Verbs whose clause needs its person to have moved (``lead_distance``) before it is done.
+LEADING_VERBS = frozenset({"follow"})
+
+__all__ = ["LEADING_VERBS", "Controller", "ControllerConfig", "Outcome", "Replan", "Switch"]
+
+#: The candidate budget of the controller's graphs: 1 s states, a 20 s horizon.
+CONTROLLER_CANDIDATES = CandidateConfig(
+    depth=6, max_paths=250, horizon_seconds=20.0, history_seconds=60.0, max_person_paths=8
+)
+
+
+@dataclass(frozen=True)
+class ControllerConfig:
+    """How the controller re-plans and decides that a clause is done (module docstring).
+
+    Examples
+    --------
+    >>> ControllerConfig().replan_period, ControllerConfig().inflection_k
+    (1.0, 3)
+    """
+
+    replan_period: float = 1.0
+    inflection_k: int = 3
+    inflection_rise: float = 0.5
+    backend: str = DEFAULT_BACKEND
+    candidates: CandidateConfig = field(default_factory=lambda: CONTROLLER_CANDIDATES)
+    earlier_sdcs: int = 1
+    tolerance: float = 0.1
+    still_seconds: float = 3.0
+    still_distance: float = 0.3
+    lead_distance: float = 2.0
+    budget: Any = None
+
+
+@dataclass(frozen=True)
+class Replan:
+    """One planning step: when, which clause, the plan's cost and how long it took.
+
+    Examples
+    --------
+    >>> Replan(1.0, 0, 3.5, 3.9, "stay", 0.01).stay_cost
+    3.9
+    """
+
+    t: float
+    active_sdc: int
+    cost: float
+    stay_cost: float
+    robot_path: str
+    seconds: float
+    groundings: tuple[dict[str, Any], ...] = ()
+
+
+@dataclass(frozen=True)
+class Switch:
+    """The moment a clause was judged done by the model, and by which rule.
+
+    Examples
+    --------
+    >>> Switch(12.0, 0, "inflection").sdc
+    0
+    """
+
+    t: float
+    sdc: int
+    reason: str
+    xy: tuple[float, float] = (0.0, 0.0)
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """How a controlled run ended: status ``completed``, ``timeout`` or ``failed``, and why.
+
+    Examples
+    --------
+    >>> Outcome("failed", "no place, object or person matches 'bob'").status
+    'failed'
+    """
+
+    status: str
+    reason: str = ""
+
+
+def _is_standing_order(sdc: SDC) -> bool:
+    return (sdc.verb_name or "") == "avoid" and sdc.relation_name is None
+
+
+class Controller:
+    """Algorithm 2 on one simulation.
+
+    Parameters
+    ----------
+    sdcs : sequence of SDC
+        The command's clauses, in order.
+    world : World
+    sim : Simulation
+        Stepped by :meth:`run` (or :meth:`tick`).
+    config : ControllerConfig
+    command : str
+        The command's text (graph titles).
+    speaker : str, optional
+        The person "me" refers to.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import corridor_world, sdc
+    >>> from factorgraph_nl.sim.simulation import Simulation
+    >>> from factorgraph_nl.sim.robot import Robot
+    >>> world = corridor_world()
+    >>> sim = Simulation(Robot((2.0, 1.0), world.roadmap.is_free), dt=0.5, max_time=40)
+    >>> config = ControllerConfig(candidates=CandidateConfig(depth=2, max_paths=20,
+    ...                           horizon_seconds=8))
+    >>> outcome = Controller([sdc("go", "to", "kitchen")], world, sim, config).run()
+    >>> outcome.status, bool(world.places.place("kitchen").contains(sim.robot.xy))
+    ('completed', True)
+    """
+
+    def __init__(
+        self,
+        sdcs: Sequence[SDC],
+        world: Any,
+        sim: Any,
+        config: ControllerConfig | None = None,
+        *,
+        command: str = "",
+        speaker: str | None = None,
+    ) -> None:
+        self.sdcs = tuple(sdcs)
+        self.world = world
+        self.sim = sim
+        self.config = config or ControllerConfig()
+        self.command = command
+        self.speaker = speaker
+        self.active = 0
+        self.replans: list[Replan] = []
+        self.switches: list[Switch] = []
+        self.groundings: dict[int, dict[str, Any]] = {}
+        self.outcome: Outcome | None = None
+        self.route: np.ndarray | None = None
+        self.plan: Any = None
+        self._every = max(1, round(self.config.candidates.dt / sim.dt))
+        self._replan_steps = max(1, round(self.config.replan_period / sim.dt))
+        self._started = [0] * len(self.sdcs)  # simulation step at which each clause began
+        self._costs: list[tuple[float, float]] = []  # (best, stay) of this clause's plans
+        self._graph: GroundingGraph | None = None
+        self._key: tuple | None = None
+        self._checked: set[tuple[int, str, str]] = set()
+
+    # ----------------------------------------------------------------- the loop
+    def run(self, progress: Callable[[float], None] | None = None) -> Outcome:
+        """Re-plan and step until every clause is done, ``max_time``, or a failure.
+
+        ``progress`` is called with the simulated time after every step.
+        """
+        if not self.sdcs:
+            self.outcome = Outcome("failed", "the command has no clauses")
+        while self.outcome is None:
+            self.tick()
+            if progress is not None:
+                progress(self.sim.time)
+        return self.outcome
+
+    def tick(self) -> None:
+        """One simulation step, re-planning first when a re-plan is due."""
+        sim = self.sim
+        if sim.step_count % self._replan_steps == 0 or self.route is None:
+            self._replan()
+            if self.outcome is not None:
+                return
+        if sim.timed_out:
+            last = self.sdcs[self.active]
+            standing = self.active == len(self.sdcs) - 1 and _is_standing_order(last)
+            self.outcome = (
+                Outcome("completed", "the standing order held until max_time")
+                if standing
+                else Outcome("timeout", f"clause {self.active + 1} not done at max_time")
+            )
+            return
+        if sim.last_move is not None and sim.last_move.blocked and self.route is not None:
+            self.route = self._detour(self.route)
+        cost = self.plan.cost if self.plan is not None else None
+        sim.step(robot_route=self.route, active_sdc=self.active, plan_cost=cost)
+
+    def _detour(self, route: np.ndarray) -> np.ndarray:
+        # The plan's path is drawn through resampled pathlets and may clip a corner; when
+        # the robot is blocked it drives the roadmap's collision-free route to the same end.
+        try:
+            return self.world.roadmap.route(self.sim.robot.xy, route[-1])
+        except FgnlError:
+            return route
+
+    # ----------------------------------------------------------------- planning
+    def _first(self) -> int:
+        # A clause without a verb continues the one before ("follow the person | to the
+        # lounge"): that one stays in the graph, scored on the history since it began. A
+        # clause with its own verb starts a new task; the finished ones are left out.
+        first = self.active
+        while (
+            first > 0
+            and self.active - first < self.config.earlier_sdcs
+            and self.sdcs[first].verb is None
+        ):
+            first -= 1
+        return first
+
+    def _window(self) -> int:
+        return self._started[self._first()]
+
+    def _evidence(self) -> tuple[np.ndarray, dict]:
+        from factorgraph_nl.prediction import subsample
+
+        start = self._window()
+        history = subsample(self.sim.robot_history(), self._every, start)
+        people = observe_people(self.sim.people_history(), self._every, start, speaker=self.speaker)
+        return history, people
+
+    def _graph_for(self, history: np.ndarray, people: dict) -> GroundingGraph:
+        first = self._first()
+        key = (first, self.active, tuple(sorted(people)))
+        if self._graph is not None and key == self._key:
+            return self._graph.with_evidence(history=history, people=people)
+        import warnings
+
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # unmatched phrases are checked below
+            graph = GroundingGraph.build(
+                self.sdcs[first : self.active + 1],
+                self.world,
+                history=history,
+                people=people,
+                candidates=self.config.candidates,
+                command=self.command,
+            )
+        self._key = key
+        self._check_phrases(graph, first)
+        return graph
+
+    def _check_phrases(self, graph: GroundingGraph, first: int) -> None:
+        for factor in graph.factors:
+            if factor.kind != "landmark" or factor.sdc is None:
+                continue
+            if float(np.max(graph.log_table(factor))) <= UNMATCHED + 1e-9:
+                sdc = self.sdcs[first + factor.sdc]
+                raise _FailureError(
+                    f"no place, object or person in the scene matches {sdc.landmark_text!r}"
+                )
+
+    def _replan(self) -> None:
+        started = time.perf_counter()
+        try:
+            history, people = self._evidence()
+            graph = self._graph_for(history, people)
+            plan = solve(graph, self.config.backend, self.config.budget)
+            if not math.isfinite(plan.cost):
+                raise _FailureError("no plan has a finite cost (every path is impossible)")
+            stay = solve(
+                graph.with_candidates(robot=graph.evidence.robot.select([0])),
+                self.config.backend,
+                self.config.budget,
+            )
+        except _FailureError as failure:
+            self.outcome = Outcome("failed", str(failure))
+            return
+        except FgnlError as err:
+            self.outcome = Outcome("failed", f"cannot ground the command: {err}")
+            return
+        self._graph, self.plan = graph, plan
+        first = self._first()
+        for g in plan.groundings:
+            k = first + int(g["sdc"])
+            if k == self.active or k not in self.groundings:
+                self.groundings[k] = g["landmark"]
+        try:
+            self._check_reachable(graph, plan, first)
+        except _FailureError as failure:
+            self.outcome = Outcome("failed", str(failure))
+            return
+        self.route = _route(graph, plan)
+        record = Replan(
+            self.sim.time,
+            self.active,
+            plan.cost,
+            stay.cost,
+            plan.assignment["robot_path"],
+            time.perf_counter() - started,
+            tuple({**g, "sdc": first + int(g["sdc"])} for g in plan.groundings),
+        )
+        self.replans.append(record)
+        self._advance(record, plan, graph, first)
+
+    def _check_reachable(self, graph: GroundingGraph, plan: Any, first: int) -> None:
+        roadmap = self.world.roadmap
+        for k in range(len(graph.sdcs)):
+            label = plan.assignment.get(f"landmark[{k}]")
+            if label is None:
+                continue
+            entity = graph.entities[label]
+            key = (first + k, entity.kind, entity.name)
+            if key in self._checked:
+                continue
+            self._checked.add(key)
+            if entity.kind == "person":
+                goal = graph.evidence.people[entity.name].position
+            elif entity.kind == "place":
+                goal = roadmap.free_point_in(self.world.places.place(entity.name))
+            else:
+                goal = entity.region.centroid
+            try:
+                roadmap.route(self.sim.robot.xy, goal)
+            except FgnlError:
+                raise _FailureError(
+                    f"{entity.kind} {entity.name!r} (for {graph.sdcs[k].landmark_text!r}) "
+                    "cannot be reached from the robot"
+                ) from None
+
+    def _still(self, plan: Any, graph: GroundingGraph) -> bool:
+        k = len(graph.sdcs) - 1  # the active clause is the graph's last
+        steps = max(2, round(self.config.still_seconds / self.sim.dt) + 1)
+        leads = (graph.sdcs[k].verb_name or "") in LEADING_VERBS
+        for role in ("landmark", "figure"):
+            label = plan.assignment.get(f"{role}[{k}]")
+            if label is None or graph.entities[label].kind != "person":
+                continue
+            name = graph.entities[label].name
+            if name not in self.sim.people or not self.sim.people[name].present:
+                continue
+            track = self.sim.person_history(name)
+            if moved_within(track, steps) > self.config.still_distance:
+                return False
+            since = track[self._started[self.active] :]
+            if leads and moved_within(since, len(since)) < self.config.lead_distance:
+                return False  # nobody has been followed yet
+        return True
+
+    def _advance(self, record: Replan, plan: Any, graph: GroundingGraph, first: int) -> None:
+        config = self.config
+        self._costs.append((record.cost, record.stay_cost))
+        k = max(2, config.inflection_k)
+        if len(self._costs) < k:
+            return
+        best = [c for c, _ in self._costs[-k:]]
+        stay = [s for _, s in self._costs[-k:]]
+        history_done = all(abs(b - a) <= config.tolerance for a, b in itertools.pairwise(stay))
+        rising = all(b > a for a, b in itertools.pairwise(best))
+        rising = rising and best[-1] - best[0] >= config.inflection_rise
+        flat = all(b >= a - config.tolerance for a, b in itertools.pairwise(best))
+        if not (history_done and (rising or flat) and self._still(plan, graph)):
+            return
+        reason = "inflection" if rising else "settled"
+        xy = (float(self.sim.robot.xy[0]), float(self.sim.robot.xy[1]))
+        self.switches.append(Switch(self.sim.time, self.active, reason, xy))
+        if self.active == len(self.sdcs) - 1:
+            self.outcome = Outcome("completed", f"clause {self.active + 1} {reason}")
+            return
+        self.active += 1
+        self._started[self.active] = self.sim.step_count
+        self._costs = []
+        self._replan()  # act on the new clause at once
+
+
+class _FailureError(Exception):
+    """Why a run cannot go on (becomes status ``failed``)."""
+
+
+def _route(graph: GroundingGraph, plan: Any) -> np.ndarray:
+    """The plan's path as a dense polyline from the robot (its pathlet pieces, in order)."""
+    paths = graph.evidence.robot
+    i = int(plan.indices["robot_path"])
+    here = graph.evidence.history[-1]
+    pieces = [paths.segments[i, d] for d in range(paths.depth) if paths.segment_valid[i, d]]
+    if not pieces:
+        return np.vstack([here, paths.future[i]])
+    return np.vstack([here, *pieces])

@@ -1,0 +1,92 @@
+"""One call for the controller to plan on a graph, whichever backend is chosen.
+
+Backends come from :mod:`factorgraph_nl.inference.registry` (``enumerate``, ``beam``,
+``max_product``, ``pgmpy`` and plug-ins). ``exact`` is always available too: the exact
+optimum with each SDC's correspondence variables eliminated first
+(:func:`factorgraph_nl.testing.exact_argmin`), which is Alg. 1's search over every
+candidate path pair and is fast at the controller's candidate budgets.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+from factorgraph_nl.errors import BackendError
+
+if TYPE_CHECKING:
+    from factorgraph_nl.graph import GroundingGraph
+    from factorgraph_nl.plan import Plan
+
+__all__ = ["DEFAULT_BACKEND", "backend_choices", "check_backend", "solve"]
+
+#: The backend ``fgnl run`` uses unless told otherwise.
+DEFAULT_BACKEND = "exact"
+
+
+def _registry() -> Any:
+    try:
+        from factorgraph_nl.inference import registry
+    except ImportError:  # pragma: no cover - the inference package is optional
+        return None
+    return registry
+
+
+def backend_choices() -> list[str]:
+    """Every backend name the controller accepts (``exact`` first).
+
+    Examples
+    --------
+    >>> backend_choices()[0]
+    'exact'
+    """
+    registry = _registry()
+    names = ["exact"]
+    if registry is not None:
+        try:
+            names += [n for n in registry.backend_names() if n != "exact"]
+        except ImportError:  # a built-in backend module is missing: offer what loaded
+            names += [n for n in registry.BACKENDS if n != "exact"]
+    return names
+
+
+def check_backend(name: str) -> str:
+    """``name`` if it is a known backend; BackendError listing the choices otherwise.
+
+    Examples
+    --------
+    >>> check_backend("exact")
+    'exact'
+    >>> check_backend("nope")
+    Traceback (most recent call last):
+    ...
+    factorgraph_nl.errors.BackendError: unknown backend 'nope'; valid choices: exact...
+    """
+    name = str(name).strip()
+    choices = backend_choices()
+    if name not in choices:
+        raise BackendError(
+            "unknown backend", value=name, choices=choices, fix="pass --backend with a listed name"
+        )
+    return name
+
+
+def solve(graph: GroundingGraph, backend: str = DEFAULT_BACKEND, budget: Any = None) -> Plan:
+    """The best plan of ``graph`` by ``backend`` (a registry name or ``exact``).
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import example_graph
+    >>> solve(example_graph()).assignment["landmark[1]"]
+    'kitchen'
+    """
+    if backend == "exact":
+        from factorgraph_nl.testing import exact_argmin
+
+        return exact_argmin(graph)
+    registry = _registry()
+    if registry is None:  # pragma: no cover
+        raise BackendError("no inference backends installed", value=backend, choices=["exact"])
+    found = registry.get_backend(backend)
+    if budget is None:
+        return found.plan(graph)
+    return found.plan(graph, budget=budget)
