@@ -108,7 +108,7 @@ RELATIONS: tuple[str, ...] = tuple(
                 "all the way to|back to|up to|close to|far from|in the direction of|"
                 "alongside|outside of|inside of|on top of|via|round|within|opposite|among|"
                 "after|with|forward|forwards|backward|backwards|back|left|right|straight|"
-                "ahead|straight ahead|down the hall to|out of the way of|nearby|near to|"
+                "ahead|straight ahead|out of the way of|nearby|near to|"
                 "close by|away|upstairs|downstairs|home|over to|before|for|from behind|"
                 "closer to|closer"
             )
