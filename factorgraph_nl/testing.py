@@ -318,3 +318,5 @@ def corridor_world() -> Any:
         return World("corridor", occupancy, roadmap, places, visibility)
     except ImportError:
         return _SyntheticWorld("corridor", occupancy, roadmap, places, visibility)
+
+from factorgraph_nl.conformance import check_backend  # noqa: E402, F401  (re-exported)

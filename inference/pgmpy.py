@@ -102,7 +102,10 @@ class PgmpyBP:
             warnings.simplefilter("ignore")
             for part in _components(model):
                 found.update(_map_query(part))
-        assignment = {v: str(found[v]) for v in graph.variables}
+        assignment = {
+            v: graph.variables[v].labels[0] if found.get(v) is None else str(found[v])
+            for v in graph.variables
+        }
         plan = graph.plan(assignment, backend=self.name)
         rescaled = plan.cost + math.fsum(factor_offsets(graph).values())
         note = "junction-tree max-product"
@@ -135,6 +138,9 @@ def _map_query(model) -> dict[str, str]:
     from pgmpy.inference import BeliefPropagation
 
     if len(model.nodes()) == 1:  # a junction tree of one clique: read the maximum off
+        if not model.get_factors():
+            (variable,) = model.nodes()
+            return {variable: None}
         product = model.get_factors()[0]
         for other in model.get_factors()[1:]:
             product = product * other
