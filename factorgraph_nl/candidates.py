@@ -20,7 +20,15 @@ import numpy as np
 from factorgraph_nl.errors import GraphError
 from factorgraph_nl.paths import PathSet, build_path_set
 
-__all__ = ["CandidateConfig", "person_candidates", "robot_candidates"]
+__all__ = [
+    "CandidateConfig",
+    "PathPrefix",
+    "extend_prefix",
+    "person_candidates",
+    "prefixes_to_path_set",
+    "robot_candidates",
+    "start_prefixes",
+]
 
 _MIN_PIECE = 0.3  # metres: shorter partial pathlets are skipped (the mover is at the node)
 
@@ -112,8 +120,21 @@ class CandidateConfig:
         return 1 + round(self.history_seconds / self.dt)
 
 
-@dataclass(frozen=True)
-class _Partial:
+@dataclass(frozen=True, eq=False)
+class PathPrefix:
+    """A path under construction: the pathlets travelled so far and the node reached.
+
+    Backends that grow their own paths (beam search) start from :func:`start_prefixes`,
+    grow with :func:`extend_prefix` and time them with :func:`prefixes_to_path_set`.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import corridor_world
+    >>> roots = start_prefixes(corridor_world().roadmap, np.array([2.0, 1.0]))
+    >>> [(p.pieces, p.tip) for p in roots]
+    [(((1, False),), 0), (((1, True),), 1)]
+    """
+
     pieces: tuple[tuple[int, bool], ...]  # (pathlet id, forward)
     parts: tuple[np.ndarray, ...]  # polylines, each starting where the previous ends
     ends: tuple[float, ...]  # arc length at the end of each piece
@@ -162,7 +183,17 @@ def _length(poly: np.ndarray) -> float:
     return float(np.linalg.norm(np.diff(poly, axis=0), axis=-1).sum())
 
 
-def _roots(roadmap: Any, xy: np.ndarray) -> list[_Partial]:
+def start_prefixes(roadmap: Any, xy: np.ndarray) -> list[PathPrefix]:
+    """The roots of the search: the two ways along the nearest pathlet (see module doc).
+
+    A root with no pieces means the mover is at that node already.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import corridor_world
+    >>> len(start_prefixes(corridor_world().roadmap, np.array([10.0, 1.0])))
+    2
+    """
     pid, _, arc = roadmap.nearest_pathlet(xy)
     pathlet = roadmap.pathlets[int(pid)]
     point, back, ahead = _split(np.asarray(pathlet.polyline, dtype=float), float(arc))
@@ -173,7 +204,7 @@ def _roots(roadmap: Any, xy: np.ndarray) -> list[_Partial]:
         length = _length(part)
         if length >= _MIN_PIECE:
             roots.append(
-                _Partial(
+                PathPrefix(
                     ((pathlet.id, forward),),
                     (connector, part),
                     (start + length,),
@@ -183,14 +214,26 @@ def _roots(roadmap: Any, xy: np.ndarray) -> list[_Partial]:
             )
         else:
             joined = np.vstack([connector, part])
-            roots.append(_Partial((), (joined,), (), int(node), None))
-    unique: dict[tuple, _Partial] = {}
+            roots.append(PathPrefix((), (joined,), (), int(node), None))
+    unique: dict[tuple, PathPrefix] = {}
     for root in roots:
         unique.setdefault((root.pieces, root.tip), root)
     return list(unique.values())
 
 
-def _extend(roadmap: Any, path: _Partial, turn_at_dead_ends: bool) -> list[_Partial]:
+def extend_prefix(
+    roadmap: Any, path: PathPrefix, turn_at_dead_ends: bool = True
+) -> list[PathPrefix]:
+    """Every one-pathlet extension of ``path`` (never straight back, except at dead ends).
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import corridor_world
+    >>> roadmap = corridor_world().roadmap
+    >>> east = start_prefixes(roadmap, np.array([2.0, 1.0]))[0]  # to the junction
+    >>> sorted(p.pieces[-1] for p in extend_prefix(roadmap, east))
+    [(0, True), (2, True)]
+    """
     moves = _adjacency(roadmap).get(path.tip, [])
     allowed = [m for m in moves if m[0] != path.last]
     if not allowed and turn_at_dead_ends:
@@ -200,7 +243,7 @@ def _extend(roadmap: Any, path: _Partial, turn_at_dead_ends: bool) -> list[_Part
     for pathlet_id, forward, other in allowed:
         poly = _piece_polyline(roadmap, pathlet_id, forward)
         grown.append(
-            _Partial(
+            PathPrefix(
                 (*path.pieces, (pathlet_id, forward)),
                 (*path.parts, poly),
                 (*path.ends, total + _length(poly)),
@@ -211,7 +254,7 @@ def _extend(roadmap: Any, path: _Partial, turn_at_dead_ends: bool) -> list[_Part
     return grown
 
 
-def _thin(level: list[_Partial], budget: int) -> list[_Partial]:
+def _thin(level: list[PathPrefix], budget: int) -> list[PathPrefix]:
     if len(level) <= budget:
         return level
     keep = np.unique(np.linspace(0, len(level) - 1, budget).round().astype(int))
@@ -228,7 +271,7 @@ def _search(
     turn_at_dead_ends: bool = True,
 ) -> list:
     """Breadth-first paths (not counting "stay"), at most ``budget`` of them."""
-    frontier = _roots(roadmap, xy)
+    frontier = start_prefixes(roadmap, xy)
     found = [_thin([p for p in frontier if p.pieces], budget)]
     budget -= len(found[0])
     seen = {p.pieces for p in found[0]}
@@ -237,7 +280,7 @@ def _search(
         if budget <= 0:
             break
         growing = [p for p in frontier if not p.ends or p.ends[-1] < reach]
-        level = [child for p in growing for child in _extend(roadmap, p, turn_at_dead_ends)]
+        level = [child for p in growing for child in extend_prefix(roadmap, p, turn_at_dead_ends)]
         # Starting at a node, a full pathlet can repeat a partial one: keep the first.
         level = [p for p in level if p.pieces not in seen]
         level = _thin(level, budget)
@@ -249,21 +292,35 @@ def _search(
         frontier = level
     paths = [p for lvl in found for p in lvl]
     prefixes = {p.pieces[:-1] for p in paths if len(p.pieces) > 1}
-    return [_Partial(p.pieces, p.parts, p.ends, p.tip, p.last, p.pieces in prefixes) for p in paths]
+    return [
+        PathPrefix(p.pieces, p.parts, p.ends, p.tip, p.last, p.pieces in prefixes) for p in paths
+    ]
 
 
 def _label(pieces: tuple[tuple[int, bool], ...]) -> str:
     return ",".join(f"{'+' if forward else '-'}{pid}" for pid, forward in pieces)
 
 
-def _assemble(
-    paths: list[_Partial],
+def prefixes_to_path_set(
+    paths: list[PathPrefix],
     xy: np.ndarray,
     history: np.ndarray,
     speed: float,
     depth: int,
     config: CandidateConfig,
 ) -> PathSet:
+    """Time prefixes (plus "stay", first) into a PathSet at ``speed`` after ``history``.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import corridor_world
+    >>> roadmap = corridor_world().roadmap
+    >>> roots = start_prefixes(roadmap, np.array([2.0, 1.0]))
+    >>> ps = prefixes_to_path_set(roots, np.array([2.0, 1.0]), np.array([[2.0, 1.0]]), 1.2, 3,
+    ...                           CandidateConfig(horizon_seconds=5))
+    >>> ps.labels, ps.pathlets.shape
+    (('stay', '-1', '+1'), (3, 3))
+    """
     polylines = [np.asarray(xy, dtype=float).reshape(1, 2)]
     polylines += [np.vstack(p.parts) for p in paths]
     return build_path_set(
@@ -297,7 +354,9 @@ def robot_candidates(roadmap: Any, history_xy: np.ndarray, config: CandidateConf
     found = _search(
         roadmap, history[-1], depth=config.depth, budget=config.max_paths - 1, reach=reach
     )
-    return _assemble(found, history[-1], history, config.robot_speed, config.depth + 1, config)
+    return prefixes_to_path_set(
+        found, history[-1], history, config.robot_speed, config.depth + 1, config
+    )
 
 
 def person_candidates(roadmap: Any, observed_xy: np.ndarray, config: CandidateConfig) -> PathSet:
@@ -329,7 +388,7 @@ def person_candidates(roadmap: Any, observed_xy: np.ndarray, config: CandidateCo
     heading = observed[-1] - observed[max(0, len(observed) - 3)]
     if np.linalg.norm(heading) > 0.1 * config.person_speed * config.dt and leaves:
 
-        def agreement(p: _Partial) -> float:
+        def agreement(p: PathPrefix) -> float:
             poly = np.vstack(p.parts)
             step = poly[min(len(poly) - 1, 20)] - poly[0]
             return -float(step @ heading) / max(float(np.linalg.norm(step)), 1e-9)
@@ -337,6 +396,6 @@ def person_candidates(roadmap: Any, observed_xy: np.ndarray, config: CandidateCo
         leaves = sorted(leaves, key=agreement)[: config.max_person_paths - 1]
     else:
         leaves = _thin(leaves, config.max_person_paths - 1)
-    return _assemble(
+    return prefixes_to_path_set(
         leaves, observed[-1], observed, config.person_speed, config.person_depth + 1, config
     )

@@ -47,15 +47,18 @@ def resample_polylines(polylines: np.ndarray, cum: np.ndarray, query: np.ndarray
     n, p = cum.shape
     if p == 1:
         return np.broadcast_to(polylines[:, :1], (n, query.shape[1], 2)).copy()
-    span = float(np.nanmax(cum, initial=0.0)) + float(np.max(query, initial=0.0)) + 1.0
+    # One searchsorted for all rows: shift row i by i * span. The interpolation itself uses
+    # the unshifted values, so a path's points never depend on the other rows.
+    span = float(np.nanmax(cum, initial=0.0)) + 1.0
     offset = (np.arange(n) * span)[:, None]
-    flat = (cum + offset).ravel()
-    q = np.clip(query, 0.0, cum[:, -1:]) + offset
-    index = np.searchsorted(flat, q.ravel(), side="right").reshape(q.shape) - 1
+    q = np.clip(query, 0.0, cum[:, -1:])
+    index = np.searchsorted((cum + offset).ravel(), (q + offset).ravel(), side="right")
+    index = index.reshape(q.shape) - 1
     rows = np.arange(n)[:, None] * p
     index = np.clip(index, rows, rows + p - 2)
+    flat = cum.ravel()
     c0, c1 = flat[index], flat[index + 1]
-    t = np.where(c1 > c0, (q - c0) / np.where(c1 > c0, c1 - c0, 1.0), 0.0)
+    t = np.clip(np.where(c1 > c0, (q - c0) / np.where(c1 > c0, c1 - c0, 1.0), 0.0), 0.0, 1.0)
     points = polylines.reshape(-1, 2)
     return points[index] + t[..., None] * (points[index + 1] - points[index])
 

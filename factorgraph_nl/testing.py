@@ -319,4 +319,5 @@ def corridor_world() -> Any:
     except ImportError:
         return _SyntheticWorld("corridor", occupancy, roadmap, places, visibility)
 
+
 from factorgraph_nl.conformance import check_backend  # noqa: E402, F401  (re-exported)

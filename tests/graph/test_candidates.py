@@ -107,3 +107,17 @@ def test_resample_polylines_matches_numpy_interp() -> None:
 def test_bad_config_is_one_line() -> None:
     with pytest.raises(GraphError, match="dt must be positive"):
         CandidateConfig(dt=-1)
+
+
+def test_prefix_primitives_rebuild_the_search(world) -> None:
+    from factorgraph_nl.candidates import extend_prefix, prefixes_to_path_set, start_prefixes
+
+    roots = [p for p in start_prefixes(world.roadmap, START) if p.pieces]
+    grown = [child for p in roots for child in extend_prefix(world.roadmap, p)]
+    mine = prefixes_to_path_set(
+        roots + grown, START, START[None], CONFIG.robot_speed, CONFIG.depth + 1, CONFIG
+    )
+    searched = robot_candidates(world.roadmap, START[None], CONFIG)
+    for label in mine.labels:
+        i, j = mine.labels.index(label), searched.labels.index(label)
+        assert np.array_equal(mine.states[i], searched.states[j])
