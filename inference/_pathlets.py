@@ -33,7 +33,7 @@ def roots(graph: GroundingGraph) -> list[Any]:
     True
     """
     xy = graph.evidence.history[-1]
-    return _candidates._roots(graph.world.roadmap, xy)
+    return _candidates.start_prefixes(graph.world.roadmap, xy)
 
 
 def extend(graph: GroundingGraph, path: Any) -> list[Any]:
@@ -46,7 +46,7 @@ def extend(graph: GroundingGraph, path: Any) -> list[Any]:
     >>> all(len(c.pieces) == len(roots(g)[0].pieces) + 1 for c in extend(g, roots(g)[0]))
     True
     """
-    return _candidates._extend(graph.world.roadmap, path, True)
+    return _candidates.extend_prefix(graph.world.roadmap, path, True)
 
 
 def path_length(path: Any) -> float:
@@ -87,7 +87,7 @@ def label(path: Any) -> str:
     >>> label(roots(g)[0]) in g.variables["robot_path"].labels
     True
     """
-    return _candidates._label(path.pieces)
+    return ",".join(f"{'+' if forward else '-'}{pid}" for pid, forward in path.pieces)
 
 
 def to_path_set(graph: GroundingGraph, paths: list[Any], depth: int) -> PathSet:
@@ -103,6 +103,6 @@ def to_path_set(graph: GroundingGraph, paths: list[Any], depth: int) -> PathSet:
     """
     evidence = graph.evidence
     config = graph.config
-    return _candidates._assemble(
+    return _candidates.prefixes_to_path_set(
         list(paths), evidence.history[-1], evidence.history, config.robot_speed, depth, config
     )

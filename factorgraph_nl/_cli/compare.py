@@ -1,0 +1,139 @@
+"""``fgnl compare``: every backend on the same first planning step, in one table.
+
+For each backend: the plan's cost, the grounding chosen for each SDC (landmark, and the
+piece of the path that grounds its relation), the candidate path pairs it scored and
+the time it took. Each backend plans on a fresh copy of the graph, so no one profits
+from another's cached factor tables. A backend whose ``can_run`` refuses the graph
+shows its reason instead of a cost.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+import click
+
+
+def _groundings(plan: Any, sdc_count: int) -> str:
+    parts = []
+    for k in range(sdc_count):
+        landmark = plan.assignment.get(f"landmark[{k}]")
+        segment = plan.assignment.get(f"segment[{k}]")
+        words = [w for w in (landmark, segment) if w]
+        parts.append(f"{k}:" + ("/".join(words) if words else "-"))
+    return " ".join(parts)
+
+
+def compare_rows(graph: Any, names: list[str], budget: Any) -> list[dict[str, Any]]:
+    """Run each backend on a fresh copy of ``graph``: one row (a dict) per backend.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import example_graph
+    >>> from factorgraph_nl.inference.registry import Budget
+    >>> rows = compare_rows(example_graph(), ["enumerate"], Budget())
+    >>> rows[0]["backend"], rows[0]["groundings"]
+    ('enumerate', '0:person 1:kitchen/pathlet 1')
+    """
+    from factorgraph_nl.inference.registry import can_run, collect_stats, get_backend
+
+    rows = []
+    for name in names:
+        chosen = get_backend(name)
+        fresh = graph.with_evidence(history=graph.evidence.history)
+        ok, reason = can_run(chosen, fresh)
+        if not ok:
+            rows.append({"backend": name, "refused": reason})
+            continue
+        with collect_stats() as stats:
+            started = time.perf_counter()
+            plan = chosen.plan(fresh, budget=budget)
+            seconds = time.perf_counter() - started
+        rows.append(
+            {
+                "backend": name,
+                "cost": plan.cost,
+                "groundings": _groundings(plan, len(graph.sdcs)),
+                "robot_path": plan.assignment.get("robot_path", ""),
+                "candidates": stats.candidates,
+                "ms": 1000.0 * seconds,
+                "notes": "; ".join(stats.notes),
+            }
+        )
+    return rows
+
+
+def format_table(rows: list[dict[str, Any]]) -> str:
+    """The rows as an aligned text table (refusals show their reason).
+
+    Examples
+    --------
+    >>> print(format_table([{"backend": "x", "refused": "too big"}]))
+    backend  cost  groundings  candidates  ms
+    x        refused: too big
+    """
+    header = ("backend", "cost", "groundings", "candidates", "ms")
+    body = []
+    for row in rows:
+        if "refused" in row:
+            body.append((row["backend"], f"refused: {row['refused']}"))
+            continue
+        candidates = "-" if row["candidates"] is None else str(row["candidates"])
+        body.append(
+            (
+                row["backend"],
+                f"{row['cost']:.3f}",
+                row["groundings"],
+                candidates,
+                f"{row['ms']:.1f}",
+            )
+        )
+    full = [r for r in body if len(r) == 5]
+    widths = [max(len(r[i]) for r in [header, *full]) for i in range(5)]
+    lines = ["  ".join(h.ljust(w) for h, w in zip(header, widths, strict=True)).rstrip()]
+    for row in body:
+        if len(row) == 2:
+            lines.append(f"{row[0].ljust(widths[0])}  {row[1]}")
+        else:
+            lines.append("  ".join(c.ljust(w) for c, w in zip(row, widths, strict=True)).rstrip())
+    return "\n".join(lines)
+
+
+@click.command("compare")
+@click.argument("command_text", metavar="COMMAND")
+@click.option(
+    "--backends",
+    default=None,
+    help="Comma-separated backend names (default: every registered backend).",
+)
+@click.option("--scenario", "scenario_path", default=None, help="A scenario@1 YAML file.")
+@click.option("--max-ms", type=float, default=None, help="Time budget per backend (ms).")
+@click.option("--max-candidates", type=int, default=None, help="Candidate path pairs per backend.")
+@click.option("--paths", is_flag=True, help="Also print each backend's robot path.")
+def command(
+    command_text: str,
+    backends: str | None,
+    scenario_path: str | None,
+    max_ms: float | None,
+    max_candidates: int | None,
+    paths: bool,
+) -> None:
+    """Plan COMMAND's first step with several backends and compare them in one table."""
+    from factorgraph_nl._cli.graph import first_step_graph
+    from factorgraph_nl.inference.registry import Budget, backend_names, get_backend
+
+    names = backend_names() if not backends else [n.strip() for n in backends.split(",")]
+    for name in names:
+        get_backend(name)  # unknown names fail before the world loads (exit 2)
+    budget = Budget(
+        max_seconds=None if max_ms is None else max_ms / 1000.0, max_candidates=max_candidates
+    )
+    graph = first_step_graph(command_text, scenario_path)
+    rows = compare_rows(graph, names, budget)
+    click.echo(f"command: {command_text}")
+    click.echo(format_table(rows))
+    if paths:
+        for row in rows:
+            if "robot_path" in row:
+                click.echo(f"{row['backend']}: robot path {row['robot_path']} ({row['notes']})")
