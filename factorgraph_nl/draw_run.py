@@ -93,13 +93,15 @@ def _outline_places(ax: Any, places: Sequence[Any]) -> None:
         ax.add_patch(
             Polygon(place.polygon, closed=True, fill=False, ec="#2ca02c", lw=2.0, ls="--", zorder=2)
         )
-        cx, cy = np.asarray(place.centroid, dtype=float)
+        # the name goes inside the top edge, away from the paths and switch notes
+        polygon = np.asarray(place.polygon, dtype=float)
+        cx, top = float(np.asarray(place.centroid, dtype=float)[0]), float(polygon[:, 1].max())
         ax.text(
             cx,
-            cy,
+            top - 0.15,
             place.name,
             ha="center",
-            va="center",
+            va="top",
             fontsize=9,
             color="#1a6e1a",
             weight="bold",
@@ -180,12 +182,29 @@ def draw_run(
         t = trace.times()
         end = float(t[-1]) if len(t) else 1.0
         robot = trace.robot_xy()
-        for name, xy in trace.people_xy().items():
+        for index_of_person, (name, xy) in enumerate(trace.people_xy().items()):
             people_lines = _coloured_path(ax, xy, t, "Oranges", end, 2.0)
             seen = xy[~np.isnan(xy[:, 0])]
             if len(seen):
-                ax.plot(*seen[0], "o", ms=7, mfc="#fdd0a2", mec="#a63603", zorder=5)
-                ax.plot(*seen[-1], "s", ms=7, mfc="#a63603", mec="black", zorder=5)
+                first = index_of_person == 0
+                ax.plot(
+                    *seen[0],
+                    "o",
+                    ms=7,
+                    mfc="#fdd0a2",
+                    mec="#a63603",
+                    zorder=5,
+                    label="person start" if first else None,
+                )
+                ax.plot(
+                    *seen[-1],
+                    "s",
+                    ms=7,
+                    mfc="#a63603",
+                    mec="black",
+                    zorder=5,
+                    label="person end" if first else None,
+                )
                 ax.annotate(
                     name,
                     seen[-1],
@@ -201,16 +220,25 @@ def draw_run(
             *robot[0], "o", ms=9, mfc="white", mec="#440154", mew=2, zorder=6, label="robot start"
         )
         ax.plot(*robot[-1], "*", ms=15, mfc="#fde725", mec="black", zorder=6, label="robot end")
-        for switch in switches:
+        for index, switch in enumerate(switches):
             words = _sdc_words(trace.sdcs[switch.sdc]) if switch.sdc < len(trace.sdcs) else ""
-            ax.plot(*switch.xy, "D", ms=9, mfc="#d62728", mec="black", zorder=7)
+            ax.plot(
+                *switch.xy,
+                "D",
+                ms=9,
+                mfc="#d62728",
+                mec="black",
+                zorder=7,
+                label="clause done" if index == 0 else None,
+            )
             ax.annotate(
                 f"{switch.t:.0f} s: done '{words}' ({switch.reason})",
                 switch.xy,
-                xytext=(8, 8),
+                xytext=(10, 10 + 16 * (index % 3)),  # stagger switches that fall close together
                 textcoords="offset points",
                 fontsize=8,
                 zorder=8,
+                arrowprops={"arrowstyle": "-", "color": "#d62728", "lw": 0.8},
                 bbox={"boxstyle": "round,pad=0.2", "fc": "#fff5f0", "ec": "#d62728"},
             )
         if lines is not None:

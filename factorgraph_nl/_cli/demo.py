@@ -1,7 +1,8 @@
-"""``fgnl demo``: the built-in demo.
+"""``fgnl demo``: the built-in closed-loop demo on the built-in Willow map.
 
-Until the closed loop exists (issue 7) the demo draws the built-in Willow Garage map
-with its roadmap, places and objects into ``demo.png`` in the current folder.
+Runs the shipped ``willow_demo`` scenario ("Go to the kitchen, then follow the person to
+the lounge.", a person who sets off from the kitchen) and writes ``demo.png`` (the run)
+and ``demo.json`` (its trace) into the current folder.
 """
 
 from __future__ import annotations
@@ -13,15 +14,29 @@ import click
 
 @click.command("demo")
 @click.option(
-    "--out", "out_path", default="demo.png", show_default=True, help="Where to write the picture."
+    "--out",
+    "out_path",
+    default="demo.png",
+    show_default=True,
+    help="Where to draw the run (.png/.svg/.pdf or .gif).",
 )
-def command(out_path: str) -> None:
-    """Draw the built-in map, roadmap, places and objects (the closed loop comes later)."""
-    from factorgraph_nl.world import load_world
-    from factorgraph_nl.world.draw import check_format, draw_world
+@click.option(
+    "--trace",
+    "trace_path",
+    default="demo.json",
+    show_default=True,
+    help="Where to write the trace.",
+)
+def command(out_path: str, trace_path: str) -> None:
+    """Follow a compound command with a moving person on the built-in map."""
+    from factorgraph_nl._cli.run import run_and_report
+    from factorgraph_nl.draw_run import check_run_format
+    from factorgraph_nl.sim.scenario import builtin_scenario_path, load_scenario
 
-    check_format(out_path)  # before the slow part, so a bad --out fails at once
-    world = load_world("willow")
-    draw_world(world, out_path)
-    click.echo(f"built-in map: {world.summary()}")
-    click.echo(f"wrote {Path(out_path).resolve()}")
+    check_run_format(out_path)
+    scenario = load_scenario(builtin_scenario_path("willow_demo"))
+    run_and_report(
+        scenario, None, backend=None, seed=None, trace_path=trace_path, out_path=out_path
+    )
+    click.echo(f"demo picture: {Path(out_path).resolve()}")
+    click.echo(f"demo trace:   {Path(trace_path).resolve()}")
