@@ -247,6 +247,8 @@ def log_loss(log_proba: np.ndarray, y: np.ndarray, floor: float = -30.0) -> floa
     >>> round(log_loss(np.log([[0.5, 0.5], [0.1, 0.9]]), np.array([0, 1])), 4)
     0.3993
     """
+    if len(y) == 0:
+        return float("nan")
     picked = np.asarray(log_proba)[np.arange(len(y)), np.asarray(y, dtype=int)]
     return float(-np.maximum(picked, floor).mean())
 

@@ -104,6 +104,15 @@ def relation_matrix(examples) -> np.ndarray:
     return rows
 
 
+def _finite(value: float) -> float | None:
+    """Rounded, or None where undefined (no positives or negatives on the held-out map)."""
+    return round(value, 6) if np.isfinite(value) else None
+
+
+def _or_inf(value: float | None) -> float:
+    return np.inf if value is None else value
+
+
 def _map_cross_validation(x, labels, maps, train_rows, train_maps, classifier, names) -> float:
     """Mean log loss on each training map of the model fitted on the other training maps."""
     losses = []
@@ -121,6 +130,14 @@ def _fit_one(x, kinds, maps, kind, name, train_maps, test_map, seed, feature_nam
     usable = labels >= 0
     train_rows = usable & np.isin(maps, train_maps)
     test_rows = usable & (maps == test_map)
+    if len(set(labels[train_rows].tolist())) < 2:
+        from factorgraph_nl.errors import FgnlError
+
+        raise FgnlError(
+            f"the training maps have no positive and negative examples of {kind}",
+            value=name,
+            fix="generate more demonstrations (CorpusConfig counts) or add a training map",
+        )
     entry: dict = {}
     report: dict = {
         "train_positives": int((labels[train_rows] == 1).sum()),
@@ -135,12 +152,12 @@ def _fit_one(x, kinds, maps, kind, name, train_maps, test_map, seed, feature_nam
         model = fit_classifier(classifier, x[train_rows], labels[train_rows], feature_names)
         held = model.predict_log_proba(x[test_rows])
         report[classifier] = {
-            "cross_validation_log_loss": round(val_loss, 6),
-            "held_out_log_loss": round(log_loss(held, labels[test_rows]), 6),
-            "held_out_auc": round(roc_auc(held[:, 1], labels[test_rows]), 6),
+            "cross_validation_log_loss": _finite(val_loss),
+            "held_out_log_loss": _finite(log_loss(held, labels[test_rows])),
+            "held_out_auc": _finite(roc_auc(held[:, 1], labels[test_rows])),
         }
         entry[classifier] = model.to_dict()
-    losses = {c: report[c]["cross_validation_log_loss"] for c in CLASSIFIER_KINDS}
+    losses = {c: _or_inf(report[c]["cross_validation_log_loss"]) for c in CLASSIFIER_KINDS}
     entry["shipped"] = min(CLASSIFIER_KINDS, key=lambda c: (losses[c], c))
     report["shipped"] = entry["shipped"]
     return entry, report

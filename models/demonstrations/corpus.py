@@ -147,8 +147,8 @@ class Corpus:
         Examples
         --------
         >>> tiny = generate_corpus(_tiny_config())
-        >>> tiny.counts()["follow"]["aws-small-house"]
-        2
+        >>> tiny.counts()["follow"]["willow-2010"]
+        3
         """
         table: dict[str, dict[str, int]] = {}
         for example in (*self.verbs, *self.relations):
@@ -246,7 +246,7 @@ def generate_corpus(config: CorpusConfig = CorpusConfig(), *, progress: bool = F
     >>> corpus = generate_corpus(_tiny_config())
     >>> sorted({e.map for e in corpus.verbs})
     ['aws-small-house', 'willow-2010']
-    >>> generate_corpus(_tiny_config()).verbs[5].figure.sum() == corpus.verbs[5].figure.sum()
+    >>> bool(generate_corpus(_tiny_config()).verbs[5].figure.sum() == corpus.verbs[5].figure.sum())
     True
     """
     maps = [(m, 1.0) for m in config.train_maps] + [(config.test_map, config.test_fraction)]
@@ -272,12 +272,12 @@ def generate_corpus(config: CorpusConfig = CorpusConfig(), *, progress: bool = F
 def _tiny_config() -> CorpusConfig:
     """A corpus small enough for doctests and unit tests."""
     return CorpusConfig(
-        train_maps=("aws-small-house",),
-        test_map="willow-2010",
-        verb_positives=2,
+        train_maps=("willow-2010",),
+        test_map="aws-small-house",
+        verb_positives=3,
         near_misses=1,
         verb_random=1,
-        relation_positives=2,
+        relation_positives=3,
         relation_random=2,
         test_fraction=0.5,
     )

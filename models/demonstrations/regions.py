@@ -159,10 +159,10 @@ def derive_regions(world, router: Router, rng: np.random.Generator, count: int =
     Examples
     --------
     >>> from factorgraph_nl.world import load_world
-    >>> world = load_world("aws-small-house")
+    >>> world = load_world("willow-2010")
     >>> regions = derive_regions(world, Router(world.roadmap), np.random.default_rng(0), 5)
     >>> sorted({r.kind for r in regions})
-    ['corridor', 'room', 'roadside']
+    ['corridor', 'roadside', 'room']
     """
     return (
         _rooms(world, router, rng, count)

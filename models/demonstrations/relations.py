@@ -137,8 +137,8 @@ def through(rng, episode, landmark):
     if line is None or onward is None:
         return None
     full = np.concatenate([line, onward[1:]])
-    outside = ~landmark.region.contains(full)
-    if not outside[-1] or np.linalg.norm(full[0] - full[-1]) < 4.0:
+    inside = landmark.region.contains(full)
+    if not inside.any() or inside[-1] or inside[0] or np.linalg.norm(full[0] - full[-1]) < 4.0:
         return None
     return _finish(rng, full)
 
@@ -231,7 +231,7 @@ def by(rng, episode, landmark):
 def from_(rng, episode, landmark):
     """Start in or next to the region, end well away from it."""
     line = _leave(rng, episode, landmark, 5.0, 30.0)
-    if line is None:
+    if line is None or _distance(landmark, line[:1])[0] > 1.0:
         return None
     if rng.random() < 0.5:
         inside = _inside_points(rng, landmark, 1)

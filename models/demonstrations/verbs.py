@@ -257,9 +257,10 @@ def avoid(rng, episode: Episode, min_gap: tuple[float, float] = (2.7, 99.0)):
                 escape[2], _speeds(rng, episode, steps - delay, ROBOT_SPEED, 0.01), dt=episode.dt
             )
             figure = np.concatenate([np.repeat(xy[:1], delay, axis=0), xy])
+        figure = wobble(rng, figure, 0.08)
         gap = np.linalg.norm(figure - person, axis=1).min()
         if min_gap[0] <= gap <= min_gap[1]:
-            return wobble(rng, figure, 0.08), person
+            return figure, person
     return None
 
 
@@ -321,6 +322,8 @@ def bring(rng, episode: Episode, mode: str = "bring"):
         robot_arc = np.concatenate(
             [robot_arc[:t], np.full(hold_steps, robot_arc[t]), robot_arc[t:]]
         )[:steps]
+    robot_arc = np.concatenate([robot_arc, np.full(episode.steps(3.0), robot_arc[-1])])
+    steps = len(robot_arc)  # the last 3 s stand still, so a follower catches up
     figure = at_arc(robot_route, robot_arc)
     person_at = episode.router.xy(b)
     if mode == "bring":  # the person falls in 1-2 m behind once the robot arrives

@@ -1,0 +1,155 @@
+"""Demonstrations do what their verb or relation means (checked with DESIGN §6's geometry),
+the corpus is deterministic and big enough, and training twice gives the same bytes."""
+
+import json
+
+import numpy as np
+import pytest
+
+from factorgraph_nl.models.demonstrations import CorpusConfig, generate_corpus, labels_for
+from factorgraph_nl.models.demonstrations.corpus import _tiny_config
+from factorgraph_nl.models.demonstrations.motion import Router
+from factorgraph_nl.models.demonstrations.relations import RELATION_DEMONSTRATORS
+from factorgraph_nl.models.demonstrations.verbs import NEAR_MISSES, VERB_DEMONSTRATORS, Episode
+from factorgraph_nl.models.paramfile import params_dir, read_params
+from factorgraph_nl.world import load_world
+
+DT = 0.1
+
+
+@pytest.fixture(scope="module")
+def episode():
+    return Episode(Router(load_world("willow-2010").roadmap), DT)
+
+
+def _draw(function, episode, count=12, seed=0):
+    rng = np.random.default_rng(seed)
+    out = []
+    while len(out) < count:
+        result = function(rng, episode)
+        if result is not None:
+            out.append(result)
+    return out
+
+
+def _gap(pair):
+    figure, landmark = pair
+    return np.linalg.norm(figure - landmark, axis=1)
+
+
+def test_follow_stays_behind_within_reach(episode):
+    for figure, person in _draw(VERB_DEMONSTRATORS["follow"], episode):
+        gap = _gap((figure, person))
+        assert np.mean(gap <= 4.0) >= 0.75 and gap[-1] <= 3.0
+        assert 10 <= len(figure) * DT <= 60
+
+
+def test_meet_starts_far_and_ends_close(episode):
+    for pair in _draw(VERB_DEMONSTRATORS["meet"], episode):
+        gap = _gap(pair)
+        assert gap[0] > 3.0 and gap[-1] <= 1.6
+
+
+def test_avoid_keeps_its_distance_and_the_near_miss_does_not(episode):
+    for pair in _draw(VERB_DEMONSTRATORS["avoid"], episode, 8):
+        assert _gap(pair).min() >= 2.5
+    for pair in _draw(NEAR_MISSES["avoid/pass-close"][1], episode, 8):
+        assert 0.8 <= _gap(pair).min() <= 1.8
+
+
+def test_bring_collects_then_arrives_together(episode):
+    for figure, person in _draw(VERB_DEMONSTRATORS["bring"], episode):
+        gap = np.linalg.norm(figure - person, axis=1)
+        assert gap.min() <= 1.5
+        assert gap[-1] <= 3.0  # together at the end
+        assert np.linalg.norm(person[-1] - person[0]) > 4.0  # the person was brought somewhere
+    for _, person in _draw(NEAR_MISSES["bring/alone"][1], episode, 6):
+        assert np.linalg.norm(person[-1] - person[0]) < 0.5
+
+
+def test_follow_near_miss_walks_ahead(episode):
+    for figure, person in _draw(NEAR_MISSES["follow/ahead"][1], episode, 6):
+        # Ahead: the robot is nearer the person's destination than the person is.
+        goal = person[-1]
+        ahead = np.linalg.norm(figure - goal, axis=1) < np.linalg.norm(person - goal, axis=1)
+        assert ahead.mean() > 0.6
+
+
+@pytest.fixture(scope="module")
+def regions(episode):
+    from factorgraph_nl.models.demonstrations.regions import derive_regions
+
+    return derive_regions(load_world("willow-2010"), episode.router, np.random.default_rng(0))
+
+
+def _relation_paths(name, episode, regions, count=10):
+    rng = np.random.default_rng(1)
+    out = []
+    for _ in range(400):
+        landmark = regions[int(rng.integers(len(regions)))]
+        path = RELATION_DEMONSTRATORS[name](rng, episode, landmark)
+        if path is not None:
+            out.append((path, landmark.region))
+        if len(out) == count:
+            break
+    assert len(out) == count
+    return out
+
+
+def test_relation_demonstrations_mean_their_relation(episode, regions):
+    for path, region in _relation_paths("to", episode, regions):
+        assert not region.contains(path[0]) and region.contains(path[-1])
+    for path, region in _relation_paths("out of", episode, regions):
+        assert region.contains(path[0]) and not region.contains(path[-1])
+    for path, region in _relation_paths("through", episode, regions):
+        inside = region.contains(path)
+        assert inside.any() and not inside[-1]
+    for path, region in _relation_paths("away from", episode, regions):
+        centre = np.linalg.norm(path - region.centroid, axis=1)
+        assert centre[-1] >= centre[0] + 4.5  # 5 m, less the wobble
+    for path, region in _relation_paths("towards", episode, regions):
+        centre = np.linalg.norm(path - region.centroid, axis=1)
+        assert centre[-1] <= 0.6 * centre[0] and not region.contains(path[-1])
+    for path, region in _relation_paths("past", episode, regions):
+        distance = region.distance(path)
+        assert distance.min() <= 3.2 and distance[-1] >= 2.5
+
+
+def test_corpus_is_deterministic():
+    one, two = generate_corpus(_tiny_config()), generate_corpus(_tiny_config())
+    assert [e.kind for e in one.verbs] == [e.kind for e in two.verbs]
+    for a, b in zip(one.verbs + one.relations, two.verbs + two.relations, strict=True):
+        first = a.figure if hasattr(a, "figure") else a.path
+        second = b.figure if hasattr(b, "figure") else b.path
+        np.testing.assert_array_equal(first, second)
+
+
+def test_labels_leave_ambiguous_kinds_out():
+    assert labels_for("verb", "meet", ["meet", "go", "meet/short"]).tolist() == [1, -1, 0]
+    assert labels_for("relation", "towards", ["to", "near", "from"]).tolist() == [1, -1, 0]
+
+
+def test_shipped_corpus_sizes_and_held_out_map():
+    report = read_params(params_dir() / "training_report.json", "training-report")
+    config = report["corpus"]["config"]
+    assert config["test_map"] not in config["train_maps"] and len(config["train_maps"]) >= 3
+    for group, minimum in (("verbs", 300), ("relations", 200)):
+        for name, entry in report[group].items():
+            assert entry["train_positives"] >= minimum, name
+            assert entry["test_positives"] > 0 and entry["test_negatives"] > 0
+
+
+def test_training_twice_gives_identical_files(tmp_path):
+    from factorgraph_nl.models.training import train
+
+    config = _tiny_config()
+    first = train(out_dir=tmp_path / "a", config=config, progress=False)
+    second = train(out_dir=tmp_path / "b", config=config, progress=False)
+    for a, b in zip(first, second, strict=True):
+        assert a.read_bytes() == b.read_bytes()
+        assert json.loads(a.read_text())["sha256"] == json.loads(b.read_text())["sha256"]
+
+
+def test_default_config_is_documented():
+    config = CorpusConfig()
+    assert config.dt == 0.1 and config.seed == 0
