@@ -41,7 +41,7 @@ def compare_rows(graph: Any, names: list[str], budget: Any) -> list[dict[str, An
     rows = []
     for name in names:
         chosen = get_backend(name)
-        fresh = graph.with_evidence(history=graph.evidence.history)
+        fresh = graph.with_candidates(robot=graph.paths("robot_path"))
         ok, reason = can_run(chosen, fresh)
         if not ok:
             rows.append({"backend": name, "refused": reason})

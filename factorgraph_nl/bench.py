@@ -1,0 +1,434 @@
+"""The inference benchmark behind ``fgnl bench`` (numbers, ratios, scaling, memory).
+
+On the built-in Willow map with the verb models, for 1-, 2- and 3-SDC commands:
+
+- re-plan latency (median ms) of each backend at 100, 1000 and 10,000 candidate path
+  pairs (robot paths x person paths). A re-plan starts from fresh evidence: the factor
+  tables are computed inside the timed call, as they are at every controller step;
+- the same work by :func:`~factorgraph_nl.inference.enumerate.alg1_loop` (Alg. 1 as
+  written, one pair at a time) and by pgmpy where it can run, as ratios;
+- how latency grows with candidates, with depth (beam depth, max-product horizon) and
+  with the number of SDCs; peak memory (tracemalloc) of enumeration;
+- max-product exact over a 30-pathlet horizon; the feature extractors' timings.
+
+BLAS is limited to one thread (threadpoolctl) so the numbers are single-core.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import math
+import platform
+import statistics
+import sys
+import time
+import tracemalloc
+import warnings
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+
+__all__ = ["COMMANDS", "PAIRS", "run_benchmark"]
+
+#: The benchmark's commands by number of SDCs (as the parser splits them).
+COMMANDS = {
+    1: "Follow the person.",
+    2: "Follow the person to the kitchen.",
+    3: "Go to the kitchen, then follow the person, then go to the lounge.",
+}
+#: Candidate path pairs (robot paths x person paths) per planning step.
+PAIRS = (100, 1000, 10_000)
+
+
+def _single_thread() -> contextlib.AbstractContextManager:
+    try:
+        from threadpoolctl import threadpool_limits
+    except ImportError:  # pragma: no cover - threadpoolctl ships with scikit-learn
+        return contextlib.nullcontext()
+    return threadpool_limits(limits=1)
+
+
+def _median_ms(run: Callable[[], Any], repeats: int) -> tuple[float, Any]:
+    times, result = [], None
+    for _ in range(repeats):
+        started = time.perf_counter()
+        result = run()
+        times.append(1000.0 * (time.perf_counter() - started))
+    return statistics.median(times), result
+
+
+def _graphs(quick: bool) -> dict[int, Any]:
+    from factorgraph_nl._cli.graph import first_step_graph
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return {k: first_step_graph(text) for k, text in COMMANDS.items() if not quick or k < 3}
+
+
+def _view(graph: Any, pairs: int) -> Any:
+    """A fresh graph (no cached tables) with about ``pairs`` candidate pairs."""
+    from factorgraph_nl.inference.enumerate import person_pairs
+
+    robot = graph.paths("robot_path")
+    count = max(1, min(len(robot), round(pairs / person_pairs(graph))))
+    return graph.with_candidates(robot=robot.select(np.arange(count)))
+
+
+def _fresh(view: Any) -> Any:
+    """The same graph and candidates with no factor table computed yet."""
+    return view.with_candidates(robot=view.paths("robot_path"))
+
+
+def _pairs_of(view: Any) -> int:
+    from factorgraph_nl.inference.enumerate import person_pairs
+
+    return view.variables["robot_path"].size * person_pairs(view)
+
+
+def _log(message: str, progress: bool) -> None:
+    if progress:
+        print(f"fgnl bench: {message}", file=sys.stderr, flush=True)
+
+
+def _latencies(graphs, pair_counts, repeats, loop_limit, progress) -> dict[str, Any]:
+    from factorgraph_nl.inference.enumerate import Enumerate, alg1_loop
+    from factorgraph_nl.inference.pgmpy import PgmpyBP
+
+    rows = []
+    for k, graph in graphs.items():
+        for pairs in pair_counts:
+            _log(f"{k} SDC(s), {pairs} pairs", progress)
+            base = _view(graph, pairs)
+            row: dict[str, Any] = {"sdcs": k, "pairs": _pairs_of(base)}
+            ms, plan = _median_ms(lambda base=base: Enumerate().plan(_fresh(base)), repeats)
+            row["enumerate_ms"], row["enumerate_cost"] = ms, plan.cost
+            cached = _fresh(base)
+            cached.tables()
+            row["enumerate_search_ms"], _ = _median_ms(
+                lambda cached=cached: Enumerate().plan(cached), repeats
+            )
+            if row["pairs"] <= loop_limit:
+                ms, loop_plan = _median_ms(lambda base=base: alg1_loop(_fresh(base)), 1)
+                row["alg1_loop_ms"], row["alg1_loop_cost"] = ms, loop_plan.cost
+                row["loop_over_enumerate"] = ms / row["enumerate_ms"]
+                row["same_optimum_loop"] = abs(loop_plan.cost - plan.cost) <= 1e-9
+            pg = PgmpyBP()
+            fresh = _fresh(base)
+            if pg.can_run(fresh) is True:
+                ms, pg_plan = _median_ms(lambda fresh=fresh, pg=pg: pg.plan(_fresh(fresh)), 1)
+                row["pgmpy_ms"], row["pgmpy_cost"] = ms, pg_plan.cost
+                row["pgmpy_over_enumerate"] = ms / row["enumerate_ms"]
+                row["same_optimum_pgmpy"] = abs(pg_plan.cost - plan.cost) <= 1e-9
+            else:
+                row["pgmpy_refused"] = pg.can_run(fresh)
+            tracemalloc.start()
+            Enumerate().plan(_fresh(base))
+            row["enumerate_peak_mb"] = tracemalloc.get_traced_memory()[1] / 2**20
+            tracemalloc.stop()
+            rows.append(row)
+    return {"rows": rows}
+
+
+def _deep(graphs, repeats, progress) -> dict[str, Any]:
+    from factorgraph_nl.inference.beam import BeamSearch
+    from factorgraph_nl.inference.enumerate import Enumerate, person_pairs
+    from factorgraph_nl.inference.max_product import MaxProduct
+    from factorgraph_nl.inference.registry import Budget, collect_stats
+
+    rows = []
+    for k, graph in graphs.items():
+        _log(f"beam and max_product, {k} SDC(s)", progress)
+        base = _view(graph, 1000)
+        enum_plan = Enumerate().plan(_fresh(base))
+        budget = Budget(max_candidates=_pairs_of(base))
+        for depth in (2, 4, 8, 16):
+            # A width that lets `depth` levels fit in the budget (about 3 children a path).
+            width = max(2, _pairs_of(base) // (3 * person_pairs(base) * depth))
+            beam = BeamSearch(width=width, depth=depth)
+            with collect_stats() as stats:
+                ms, plan = _median_ms(
+                    lambda b=beam, base=base, budget=budget: b.plan(_fresh(base), budget=budget),
+                    repeats,
+                )
+            rows.append(
+                {
+                    "sdcs": k,
+                    "backend": "beam",
+                    "depth": depth,
+                    "width": width,
+                    "ms": ms,
+                    "cost": plan.cost,
+                    "enumerate_cost": enum_plan.cost,
+                    "candidates": stats.candidates,
+                    "pathlets": len(plan.assignment["robot_path"].split(",")),
+                }
+            )
+        product = MaxProduct()
+        if product.can_run(base) is True:
+            for horizon in (5, 10, 20, 30):
+                solver = MaxProduct(horizon=horizon)
+                with collect_stats() as stats:
+                    ms, plan = _median_ms(lambda s=solver, base=base: s.plan(_fresh(base)), repeats)
+                rows.append(
+                    {
+                        "sdcs": k,
+                        "backend": "max_product",
+                        "depth": horizon,
+                        "ms": ms,
+                        "cost": plan.cost,
+                        "enumerate_cost": enum_plan.cost,
+                        "candidates": stats.candidates,
+                        "pathlets": len(plan.assignment["robot_path"].split(",")),
+                    }
+                )
+    return {"rows": rows}
+
+
+def _horizon_30(repeats: int, progress: bool) -> dict[str, Any]:
+    """Max-sum over 30 pathlets: a horizon long enough that 30 pathlets fit in it."""
+    from factorgraph_nl._cli.graph import first_step_graph
+    from factorgraph_nl.candidates import CandidateConfig
+    from factorgraph_nl.graph import GroundingGraph
+    from factorgraph_nl.inference._chain import decomposable_sdcs, solve_chain
+    from factorgraph_nl.inference.max_product import MaxProduct
+
+    _log("max_product over a 30-pathlet horizon", progress)
+    text = "Go to the kitchen, then go to the lounge."
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        small = first_step_graph(text)
+        from factorgraph_nl.language import parse_command
+
+        config = CandidateConfig(horizon_seconds=150.0, max_paths=50)
+        graph = GroundingGraph.build(
+            parse_command(text), small.world, history=small.evidence.history, candidates=config
+        )
+    sdcs = decomposable_sdcs(graph)
+    chain_ms, chain = _median_ms(lambda: solve_chain(graph, sdcs, horizon=30), repeats)
+    solver = MaxProduct(horizon=30)
+    total_ms, plan = _median_ms(lambda: solver.plan(_fresh(graph)), repeats)
+    return {
+        "command": text,
+        "horizon_pathlets": len(chain.cost) - 1,
+        "chain_states": int(chain.cost[0].size),
+        "chain_ms": chain_ms,
+        "plan_ms": total_ms,
+        "plan_pathlets": len(plan.assignment["robot_path"].split(",")),
+        "cost": plan.cost,
+    }
+
+
+def run_benchmark(
+    *, quick: bool = False, progress: bool = True, repeats: int | None = None
+) -> dict[str, Any]:
+    """Run the benchmark; every number in one JSON-ready dict.
+
+    ``quick`` uses the 1- and 2-SDC commands at 100 pairs only, one repeat (for tests).
+
+    Examples
+    --------
+    >>> result = run_benchmark(quick=True, progress=False)  # doctest: +SKIP
+    >>> sorted(result)[:3]  # doctest: +SKIP
+    ['deep', 'environment', 'features']
+    """
+    repeats = repeats or (1 if quick else 5)
+    started = time.perf_counter()
+    with _single_thread(), warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        import pgmpy.inference  # noqa: F401  (its ~2 s import is not pgmpy's latency)
+
+        _log("loading Willow and building graphs", progress)
+        graphs = _graphs(quick)
+        pair_counts = (100,) if quick else PAIRS
+        latency = _latencies(graphs, pair_counts, repeats, 1000 if quick else 10_000, progress)
+        deep = _deep({k: g for k, g in graphs.items() if not quick or k == 2}, repeats, progress)
+        horizon = _horizon_30(repeats, progress)
+        from factorgraph_nl.models.features import benchmark_features
+
+        _log("feature extractors", progress)
+        features = benchmark_features(
+            n_paths=100 if quick else 1000, n_steps=50 if quick else 100, repeats=repeats
+        )
+    rows = latency["rows"]
+    at_1000 = [r for r in rows if r["pairs"] <= 1500 and r["pairs"] >= 500]
+    return {
+        "schema": "factorgraph_nl/bench@1",
+        "quick": quick,
+        "environment": {
+            "python": platform.python_version(),
+            "numpy": np.__version__,
+            "machine": platform.machine(),
+            "threads": 1,
+            "repeats": repeats,
+        },
+        "latency": rows,
+        "deep": deep["rows"],
+        "max_product_horizon_30": horizon,
+        "features": {key: 1000.0 * value for key, value in features.items()},
+        "targets": {
+            "enumerate_1000_pairs_ms": max((r["enumerate_ms"] for r in at_1000), default=None),
+            "enumerate_1000_pairs_target_ms": 20.0,
+            "max_product_horizon_30_ms": horizon["plan_ms"],
+            "max_product_horizon_30_target_ms": 100.0,
+            "pgmpy_over_enumerate_min": min(
+                (r["pgmpy_over_enumerate"] for r in rows if "pgmpy_over_enumerate" in r),
+                default=None,
+            ),
+            "pgmpy_over_enumerate_target": 50.0,
+        },
+        "seconds": time.perf_counter() - started,
+    }
+
+
+def format_report(result: dict[str, Any]) -> str:
+    """The benchmark as text tables (medians in ms, ratios).
+
+    Examples
+    --------
+    >>> print(format_report({"latency": [], "deep": [], "targets": {},
+    ...     "max_product_horizon_30": {}, "features": {}}).splitlines()[0])
+    re-plan latency (median ms; tables computed inside the timed call)
+    """
+
+    def num(value: Any, digits: int = 1) -> str:
+        if value is None:
+            return "-"
+        if isinstance(value, float) and math.isfinite(value):
+            return f"{value:.{digits}f}"
+        return str(value)
+
+    lines = ["re-plan latency (median ms; tables computed inside the timed call)"]
+    head = (
+        "SDCs",
+        "pairs",
+        "enumerate",
+        "search",
+        "Alg.1 loop",
+        "loop/enum",
+        "pgmpy",
+        "pgmpy/enum",
+        "peak MB",
+    )
+    lines.append("  ".join(f"{h:>10}" for h in head))
+    for r in result["latency"]:
+        cells = (
+            r["sdcs"],
+            r["pairs"],
+            num(r["enumerate_ms"], 2),
+            num(r["enumerate_search_ms"], 2),
+            num(r.get("alg1_loop_ms")),
+            num(r.get("loop_over_enumerate")),
+            num(r.get("pgmpy_ms")) if "pgmpy_ms" in r else "refused",
+            num(r.get("pgmpy_over_enumerate")),
+            num(r.get("enumerate_peak_mb")),
+        )
+        lines.append("  ".join(f"{c!s:>10}" for c in cells))
+    lines.append("")
+    lines.append("deeper search within the budget of 1000 pairs (cost vs enumerate's)")
+    lines.append(
+        "  ".join(
+            f"{h:>11}" for h in ("SDCs", "backend", "depth", "ms", "cost", "enum cost", "pathlets")
+        )
+    )
+    for r in result["deep"]:
+        cells = (
+            r["sdcs"],
+            r["backend"],
+            r["depth"],
+            num(r["ms"]),
+            num(r["cost"], 2),
+            num(r["enumerate_cost"], 2),
+            r["pathlets"],
+        )
+        lines.append("  ".join(f"{c!s:>11}" for c in cells))
+    h30 = result["max_product_horizon_30"]
+    if h30:
+        lines.append("")
+        lines.append(
+            f"max_product, {h30['horizon_pathlets']}-pathlet horizon ({h30['command']}): chain "
+            f"{num(h30['chain_ms'])} ms over {h30['chain_states']} states, plan with exact "
+            f"re-scoring {num(h30['plan_ms'])} ms, path of {h30['plan_pathlets']} pathlets"
+        )
+    if result["features"]:
+        lines.append("")
+        lines.append(
+            "feature extractors (median ms): "
+            + ", ".join(f"{k} {num(v, 2)}" for k, v in result["features"].items())
+        )
+    t = result["targets"]
+    if t:
+        lines.append("")
+        lines.append(
+            f"targets: enumerate 1000 pairs {num(t['enumerate_1000_pairs_ms'], 2)} ms (<= 20); "
+            f"max_product 30 pathlets {num(t['max_product_horizon_30_ms'])} ms (<= 100); "
+            f"pgmpy/enumerate {num(t['pgmpy_over_enumerate_min'])}x (>= 50)"
+        )
+    return "\n".join(lines)
+
+
+def plot(result: dict[str, Any], out_path: str) -> None:
+    """The scaling plot: latency vs candidates, vs depth, vs number of SDCs (log axes).
+
+    Examples
+    --------
+    >>> plot  # doctest: +ELLIPSIS
+    <function plot at ...>
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from factorgraph_nl._io import atomic_output
+
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2))
+    rows = result["latency"]
+    for k in sorted({r["sdcs"] for r in rows}):
+        mine = [r for r in rows if r["sdcs"] == k]
+        x = [r["pairs"] for r in mine]
+        axes[0].plot(x, [r["enumerate_ms"] for r in mine], "o-", label=f"enumerate, {k} SDC")
+        loop = [(r["pairs"], r["alg1_loop_ms"]) for r in mine if "alg1_loop_ms" in r]
+        if loop:
+            axes[0].plot(*zip(*loop, strict=True), "s--", label=f"Alg. 1 loop, {k} SDC")
+        pg = [(r["pairs"], r["pgmpy_ms"]) for r in mine if "pgmpy_ms" in r]
+        if pg:
+            axes[0].plot(*zip(*pg, strict=True), "^:", label=f"pgmpy, {k} SDC")
+    axes[0].set(xscale="log", yscale="log", xlabel="candidate path pairs", ylabel="re-plan ms")
+    axes[0].set_title("latency vs candidates")
+    for name, marker in (("beam", "o-"), ("max_product", "s-")):
+        for k in sorted({r["sdcs"] for r in result["deep"]}):
+            mine = [r for r in result["deep"] if r["backend"] == name and r["sdcs"] == k]
+            if mine:
+                axes[1].plot(
+                    [r["depth"] for r in mine],
+                    [r["ms"] for r in mine],
+                    marker,
+                    label=f"{name}, {k} SDC",
+                )
+    axes[1].set(
+        xscale="log",
+        yscale="log",
+        xlabel="depth (beam) / horizon (max_product), pathlets",
+        ylabel="ms",
+    )
+    axes[1].set_title("latency vs depth")
+    for pairs in sorted({r["pairs"] for r in rows}):
+        mine = sorted((r for r in rows if r["pairs"] == pairs), key=lambda r: r["sdcs"])
+        axes[2].plot(
+            [r["sdcs"] for r in mine],
+            [r["enumerate_ms"] for r in mine],
+            "o-",
+            label=f"enumerate, {pairs} pairs",
+        )
+    axes[2].set(yscale="log", xlabel="SDCs in the command", ylabel="re-plan ms")
+    axes[2].set_xticks(sorted({r["sdcs"] for r in rows}))
+    axes[2].set_title("latency vs number of SDCs")
+    for ax in axes:
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.suptitle("fgnl bench: Willow, verb models, one core")
+    fig.tight_layout()
+    with atomic_output(out_path) as tmp:
+        fig.savefig(tmp, dpi=110, format="png")
+    plt.close(fig)
