@@ -1,4 +1,4 @@
-"""Relations about where a path starts: from, away from, out of."""
+"""Relations about where a path starts: from, away from, out of (and the non-spatial "for")."""
 
 from __future__ import annotations
 
@@ -38,6 +38,18 @@ def away_from(path: np.ndarray, landmark: Region) -> np.ndarray:
     """
     m = measure(path, landmark)
     return soft_at_least(m.centre[:, -1] - m.centre[:, 0], 5.0, 1.0)
+
+
+@relation("for", aliases=("with",))
+def for_(path: np.ndarray, landmark: Region) -> np.ndarray:
+    """Not spatial ("wait for", "look for", "go with"): the verb carries it; always 0.
+
+    Examples
+    --------
+    >>> for_(np.zeros((2, 3, 2)), _SQUARE).tolist()
+    [0.0, 0.0]
+    """
+    return np.zeros(len(path))
 
 
 @relation("out of", aliases=("outside", "out"))

@@ -250,3 +250,19 @@ def test_person_overspeed_is_penalised() -> None:
     prior = person_path_log_prior(np.stack([walk, run]), history_steps=1, dt=1.0, speed=0.8)
     # no history: both differ from the (zero) observed velocity; running also over-speeds
     assert prior[1] < prior[0] - 5
+
+
+def test_wait_stays_put_and_expects_the_person() -> None:
+    wait = lookup("verb", "wait")
+    still = line([2, 2, 2])
+    leave = line([2, 3.2, 4.4])
+    person = line([8, 5, 3])
+    alone = wait(np.stack([still, leave]), None, history_steps=1)
+    # still: moved 0 -> log sigmoid(1 / 0.3); leave: moved 2.4 m -> log sigmoid(-1.4 / 0.3)
+    assert alone == pytest.approx([log_sigmoid(1 / 0.3), log_sigmoid(-1.4 / 0.3)])
+    with_person = wait(still[None], person[None], history_steps=1)
+    assert with_person[0] == pytest.approx(log_sigmoid(1 / 0.3) + log_sigmoid((2 - 1) / 0.5))
+
+
+def test_for_is_not_spatial() -> None:
+    assert score("for", INTO, AWAY).tolist() == [0.0, 0.0]

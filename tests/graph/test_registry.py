@@ -11,7 +11,7 @@ from factorgraph_nl.models.registry import lookup, names, register, unregister, 
 
 
 def test_builtin_names_are_registered() -> None:
-    assert {"go", "follow", "meet", "avoid", "bring"} <= set(names("verb"))
+    assert {"go", "follow", "meet", "avoid", "bring", "wait"} <= set(names("verb"))
     expected = {"to", "towards", "from", "away from", "past", "through", "into", "out of"}
     expected |= {"in", "at", "near", "by", "along", "across", "around", "down"}
     assert expected <= set(names("relation"))
