@@ -247,3 +247,18 @@ def test_subgraph_keeps_some_sdcs_and_their_costs(follow_graph) -> None:
     for part in (first, second):
         costs = part.factor_costs({n: assignment[n] for n in part.variables})
         assert all(full[name] == cost for name, cost in costs.items())
+
+
+def test_an_explicit_person_figure_uses_their_path(world) -> None:
+    g = build(world, [sdc("go", "to", "the kitchen", figure="the person")], people=PERSON)
+    assert g.variables["figure[0]"].labels == ("person",)
+    relation = next(f for f in g.factors if f.kind == "relation")
+    assert "person_path[person]" in relation.variables
+    table = g.log_table(relation)  # figure, landmark, segment, robot_path, person_path
+    person = g.paths("person_path[person]")
+    region = g.entities["kitchen"].region
+    to = lookup("relation", "to")
+    expected = to(person.segments[:, -1], region)
+    for s in range(table.shape[2]):  # every segment label means the person's whole path
+        assert np.allclose(table[0, 0, s, 0, :], expected)
+    assert np.isfinite(exhaustive_argmin(g).cost)
