@@ -12,6 +12,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from factorgraph_nl.errors import GraphError
+
 __all__ = ["ENTITY_KINDS", "Entity", "PersonObservation", "Region"]
 
 #: Kinds of entity; "place", "object" and "person" are the trace's grounding kinds.
@@ -191,8 +193,16 @@ class PersonObservation:
 
     def __post_init__(self) -> None:
         observed = np.asarray(self.observed, dtype=float)
-        if observed.ndim == 1:
+        if observed.shape == (2,):
             observed = observed.reshape(1, 2)
+        if observed.ndim != 2 or observed.shape[1] != 2 or not len(observed):
+            raise GraphError(
+                "observed positions must be (T, 2)",
+                value=f"{self.name}: {observed.shape}",
+                fix="pass the person's positions as rows of (x, y)",
+            )
+        if not np.isfinite(observed).all():
+            raise GraphError("observed positions must be finite", value=self.name)
         object.__setattr__(self, "observed", observed)
 
     @property

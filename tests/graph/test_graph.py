@@ -262,3 +262,22 @@ def test_an_explicit_person_figure_uses_their_path(world) -> None:
     for s in range(table.shape[2]):  # every segment label means the person's whole path
         assert np.allclose(table[0, 0, s, 0, :], expected)
     assert np.isfinite(exhaustive_argmin(g).cost)
+
+
+@pytest.mark.parametrize(
+    ("history", "people", "match"),
+    [
+        ([[1.0, 2.0, 3.0]], PERSON, "history must be"),
+        ([float("nan"), 1.0], PERSON, "history must be"),
+        ([2.0, 1.0], {"person": [1.0, 2.0, 3.0]}, "observed positions must be"),
+    ],
+)
+def test_bad_evidence_is_a_one_line_graph_error(world, history, people, match) -> None:
+    with pytest.raises(GraphError, match=match) as err:
+        build(world, FOLLOW_TO_KITCHEN, history=history, people=people)
+    assert "\n" not in str(err.value)
+
+
+def test_with_evidence_needs_the_same_people(follow_graph) -> None:
+    with pytest.raises(GraphError, match="no observation of"):
+        follow_graph.with_evidence(people={"someone else": [[3.0, 1.0]]})
