@@ -98,3 +98,17 @@ def test_fgnl_graph_with_the_plugin(tmp_path) -> None:
         assert next(f for f in graph.factors if f.kind == "verb").family == "approach"
     finally:
         unregister("verb", "approach")
+
+
+def test_the_tutorial_python_snippet_runs(monkeypatch, capsys) -> None:
+    import re
+
+    text = (ROOT / "docs" / "tutorial_new_verb.md").read_text()
+    snippet = next(b for b in re.findall(r"```python\n(.*?)```", text, re.S) if "load_plugin" in b)
+    monkeypatch.chdir(ROOT)
+    try:
+        exec(compile(snippet, "tutorial_new_verb.md", "exec"), {})
+    finally:
+        unregister("verb", "approach")
+    out = capsys.readouterr().out
+    assert 'verb "approach"' in out and out.strip().splitlines()[-1].startswith("total")
