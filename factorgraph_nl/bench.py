@@ -29,7 +29,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["COMMANDS", "PAIRS", "run_benchmark"]
+__all__ = ["COMMANDS", "PAIRS", "format_report", "plot", "run_benchmark", "update_markdown"]
 
 #: The benchmark's commands by number of SDCs (as the parser splits them).
 COMMANDS = {
@@ -92,6 +92,11 @@ def _log(message: str, progress: bool) -> None:
 
 
 def _latencies(graphs, pair_counts, repeats, loop_limit, progress) -> dict[str, Any]:
+    """Per command and pair count: re-plan, tables, search; Alg. 1 loop; pgmpy; memory.
+
+    The loop runs at every count up to ``loop_limit`` and, for the 2-SDC command, at the
+    largest count too (seconds there; the other commands would add minutes).
+    """
     from factorgraph_nl.inference.enumerate import Enumerate, alg1_loop
     from factorgraph_nl.inference.pgmpy import PgmpyBP
 
@@ -103,12 +108,13 @@ def _latencies(graphs, pair_counts, repeats, loop_limit, progress) -> dict[str, 
             row: dict[str, Any] = {"sdcs": k, "pairs": _pairs_of(base)}
             ms, plan = _median_ms(lambda base=base: Enumerate().plan(_fresh(base)), repeats)
             row["enumerate_ms"], row["enumerate_cost"] = ms, plan.cost
+            row["tables_ms"], _ = _median_ms(lambda base=base: _fresh(base).tables(), repeats)
             cached = _fresh(base)
             cached.tables()
             row["enumerate_search_ms"], _ = _median_ms(
                 lambda cached=cached: Enumerate().plan(cached), repeats
             )
-            if row["pairs"] <= loop_limit:
+            if row["pairs"] <= loop_limit or (k == 2 and pairs == max(pair_counts)):
                 ms, loop_plan = _median_ms(lambda base=base: alg1_loop(_fresh(base)), 1)
                 row["alg1_loop_ms"], row["alg1_loop_cost"] = ms, loop_plan.cost
                 row["loop_over_enumerate"] = ms / row["enumerate_ms"]
@@ -120,6 +126,10 @@ def _latencies(graphs, pair_counts, repeats, loop_limit, progress) -> dict[str, 
                 row["pgmpy_ms"], row["pgmpy_cost"] = ms, pg_plan.cost
                 row["pgmpy_over_enumerate"] = ms / row["enumerate_ms"]
                 row["same_optimum_pgmpy"] = abs(pg_plan.cost - plan.cost) <= 1e-9
+                # Search alone: both on tables already computed (the export is pgmpy's).
+                ms, _ = _median_ms(lambda cached=cached, pg=pg: pg.plan(cached), repeats)
+                row["pgmpy_search_ms"] = ms
+                row["pgmpy_search_over_enumerate_search"] = ms / row["enumerate_search_ms"]
             else:
                 row["pgmpy_refused"] = pg.can_run(fresh)
             tracemalloc.start()
@@ -241,7 +251,7 @@ def run_benchmark(
         _log("loading Willow and building graphs", progress)
         graphs = _graphs(quick)
         pair_counts = (100,) if quick else PAIRS
-        latency = _latencies(graphs, pair_counts, repeats, 1000 if quick else 10_000, progress)
+        latency = _latencies(graphs, pair_counts, repeats, 1000, progress)
         deep = _deep({k: g for k, g in graphs.items() if not quick or k == 2}, repeats, progress)
         horizon = _horizon_30(repeats, progress)
         from factorgraph_nl.models.features import benchmark_features
@@ -275,6 +285,17 @@ def run_benchmark(
                 (r["pgmpy_over_enumerate"] for r in rows if "pgmpy_over_enumerate" in r),
                 default=None,
             ),
+            "pgmpy_search_over_enumerate_search_min": min(
+                (
+                    r["pgmpy_search_over_enumerate_search"]
+                    for r in rows
+                    if "pgmpy_search_over_enumerate_search" in r
+                ),
+                default=None,
+            ),
+            "enumerate_1000_pairs_search_ms": max(
+                (r["enumerate_search_ms"] for r in at_1000), default=None
+            ),
             "pgmpy_over_enumerate_target": 50.0,
         },
         "seconds": time.perf_counter() - started,
@@ -288,7 +309,7 @@ def format_report(result: dict[str, Any]) -> str:
     --------
     >>> print(format_report({"latency": [], "deep": [], "targets": {},
     ...     "max_product_horizon_30": {}, "features": {}}).splitlines()[0])
-    re-plan latency (median ms; tables computed inside the timed call)
+    re-plan latency (median ms; the factor tables are computed inside the timed call)
     """
 
     def num(value: Any, digits: int = 1) -> str:
@@ -298,16 +319,19 @@ def format_report(result: dict[str, Any]) -> str:
             return f"{value:.{digits}f}"
         return str(value)
 
-    lines = ["re-plan latency (median ms; tables computed inside the timed call)"]
+    lines = ["re-plan latency (median ms; the factor tables are computed inside the timed call)"]
     head = (
         "SDCs",
         "pairs",
         "enumerate",
+        "tables",
         "search",
         "Alg.1 loop",
         "loop/enum",
         "pgmpy",
         "pgmpy/enum",
+        "pg search",
+        "pg/enum s",
         "peak MB",
     )
     lines.append("  ".join(f"{h:>10}" for h in head))
@@ -316,11 +340,14 @@ def format_report(result: dict[str, Any]) -> str:
             r["sdcs"],
             r["pairs"],
             num(r["enumerate_ms"], 2),
+            num(r.get("tables_ms"), 2),
             num(r["enumerate_search_ms"], 2),
             num(r.get("alg1_loop_ms")),
             num(r.get("loop_over_enumerate")),
             num(r.get("pgmpy_ms")) if "pgmpy_ms" in r else "refused",
             num(r.get("pgmpy_over_enumerate")),
+            num(r.get("pgmpy_search_ms"), 2),
+            num(r.get("pgmpy_search_over_enumerate_search")),
             num(r.get("enumerate_peak_mb")),
         )
         lines.append("  ".join(f"{c!s:>10}" for c in cells))
@@ -362,7 +389,10 @@ def format_report(result: dict[str, Any]) -> str:
         lines.append(
             f"targets: enumerate 1000 pairs {num(t['enumerate_1000_pairs_ms'], 2)} ms (<= 20); "
             f"max_product 30 pathlets {num(t['max_product_horizon_30_ms'])} ms (<= 100); "
-            f"pgmpy/enumerate {num(t['pgmpy_over_enumerate_min'])}x (>= 50)"
+            f"pgmpy/enumerate {num(t['pgmpy_over_enumerate_min'])}x re-plan, "
+            f"{num(t.get('pgmpy_search_over_enumerate_search_min'))}x search alone (>= 50); "
+            f"enumerate search alone at 1000 pairs "
+            f"{num(t.get('enumerate_1000_pairs_search_ms'), 2)} ms"
         )
     return "\n".join(lines)
 
@@ -382,37 +412,46 @@ def plot(result: dict[str, Any], out_path: str) -> None:
 
     from factorgraph_nl._io import atomic_output
 
-    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2))
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.6))
     rows = result["latency"]
+    colours = {1: "tab:blue", 2: "tab:orange", 3: "tab:green"}
+    methods = (
+        ("enumerate_ms", "enumerate (re-plan)", "o-"),
+        ("enumerate_search_ms", "enumerate (search only)", "x:"),
+        ("alg1_loop_ms", "Alg. 1 loop", "s--"),
+        ("pgmpy_ms", "pgmpy (re-plan)", "^-."),
+    )
     for k in sorted({r["sdcs"] for r in rows}):
         mine = [r for r in rows if r["sdcs"] == k]
-        x = [r["pairs"] for r in mine]
-        axes[0].plot(x, [r["enumerate_ms"] for r in mine], "o-", label=f"enumerate, {k} SDC")
-        loop = [(r["pairs"], r["alg1_loop_ms"]) for r in mine if "alg1_loop_ms" in r]
-        if loop:
-            axes[0].plot(*zip(*loop, strict=True), "s--", label=f"Alg. 1 loop, {k} SDC")
-        pg = [(r["pairs"], r["pgmpy_ms"]) for r in mine if "pgmpy_ms" in r]
-        if pg:
-            axes[0].plot(*zip(*pg, strict=True), "^:", label=f"pgmpy, {k} SDC")
-    axes[0].set(xscale="log", yscale="log", xlabel="candidate path pairs", ylabel="re-plan ms")
+        for key, label, style in methods:
+            points = [(r["pairs"], r[key]) for r in mine if key in r]
+            if points:
+                axes[0].plot(
+                    *zip(*points, strict=True),
+                    style,
+                    color=colours.get(k),
+                    label=f"{label}, {k} SDC",
+                )
+    axes[0].set(xscale="log", yscale="log", xlabel="candidate path pairs", ylabel="ms")
     axes[0].set_title("latency vs candidates")
-    for name, marker in (("beam", "o-"), ("max_product", "s-")):
+    depths = sorted({r["depth"] for r in result["deep"]})
+    for name, style in (("beam", "o-"), ("max_product", "s--")):
         for k in sorted({r["sdcs"] for r in result["deep"]}):
             mine = [r for r in result["deep"] if r["backend"] == name and r["sdcs"] == k]
             if mine:
                 axes[1].plot(
                     [r["depth"] for r in mine],
                     [r["ms"] for r in mine],
-                    marker,
+                    style,
+                    color=colours.get(k),
                     label=f"{name}, {k} SDC",
                 )
-    axes[1].set(
-        xscale="log",
-        yscale="log",
-        xlabel="depth (beam) / horizon (max_product), pathlets",
-        ylabel="ms",
-    )
-    axes[1].set_title("latency vs depth")
+    axes[1].set(xscale="log", yscale="log", ylabel="re-plan ms")
+    axes[1].set_xlabel("beam depth / max_product horizon (pathlets)")
+    if depths:
+        axes[1].set_xticks(depths, [str(d) for d in depths])
+        axes[1].minorticks_off()
+    axes[1].set_title("latency vs depth (budget 1000 pairs)")
     for pairs in sorted({r["pairs"] for r in rows}):
         mine = sorted((r for r in rows if r["pairs"] == pairs), key=lambda r: r["sdcs"])
         axes[2].plot(
@@ -426,9 +465,61 @@ def plot(result: dict[str, Any], out_path: str) -> None:
     axes[2].set_title("latency vs number of SDCs")
     for ax in axes:
         ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=7)
+    axes[0].legend(fontsize=6, ncol=2)
+    axes[1].legend(fontsize=7)
+    axes[2].legend(fontsize=7)
     fig.suptitle("fgnl bench: Willow, verb models, one core")
     fig.tight_layout()
     with atomic_output(out_path) as tmp:
         fig.savefig(tmp, dpi=110, format="png")
     plt.close(fig)
+
+
+#: Markers of the generated section in a Markdown file (see :func:`update_markdown`).
+MARKERS = ("<!-- fgnl bench: generated, do not edit -->", "<!-- fgnl bench: end -->")
+
+
+def update_markdown(path: str, result: dict[str, Any], plot_name: str | None = None) -> None:
+    r"""Replace the generated section of a Markdown file with the benchmark's tables.
+
+    The section lies between the two :data:`MARKERS` lines; everything else is kept.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> doc = pathlib.Path(tempfile.mkdtemp()) / "x.md"
+    >>> _ = doc.write_text("intro\n" + MARKERS[0] + "\nold\n" + MARKERS[1] + "\nend\n")
+    >>> update_markdown(str(doc), {"latency": [], "deep": [], "targets": {},
+    ...     "max_product_horizon_30": {}, "features": {}, "environment": {}})
+    >>> text = doc.read_text(); "old" in text, text.startswith("intro"), text.endswith("end\n")
+    (False, True, True)
+    """
+    from pathlib import Path
+
+    from factorgraph_nl._io import atomic_output
+    from factorgraph_nl.errors import FgnlError
+
+    text = Path(path).read_text()
+    if MARKERS[0] not in text or MARKERS[1] not in text:
+        raise FgnlError(
+            "no generated section in the Markdown file",
+            value=path,
+            fix=f"add the lines {MARKERS[0]} and {MARKERS[1]} where the tables go",
+        )
+    head, rest = text.split(MARKERS[0], 1)
+    _, tail = rest.split(MARKERS[1], 1)
+    env = result.get("environment", {})
+    body = [
+        "",
+        f"Measured by `fgnl bench` (Python {env.get('python', '?')}, numpy "
+        f"{env.get('numpy', '?')}, one BLAS thread, median of {env.get('repeats', '?')}).",
+        "",
+        "```text",
+        format_report(result),
+        "```",
+        "",
+    ]
+    if plot_name:
+        body += [f"![scaling of the backends]({plot_name})", ""]
+    with atomic_output(path) as tmp:
+        tmp.write_text(head + MARKERS[0] + "\n".join(body) + MARKERS[1] + tail)

@@ -25,6 +25,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from factorgraph_nl.candidates import PathPrefix
 from factorgraph_nl.inference import _pathlets
 from factorgraph_nl.models.prior import REVERSAL_COST
 from factorgraph_nl.models.registry import lookup
@@ -109,6 +110,9 @@ class ChainResult:
     roots: list[Any]
     moves: list[tuple[int, bool]]
     full_mask: int
+    polylines: list[np.ndarray]
+    lengths: np.ndarray
+    ends: np.ndarray
 
     def best_states(self, count: int) -> list[tuple[int, int, int]]:
         """The ``count`` cheapest (depth, state, mask), all-grounded masks first.
@@ -120,12 +124,15 @@ class ChainResult:
         >>> len(r.best_states(3))
         3
         """
+        masks = self.cost[0].shape[1]
+        missing_of = np.array([bin(self.full_mask & ~m).count("1") for m in range(masks)])
         rows = []
         for t, table in enumerate(self.cost):
             state, mask = np.nonzero(np.isfinite(table))
-            missing = np.array([bin(self.full_mask & ~int(m)).count("1") for m in mask])
             rows.append(
-                np.stack([missing, table[state, mask], np.full(len(state), t), state, mask], 1)
+                np.stack(
+                    [missing_of[mask], table[state, mask], np.full(len(state), t), state, mask], 1
+                )
             )
         flat = np.concatenate(rows) if rows else np.zeros((0, 5))
         order = np.lexsort((flat[:, 2], flat[:, 1], flat[:, 0]))[:count]
@@ -149,11 +156,21 @@ class ChainResult:
             prev_state, prev_mask = self.back[t - 1]
             state, mask = int(prev_state[state, mask]), int(prev_mask[state, mask])
         root = self.roots[state]
-        path = root
-        for index in reversed(chosen):
-            target = self.moves[index - len(self.roots)]
-            path = next(c for c in _pathlets.extend(graph, path) if c.pieces[-1] == target)
-        return path
+        if not chosen:
+            return root
+        moves = [index - len(self.roots) for index in reversed(chosen)]
+        total = _pathlets.path_length(root)
+        ends = list(root.ends)
+        for m in moves:
+            total += float(self.lengths[m])
+            ends.append(total)
+        return PathPrefix(
+            (*root.pieces, *(self.moves[m] for m in moves)),
+            (*root.parts, *(self.polylines[m] for m in moves)),
+            tuple(ends),
+            int(self.ends[moves[-1]]),
+            self.moves[moves[-1]][0],
+        )
 
 
 def solve_chain(graph: GroundingGraph, sdcs: list[int], *, horizon: int) -> ChainResult:
@@ -270,4 +287,4 @@ def solve_chain(graph: GroundingGraph, sdcs: list[int], *, horizon: int) -> Chai
             table.pop()
             back.pop()
             break
-    return ChainResult(table, back, roots, moves, full)
+    return ChainResult(table, back, roots, moves, full, polys, lengths, ends)

@@ -63,7 +63,7 @@ class BeamSearch:
     """
 
     name: str = "beam"
-    width: int = 256
+    width: int = 32
     depth: int = 16
     extend: bool = True
 

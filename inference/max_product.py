@@ -75,7 +75,7 @@ class MaxProduct:
 
     name: str = "max_product"
     horizon: int = 30
-    rescore: int = 200
+    rescore: int = 64
     max_table: int = 10**7
 
     def can_run(self, graph: GroundingGraph) -> bool | str:

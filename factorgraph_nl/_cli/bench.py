@@ -10,12 +10,24 @@ import click
 @click.command("bench")
 @click.option("--json", "json_path", default=None, help="Write every number to FILE.json.")
 @click.option("--plot", "plot_path", default=None, help="Write the scaling plot to FILE.png.")
+@click.option(
+    "--markdown",
+    "markdown_path",
+    default=None,
+    help="Refresh the generated section of a Markdown file (e.g. docs/inference.md).",
+)
 @click.option("--quick", is_flag=True, help="A small run (seconds), for tests and smoke checks.")
 @click.option("--repeats", type=int, default=None, help="Repeats per median (default 5; quick 1).")
-def command(json_path: str | None, plot_path: str | None, quick: bool, repeats: int | None) -> None:
+def command(
+    json_path: str | None,
+    plot_path: str | None,
+    markdown_path: str | None,
+    quick: bool,
+    repeats: int | None,
+) -> None:
     """Median re-plan latency per backend, ratios to Alg. 1's loop and pgmpy, scaling."""
     from factorgraph_nl._io import atomic_output
-    from factorgraph_nl.bench import format_report, plot, run_benchmark
+    from factorgraph_nl.bench import format_report, plot, run_benchmark, update_markdown
     from factorgraph_nl.errors import FgnlError
 
     if plot_path is not None and not plot_path.lower().endswith(".png"):
@@ -29,3 +41,11 @@ def command(json_path: str | None, plot_path: str | None, quick: bool, repeats: 
     if plot_path is not None:
         plot(result, plot_path)
         click.echo(f"wrote {plot_path}")
+    if markdown_path is not None:
+        import os
+
+        name = None
+        if plot_path is not None:
+            name = os.path.relpath(plot_path, os.path.dirname(os.path.abspath(markdown_path)))
+        update_markdown(markdown_path, result, name)
+        click.echo(f"updated {markdown_path}")

@@ -1,0 +1,50 @@
+"""fgnl compare and fgnl bench from the command line."""
+
+from __future__ import annotations
+
+import json
+
+from factorgraph_nl.cli import main
+
+
+def test_compare_prints_one_row_per_backend(capsys) -> None:
+    status = main(["compare", "Go to the kitchen.", "--backends", "enumerate,max_product"])
+    out = capsys.readouterr().out
+    assert status == 0
+    lines = out.splitlines()
+    assert lines[1].split()[:3] == ["backend", "cost", "groundings"]
+    assert lines[2].startswith("enumerate") and lines[3].startswith("max_product")
+    assert "kitchen" in lines[2]
+
+
+def test_compare_shows_refusals(capsys) -> None:
+    status = main(["compare", "Follow the person.", "--backends", "max_product"])
+    out = capsys.readouterr().out
+    assert status == 0 and "refused: max_product: no SDC decomposes" in out
+
+
+def test_compare_unknown_backend_exits_2_with_the_names(capsys) -> None:
+    status = main(["compare", "Go to the kitchen.", "--backends", "enumerate,bfs"])
+    err = capsys.readouterr().err
+    assert status == 2
+    assert "unknown backend 'bfs'" in err and "beam" in err and "Traceback" not in err
+
+
+def test_bench_quick_writes_json_with_the_expected_keys(tmp_path, capsys) -> None:
+    out = tmp_path / "bench.json"
+    plot = tmp_path / "bench.png"
+    status = main(["bench", "--quick", "--json", str(out), "--plot", str(plot)])
+    assert status == 0
+    data = json.loads(out.read_text())
+    assert data["schema"] == "factorgraph_nl/bench@1"
+    for key in ("latency", "deep", "max_product_horizon_30", "features", "targets", "environment"):
+        assert key in data
+    row = data["latency"][0]
+    for key in ("sdcs", "pairs", "enumerate_ms", "alg1_loop_ms", "loop_over_enumerate"):
+        assert key in row
+    assert row["same_optimum_loop"] is True
+    assert plot.stat().st_size > 10_000
+
+
+def test_bench_refuses_a_non_png_plot(capsys) -> None:
+    assert main(["bench", "--quick", "--plot", "x.svg"]) == 2
