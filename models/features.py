@@ -4,17 +4,17 @@ For a figure path ``r`` and a landmark path ``p`` sampled every ``dt`` seconds, 
 ``t`` gets a window of ``config.window_seconds`` centred on it (clipped at the path's ends) and
 six low-level booleans ``g1..g6`` (Sec. 4.1, Table 2):
 
-===  ==========================  ========================================================
-g1   ``landmark_towards_figure``  the landmark's displacement over the window is faster than
-                                  ``moving_speed`` and within ``acos(towards_cos)`` of the
-                                  direction from the landmark to the figure's position at t
-g2   ``figure_towards_landmark``  the same with figure and landmark swapped
-g3   ``visible``                  ``visibility.is_visible(figure_xy, landmark_xy)`` at t;
-                                  always true when no visibility is given (nothing occludes)
-g4   ``close``                    distance at t below ``close_distance``
-g5   ``landmark_moving``          the landmark's window speed exceeds ``moving_speed``
-g6   ``figure_moving``            the figure's window speed exceeds ``moving_speed``
-===  ==========================  ========================================================
+===  ============================  ========================================================
+g1   ``landmark_towards_figure``   the landmark's displacement over the window is faster than
+                                   ``moving_speed`` and within ``acos(towards_cos)`` of the
+                                   direction from the landmark to the figure's position at t
+g2   ``figure_towards_landmark``   the same with figure and landmark swapped
+g3   ``visible``                   ``visibility.is_visible(figure_xy, landmark_xy)`` at t;
+                                   always true when no visibility is given (nothing occludes)
+g4   ``close``                     distance at t below ``close_distance``
+g5   ``landmark_moving``           the landmark's window speed exceeds ``moving_speed``
+g6   ``figure_moving``             the figure's window speed exceeds ``moving_speed``
+===  ============================  ========================================================
 
 The 21 paper features (:data:`PAPER_FEATURE_NAMES`) are the time means of the six booleans
 and of their 15 pairwise conjunctions (named ``"<a>_and_<b>"``, e.g. ``"close_and_figure_moving"``).
