@@ -60,7 +60,10 @@ def resample_polylines(polylines: np.ndarray, cum: np.ndarray, query: np.ndarray
     c0, c1 = flat[index], flat[index + 1]
     t = np.clip(np.where(c1 > c0, (q - c0) / np.where(c1 > c0, c1 - c0, 1.0), 0.0), 0.0, 1.0)
     points = polylines.reshape(-1, 2)
-    return points[index] + t[..., None] * (points[index + 1] - points[index])
+    # (1 - t) a + t b is exactly a at t = 0 and exactly b at t = 1, so the same arc length
+    # always gives the same point (ties between pieces ending together stay exact ties).
+    t = t[..., None]
+    return (1.0 - t) * points[index] + t * points[index + 1]
 
 
 def _pad(polylines: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
@@ -246,8 +249,9 @@ def build_path_set(
     """
     n = len(polylines)
     padded, cum = _pad(polylines)
-    reach = speed * dt * future_steps
-    times = np.arange(1, future_steps + 1) * speed * dt
+    step = speed * dt
+    reach = step * future_steps
+    times = np.arange(1, future_steps + 1) * step  # the last is exactly `reach`
     future = resample_polylines(padded, cum, np.broadcast_to(times, (n, future_steps)))
     history = np.asarray(history, dtype=float).reshape(-1, 2)
     states = np.concatenate([np.broadcast_to(history, (n, *history.shape)), future], axis=1)
@@ -265,7 +269,7 @@ def build_path_set(
     lo = np.where(valid[:, :depth], starts, 0.0)
     hi = np.where(valid[:, :depth], np.minimum(ends, reach), 0.0)
     fraction = np.linspace(0.0, 1.0, segment_points)
-    query = lo[..., None] + (hi - lo)[..., None] * fraction
+    query = lo[..., None] * (1.0 - fraction) + hi[..., None] * fraction  # ends exactly at hi
     segments = np.empty((n, depth + 1, segment_points, 2))
     segments[:, :depth] = resample_polylines(
         padded, cum, query.reshape(n, depth * segment_points)
