@@ -74,7 +74,10 @@ _BUILTIN_MODULES = (
     "factorgraph_nl.models.relations",
     "factorgraph_nl.models.landmarks",
     "factorgraph_nl.models.figure",
+    "factorgraph_nl.models.learned",
 )
+# The hand-written families that builtin_families() restores (not the learned ones).
+_GEOMETRIC_MODULES = tuple(m for m in _BUILTIN_MODULES if not m.endswith(".learned"))
 _builtins_loaded = False
 # The first registration of every name by a built-in module, kept so tests (and users)
 # can go back to the geometric built-ins after learned models replaced them.
@@ -178,7 +181,7 @@ def register(
                 fix=f"choose another name or pass replace=True to @{kind}(...)",
             )
         registry[key] = family
-        if function.__module__.startswith(_BUILTIN_MODULES):
+        if function.__module__.startswith(_GEOMETRIC_MODULES):
             _BUILTINS[kind].setdefault(key, family)
     return family
 
