@@ -412,7 +412,7 @@ def plot(result: dict[str, Any], out_path: str) -> None:
 
     from factorgraph_nl._io import atomic_output
 
-    fig, axes = plt.subplots(1, 3, figsize=(15, 4.6))
+    fig, axes = plt.subplots(1, 3, figsize=(16, 6.4))
     rows = result["latency"]
     colours = {1: "tab:blue", 2: "tab:orange", 3: "tab:green"}
     methods = (
@@ -465,9 +465,8 @@ def plot(result: dict[str, Any], out_path: str) -> None:
     axes[2].set_title("latency vs number of SDCs")
     for ax in axes:
         ax.grid(True, which="both", alpha=0.3)
-    axes[0].legend(fontsize=6, ncol=2)
-    axes[1].legend(fontsize=7)
-    axes[2].legend(fontsize=7)
+    for ax, columns in zip(axes, (3, 2, 1), strict=True):  # legends below the plots
+        ax.legend(fontsize=7, ncol=columns, loc="upper center", bbox_to_anchor=(0.5, -0.16))
     fig.suptitle("fgnl bench: Willow, verb models, one core")
     fig.tight_layout()
     with atomic_output(out_path) as tmp:

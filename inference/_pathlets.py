@@ -20,7 +20,7 @@ if TYPE_CHECKING:
     from factorgraph_nl.graph import GroundingGraph
     from factorgraph_nl.paths import PathSet
 
-__all__ = ["extend", "path_length", "reach", "roots", "to_path_set"]
+__all__ = ["extend", "path_length", "reach", "roots", "to_path_set", "with_robot_paths"]
 
 
 def roots(graph: GroundingGraph) -> list[Any]:
@@ -106,3 +106,23 @@ def to_path_set(graph: GroundingGraph, paths: list[Any], depth: int) -> PathSet:
     return _candidates.prefixes_to_path_set(
         list(paths), evidence.history[-1], evidence.history, config.robot_speed, depth, config
     )
+
+
+def with_robot_paths(graph: GroundingGraph, robot: PathSet) -> GroundingGraph:
+    """``graph`` over other robot candidates, with exactly ``graph``'s variables and factors.
+
+    ``with_candidates`` rebuilds the variables of the whole command; for a graph of some
+    SDCs only (``graph.subgraph``) the same SDCs are selected again.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import example_graph
+    >>> first = example_graph().subgraph([0])
+    >>> view = with_robot_paths(first, first.paths("robot_path"))
+    >>> sorted(view.variables) == sorted(first.variables)
+    True
+    """
+    view = graph.with_candidates(robot=robot)
+    if set(view.variables) != set(graph.variables) or len(view.factors) != len(graph.factors):
+        view = view.subgraph({f.sdc for f in graph.factors if f.sdc is not None})
+    return view

@@ -122,14 +122,14 @@ class BeamSearch:
             depth_reached=levels,
         )
         _, path, _ = best
-        view = graph.with_candidates(
-            robot=_pathlets.to_path_set(graph, [path] if path else [], slots)
+        view = _pathlets.with_robot_paths(
+            graph, _pathlets.to_path_set(graph, [path] if path else [], slots)
         )
         scored = state_costs(view)
         return view.plan(scored.argmin(), backend=self.name)
 
     def _score(self, graph, paths, slots, best, clock, pairs):
-        view = graph.with_candidates(robot=_pathlets.to_path_set(graph, paths, slots))
+        view = _pathlets.with_robot_paths(graph, _pathlets.to_path_set(graph, paths, slots))
         scored = state_costs(view)
         clock.charge(len(paths) * pairs + pairs)
         per_path = scored.per_robot_path()

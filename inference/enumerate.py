@@ -24,6 +24,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from factorgraph_nl.inference import _pathlets
 from factorgraph_nl.inference._scoring import correspondence_groups, state_costs
 from factorgraph_nl.inference.registry import UNLIMITED, Budget, backend, report
 
@@ -136,7 +137,7 @@ class Enumerate:
             left = clock.remaining_candidates()
             size = chunk if left is None else min(chunk, max(1, left // pairs))
             index = np.arange(start, min(start + size, len(robot)))
-            view = graph.with_candidates(robot=robot.select(index))
+            view = _pathlets.with_robot_paths(graph, robot.select(index))
             scored = state_costs(view)
             assignment = scored.argmin()
             cost = view.cost(assignment)
@@ -165,7 +166,10 @@ def _single(graph: GroundingGraph, robot_index: int, person_index: dict[str, int
         if f"person_path[{name}]" in person_index
     }
     robot = graph.paths("robot_path").select([robot_index])
-    return graph.with_candidates(robot=robot, people=people)
+    view = graph.with_candidates(robot=robot, people=people)
+    if set(view.variables) != set(graph.variables):  # a subgraph: the same SDCs again
+        view = view.subgraph({f.sdc for f in graph.factors if f.sdc is not None})
+    return view
 
 
 def alg1_loop(graph: GroundingGraph, *, max_pairs: int | None = None) -> Plan:

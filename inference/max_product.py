@@ -139,7 +139,7 @@ class MaxProduct:
                 seen.add(path.pieces)
                 paths.append(path)
         slots = max([len(p.pieces) for p in paths] + [1])
-        view = graph.with_candidates(robot=_pathlets.to_path_set(graph, paths, slots))
+        view = _pathlets.with_robot_paths(graph, _pathlets.to_path_set(graph, paths, slots))
         scored = state_costs(view)
         clock.charge(len(view.variables["robot_path"].labels) * pairs)
         report(

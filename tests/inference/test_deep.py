@@ -145,3 +145,20 @@ def test_chain_paths_are_the_candidates_construction(follow_graph) -> None:
         a = _pathlets.to_path_set(follow_graph, [grown], 6).states
         b = _pathlets.to_path_set(follow_graph, [path], 6).states
         assert np.array_equal(a, b)
+
+
+@pytest.mark.parametrize("sdcs", [[0], [1]])
+def test_backends_on_a_subgraph_keep_its_variables(follow_graph, sdcs) -> None:
+    """Alg. 2 plans with SDC_1..c only: plans must be over exactly those variables."""
+    from factorgraph_nl.inference.registry import can_run, get_backend
+
+    sub = follow_graph.subgraph(sdcs)
+    best = Enumerate().plan(sub).cost
+    for name in ("enumerate", "beam", "max_product"):
+        backend = get_backend(name)
+        if not can_run(backend, sub)[0]:
+            continue
+        plan = backend.plan(sub, budget=Budget(max_candidates=10_000))
+        assert set(plan.assignment) == set(sub.variables)
+        if name == "enumerate":
+            assert plan.cost == pytest.approx(best, abs=1e-9)
