@@ -29,8 +29,13 @@ on* (the clause scored on what the robot has already done) changed by at most
 rises the robot is in the middle of something the plan will make good later. Without it
 the rules fire on the noise of the best plan. Both rules also wait for the people the
 clause is about to stand still (a followed person who is walking has not arrived), and a
-``follow`` clause waits until its person has walked at least ``lead_distance`` since the
-clause began (following someone who has not moved yet is not done, it has not started).
+``follow`` or ``bring`` clause (:data:`LEADING_VERBS`) waits until its person has moved at
+least ``lead_distance`` since the clause began (following or bringing someone who has not
+moved yet is not done: it has not started).
+
+People's futures are the graph's candidate continuations over the roadmap, scored by the
+person prior; only those within ``prediction_margin`` nats of the most likely one are
+planned against (see :func:`_likely_continuations`).
 
 The robot never sees the judge; these two rules, on the model's own costs, decide. An
 ``avoid`` clause without a destination is a standing order: at ``max_time`` it counts as
@@ -58,8 +63,9 @@ from factorgraph_nl.planning import DEFAULT_BACKEND, solve
 from factorgraph_nl.prediction import moved_within, observe_people
 from factorgraph_nl.sdc import SDC
 
-#: Verbs whose clause needs its person to have moved (``lead_distance``) before it is done.
-LEADING_VERBS = frozenset({"follow"})
+#: Verbs whose event is the person's own motion: their clause is not done until the person
+#: has moved ``lead_distance`` since it began (nobody has been followed, or brought, yet).
+LEADING_VERBS = frozenset({"follow", "bring"})
 
 __all__ = ["LEADING_VERBS", "Controller", "ControllerConfig", "Outcome", "Replan", "Switch"]
 
@@ -89,6 +95,7 @@ class ControllerConfig:
     still_seconds: float = 3.0
     still_distance: float = 0.3
     lead_distance: float = 2.0
+    prediction_margin: float = math.inf
     budget: Any = None
 
 
@@ -309,15 +316,13 @@ class Controller:
         started = time.perf_counter()
         try:
             history, people = self._evidence()
-            graph = self._graph_for(history, people)
+            graph = _likely_continuations(
+                self._graph_for(history, people), self.config.prediction_margin
+            )
             plan = solve(graph, self.config.backend, self.config.budget)
             if not math.isfinite(plan.cost):
                 raise _FailureError("no plan has a finite cost (every path is impossible)")
-            stay = solve(
-                graph.with_candidates(robot=graph.evidence.robot.select([0])),
-                self.config.backend,
-                self.config.budget,
-            )
+            stay = solve(_staying(graph), self.config.backend, self.config.budget)
         except _FailureError as failure:
             self.outcome = Outcome("failed", str(failure))
             return
@@ -420,6 +425,44 @@ class Controller:
 
 class _FailureError(Exception):
     """Why a run cannot go on (becomes status ``failed``)."""
+
+
+def _likely_continuations(graph: GroundingGraph, margin: float) -> GroundingGraph:
+    """Keep each person's continuations within ``margin`` nats of their most likely one.
+
+    The person prior alone ranks them; planning jointly over every continuation lets the
+    robot assume whatever future suits the command best (that the person chasing it will
+    turn round). ``inf`` keeps them all (the paper's joint search).
+    """
+    if not math.isfinite(margin):
+        return graph
+    kept = {}
+    for factor in graph.factors:
+        if factor.kind != "prior" or factor.variables[0] == "robot_path":
+            continue
+        scores = graph.log_table(factor)
+        keep = np.flatnonzero(scores >= scores.max() - margin)
+        if len(keep) < len(scores):
+            name = factor.variables[0]
+            person = next(p for p in graph.evidence.person_paths if f"person_path[{p}]" == name)
+            kept[person] = graph.paths(name).select(keep)
+    return graph.with_candidates(people=kept) if kept else graph
+
+
+def _staying(graph: GroundingGraph) -> GroundingGraph:
+    """The graph with the robot's candidates cut to "stay" (candidate 0), tables reused.
+
+    Slicing the already computed tables costs nothing; recomputing them (the verb
+    features) would double the planning time.
+    """
+    staying = graph.with_candidates(robot=graph.evidence.robot.select([0]))
+    for factor in graph.factors:
+        table = graph.log_table(factor)
+        if "robot_path" in factor.variables:
+            axis = factor.variables.index("robot_path")
+            table = np.take(table, [0], axis=axis)
+        staying._cache[factor.name] = table  # same evidence: the tables are exact
+    return staying
 
 
 def _route(graph: GroundingGraph, plan: Any) -> np.ndarray:

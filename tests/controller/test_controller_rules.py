@@ -1,0 +1,115 @@
+"""Alg. 2 on a small synthetic corridor: switching, stopping, failing, determinism."""
+
+from functools import lru_cache
+
+import numpy as np
+
+from factorgraph_nl.candidates import CandidateConfig
+from factorgraph_nl.controller import Controller, ControllerConfig
+from factorgraph_nl.sim.people import BehaviorSpec, Navigator, Person
+from factorgraph_nl.sim.robot import Robot
+from factorgraph_nl.sim.simulation import Simulation
+from factorgraph_nl.testing import corridor_world, sdc
+
+CONFIG = ControllerConfig(
+    candidates=CandidateConfig(depth=3, max_paths=40, horizon_seconds=10, history_seconds=30)
+)
+
+
+@lru_cache(maxsize=1)
+def _world():
+    return corridor_world()
+
+
+def _sim(max_time=60.0, people=(), start=(2.0, 1.0)):
+    world = _world()
+    return Simulation(Robot(start, world.roadmap.is_free), list(people), dt=0.5, max_time=max_time)
+
+
+def _walker(goal, delay=0.0, vanish_at=None, start=(6.0, 1.0)):
+    world = _world()
+    behavior = BehaviorSpec("walk_to", goal=goal, speed=0.8, delay=delay)
+    return Person(
+        "person",
+        start,
+        behavior,
+        Navigator.from_roadmap(world.roadmap),
+        goals=[np.asarray(goal, dtype=float)],
+        vanish_at=vanish_at,
+    )
+
+
+def _inside(name, xy):
+    return bool(_world().places.place(name).contains(np.asarray(xy, dtype=float)))
+
+
+def test_two_clause_command_switches_after_the_first_landmark_is_reached():
+    sim = _sim()
+    sdcs = [sdc("go", "to", "kitchen"), sdc("go", "to", "lounge")]
+    controller = Controller(sdcs, _world(), sim, CONFIG)
+    outcome = controller.run()
+    assert outcome.status == "completed"
+    first, last = controller.switches
+    robot = sim.robot_history()
+    times = sim.times()
+    entered = times[np.flatnonzero([_inside("kitchen", p) for p in robot])[0]]
+    # the switch to clause 1 comes once the robot is in the kitchen, not before
+    assert first.sdc == 0 and first.t >= entered
+    assert _inside("kitchen", first.xy)
+    # and the run ends in the lounge, the second clause's landmark
+    assert last.sdc == 1 and _inside("lounge", sim.robot.xy)
+    active = [step.active_sdc for step in sim.to_trace("", [], "completed", map_name="c").steps]
+    assert active == sorted(active)  # clauses are taken in order, never revisited
+
+
+def test_a_clause_about_a_walking_person_is_not_done_while_they_walk():
+    person = _walker(goal=(19.0, 1.0), delay=0.0, start=(5.0, 1.0))
+    sim = _sim(max_time=60.0, people=[person])
+    controller = Controller([sdc("follow", None, "the person")], _world(), sim, CONFIG)
+    outcome = controller.run()
+    track = sim.person_history("person")
+    stopped = np.flatnonzero(np.linalg.norm(np.diff(track, axis=0), axis=1) > 1e-9)[-1]
+    assert outcome.status in {"completed", "timeout"}
+    if outcome.status == "completed":
+        assert controller.switches[-1].t >= sim.times()[stopped + 1]
+
+
+def test_an_unknown_person_fails_with_a_reason():
+    sim = _sim()
+    outcome = Controller([sdc("follow", None, "bob")], _world(), sim, CONFIG).run()
+    assert outcome.status == "failed"
+    assert "'bob'" in outcome.reason
+    assert sim.time == 0.0  # failed before moving
+
+
+def test_a_person_who_vanishes_ends_with_a_status():
+    person = _walker(goal=(10.0, 5.0), vanish_at=4.0)
+    sim = _sim(max_time=40.0, people=[person])
+    outcome = Controller([sdc("meet", None, "the person")], _world(), sim, CONFIG).run()
+    assert outcome.status in {"completed", "timeout", "failed"}
+    assert sim.time <= 40.0
+
+
+def test_max_time_gives_timeout():
+    sim = _sim(max_time=3.0)
+    outcome = Controller([sdc("go", "to", "kitchen")], _world(), sim, CONFIG).run()
+    assert outcome.status == "timeout"
+    assert sim.time == 3.0
+
+
+def test_replans_happen_every_period():
+    sim = _sim(max_time=5.0)
+    controller = Controller([sdc("go", "to", "kitchen")], _world(), sim, CONFIG)
+    controller.run()
+    assert [r.t for r in controller.replans] == [0.0, 1.0, 2.0, 3.0, 4.0, 5.0]
+
+
+def test_runs_are_deterministic():
+    def once():
+        person = _walker(goal=(10.0, 5.0), delay=1.0)
+        sim = _sim(max_time=20.0, people=[person])
+        Controller([sdc("follow", None, "the person")], _world(), sim, CONFIG).run()
+        return sim.robot_history(), sim.person_history("person")
+
+    (robot_a, person_a), (robot_b, person_b) = once(), once()
+    assert np.array_equal(robot_a, robot_b) and np.array_equal(person_a, person_b)
