@@ -7,7 +7,8 @@ exactly as :class:`~factorgraph_nl.inference.enumerate.Enumerate` does (every pe
 path, Φ minimised per SDC, the robot stopping where the path ends) and keeps the
 ``width`` best. Paths that already reach the horizon are not extended. ``width`` and
 ``depth`` are parameters; ``width x branching x depth`` paths are scored, where
-breadth-first enumeration of the same number stops a few pathlets out. The plan it
+breadth-first enumeration of the same number stops a few pathlets out. Under a
+candidate budget the beam narrows so that all ``depth`` levels fit in it. The plan it
 returns is over ``graph.with_candidates(robot=...)``: the same factors and evidence,
 the robot path being the one the beam found.
 
@@ -50,12 +51,15 @@ class BeamSearch:
         Pathlets the robot's paths may extend beyond the one they start on.
     extend : bool
         False: search the graph's own candidates only (a beam over its variables).
+    variable_width : int
+        Partial assignments kept per level by the beam over variables (cheap: no paths
+        are scored), wide enough that small graphs are searched exactly.
 
     Examples
     --------
     >>> from factorgraph_nl.testing import example_graph, random_graph
     >>> g = random_graph(np.random.default_rng(2), variables=4, factors=4)
-    >>> BeamSearch(width=81).plan(g).cost == g.best_plan_exhaustive().cost
+    >>> BeamSearch(variable_width=81).plan(g).cost == g.best_plan_exhaustive().cost
     True
     >>> deep = BeamSearch(width=8, depth=6).plan(example_graph())
     >>> deep.cost <= example_graph().best_plan_exhaustive().cost + 1e-9
@@ -66,6 +70,7 @@ class BeamSearch:
     width: int = 32
     depth: int = 16
     extend: bool = True
+    variable_width: int = 4096
 
     def plan(self, graph: GroundingGraph, *, budget: Budget = UNLIMITED) -> Plan:
         """The best plan the beam finds within ``budget``.
@@ -79,8 +84,10 @@ class BeamSearch:
         clock = budget.start()
         if self.extend and has_paths(graph):
             return self._pathlet_beam(graph, clock)
-        assignment = variable_beam(graph, self.width, clock)
-        report(candidates=clock.candidates, note=f"beam over variables, width {self.width}")
+        assignment = variable_beam(graph, self.variable_width, clock)
+        report(
+            candidates=clock.candidates, note=f"beam over variables, width {self.variable_width}"
+        )
         return graph.plan(assignment, backend=self.name)
 
     # ----------------------------------------------------------------- built graphs
@@ -88,6 +95,10 @@ class BeamSearch:
         slots = self.depth + 1
         horizon = _pathlets.reach(graph)
         pairs = person_pairs(graph)
+        width = self.width
+        if clock.budget.max_candidates is not None:
+            # Narrow enough that `depth` levels of about 3 children a path fit the budget.
+            width = min(width, max(2, clock.budget.max_candidates // (3 * pairs * self.depth)))
         frontier = _pathlets.roots(graph)
         scored_paths = [p for p in frontier if p.pieces]
         frontier = [p for p in frontier if not p.pieces] + scored_paths
@@ -99,7 +110,7 @@ class BeamSearch:
             best, order = self._score(graph, level_paths, slots, best, clock, pairs)
             if clock.exhausted() or levels >= self.depth:
                 break
-            keep = [level_paths[i] for i in order[: self.width]]
+            keep = [level_paths[i] for i in order[:width]]
             # Pieceless roots (the robot is at a node) still have to grow.
             keep += [p for p in frontier if not p.pieces and levels == 0]
             growing = [p for p in keep if _pathlets.path_length(p) < horizon]
@@ -118,7 +129,7 @@ class BeamSearch:
             levels += 1
         report(
             candidates=clock.candidates,
-            note=f"beam width {self.width}, {levels} levels past the first pathlet",
+            note=f"beam width {width}, {levels} levels past the first pathlet",
             depth_reached=levels,
         )
         _, path, _ = best

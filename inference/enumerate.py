@@ -17,9 +17,11 @@ current state, for the robot and for each person, up to ``CandidateConfig.depth`
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import math
 from dataclasses import dataclass
+from types import MappingProxyType
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -142,8 +144,7 @@ class Enumerate:
             assignment = scored.argmin()
             cost = view.cost(assignment)
             if best is None or cost < best_cost:
-                labels = {v: view.variables[v].labels[i] for v, i in assignment.items()}
-                best_cost, best = cost, labels
+                best_cost, best = cost, (view, assignment)
             clock.charge(len(index) * pairs)
             start += len(index)
             if clock.exhausted():
@@ -156,7 +157,12 @@ class Enumerate:
                 chunk *= 2
         done = "all candidates" if start >= len(robot) else f"{start} of {len(robot)} robot paths"
         report(candidates=clock.candidates, note=done)
-        return graph.plan(best, backend=self.name)
+        # Evaluated on the chunk that holds it (the full graph's tables were never needed),
+        # with indices into the full graph's labels.
+        view, assignment = best
+        plan = view.plan(assignment, backend=self.name)
+        indices = {v: graph.variables[v].index(label) for v, label in plan.assignment.items()}
+        return dataclasses.replace(plan, indices=MappingProxyType(indices))
 
 
 def _single(graph: GroundingGraph, robot_index: int, person_index: dict[str, int]):

@@ -42,7 +42,7 @@ def follow_graph() -> GroundingGraph:
 
 
 def test_beam_without_extension_is_exact_over_the_graphs_candidates(follow_graph) -> None:
-    plan = BeamSearch(width=10_000, extend=False).plan(follow_graph)
+    plan = BeamSearch(variable_width=10_000, extend=False).plan(follow_graph)
     assert plan.cost == pytest.approx(Enumerate().plan(follow_graph).cost, abs=1e-9)
 
 

@@ -74,3 +74,12 @@ def test_time_budget_returns_a_valid_plan() -> None:
 def test_can_run_refuses_huge_joint_spaces() -> None:
     reason = Enumerate(max_joint_states=2).can_run(example_graph())
     assert isinstance(reason, str) and "limit is 2" in reason
+
+
+def test_budgeted_plan_indices_point_into_the_full_graph(two_sdc_graph) -> None:
+    g = two_sdc_graph
+    pairs = g.variables["person_path[person]"].size
+    plan = Enumerate().plan(g, budget=Budget(max_candidates=5 * pairs))
+    for name, label in plan.assignment.items():
+        assert g.variables[name].labels[plan.indices[name]] == label
+    assert plan.cost == g.cost(dict(plan.assignment))
