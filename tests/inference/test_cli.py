@@ -48,3 +48,24 @@ def test_bench_quick_writes_json_with_the_expected_keys(tmp_path, capsys) -> Non
 
 def test_bench_refuses_a_non_png_plot(capsys) -> None:
     assert main(["bench", "--quick", "--plot", "x.svg"]) == 2
+
+
+def test_a_third_party_backend_appears_in_compare(capsys) -> None:
+    from factorgraph_nl.inference.registry import UNLIMITED, backend, unregister
+
+    @backend("loopback-cli")
+    class Loopback:
+        name = "loopback-cli"
+
+        def plan(self, graph, *, budget=UNLIMITED):
+            return graph.best_plan_exhaustive()
+
+    try:
+        status = main(["compare", "Go to the kitchen.", "--backends", "enumerate,loopback-cli"])
+        out = capsys.readouterr().out.splitlines()
+    finally:
+        unregister("loopback-cli")
+    assert status == 0
+    rows = {line.split()[0]: line.split() for line in out[2:4]}
+    assert float(rows["loopback-cli"][1]) == float(rows["enumerate"][1])
+    assert rows["loopback-cli"][-2] == "-"  # it reports no candidate count
