@@ -50,14 +50,19 @@ def error(tmp_path: Path, change) -> str:
     return message
 
 
-def test_shipped_scenarios_load_and_are_willow() -> None:
+def test_shipped_scenarios_load_on_their_named_map() -> None:
+    from factorgraph_nl.world.maps import builtin_map_names
+
     names = builtin_scenario_names()
     assert {"willow_default", "willow_bring_visitor", "willow_avoid", "willow_meet_me"} <= set(
         names
     )
     for name in names:
         scenario = load_scenario(builtin_scenario_path(name))
-        assert scenario.map == "willow" and scenario.command
+        assert scenario.command
+        # scenario files are named after the map they run on
+        assert scenario.map in builtin_map_names()
+        assert name.split("_")[0] in scenario.map
 
 
 def test_good_scenario_fields(tmp_path: Path) -> None:
