@@ -91,6 +91,7 @@ def format_table(rows: list[dict[str, Any]]) -> str:
         )
     full = [r for r in body if len(r) == 5]
     widths = [max(len(r[i]) for r in [header, *full]) for i in range(5)]
+    widths[0] = max(len(r[0]) for r in [header, *body])
     lines = ["  ".join(h.ljust(w) for h, w in zip(header, widths, strict=True)).rstrip()]
     for row in body:
         if len(row) == 2:
