@@ -20,6 +20,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "bench": ("bench", "Benchmark the inference backends (latency, ratios, scaling)."),
     "compare": ("compare", "Plan a command with several backends and compare them."),
     "demo": ("demo", "Run the built-in demo on the built-in office map."),
+    "evaluate": ("evaluate", "Run the evaluation corpus: Table 3 and Fig. 7 of the paper."),
     "graph": ("graph", "Render the factor graph of a command's first planning step."),
     "map": ("map", "Draw a map with its roadmap, places and objects."),
     "parse": ("parse", "Print the SDCs (figure, verb, relation, landmark) of a command."),
