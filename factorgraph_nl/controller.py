@@ -21,13 +21,16 @@ status ``completed``), when
   monotonically (each higher than the one before, by ``inflection_rise`` nats in all): the
   best future looks less and less like the clause (Alg. 2, Fig. 5); or
 * **settled**: over the ``inflection_k`` most recent plans the best plan's cost has stopped
-  falling (no re-plan lowered it by more than ``tolerance`` nats).
+  falling (no re-plan lowered it by more than ``tolerance`` nats); or
+* **arrived**: for ``arrive_replans`` re-plans in a row, staying put costs at most
+  ``stay_margin`` nats more than the best plan: no future path is a much better example of
+  the clause than what has been done (Fig. 5's "all future paths are worse").
 
-Both rules also ask that the history has converged: the cost of *staying put from now
+The first two rules also ask that the history has converged: the cost of *staying put from now
 on* (the clause scored on what the robot has already done) changed by at most
 ``tolerance`` between those plans. While it still falls the robot is closing in; while it
 rises the robot is in the middle of something the plan will make good later. Without it
-the rules fire on the noise of the best plan. Both rules also wait for the people the
+the rules fire on the noise of the best plan. All three rules wait for the people the
 clause is about to stand still (a followed person who is walking has not arrived), and a
 ``follow`` or ``bring`` clause (:data:`LEADING_VERBS`) waits until its person has moved at
 least ``lead_distance`` since the clause began (following or bringing someone who has not
@@ -36,6 +39,10 @@ moved yet is not done: it has not started).
 People's futures are the graph's candidate continuations over the roadmap, scored by the
 person prior; only those within ``prediction_margin`` nats of the most likely one are
 planned against (see :func:`_likely_continuations`).
+
+Between re-plans the robot drives the plan it committed to: a new best plan replaces it
+only when it is more than ``hysteresis`` nats better than the best continuation of the
+current one (otherwise near-equal plans take turns and the robot dithers).
 
 The robot never sees the judge; these two rules, on the model's own costs, decide. An
 ``avoid`` clause without a destination is a standing order: at ``max_time`` it counts as
@@ -92,10 +99,13 @@ class ControllerConfig:
     candidates: CandidateConfig = field(default_factory=lambda: CONTROLLER_CANDIDATES)
     earlier_sdcs: int = 1
     tolerance: float = 0.1
+    stay_margin: float = 1.0
+    arrive_replans: int = 2
     still_seconds: float = 3.0
     still_distance: float = 0.3
     lead_distance: float = 2.0
     prediction_margin: float = math.inf
+    hysteresis: float = 1.0
     budget: Any = None
 
 
@@ -212,6 +222,7 @@ class Controller:
         self._graph: GroundingGraph | None = None
         self._key: tuple | None = None
         self._checked: set[tuple[int, str, str]] = set()
+        self._pieces: tuple[str, ...] | None = None  # pathlets of the plan being driven
 
     # ----------------------------------------------------------------- the loop
     def run(self, progress: Callable[[float], None] | None = None) -> Outcome:
@@ -322,16 +333,17 @@ class Controller:
             plan = solve(graph, self.config.backend, self.config.budget)
             if not math.isfinite(plan.cost):
                 raise _FailureError("no plan has a finite cost (every path is impossible)")
-            stay = solve(_staying(graph), self.config.backend, self.config.budget)
+            stay = solve(_restricted(graph, [0]), self.config.backend, self.config.budget)
+            executed, chosen = self._commit(graph, plan)
         except _FailureError as failure:
             self.outcome = Outcome("failed", str(failure))
             return
         except FgnlError as err:
             self.outcome = Outcome("failed", f"cannot ground the command: {err}")
             return
-        self._graph, self.plan = graph, plan
+        self._graph, self.plan = graph, chosen
         first = self._first()
-        for g in plan.groundings:
+        for g in chosen.groundings:
             k = first + int(g["sdc"])
             if k == self.active or k not in self.groundings:
                 self.groundings[k] = g["landmark"]
@@ -340,7 +352,8 @@ class Controller:
         except _FailureError as failure:
             self.outcome = Outcome("failed", str(failure))
             return
-        self.route = _route(graph, plan)
+        self.route = _route(executed, chosen)
+        self._pieces = _pieces(chosen.assignment["robot_path"])
         record = Replan(
             self.sim.time,
             self.active,
@@ -348,10 +361,30 @@ class Controller:
             stay.cost,
             plan.assignment["robot_path"],
             time.perf_counter() - started,
-            tuple({**g, "sdc": first + int(g["sdc"])} for g in plan.groundings),
+            tuple({**g, "sdc": first + int(g["sdc"])} for g in chosen.groundings),
         )
         self.replans.append(record)
         self._advance(record, plan, graph, first)
+
+    def _commit(self, graph: GroundingGraph, best: Any) -> tuple[GroundingGraph, Any]:
+        """The plan to execute: the previous one continued, unless the best beats it.
+
+        Re-planning every second from a new position, near-equal plans (every path whose
+        piece ends in the kitchen scores alike) would take turns and the robot would dither.
+        The continuations of the previous plan's pathlets are planned on their own; the
+        best of them is kept while it costs at most ``hysteresis`` nats more than the best.
+        """
+        if self.config.hysteresis <= 0 or self._pieces is None:
+            return graph, best
+        labels = graph.evidence.robot.labels
+        keep = [i for i, label in enumerate(labels) if _continues(self._pieces, _pieces(label))]
+        if not keep or int(best.indices["robot_path"]) in keep:
+            return graph, best
+        restricted = _restricted(graph, keep)
+        continued = solve(restricted, self.config.backend, self.config.budget)
+        if continued.cost <= best.cost + self.config.hysteresis:
+            return restricted, continued
+        return graph, best
 
     def _check_reachable(self, graph: GroundingGraph, plan: Any, first: int) -> None:
         roadmap = self.world.roadmap
@@ -401,17 +434,21 @@ class Controller:
         config = self.config
         self._costs.append((record.cost, record.stay_cost))
         k = max(2, config.inflection_k)
-        if len(self._costs) < k:
-            return
         best = [c for c, _ in self._costs[-k:]]
         stay = [s for _, s in self._costs[-k:]]
-        history_done = all(abs(b - a) <= config.tolerance for a, b in itertools.pairwise(stay))
+        converged = len(self._costs) >= k and all(
+            abs(b - a) <= config.tolerance for a, b in itertools.pairwise(stay)
+        )
         rising = all(b > a for a, b in itertools.pairwise(best))
         rising = rising and best[-1] - best[0] >= config.inflection_rise
         flat = all(b >= a - config.tolerance for a, b in itertools.pairwise(best))
-        if not (history_done and (rising or flat) and self._still(plan, graph)):
+        recent = self._costs[-config.arrive_replans :]
+        arrived = len(recent) >= config.arrive_replans and all(
+            s <= c + config.stay_margin for c, s in recent
+        )
+        if not ((converged and (rising or flat)) or arrived) or not self._still(plan, graph):
             return
-        reason = "inflection" if rising else "settled"
+        reason = "arrived" if arrived else "inflection" if rising else "settled"
         xy = (float(self.sim.robot.xy[0]), float(self.sim.robot.xy[1]))
         self.switches.append(Switch(self.sim.time, self.active, reason, xy))
         if self.active == len(self.sdcs) - 1:
@@ -419,7 +456,7 @@ class Controller:
             return
         self.active += 1
         self._started[self.active] = self.sim.step_count
-        self._costs = []
+        self._costs, self._pieces = [], None
         self._replan()  # act on the new clause at once
 
 
@@ -449,20 +486,35 @@ def _likely_continuations(graph: GroundingGraph, margin: float) -> GroundingGrap
     return graph.with_candidates(people=kept) if kept else graph
 
 
-def _staying(graph: GroundingGraph) -> GroundingGraph:
-    """The graph with the robot's candidates cut to "stay" (candidate 0), tables reused.
+def _restricted(graph: GroundingGraph, robot: Sequence[int]) -> GroundingGraph:
+    """The graph over some robot candidates only, its tables sliced rather than recomputed.
 
     Slicing the already computed tables costs nothing; recomputing them (the verb
     features) would double the planning time.
     """
-    staying = graph.with_candidates(robot=graph.evidence.robot.select([0]))
+    robot = list(robot)
+    restricted = graph.with_candidates(robot=graph.evidence.robot.select(robot))
     for factor in graph.factors:
         table = graph.log_table(factor)
         if "robot_path" in factor.variables:
-            axis = factor.variables.index("robot_path")
-            table = np.take(table, [0], axis=axis)
-        staying._cache[factor.name] = table  # same evidence: the tables are exact
-    return staying
+            table = np.take(table, robot, axis=factor.variables.index("robot_path"))
+        restricted._cache[factor.name] = table  # same evidence: the tables are exact
+    return restricted
+
+
+def _pieces(label: str) -> tuple[str, ...]:
+    return () if label == "stay" else tuple(label.split(","))
+
+
+def _continues(old: tuple[str, ...], new: tuple[str, ...]) -> bool:
+    """Whether path ``new`` carries on along what is left of path ``old``.
+
+    >>> _continues(("+1", "-2", "+3"), ("-2", "+3", "+4")), _continues(("+1",), ("-1",))
+    (True, False)
+    """
+    if not old:
+        return not new
+    return any(new[: len(old) - j] == old[j:] for j in range(len(old)))
 
 
 def _route(graph: GroundingGraph, plan: Any) -> np.ndarray:

@@ -83,7 +83,7 @@ def run_and_report(
     type=click.Path(dir_okay=False),
     help="Scenario YAML (default: willow with a walking person).",
 )
-@click.option("--backend", default=None, help="Inference backend (default: exact).")
+@click.option("--backend", default=None, help="Inference backend (default: enumerate).")
 @click.option("--trace", "trace_path", default=None, help="Write the trace JSON here.")
 @click.option("--out", "out_path", default=None, help="Draw the run: .png/.svg/.pdf or .gif.")
 @click.option("--seed", type=int, default=None, help="Override the scenario's seed.")

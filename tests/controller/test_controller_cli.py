@@ -1,0 +1,103 @@
+"""fgnl run / fgnl demo: exit statuses, the trace schema, the pictures."""
+
+import json
+from pathlib import Path
+
+import pytest
+
+from factorgraph_nl.cli import main
+from factorgraph_nl.sim.trace import read_trace
+
+SCENARIO = """\
+schema: factorgraph_nl/scenario@1
+map: willow
+command: "Go to the copy room."
+robot: {at: kitchen}
+people:
+  - name: person
+    at: lobby
+    behavior: {kind: stay}
+limits: {max_time: 40}
+seed: 0
+"""
+
+
+@pytest.fixture(scope="module")
+def scenario(tmp_path_factory):
+    path = tmp_path_factory.mktemp("run") / "copy.yaml"
+    path.write_text(SCENARIO)
+    return path
+
+
+@pytest.fixture(scope="module")
+def ran(scenario, tmp_path_factory):
+    out = tmp_path_factory.mktemp("out")
+    status = main(
+        [
+            "run",
+            "--scenario",
+            str(scenario),
+            "--trace",
+            str(out / "t.json"),
+            "--out",
+            str(out / "run.png"),
+        ]
+    )
+    return status, out
+
+
+def test_run_writes_a_trace_that_follows_the_schema(ran):
+    status, out = ran
+    assert status in (0, 1)
+    data = json.loads((out / "t.json").read_text())
+    assert data["schema"] == "factorgraph_nl/trace@1"
+    assert set(data) >= {"command", "sdcs", "map", "dt", "status", "steps", "groundings"}
+    assert data["status"] in ("completed", "timeout", "failed")
+    step = data["steps"][0]
+    assert set(step) >= {"t", "robot", "people", "active_sdc", "plan_cost"}
+    trace = read_trace(out / "t.json")  # the validating reader accepts it
+    assert trace.sdcs[0]["verb"] == "go" and trace.map == "willow"
+    assert {"sdc": 0, "landmark": {"kind": "place", "name": "copy room"}} in data["groundings"]
+
+
+def test_run_draws_a_png(ran):
+    _, out = ran
+    assert (out / "run.png").read_bytes()[1:4] == b"PNG"
+
+
+def test_exit_status_is_zero_when_the_judge_says_obeyed(ran):
+    status, out = ran
+    data = json.loads((out / "t.json").read_text())
+    from factorgraph_nl.sim.judge import judge
+
+    verdict = judge(read_trace(out / "t.json"))
+    expected = 0 if verdict.ok and data["status"] == "completed" else 1
+    assert status == expected
+
+
+def test_bad_picture_suffix_is_bad_input(scenario, tmp_path, capsys):
+    assert main(["run", "--scenario", str(scenario), "--out", str(tmp_path / "x.jpg")]) == 2
+    assert "unknown picture format" in capsys.readouterr().err
+    assert not (tmp_path / "x.jpg").exists()
+
+
+def test_unknown_backend_is_bad_input(scenario, capsys):
+    assert main(["run", "--scenario", str(scenario), "--backend", "bfs"]) == 2
+    assert "unknown backend 'bfs'" in capsys.readouterr().err
+
+
+def test_missing_scenario_is_bad_input(tmp_path, capsys):
+    assert main(["run", "--scenario", str(tmp_path / "nope.yaml")]) == 2
+    assert "scenario file not found" in capsys.readouterr().err
+
+
+def test_unknown_person_fails_with_status_one(scenario, tmp_path):
+    trace = tmp_path / "t.json"
+    assert main(["run", "Follow Bob.", "--scenario", str(scenario), "--trace", str(trace)]) == 1
+    assert json.loads(trace.read_text())["status"] == "failed"
+
+
+def test_gif_animation(scenario, tmp_path):
+    out = tmp_path / "run.gif"
+    main(["run", "Go to the lobby.", "--scenario", str(scenario), "--out", str(out)])
+    assert Path(out).read_bytes()[:3] == b"GIF"
