@@ -282,8 +282,16 @@ class Visibility:
     [False, True, True]
     """
 
-    def __init__(self, occupancy_map, *, max_cached_maps: int = 128) -> None:  # type: ignore[no-untyped-def]
+    def __init__(  # type: ignore[no-untyped-def]
+        self, occupancy_map, *, max_cached_maps: int = 128, max_cached_pairs: int = 4_000_000
+    ) -> None:
         self.map = occupancy_map
+        # Pair answers depend only on the two cells, so they are cached as sorted int64
+        # keys (a_cell * n_cells + b_cell): candidate paths of one planning step share most
+        # of their cells, and successive re-plans repeat them.
+        self._pair_keys = np.empty(0, dtype=np.int64)
+        self._pair_seen = np.empty(0, dtype=bool)
+        self._max_pairs = max(0, int(max_cached_pairs))
         self._blocked = _padded_blocked(np.asarray(occupancy_map.grid))
         self._rows, self._cols = occupancy_map.grid.shape
         self._cache: OrderedDict[tuple[int, int], np.ndarray] = OrderedDict()
@@ -411,10 +419,39 @@ class Visibility:
         if len(b) != len(a):
             raise ValueError(f"a has {len(a)} points but b has {len(b)}; give (2,) or (N, 2)")
         b_rc, b_in = self._cells(b)
-        both = a_in & b_in
+        rows = np.flatnonzero(a_in & b_in)
         out = np.zeros(len(a), dtype=bool)
-        rows = np.flatnonzero(both)
-        starts = a_rc[rows, ::-1] + 1.5  # padded (x, y) of the cell centres
-        ends = b_rc[rows, ::-1] + 1.5
-        out[rows] = _segments_clear(self._blocked, starts.astype(float), ends.astype(float))
+        n_cells = self._rows * self._cols
+        a_cell = a_rc[rows, 0] * self._cols + a_rc[rows, 1]
+        b_cell = b_rc[rows, 0] * self._cols + b_rc[rows, 1]
+        keys, inverse = np.unique(a_cell * n_cells + b_cell, return_inverse=True)
+        out[rows] = self._pairs_clear(keys, n_cells)[inverse]
         return out
+
+    def _pairs_clear(self, keys: np.ndarray, n_cells: int) -> np.ndarray:
+        """Line of sight for sorted unique pair keys, from the cache or walked now."""
+        at = np.searchsorted(self._pair_keys, keys)
+        at_clipped = np.minimum(at, max(len(self._pair_keys) - 1, 0))
+        known = (
+            (self._pair_keys[at_clipped] == keys)
+            if len(self._pair_keys)
+            else np.zeros(len(keys), dtype=bool)
+        )
+        seen = np.zeros(len(keys), dtype=bool)
+        seen[known] = self._pair_seen[at_clipped[known]]
+        new = keys[~known]
+        if len(new):
+            a_cell, b_cell = np.divmod(new, n_cells)
+            starts = np.stack([a_cell % self._cols, a_cell // self._cols], axis=1) + 1.5
+            ends = np.stack([b_cell % self._cols, b_cell // self._cols], axis=1) + 1.5
+            walked = _segments_clear(self._blocked, starts.astype(float), ends.astype(float))
+            seen[~known] = walked
+            if len(self._pair_keys) + len(new) > self._max_pairs:
+                self._pair_keys = np.empty(0, dtype=np.int64)
+                self._pair_seen = np.empty(0, dtype=bool)
+            if len(new) <= self._max_pairs:
+                merged = np.concatenate([self._pair_keys, new])
+                order = np.argsort(merged, kind="stable")
+                self._pair_keys = merged[order]
+                self._pair_seen = np.concatenate([self._pair_seen, walked])[order]
+        return seen

@@ -193,3 +193,20 @@ def test_maps_are_cached_per_target_cell_and_read_only() -> None:
     vis.visible_from(np.array([2.9, 2.9]))  # evicts the least recently used, (2, 2)
     assert vis.visible_from(np.array([1.1, 1.1])) is not first
     assert first.all()  # an empty room: everything is visible
+
+
+def test_cached_pair_answers_equal_fresh_walks(synthetic) -> None:
+    occupancy_map, _, blocked = synthetic
+    a = _random_cells(occupancy_map, 600, seed=11)
+    b = _near(a, occupancy_map, 25, seed=12)
+    a_xy, b_xy = occupancy_map.cell_to_world(a), occupancy_map.cell_to_world(b)
+    cached = Visibility(occupancy_map)
+    first = cached.is_visible(a_xy[:400], b_xy[:400])  # fills the cache with 400 pairs
+    # a batch mixing cached pairs, repeats and new pairs, in another order
+    order = np.random.default_rng(13).permutation(np.r_[np.arange(600), np.arange(200)])
+    mixed = cached.is_visible(a_xy[order], b_xy[order])
+    want = np.array([reference_visible(blocked, p, q) for p, q in zip(a, b, strict=True)])
+    fresh = Visibility(occupancy_map, max_cached_pairs=0).is_visible(a_xy, b_xy)
+    assert np.array_equal(mixed, fresh[order])
+    assert np.array_equal(first, fresh[:400])
+    assert np.mean(fresh == want) >= 0.99
