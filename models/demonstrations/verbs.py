@@ -81,11 +81,14 @@ def _duration_for(route: np.ndarray, speed: float, extra: float = 4.0) -> float:
     return min(60.0, arc_positions(route)[-1] / speed + extra)
 
 
-def _lag_follower(rng, episode, route, leader_arc, gap, band, ahead=False):
-    """Arc positions of a mover keeping ``gap`` m behind (or ahead of) a leader on ``route``."""
+def _lag_follower(rng, episode, route, leader_arc, gap, band, ahead=False, start=None):
+    """Arc positions of a mover keeping ``gap`` m behind (or ahead of) a leader on ``route``.
+
+    ``start`` is the mover's first arc position (default: about ``gap`` from the leader).
+    """
     steps = len(leader_arc)
     top = rng.uniform(*band) * 1.3
-    gain = rng.uniform(0.6, 1.4)
+    gain = rng.uniform(0.6, 1.4) if not ahead else rng.uniform(1.5, 2.5)
     wiggle = np.interp(
         np.arange(steps),
         np.linspace(0, steps - 1, max(2, steps // 30)),
@@ -93,7 +96,8 @@ def _lag_follower(rng, episode, route, leader_arc, gap, band, ahead=False):
     )
     sign = 1.0 if ahead else -1.0
     own = np.empty(steps)
-    own[0] = max(0.0, leader_arc[0] + sign * (gap + rng.uniform(-0.5, 1.5)))
+    own[0] = leader_arc[0] + sign * (gap + rng.uniform(-0.5, 1.5)) if start is None else start
+    own[0] = max(0.0, own[0])
     for t in range(1, steps):
         target = leader_arc[t] + sign * (gap + wiggle[t])
         own[t] = own[t - 1] + np.clip(gain * (target - own[t - 1]), 0.0, top) * episode.dt
@@ -138,18 +142,45 @@ def _person_walk(rng, episode, low=8.0, high=40.0):
     return route, person, arc
 
 
+def _stop_and_go(rng, episode, leader_arc, start: float) -> np.ndarray:
+    """A follower that drives at its own speed when the gap opens and waits when it closes."""
+    top = rng.uniform(0.9, 1.2)
+    low = rng.uniform(0.8, 1.6)
+    high = low + rng.uniform(1.0, 2.5)
+    own = np.empty(len(leader_arc))
+    own[0], moving = start, True
+    for t in range(1, len(leader_arc)):
+        gap = leader_arc[t - 1] - own[t - 1]
+        moving = gap > high or (moving and gap > low)
+        own[t] = own[t - 1] + (top * episode.dt if moving else 0.0)
+    return own
+
+
 def follow(rng, episode: Episode, mode: str = "behind"):
-    """Follow a walking person 1-2.5 m behind; near misses: "ahead", "far"."""
-    walked = _person_walk(rng, episode)
-    if walked is None:
+    """Follow a walking person, catching up first if need be, then 1-2.5 m behind.
+
+    Followers either track the gap smoothly or go in bursts (drive, wait for the gap to
+    open, drive again), from 1-10 m behind. Near misses: ``"ahead"`` walks 1-3 m in front
+    of the person on the same route, ``"far"`` trails 7-14 m behind throughout.
+    """
+    picked = episode.pick_route(rng, 15.0, 50.0)
+    if picked is None:
         return None
-    route, person, arc = walked
-    gap = {
-        "behind": rng.uniform(1.0, 2.5),
-        "ahead": rng.uniform(1.0, 3.0),
+    route = picked[2]
+    lead = {
+        "behind": rng.uniform(1.0, 10.0),
+        "ahead": rng.uniform(0.5, 2.0),
         "far": rng.uniform(7.0, 14.0),
     }[mode]
-    own = _lag_follower(rng, episode, route, arc, gap, ROBOT_SPEED, ahead=mode == "ahead")
+    steps = episode.steps(_duration_for(route, 0.6, extra=rng.uniform(2, 8)) - lead / 0.8)
+    person, arc = _walk_route(rng, episode, route, steps, PERSON_SPEED, 0.06, start_arc=lead)
+    if mode == "behind" and rng.random() < 0.4:
+        own = _stop_and_go(rng, episode, arc, 0.0)
+    else:
+        gap = {"behind": rng.uniform(1.0, 2.5), "ahead": rng.uniform(1.5, 3.5), "far": lead}[mode]
+        start = lead + rng.uniform(1.0, 3.0) if mode == "ahead" else 0.0
+        own = _lag_follower(rng, episode, route, arc, gap, ROBOT_SPEED, mode == "ahead", start)
+    own = np.clip(own, 0.0, arc_positions(route)[-1])
     return wobble(rng, at_arc(route, own), 0.15), person
 
 

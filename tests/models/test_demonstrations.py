@@ -68,11 +68,17 @@ def test_bring_collects_then_arrives_together(episode):
 
 
 def test_follow_near_miss_walks_ahead(episode):
+    shares = []
     for figure, person in _draw(NEAR_MISSES["follow/ahead"][1], episode, 6):
-        # Ahead: the robot is nearer the person's destination than the person is.
-        goal = person[-1]
-        ahead = np.linalg.norm(figure - goal, axis=1) < np.linalg.norm(person - goal, axis=1)
-        assert ahead.mean() > 0.6
+        # Ahead: the robot is nearer where the person will be in 3 s than where they were 3 s
+        # ago (a follower is the other way round), while the person walks.
+        k = 30
+        later = np.linalg.norm(figure[k:-k] - person[2 * k :], axis=1)
+        earlier = np.linalg.norm(figure[k:-k] - person[: -2 * k], axis=1)
+        walking = np.linalg.norm(person[2 * k :] - person[: -2 * k], axis=1) > 1.0
+        shares.append((later < earlier)[walking].mean())
+    # Most are clearly ahead (on a winding route the arc order and the geometry can disagree).
+    assert np.mean(np.array(shares) > 0.9) >= 0.8
 
 
 @pytest.fixture(scope="module")
