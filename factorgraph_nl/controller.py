@@ -412,22 +412,25 @@ class Controller:
                 ) from None
 
     def _still(self, plan: Any, graph: GroundingGraph) -> bool:
-        k = len(graph.sdcs) - 1  # the active clause is the graph's last
+        # Every clause in the graph counts: "follow the person | to the lounge" is one task,
+        # and it is not over while the person walks on to their spot in the lounge.
         steps = max(2, round(self.config.still_seconds / self.sim.dt) + 1)
-        leads = (graph.sdcs[k].verb_name or "") in LEADING_VERBS
-        for role in ("landmark", "figure"):
-            label = plan.assignment.get(f"{role}[{k}]")
-            if label is None or graph.entities[label].kind != "person":
-                continue
-            name = graph.entities[label].name
-            if name not in self.sim.people or not self.sim.people[name].present:
-                continue
-            track = self.sim.person_history(name)
-            if moved_within(track, steps) > self.config.still_distance:
-                return False
-            since = track[self._started[self.active] :]
-            if leads and moved_within(since, len(since)) < self.config.lead_distance:
-                return False  # nobody has been followed yet
+        first = self._first()
+        for k, sdc in enumerate(graph.sdcs):
+            leads = (sdc.verb_name or "") in LEADING_VERBS
+            for role in ("landmark", "figure"):
+                label = plan.assignment.get(f"{role}[{k}]")
+                if label is None or graph.entities[label].kind != "person":
+                    continue
+                name = graph.entities[label].name
+                if name not in self.sim.people or not self.sim.people[name].present:
+                    continue
+                track = self.sim.person_history(name)
+                if moved_within(track, steps) > self.config.still_distance:
+                    return False
+                since = track[self._started[first + k] :]
+                if leads and moved_within(since, len(since)) < self.config.lead_distance:
+                    return False  # nobody has been followed (or brought) yet
         return True
 
     def _advance(self, record: Replan, plan: Any, graph: GroundingGraph, first: int) -> None:
