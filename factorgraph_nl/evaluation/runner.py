@@ -1,0 +1,199 @@
+"""Run every corpus scenario (in parallel over the cores), judge it, collect one row each.
+
+Each scenario runs in its own process (joblib); its randomness comes only from its own seed,
+so the rows are the same for any ``n_jobs``. A row holds what the CSV of ``fgnl evaluate``
+holds (:data:`COLUMNS`).
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+__all__ = ["COLUMNS", "evaluate_corpus", "evaluate_entry"]
+
+COLUMNS: tuple[str, ...] = (
+    "scenario", "command", "category", "verbs", "map", "condition", "backend", "success",
+    "status", "reason", "verdict", "parse_matches", "sim_time", "wall_seconds", "cpu_seconds",
+    "replans",
+    "replan_mean_seconds", "demo_a_obeyed", "demo_b_obeyed", "edit_robot_a", "edit_robot_b",
+    "edit_a_b", "objects", "detected_objects",
+)  # fmt: skip
+
+
+def _parse_matches(sdcs: Sequence[Any], expected: Sequence[Any]) -> bool:
+    from factorgraph_nl.sim.judge import normalise_verb
+
+    if len(sdcs) != len(expected):
+        return False
+    for got, want in zip(sdcs, expected, strict=True):
+        verb = normalise_verb(got.get("verb")) if got.get("verb") else None
+        if verb != want.get("verb") or got.get("relation") != want.get("relation"):
+            return False
+        if (got.get("landmark") or "").lower() != (want.get("landmark") or "").lower():
+            return False
+    return True
+
+
+def evaluate_entry(
+    entry: Any,
+    condition: str = "hand",
+    backend: str | None = None,
+    demonstrators: bool = True,
+    runs_dir: str | None = None,
+) -> dict[str, Any]:
+    """Run one corpus entry with the controller and judge it against the gold clauses.
+
+    With ``runs_dir``, the run's trace (the parser's SDCs and the robot's groundings) goes to
+    ``<runs_dir>/<id>.json`` and, for a failed run, its picture to ``<id>.png``.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.evaluation.corpus import load_corpus
+    >>> row = evaluate_entry(load_corpus()[6], demonstrators=False)  # doctest: +SKIP
+    """
+    from dataclasses import replace
+
+    from factorgraph_nl.controller import Controller, ControllerConfig
+    from factorgraph_nl.evaluation.demonstrators import demonstrate
+    from factorgraph_nl.evaluation.detector import auto_world
+    from factorgraph_nl.evaluation.edit_distance import levenshtein, pathlet_sequence
+    from factorgraph_nl.language.parser import parse_command
+    from factorgraph_nl.sim.judge import judge
+    from factorgraph_nl.sim.simulation import Simulation
+
+    started, cpu_started = time.perf_counter(), time.process_time()
+    scenario = entry.load()
+    world = scenario.load_world()
+    run_world = auto_world(world, scenario.seed) if condition == "auto" else world
+    parsed = parse_command(str(scenario.command))
+    config = ControllerConfig() if backend is None else replace(ControllerConfig(), backend=backend)
+    sim = Simulation.from_scenario(scenario, run_world)
+    status, reason = "failed", ""
+    controller = None
+    try:
+        controller = Controller(
+            parsed.sdcs, run_world, sim, config, command=parsed.command, speaker=scenario.speaker
+        )
+        outcome = controller.run()
+        status, reason = outcome.status, getattr(outcome, "reason", "") or ""
+    except Exception as err:
+        reason = f"{type(err).__name__}: {err}"[:200]
+    sdcs = [s.to_json() for s in parsed.sdcs]
+    gold = [{"figure": "you", **dict(e)} for e in entry.expected]
+    trace = sim.to_trace(parsed.command, gold, status, map_name=scenario.map)
+    # Judged on the hand-labelled world against the gold clauses, without the robot's own
+    # groundings: a wrong grounding must not make a wrong place count as right.
+    verdict = judge(
+        trace, places=world, groundings=(), thresholds=scenario.judge, speaker=scenario.speaker
+    )
+    replans = list(controller.replans) if controller is not None else []
+    if runs_dir is not None:
+        _write_run(
+            runs_dir,
+            entry.id,
+            sim,
+            parsed,
+            sdcs,
+            status,
+            scenario,
+            controller,
+            world,
+            None if verdict.ok else verdict,
+        )
+    row: dict[str, Any] = {
+        "scenario": entry.id,
+        "command": scenario.command,
+        "category": entry.category,
+        "verbs": "+".join(entry.verbs),
+        "map": entry.map or scenario.map,
+        "condition": condition,
+        "backend": config.backend,
+        "success": bool(verdict.ok) and status == "completed",
+        "status": status,
+        "reason": reason,
+        "verdict": verdict.summary,
+        "parse_matches": _parse_matches(sdcs, entry.expected),
+        "sim_time": float(sim.time),
+        "replans": len(replans),
+        "replan_mean_seconds": float(np.mean([r.seconds for r in replans])) if replans else 0.0,
+        "objects": len(world.places.objects),
+        "detected_objects": len(run_world.places.objects),
+    }
+    if demonstrators:
+        robot = pathlet_sequence(world.roadmap, sim.robot_history())
+        demo = {s: demonstrate(scenario, world, entry.expected, s) for s in "AB"}
+        seq = {s: pathlet_sequence(world.roadmap, d.robot_path) for s, d in demo.items()}
+        row.update(
+            demo_a_obeyed=bool(demo["A"].verdict.ok),
+            demo_b_obeyed=bool(demo["B"].verdict.ok),
+            edit_robot_a=levenshtein(robot, seq["A"]),
+            edit_robot_b=levenshtein(robot, seq["B"]),
+            edit_a_b=levenshtein(seq["A"], seq["B"]),
+        )
+    row["wall_seconds"] = time.perf_counter() - started
+    row["cpu_seconds"] = time.process_time() - cpu_started
+    return {column: row.get(column) for column in COLUMNS}
+
+
+def _write_run(runs_dir, name, sim, parsed, sdcs, status, scenario, controller, world, failed):
+    from pathlib import Path
+
+    from factorgraph_nl.sim.trace import Grounding, write_trace
+
+    groundings = []
+    switches = ()
+    if controller is not None:
+        groundings = [
+            Grounding(k, g["kind"], g["name"]) for k, g in sorted(controller.groundings.items())
+        ]
+        switches = tuple(controller.switches)
+    trace = sim.to_trace(parsed.command, sdcs, status, map_name=scenario.map, groundings=groundings)
+    write_trace(Path(runs_dir) / f"{name}.json", trace)
+    if failed is not None:
+        from factorgraph_nl.draw_run import draw_run
+
+        draw_run(trace, world, Path(runs_dir) / f"{name}.png", switches=switches, verdict=failed)
+
+
+def evaluate_corpus(
+    entries: Sequence[Any],
+    condition: str = "hand",
+    backend: str | None = None,
+    n_jobs: int = 2,
+    progress: bool = True,
+    demonstrators: bool = True,
+    runs_dir: str | None = None,
+) -> Any:
+    """Evaluate every entry (joblib over ``n_jobs`` processes); a pandas DataFrame of rows.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.evaluation.corpus import load_corpus
+    >>> frame = evaluate_corpus(load_corpus()[:1], n_jobs=1, progress=False)  # doctest: +SKIP
+    """
+    import sys
+
+    import pandas as pd
+    from joblib import Parallel, delayed
+    from tqdm import tqdm
+
+    jobs = (
+        delayed(evaluate_entry)(e, condition, backend, demonstrators, runs_dir) for e in entries
+    )
+    parallel = Parallel(n_jobs=n_jobs, return_as="generator", batch_size=1)
+    rows = []
+    with tqdm(
+        total=len(entries),
+        desc=f"evaluate ({condition})",
+        unit="scenario",
+        file=sys.stderr,
+        disable=not progress,
+    ) as bar:
+        for row in parallel(jobs):
+            rows.append(row)
+            bar.update(1)
+    return pd.DataFrame(rows, columns=list(COLUMNS))

@@ -1,0 +1,87 @@
+"""Table 3: success per verb, overall and compound, beside the paper's numbers."""
+
+from __future__ import annotations
+
+from typing import Any
+
+__all__ = ["PAPER_TABLE3", "VERB_COLUMNS", "format_table3", "table3"]
+
+VERB_COLUMNS: tuple[str, ...] = ("go", "follow", "avoid", "meet", "bring")
+
+#: Kollar et al. (2010), Table 3, in percent (None: not reported).
+PAPER_TABLE3: dict[str, dict[str, float | None]] = {
+    "Hand": {"go": 90, "follow": 80, "avoid": 78, "meet": 70, "bring": 29, "overall": 69},
+    "Auto": {"go": None, "follow": None, "avoid": None, "meet": None, "bring": None,
+             "overall": 60},
+    "Compound": {"go": None, "follow": None, "avoid": None, "meet": None, "bring": None,
+                 "overall": 60},
+}  # fmt: skip
+
+
+def table3(frame: Any) -> dict[str, dict[str, float | None]]:
+    """Success rates (percent) of a results frame: a row for the condition, one for compound.
+
+    The condition's row covers the single-verb scenarios (per verb and overall), as in the
+    paper; "Compound" covers the compound scenarios.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> frame = pd.DataFrame({"category": ["go", "go", "compound"], "condition": "hand",
+    ...                       "success": [True, False, True]})
+    >>> table3(frame)["Hand"]["go"], table3(frame)["Compound"]["overall"]
+    (50.0, 100.0)
+    """
+    condition = str(frame["condition"].iloc[0]).capitalize() if len(frame) else "Hand"
+    single = frame[frame["category"] != "compound"]
+    row: dict[str, float | None] = {}
+    for verb in VERB_COLUMNS:
+        part = single[single["category"] == verb]["success"]
+        row[verb] = round(100.0 * float(part.mean()), 1) if len(part) else None
+    row["overall"] = round(100.0 * float(single["success"].mean()), 1) if len(single) else None
+    compound = frame[frame["category"] == "compound"]["success"]
+    empty = dict.fromkeys(VERB_COLUMNS)
+    return {
+        condition: row,
+        "Compound": {
+            **empty,
+            "overall": round(100.0 * float(compound.mean()), 1) if len(compound) else None,
+        },
+    }
+
+
+def format_table3(frame: Any, backend: str = "") -> str:
+    """Table 3 as text: ours and the paper's, row by row.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> frame = pd.DataFrame({"category": ["go", "compound"], "condition": "hand",
+    ...                       "success": [True, True]})
+    >>> print(format_table3(frame).splitlines()[0])  # doctest: +NORMALIZE_WHITESPACE
+    Table 3         Go  Follow  Avoid  Meet  Bring  Overall
+    """
+
+    def cell(value: float | None) -> str:
+        return "-" if value is None else f"{value:.0f}%"
+
+    ours = table3(frame)
+    header = f"{'Table 3':<22}" + "".join(
+        f"{name:>8}" for name in ("Go", "Follow", "Avoid", "Meet", "Bring", "Overall")
+    )
+    lines = [header]
+    counts = frame.groupby("category")["success"].agg(["sum", "count"]) if len(frame) else None
+    for name, row in ours.items():
+        label = f"{name} ({backend})" if backend else name
+        lines.append(
+            f"{label:<22}" + "".join(f"{cell(row[k]):>8}" for k in (*VERB_COLUMNS, "overall"))
+        )
+        paper = PAPER_TABLE3.get(name, {})
+        lines.append(
+            f"{'  paper':<22}"
+            + "".join(f"{cell(paper.get(k)):>8}" for k in (*VERB_COLUMNS, "overall"))
+        )
+    if counts is not None:
+        detail = ", ".join(f"{c} {int(r['sum'])}/{int(r['count'])}" for c, r in counts.iterrows())
+        lines.append(f"scenarios obeyed: {detail}")
+    return "\n".join(lines)
