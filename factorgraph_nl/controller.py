@@ -38,7 +38,8 @@ moved yet is not done: it has not started).
 
 People's futures are the graph's candidate continuations over the roadmap, scored by the
 person prior; only those within ``prediction_margin`` nats of the most likely one are
-planned against (see :func:`_likely_continuations`).
+planned against (see :func:`_likely_continuations`; ``math.inf`` is the paper's joint
+search over all of them).
 
 Between re-plans the robot drives the plan it committed to: a new best plan replaces it
 only when it is more than ``hysteresis`` nats better than the best continuation of the
@@ -104,7 +105,7 @@ class ControllerConfig:
     still_seconds: float = 3.0
     still_distance: float = 0.3
     lead_distance: float = 2.0
-    prediction_margin: float = math.inf
+    prediction_margin: float = 1.0
     hysteresis: float = 1.0
     budget: Any = None
 
