@@ -56,7 +56,7 @@ numpydoc_validation_checks: set[str] = set()  # style is ruff's and review's job
 html_theme = "alabaster"
 html_title = "factorgraph_nl"
 html_static_path: list[str] = []
-html_theme_options = {"page_width": "1100px", "sidebar_width": "240px"}
+html_theme_options = {"page_width": "1280px", "sidebar_width": "240px"}
 pygments_style = "sphinx"
 
 nitpicky = False

@@ -205,7 +205,10 @@ class FactorGraph(_Base):
             return self._warn(f"factor-graph {command!r} failed:\n{traceback.format_exc()}")
         self._timed(f"factor-graph {command}", started)
         figure = nodes.figure(classes=["factor-graph"])
-        figure += self._image(target)
+        image = self._image(target)
+        if "width" not in self.options:  # one SDC is narrow: do not blow it up to the page
+            image["width"] = {1: "55%", 2: "80%"}.get(len(spec.sdc_indices), "100%")
+        figure += image
         caption = (
             f"The factor graph of “{command}” at its first planning step, "
             f"{len(spec.sdc_indices)} SDC(s), {len(spec.variables)} variables and "

@@ -152,3 +152,17 @@ def test_malformed_docstring_tables_are_found() -> None:
         "===  ====",
     ]
     assert malformed_tables(lines) == [(2, 4)]
+
+
+def test_the_extensions_docstring_examples() -> None:
+    import doctest
+
+    sys.path.insert(0, str(DOCS / "_ext"))
+    try:
+        import docstring_tables
+        import fgnl_docs
+    finally:
+        sys.path.remove(str(DOCS / "_ext"))
+    for module in (fgnl_docs, docstring_tables):
+        result = doctest.testmod(module, optionflags=doctest.ELLIPSIS)
+        assert result.failed == 0 and result.attempted > 0, module.__name__
