@@ -20,7 +20,11 @@ import numpy as np
 from factorgraph_nl.entities import Region
 from factorgraph_nl.models.demonstrations.motion import Router
 from factorgraph_nl.models.demonstrations.regions import LandmarkRegion, derive_regions
-from factorgraph_nl.models.demonstrations.relations import RELATION_DEMONSTRATORS, random_path
+from factorgraph_nl.models.demonstrations.relations import (
+    RELATION_DEMONSTRATORS,
+    STILL_DEMONSTRATORS,
+    random_path,
+)
 from factorgraph_nl.models.demonstrations.verbs import (
     NEAR_MISSES,
     VERB_DEMONSTRATORS,
@@ -51,15 +55,17 @@ RELATION_ALSO: dict[str, frozenset[str]] = {
     "into": frozenset({"to"}),
     "towards": frozenset({"to", "into"}),
     "from": frozenset({"out of"}),
+    "in": frozenset({"still/inside"}),
+    "near": frozenset({"still/near"}),
 }
 #: relation -> kinds left out of its negatives (they could be described by it too).
 RELATION_AMBIGUOUS: dict[str, frozenset[str]] = {
-    "to": frozenset({"in"}),
-    "into": frozenset({"in"}),
+    "to": frozenset({"in", "still/inside"}),
+    "into": frozenset({"in", "still/inside"}),
     "in": frozenset({"to", "into"}),
     "towards": frozenset({"near"}),
-    "near": frozenset({"towards", "to", "into", "in", "by", "past", "around"}),
-    "by": frozenset({"past", "near", "around"}),
+    "near": frozenset({"towards", "to", "into", "in", "by", "past", "around", "still/inside"}),
+    "by": frozenset({"past", "near", "around", "still/near"}),
     "past": frozenset({"by"}),
     "through": frozenset({"across", "down", "along"}),
     "across": frozenset({"through"}),
@@ -223,6 +229,7 @@ def _map_examples(config: CorpusConfig, map_name: str, fraction: float, progress
     relations: list[RelationExample] = []
     rel_kinds = [(k, f, config.relation_positives) for k, f in RELATION_DEMONSTRATORS.items()]
     rel_kinds += [("random path", random_path, config.relation_random)]
+    rel_kinds += [(k, f, config.relation_random // 2) for k, f in STILL_DEMONSTRATORS.items()]
     for kind, function, count in rel_kinds:
         rng = _stream(config.seed, map_name, f"relation {kind}")
 
@@ -255,7 +262,11 @@ def generate_corpus(config: CorpusConfig = CorpusConfig(), *, progress: bool = F
         from tqdm import tqdm
 
         total = len(maps) * (
-            len(VERB_DEMONSTRATORS) + len(NEAR_MISSES) + 2 + len(RELATION_DEMONSTRATORS)
+            len(VERB_DEMONSTRATORS)
+            + len(NEAR_MISSES)
+            + 2
+            + len(RELATION_DEMONSTRATORS)
+            + len(STILL_DEMONSTRATORS)
         )
         bar = tqdm(total=total, desc="demonstrations", unit="kind", leave=False)
     verbs, relations, regions = [], [], {}

@@ -18,7 +18,7 @@ from factorgraph_nl.models.demonstrations.motion import arc_positions, at_arc, w
 from factorgraph_nl.models.demonstrations.regions import LandmarkRegion
 from factorgraph_nl.models.demonstrations.verbs import Episode
 
-__all__ = ["RELATION_DEMONSTRATORS", "random_path"]
+__all__ = ["RELATION_DEMONSTRATORS", "STILL_DEMONSTRATORS", "random_path"]
 
 
 def _dense(line: np.ndarray, spacing: float = 0.25) -> np.ndarray:
@@ -267,6 +267,51 @@ def out_of(rng, episode, landmark):
     if inside is not None:
         line = np.concatenate([inside, line])
     return _finish(rng, line, 0.08)
+
+
+def _still(rng, landmark: LandmarkRegion, where: str):
+    """A figure that does not move (the planner's "stay"): inside, near or far from the region."""
+    if where == "inside":
+        points = _inside_points(rng, landmark, 1)
+        if points is None:
+            return None
+        point = points[0]
+    else:
+        angle = rng.uniform(0, 2 * np.pi)
+        direction = np.array([np.cos(angle), np.sin(angle)])
+        reach = np.abs((landmark.region.polygon - landmark.region.centroid) @ direction).max()
+        gap = rng.uniform(0.3, 1.8) if where == "near" else rng.uniform(3.0, 25.0)
+        point = landmark.region.centroid + direction * (reach + gap)
+        if (where == "near") != bool(_distance(landmark, point[None])[0] < 2.0):
+            return None
+        if landmark.region.contains(point[None])[0]:
+            return None
+    steps = int(rng.integers(2, 16))
+    jitter = rng.normal(0, 0.02, (steps, 2)) if rng.random() < 0.5 else np.zeros((steps, 2))
+    return point + jitter
+
+
+def still_inside(rng, episode, landmark):
+    """Stay inside the region ("in" it; left out of "to", "into", "near")."""
+    return _still(rng, landmark, "inside")
+
+
+def still_near(rng, episode, landmark):
+    """Stay 0.3-1.8 m outside it (left out of "near" and "by"; negative elsewhere)."""
+    return _still(rng, landmark, "near")
+
+
+def still_far(rng, episode, landmark):
+    """Stay 3-25 m away: negative for every relation."""
+    return _still(rng, landmark, "far")
+
+
+#: still kind -> its demonstrator (negatives and edge cases every relation must see).
+STILL_DEMONSTRATORS: dict[str, Callable] = {
+    "still/inside": still_inside,
+    "still/near": still_near,
+    "still/far": still_far,
+}
 
 
 def random_path(rng, episode: Episode, landmark: LandmarkRegion):

@@ -160,17 +160,17 @@ def follow(rng, episode: Episode, mode: str = "behind"):
     """Follow a walking person, catching up first if need be, then 1-2.5 m behind.
 
     Followers either track the gap smoothly or go in bursts (drive, wait for the gap to
-    open, drive again), from 1-10 m behind. Near misses: ``"ahead"`` walks 1-3 m in front
-    of the person on the same route, ``"far"`` trails 7-14 m behind throughout.
+    open, drive again), from 1-5 m behind. Near misses: ``"ahead"`` walks 1-3 m in front
+    of the person on the same route, ``"far"`` trails 5.5-14 m behind throughout.
     """
     picked = episode.pick_route(rng, 15.0, 50.0)
     if picked is None:
         return None
     route = picked[2]
     lead = {
-        "behind": rng.uniform(1.0, 10.0),
+        "behind": rng.uniform(1.0, 5.0),
         "ahead": rng.uniform(0.5, 2.0),
-        "far": rng.uniform(7.0, 14.0),
+        "far": rng.uniform(5.5, 14.0),
     }[mode]
     steps = episode.steps(_duration_for(route, 0.6, extra=rng.uniform(2, 8)) - lead / 0.8)
     person, arc = _walk_route(rng, episode, route, steps, PERSON_SPEED, 0.06, start_arc=lead)
@@ -181,7 +181,11 @@ def follow(rng, episode: Episode, mode: str = "behind"):
         start = lead + rng.uniform(1.0, 3.0) if mode == "ahead" else 0.0
         own = _lag_follower(rng, episode, route, arc, gap, ROBOT_SPEED, mode == "ahead", start)
     own = np.clip(own, 0.0, arc_positions(route)[-1])
-    return wobble(rng, at_arc(route, own), 0.15), person
+    figure = wobble(rng, at_arc(route, own), 0.15)
+    gap = np.linalg.norm(figure - person, axis=1)
+    if mode == "behind" and not (np.mean(gap <= 4.0) >= 0.75 and gap[-1] <= 3.0):
+        return None  # a demonstrator that lost the person is not a positive (DESIGN §6)
+    return figure, person
 
 
 def walk_away(rng, episode: Episode):

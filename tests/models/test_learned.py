@@ -63,7 +63,7 @@ def test_following_behind_is_more_follow_than_walking_away():
     behind = person - [1.5, 0.0]
     away = _line(person[0] - [1.5, 0], person[0] - [1.5 + 24.0, 0], 30)
     scores = follow(np.stack([behind, away]), np.stack([person, person]), dt=DT)
-    assert scores[0] > scores[1] + 3.0
+    assert scores[0] > scores[1] + 1.0 and np.exp(scores[0]) > 0.9
 
 
 def test_bringing_the_person_is_more_bring_than_going_alone():
@@ -151,3 +151,15 @@ def test_every_verb_and_relation_is_learned():
         assert lookup("verb", name).function.__name__.startswith("learned_")
     for name in learned.RELATIONS:
         assert lookup("relation", name).function.__name__.startswith("learned_")
+
+
+def test_standing_still_is_only_in_or_near():
+    # The planner always offers "stay": a still figure is "in" a room it is in and "near" one
+    # it stands next to, and no motion relation at all.
+    room = Region(np.array([[0.0, 0], [4, 0], [4, 4], [0, 4]]))
+    inside, beside = np.full((1, 16, 2), 2.0), np.tile([[5.0, 2.0]], (1, 16, 1))
+    assert np.exp(lookup("relation", "in")(inside, room)[0]) > 0.9
+    assert np.exp(lookup("relation", "near")(beside, room)[0]) > 0.9
+    for name in ("to", "through", "past", "across", "along", "around", "away from", "down"):
+        for still in (inside, beside):
+            assert np.exp(lookup("relation", name)(still, room)[0]) < 0.1, name
