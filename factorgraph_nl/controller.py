@@ -18,10 +18,13 @@ Clause ``c`` is done, and the controller moves on (or, after the last clause, st
 status ``completed``), when
 
 * **inflection**: the costs of the ``inflection_k`` most recent plans of this clause rise
-  monotonically (each higher than the one before, by ``inflection_rise`` nats in all): the
-  best future looks less and less like the clause (Alg. 2, Fig. 5); or
+  monotonically (each higher than the one before, by ``inflection_rise`` nats in all) and
+  the best future now looks no better than the history (staying costs no more than the
+  best plan): "the best future plan looks less like 'to the kitchen' than the history"
+  (Sec. 6, Fig. 5); or
 * **settled**: over the ``inflection_k`` most recent plans the best plan's cost has stopped
-  falling (no re-plan lowered it by more than ``tolerance`` nats); or
+  falling (no re-plan lowered it by more than ``tolerance`` nats) and staying costs at most
+  ``settle_margin`` nats more than it; or
 * **arrived**: for ``arrive_replans`` re-plans in a row, staying put costs at most
   ``stay_margin`` nats more than the best plan: no future path is a much better example of
   the clause than what has been done (Fig. 5's "all future paths are worse").
@@ -101,6 +104,7 @@ class ControllerConfig:
     earlier_sdcs: int = 1
     tolerance: float = 0.1
     stay_margin: float = 1.0
+    settle_margin: float = 2.5
     arrive_replans: int = 2
     still_seconds: float = 3.0
     still_distance: float = 0.3
@@ -450,6 +454,9 @@ class Controller:
         arrived = len(recent) >= config.arrive_replans and all(
             s <= c + config.stay_margin for c, s in recent
         )
+        gap = stay[-1] - best[-1]  # how much better the best future is than stopping now
+        rising = rising and gap <= config.tolerance
+        flat = flat and gap <= config.settle_margin
         if not ((converged and (rising or flat)) or arrived) or not self._still(plan, graph):
             return
         reason = "arrived" if arrived else "inflection" if rising else "settled"

@@ -9,6 +9,7 @@ when the command was obeyed, 1 when the run ended without obeying it.
 from __future__ import annotations
 
 import sys
+from pathlib import Path
 from typing import Any
 
 import click
@@ -46,6 +47,8 @@ def run_and_report(
 
         result = run_scenario(scenario, command, backend=backend, seed=seed, progress=progress)
     trace = result.trace
+    where = Path(scenario.source).name if scenario.source else "default scenario"
+    click.echo(f"scenario: {where} on map {scenario.map}")
     click.echo(f"command: {trace.command}")
     for k, sdc in enumerate(trace.sdcs):
         fields = ", ".join(
