@@ -278,6 +278,7 @@ class FgnlCli(_Base):
         expected = [int(v) for v in self.options.get("returncode", "0").split(",")]
         shown_stderr = "stderr" in self.options or done.returncode not in (0, 1)
         printed = (done.stdout + (_final_lines(done.stderr) if shown_stderr else "")).rstrip()
+        printed = printed.replace(f"{workdir}/", "")  # paths as the reader's own run prints them
         out: list[nodes.Node] = []
         if done.returncode not in expected:
             out += self._warn(
@@ -340,7 +341,7 @@ class FgnlExec(_Base):
             source = nodes.literal_block(text=code, classes=["fgnl-exec"])
             source["language"] = "python"
             out.insert(0, source)
-        text = printed.getvalue().rstrip()
+        text = printed.getvalue().rstrip().replace(f"{workdir}/", "")
         if text and "hide-output" not in self.options:
             if self.options.get("output") == "markdown":
                 holder = nodes.container(classes=["fgnl-output"])
