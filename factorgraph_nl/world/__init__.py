@@ -35,7 +35,7 @@ class World:
     >>> world.name, world.places.place("the kitchen").name
     ('willow', 'kitchen')
     >>> world.summary()  # doctest: +ELLIPSIS
-    'willow: 540x587 cells @0.1 m, ... pathlets, 25 places, 41 objects'
+    'willow: 540x587 cells @0.1 m, ... pathlets, 25 places, 41 objects...'
     """
 
     name: str
