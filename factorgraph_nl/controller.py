@@ -78,7 +78,18 @@ from factorgraph_nl.sdc import SDC
 #: has moved ``lead_distance`` since it began (nobody has been followed, or brought, yet).
 LEADING_VERBS = frozenset({"follow", "bring"})
 
-__all__ = ["LEADING_VERBS", "Controller", "ControllerConfig", "Outcome", "Replan", "Switch"]
+#: Verbs whose destination clause is part of the event: it is active from the start.
+DESTINATION_VERBS = frozenset({"bring"})
+
+__all__ = [
+    "DESTINATION_VERBS",
+    "LEADING_VERBS",
+    "Controller",
+    "ControllerConfig",
+    "Outcome",
+    "Replan",
+    "Switch",
+]
 
 #: The candidate budget of the controller's graphs: 1 s states, a 20 s horizon.
 CONTROLLER_CANDIDATES = CandidateConfig(
@@ -101,7 +112,7 @@ class ControllerConfig:
     inflection_rise: float = 0.5
     backend: str = DEFAULT_BACKEND
     candidates: CandidateConfig = field(default_factory=lambda: CONTROLLER_CANDIDATES)
-    earlier_sdcs: int = 1
+    earlier_sdcs: int = 3
     tolerance: float = 0.1
     stay_margin: float = 1.0
     settle_margin: float = 2.5
@@ -213,7 +224,7 @@ class Controller:
         self.config = config or ControllerConfig()
         self.command = command
         self.speaker = speaker
-        self.active = 0
+        self.active = self._group_end(0)
         self.replans: list[Replan] = []
         self.switches: list[Switch] = []
         self.groundings: dict[int, dict[str, Any]] = {}
@@ -285,6 +296,25 @@ class Controller:
         ):
             first -= 1
         return first
+
+    def _group_end(self, k: int) -> int:
+        # For a verb whose destination is part of the event (DESTINATION_VERBS), the
+        # verb-less clauses after it ("bring the visitor | to the conference room") start
+        # together with it, as one task. Other verbs are complete events by themselves.
+        if not self.sdcs or (self.sdcs[k].verb_name or "") not in DESTINATION_VERBS:
+            return k
+        while (
+            k + 1 < len(self.sdcs)
+            and self.sdcs[k + 1].verb is None
+            and k + 1 - self._group_start(k) < self.config.earlier_sdcs + 1
+        ):
+            k += 1
+        return k
+
+    def _group_start(self, k: int) -> int:
+        while k > 0 and self.sdcs[k].verb is None:
+            k -= 1
+        return k
 
     def _window(self) -> int:
         return self._started[self._first()]
@@ -465,8 +495,10 @@ class Controller:
         if self.active == len(self.sdcs) - 1:
             self.outcome = Outcome("completed", f"clause {self.active + 1} {reason}")
             return
-        self.active += 1
-        self._started[self.active] = self.sim.step_count
+        start = self.active + 1
+        self.active = self._group_end(start)
+        for k in range(start, self.active + 1):
+            self._started[k] = self.sim.step_count
         self._costs, self._pieces = [], None
         self._replan()  # act on the new clause at once
 
