@@ -1,24 +1,16 @@
 """Per verb, on Willow and on the AWS small house: the closed loop obeys, as judged.
 
-The runs use a smaller candidate budget than ``fgnl run`` so the folder stays fast; the
-judge (DESIGN.md §6) decides, never the controller.
+The runs use ``fgnl run``'s defaults; the judge (DESIGN.md §6) decides, never the
+controller. A known miss is cut to 60 simulated seconds to keep the folder fast.
 """
 
-from dataclasses import replace
 from functools import cache
 
 import numpy as np
 import pytest
 
-from factorgraph_nl.controller import CONTROLLER_CANDIDATES, ControllerConfig
 from factorgraph_nl.run import run_scenario
 from factorgraph_nl.sim.scenario import builtin_scenario_path, load_scenario
-
-FAST = ControllerConfig(
-    candidates=replace(
-        CONTROLLER_CANDIDATES, max_paths=100, max_person_paths=5, history_seconds=30.0
-    )
-)
 
 # scenario -> (verb, map); the second map is aws-small-house (its places are hand-labelled)
 CASES = {
@@ -36,16 +28,16 @@ CASES = {
 # Runs the current (learned) models do not get right; xfail, not strict, so a model that
 # fixes them shows up as XPASS. See docs/closed_loop.md, "What fails and why".
 KNOWN_MISSES: dict[str, str] = {
-    "willow_bring_visitor": "the bring verb does not make the robot fetch a waiting visitor",
-    "aws_bring": "the nurse is collected, but 'to the bedroom' stops short of the room",
+    "willow_bring_visitor": "no prediction has the waiting visitor come along with the robot",
     "aws_follow": "follows (93%) but 'to the kitchen' settles 1 m outside the small kitchen",
-    "willow_default": "follows at 63-67% (< 75%) at this test budget; obeyed at fgnl run's",
+    "aws_bring": "obeyed with the relation models of 00:05 UTC, not with the ones of 00:10",
 }
 
 
 @cache
 def _run(name: str):
-    return run_scenario(load_scenario(builtin_scenario_path(name)), config=FAST)
+    limit = 60.0 if name in KNOWN_MISSES else None
+    return run_scenario(load_scenario(builtin_scenario_path(name)), max_time=limit)
 
 
 @pytest.mark.parametrize("name", sorted(CASES))
