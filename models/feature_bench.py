@@ -12,6 +12,7 @@ import time
 from collections.abc import Callable
 
 import numpy as np
+
 from factorgraph_nl.models.features import VerbFeatureConfig, verb_features
 from factorgraph_nl.models.geometry import relation_features
 

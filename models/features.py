@@ -34,6 +34,7 @@ from itertools import combinations
 from typing import Protocol
 
 import numpy as np
+
 from factorgraph_nl.models.feature_inputs import (
     FeatureInputError,
     as_lengths,

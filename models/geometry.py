@@ -50,6 +50,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+
 from factorgraph_nl.models.feature_inputs import (
     FeatureInputError,
     as_lengths,

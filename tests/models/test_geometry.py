@@ -4,6 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from matplotlib.path import Path as MplPath
+
+from factorgraph_nl.errors import FgnlError
 from factorgraph_nl.models import polygon as polygon_module
 from factorgraph_nl.models.geometry import (
     RELATION_FEATURE_NAMES,
@@ -15,9 +18,6 @@ from factorgraph_nl.models.geometry import (
     relation_features,
     signed_distance,
 )
-from matplotlib.path import Path as MplPath
-
-from factorgraph_nl.errors import FgnlError
 
 UNIT_SQUARE = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
 SQUARE_2 = np.array([[-1.0, -1.0], [1.0, -1.0], [1.0, 1.0], [-1.0, 1.0]])  # area 4, centre 0

@@ -8,6 +8,10 @@ differences must then be bit-identical, thresholds included.
 from __future__ import annotations
 
 import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from hypothesis.extra.numpy import arrays
+
 from factorgraph_nl.models.features import (
     BOOLEAN_NAMES,
     PAPER_FEATURE_NAMES,
@@ -16,9 +20,6 @@ from factorgraph_nl.models.features import (
     verb_features,
 )
 from factorgraph_nl.models.geometry import relation_feature_names, relation_features
-from hypothesis import given, settings
-from hypothesis import strategies as st
-from hypothesis.extra.numpy import arrays
 
 SETTINGS = settings(max_examples=60, deadline=None)
 THIRDS = VerbFeatureConfig(temporal_thirds=True)
