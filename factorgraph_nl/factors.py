@@ -9,6 +9,7 @@ Tables are computed from the graph's path arrays and cached by the graph per evi
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -189,6 +190,9 @@ def _not_occupied(occupancy_map):
     patches inside the building); a wall is what makes a state impossible.
     """
     grid = occupancy_map.grid
+    origin = tuple(float(v) for v in occupancy_map.origin)
+    if len(origin) == 3 and origin[2] == 0.0:
+        return _axis_aligned_free(grid, origin, float(occupancy_map.resolution))
 
     def free(xy: np.ndarray) -> np.ndarray:
         xy = np.asarray(xy, dtype=float)
@@ -202,6 +206,39 @@ def _not_occupied(occupancy_map):
 
 
 OCCUPIED_THRESHOLD = 65  # grid values at or above this are walls (OCCUPIED is 100)
+_PASSABLE: dict[int, tuple[weakref.ref, np.ndarray]] = {}  # id(grid) -> (grid, bordered test)
+
+
+def _axis_aligned_free(grid: np.ndarray, origin: tuple, resolution: float):
+    """The same test for a map without rotation, with no (..., 2) temporaries.
+
+    ``world_to_cell`` computes ``floor((1 dx + 0 dy) / resolution)``, which is exactly
+    ``floor(dx / resolution)``; cells off the grid land in a one-cell blocked border.
+    """
+    rows, cols = grid.shape
+    known = _PASSABLE.get(id(grid))
+    if known is not None and known[0]() is grid:
+        passable = known[1]
+    else:
+        passable = np.zeros((rows + 2, cols + 2), dtype=bool)
+        passable[1:-1, 1:-1] = grid < OCCUPIED_THRESHOLD
+        for key in [k for k, (ref, _) in _PASSABLE.items() if ref() is None]:
+            del _PASSABLE[key]
+        _PASSABLE[id(grid)] = (weakref.ref(grid), passable)
+    flat = passable.ravel()
+
+    def free(xy: np.ndarray) -> np.ndarray:
+        xy = np.asarray(xy, dtype=float)
+        col = np.floor((xy[..., 0] - origin[0]) / resolution)
+        row = np.floor((xy[..., 1] - origin[1]) / resolution)
+        np.nan_to_num(col, copy=False, nan=-1.0)  # NaN is off the grid, as in world_to_cell
+        np.nan_to_num(row, copy=False, nan=-1.0)
+        np.clip(col, -1, cols, out=col)
+        np.clip(row, -1, rows, out=row)
+        index = (row.astype(np.int64) + 1) * (cols + 2) + (col.astype(np.int64) + 1)
+        return flat[index]
+
+    return free
 
 
 def _place(sub: np.ndarray, sub_vars: tuple[str, ...], variables: tuple[str, ...], shape):
@@ -259,6 +296,12 @@ def _verb_scores(graph, family, figure: Entity, landmark: Entity | None):
     l_var, l_states = _motion(graph, landmark)
     if f_var is not None and l_var is not None and f_var != l_var:
         a, b = len(f_states), len(l_states)
+        score_pairs = getattr(family.function, "pairs", None)
+        if score_pairs is not None:  # shares the per-path work across the a x b pairs
+            pairs = score_pairs(
+                f_states, l_states, dt=context["dt"], visibility=context["visibility"]
+            )
+            return np.asarray(pairs, float).reshape(a, b), (f_var, l_var)
         pairs = family(np.repeat(f_states, b, axis=0), np.tile(l_states, (a, 1, 1)), **context)
         return np.asarray(pairs, float).reshape(a, b), (f_var, l_var)
     if f_var is None and l_var is None:
@@ -319,14 +362,44 @@ def _pieces(graph: GroundingGraph, figure: Entity, segments: int):
     )
 
 
+def _distinct_pieces(pieces: np.ndarray, valid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The distinct valid pieces (U, K, 2) and, per (path, slot), its row (-1: invalid).
+
+    Candidates share prefixes, so most pieces repeat (the paper's Alg. 1 caches per
+    pathlet for the same reason). Rows are matched by their exact bits: an order-free
+    wrapping hash, checked row by row (a collision only costs the deduplication).
+    """
+    n, s, k, _ = pieces.shape
+    rows = np.flatnonzero(valid.ravel())
+    chosen = np.ascontiguousarray(pieces.reshape(n * s, k, 2)[rows])
+    where = np.full(n * s, -1, dtype=np.int64)
+    if not len(rows):
+        return chosen, where.reshape(n, s)
+    bits = chosen.reshape(len(rows), 2 * k).view(np.uint64)
+    weights = (np.arange(1, 2 * k + 1, dtype=np.uint64) * np.uint64(0x9E3779B97F4A7C15)) | 1
+    mixed = bits * weights  # wrapping: a multiply-xorshift mix per coordinate
+    mixed ^= mixed >> np.uint64(31)
+    mixed *= np.uint64(0xBF58476D1CE4E5B9)
+    digest = mixed.sum(axis=1, dtype=np.uint64)
+    _, first, inverse = np.unique(digest, return_index=True, return_inverse=True)
+    inverse = inverse.reshape(-1)
+    if not np.array_equal(bits[first[inverse]], bits):  # a collision: compare whole rows
+        whole_rows = bits.view(np.dtype((np.void, bits.shape[1] * 8)))[:, 0]
+        _, first, inverse = np.unique(whole_rows, return_index=True, return_inverse=True)
+        inverse = inverse.reshape(-1)
+    where[rows] = inverse
+    return chosen[first], where.reshape(n, s)
+
+
 def _relation_scores(graph, family, pieces, valid, f_var, landmark: Entity | None):
     context = graph.family_context
-    n, s, k, _ = pieces.shape
-    flat = pieces.reshape(n * s, k, 2)
+    distinct, where = _distinct_pieces(pieces, valid)
 
     def score(region: Region) -> np.ndarray:
-        values = np.asarray(family(flat, region, **context), float).reshape(n, s)
-        return np.where(valid, values, -np.inf)
+        if not len(distinct):
+            return np.full(where.shape, -np.inf)
+        values = np.asarray(family(distinct, region, **context), float).reshape(-1)
+        return np.where(where >= 0, values[np.maximum(where, 0)], -np.inf)
 
     if landmark is None:  # "go away": relative to where the robot is now
         here = graph.paths("robot_path").states[0, graph.paths("robot_path").history_steps - 1]

@@ -30,6 +30,7 @@ from factorgraph_nl.errors import FgnlError, ModelFileError
 from factorgraph_nl.models.classifiers import classifier_from_dict
 from factorgraph_nl.models.features import VerbFeatureConfig, verb_features
 from factorgraph_nl.models.geometry import relation_features
+from factorgraph_nl.models.pair_features import verb_features_pairs
 from factorgraph_nl.models.paramfile import params_dir, read_params
 from factorgraph_nl.models.registry import lookup, names, register
 
@@ -158,6 +159,30 @@ def _verb_family(name: str) -> Callable:
         )
         return _classifier("verb", name).predict_log_proba(features)[:, 1]
 
+    def pairs(figure, landmark, *, dt: float, visibility=None) -> np.ndarray:
+        # Every (figure path, landmark path) pair: (A, B), equal to family() on the pairs
+        # spelled out, with the per-path work done once per path.
+        loaded = load_models("verb")
+        payload = loaded["payload"]
+        target = float(payload["feature_dt"])
+        figure_r = resample_in_time(np.asarray(figure, dtype=np.float64), float(dt), target)
+        landmark_r = resample_in_time(np.asarray(landmark, dtype=np.float64), float(dt), target)
+        a, b = len(figure_r), len(landmark_r)
+        if figure_r.shape[1] < 2:
+            spelled = family(
+                np.repeat(figure, b, axis=0),
+                np.tile(landmark, (a, 1, 1)),
+                dt=dt,
+                visibility=visibility,
+            )
+            return np.asarray(spelled).reshape(a, b)
+        features = verb_features_pairs(
+            figure_r, landmark_r, dt=target, visibility=visibility, config=_verb_config(payload)
+        )
+        scores = _classifier("verb", name).predict_log_proba(features.reshape(a * b, -1))
+        return scores[:, 1].reshape(a, b)
+
+    family.pairs = pairs
     family.__name__ = family.__qualname__ = f"learned_{name.replace(' ', '_')}"
     family.__doc__ = (
         f'Learned "{name}": log p({name} | Table 2 features) from the trained classifier.\n\n'

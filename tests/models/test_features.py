@@ -333,3 +333,50 @@ def test_non_finite_real_points_are_errors():
 def test_bad_config_is_an_error(kwargs):
     with pytest.raises(FgnlError):
         VerbFeatureConfig(**kwargs)
+
+
+def _shared_prefix_paths(rng, n_paths, n_steps, branch_at):
+    """Paths that share a start and a prefix, then branch (like roadmap candidates)."""
+    base = np.cumsum(rng.normal(0, 0.5, (n_steps, 2)), axis=0)
+    paths = np.repeat(base[None], n_paths, axis=0)
+    for i in range(n_paths):
+        paths[i, branch_at[i] :] += np.cumsum(rng.normal(0, 0.5, (n_steps - branch_at[i], 2)), 0)
+    return paths
+
+
+@pytest.mark.parametrize("landmark_moves", [True, False])
+def test_pair_features_equal_the_pairwise_extractor_bit_for_bit(landmark_moves):
+    from factorgraph_nl.models.pair_features import verb_features_pairs
+
+    rng = np.random.default_rng(3)
+    figures = _shared_prefix_paths(rng, 7, 12, [0, 3, 3, 5, 8, 11, 12])
+    if landmark_moves:
+        landmarks = _shared_prefix_paths(rng, 3, 12, [1, 6, 12])
+    else:
+        landmarks = np.tile([[0.3, -0.2]], (2, 12, 1))
+    for visibility in (None, WallVisibility(0.5)):
+        for config in (VerbFeatureConfig(), THIRDS):
+            pairs = verb_features_pairs(
+                figures, landmarks, dt=0.5, visibility=visibility, config=config
+            )
+            spelled = verb_features(
+                np.repeat(figures, len(landmarks), axis=0),
+                np.tile(landmarks, (len(figures), 1, 1)),
+                dt=0.5,
+                visibility=visibility,
+                config=config,
+            )
+            assert pairs.shape == (len(figures), len(landmarks), spelled.shape[1])
+            np.testing.assert_array_equal(pairs.reshape(spelled.shape), spelled)
+
+
+def test_pair_features_ask_visibility_once_per_distinct_question():
+    from factorgraph_nl.models.pair_features import verb_features_pairs
+
+    # Two identical figure paths and a landmark that moves: each (point, point) pair once.
+    figure = np.repeat(walk([0, 0], [1, 0], 4, dt=1.0)[None], 2, axis=0)
+    landmark = walk([5, 0], [0, 1], 4, dt=1.0)[None]
+    visibility = WallVisibility(10.0)
+    verb_features_pairs(figure, landmark, dt=1.0, visibility=visibility)
+    asked = sum(len(a) for a, _ in visibility.calls)
+    assert asked == 4  # 4 steps, not 2 paths x 4 steps

@@ -1,0 +1,117 @@
+"""The shared-work table computations give exactly what the one-pair-at-a-time ones give.
+
+Each speed-up (verb features per path pair, relation scores per distinct piece, the
+axis-aligned occupancy test) is checked against a direct reference on the real Willow map
+with the learned models, and tables must not depend on what was cached before.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from factorgraph_nl.candidates import CandidateConfig
+from factorgraph_nl.factors import _distinct_pieces, _not_occupied, _verb_scores
+from factorgraph_nl.graph import GroundingGraph
+from factorgraph_nl.models.learned import current_variant, use_models
+from factorgraph_nl.models.registry import lookup
+from factorgraph_nl.testing import sdc
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _learned_models():
+    before = current_variant()
+    use_models("shipped")
+    yield
+    use_models(before)
+
+
+@pytest.fixture(scope="module")
+def world():
+    from factorgraph_nl.world import load_world
+
+    return load_world("willow")
+
+
+@pytest.fixture(scope="module")
+def graph(world) -> GroundingGraph:
+    sdcs = [sdc("follow", None, "the person"), sdc(None, "to", "the kitchen")]
+    robot = world.roadmap.free_point_in(world.places.place("lounge"))
+    person = world.roadmap.free_point_in(world.places.place("elevators"))
+    config = CandidateConfig(depth=6, max_paths=150, horizon_seconds=20, max_person_paths=5)
+    return GroundingGraph.build(
+        sdcs, world, history=robot, people={"person": [person]}, candidates=config
+    )
+
+
+def _fresh(graph: GroundingGraph) -> GroundingGraph:
+    return graph.with_candidates(robot=graph.paths("robot_path"))
+
+
+def test_verb_pairs_equal_the_pairs_spelled_out(graph):
+    family = lookup("verb", "follow")
+    robot = graph.paths("robot_path").states
+    person = graph.paths("person_path[person]").states
+    a, b = len(robot), len(person)
+    context = graph.family_context
+    spelled = family(np.repeat(robot, b, axis=0), np.tile(person, (a, 1, 1)), **context)
+    you, someone = graph.entities["you"], graph.entities["person"]
+    shared, axes = _verb_scores(graph, family, you, someone)
+    assert axes == ("robot_path", "person_path[person]")
+    np.testing.assert_array_equal(shared, np.asarray(spelled).reshape(a, b))
+
+
+def test_relation_scores_per_distinct_piece_equal_scoring_every_piece(graph):
+    factor = next(f for f in graph.factors if f.kind == "relation")
+    table = _fresh(graph).log_table(factor)
+    paths = graph.paths("robot_path")
+    family = lookup("relation", factor.family)
+    region = graph.entities["kitchen"].region
+    n, s, k, _ = paths.segments.shape
+    every = np.asarray(family(paths.segments.reshape(n * s, k, 2), region), float).reshape(n, s)
+    expected = np.where(paths.segment_valid, every, -np.inf).T  # (segment, robot_path)
+    np.testing.assert_allclose(table[0, 0], expected, rtol=0, atol=1e-12)
+    assert np.array_equal(np.isinf(table[0, 0]), np.isinf(expected))
+
+
+def test_tables_do_not_depend_on_warm_caches(graph, world):
+    cold = _fresh(graph).tables()
+    for _ in range(2):  # warms the visibility pair cache and every lazy structure
+        _fresh(graph).tables()
+    warm = _fresh(graph).tables()
+    assert cold.keys() == warm.keys()
+    for name in cold:
+        np.testing.assert_array_equal(cold[name], warm[name])
+    # A batch of other candidates first does not change them either.
+    _fresh(graph).with_candidates(robot=graph.paths("robot_path").select([3, 1])).tables()
+    again = _fresh(graph).tables()
+    for name in cold:
+        np.testing.assert_array_equal(cold[name], again[name])
+
+
+def test_distinct_pieces_map_every_valid_piece_back():
+    rng = np.random.default_rng(0)
+    base = rng.normal(size=(3, 4, 2))
+    pieces = base[rng.integers(0, 3, size=(5, 6))]  # (5, 6, 4, 2), many repeats
+    valid = rng.random((5, 6)) < 0.7
+    distinct, where = _distinct_pieces(pieces, valid)
+    assert len(distinct) <= 3
+    assert np.all((where >= 0) == valid)
+    np.testing.assert_array_equal(distinct[where[valid]], pieces[valid])
+
+
+def test_axis_aligned_occupancy_test_matches_world_to_cell(world):
+    occupancy = world.map
+    grid = occupancy.grid
+    rng = np.random.default_rng(1)
+    xmin, xmax, ymin, ymax = occupancy.extent()
+    xy = rng.uniform([xmin - 2, ymin - 2], [xmax + 2, ymax + 2], size=(5000, 2))
+    rc = occupancy.world_to_cell(xy)
+    inside = occupancy.in_bounds(xy)
+    rows = np.clip(rc[:, 0], 0, grid.shape[0] - 1)
+    cols = np.clip(rc[:, 1], 0, grid.shape[1] - 1)
+    expected = inside & (grid[rows, cols] < 65)
+    np.testing.assert_array_equal(_not_occupied(occupancy)(xy), expected)
+    np.testing.assert_array_equal(
+        _not_occupied(occupancy)(xy.reshape(50, 100, 2)), expected.reshape(50, 100)
+    )
