@@ -14,10 +14,12 @@ import numpy as np
 
 from factorgraph_nl.errors import GraphError
 
-__all__ = ["ENTITY_KINDS", "Entity", "PersonObservation", "Region"]
+__all__ = ["ENTITY_KINDS", "NEARBY_PREFIX", "Entity", "PersonObservation", "Region"]
 
 #: Kinds of entity; "place", "object" and "person" are the trace's grounding kinds.
 ENTITY_KINDS: tuple[str, ...] = ("robot", "person", "place", "object")
+#: Marks an entry of :attr:`Entity.contents` as an object just outside the place.
+NEARBY_PREFIX = "near:"
 
 
 @dataclass(frozen=True, eq=False)
@@ -136,6 +138,10 @@ class Entity:
         The extent of a place or object; ``None`` for the robot and people (they move).
     speaker : bool
         For a person: whether "me" refers to them.
+    contents : tuple of str
+        For a place: the classes of the objects inside it, then those within a short
+        distance outside it, prefixed with :data:`NEARBY_PREFIX` ("near:couch"). One
+        field, so that code copying an entity field by field keeps both.
 
     Examples
     --------
@@ -162,6 +168,29 @@ class Entity:
         True
         """
         return self.kind in ("robot", "person")
+
+    @property
+    def inside(self) -> tuple[str, ...]:
+        """Classes of the objects inside a place.
+
+        Examples
+        --------
+        >>> Entity("k", "place", "k", contents=("sink", "near:couch")).inside
+        ('sink',)
+        """
+        return tuple(c for c in self.contents if not c.startswith(NEARBY_PREFIX))
+
+    @property
+    def nearby(self) -> tuple[str, ...]:
+        """Classes of the objects just outside a place (within the grounding's margin).
+
+        Examples
+        --------
+        >>> Entity("k", "place", "k", contents=("sink", "near:couch")).nearby
+        ('couch',)
+        """
+        n = len(NEARBY_PREFIX)
+        return tuple(c[n:] for c in self.contents if c.startswith(NEARBY_PREFIX))
 
 
 @dataclass(frozen=True, eq=False)

@@ -14,8 +14,8 @@ from typing import Any
 import numpy as np
 
 from factorgraph_nl.candidates import CandidateConfig
-from factorgraph_nl.entities import Entity, PersonObservation, Region
-from factorgraph_nl.errors import GraphError
+from factorgraph_nl.entities import NEARBY_PREFIX, Entity, PersonObservation, Region
+from factorgraph_nl.errors import GraphError, UnknownNameError
 from factorgraph_nl.factors import (
     Factor,
     FigureFactor,
@@ -32,12 +32,15 @@ from factorgraph_nl.variables import person_path
 __all__ = [
     "GroundingWarning",
     "StructurePlan",
+    "UnmodelledWarning",
     "normalise_people",
     "plan_structure",
     "world_entities",
 ]
 
 OBJECT_RADIUS = 0.5  # metres: the extent given to a detected object
+#: metres: objects this close outside a place count as "what is near it" (down-weighted).
+NEARBY_DISTANCE = 2.0
 
 
 class GroundingWarning(UserWarning):
@@ -65,10 +68,15 @@ def world_entities(world: Any) -> list[Entity]:
     objects = list(getattr(places, "objects", ()))
     found = []
     for place in places.places:
-        contents = tuple(
-            o.class_name for o in objects if bool(place.contains(np.asarray(o.xy, float)))
-        )
         region = Region(place.polygon, place.centroid)
+        inside, near = [], []
+        for obj in objects:
+            xy = np.asarray(obj.xy, float)
+            if bool(place.contains(xy)):
+                inside.append(obj.class_name)
+            elif float(region.distance(xy)) <= NEARBY_DISTANCE:
+                near.append(NEARBY_PREFIX + obj.class_name)
+        contents = (*inside, *near)
         found.append(
             Entity(
                 place.name,
@@ -137,18 +145,69 @@ def _landmark_query(sdc: SDC) -> str:
     return (sdc.landmark_refers_to or sdc.landmark_text or "").lower()
 
 
+class UnmodelledWarning(UserWarning):
+    """A verb or spatial relation of the command has no family: its factor is neutral.
+
+    Examples
+    --------
+    >>> issubclass(UnmodelledWarning, GroundingWarning)
+    False
+    """
+
+
 def _verb_name(sdc: SDC) -> str | None:
     # The lemma wins when a family is declared for it (a user's "approach" beats the
-    # parser's normalisation to "meet"); otherwise the normalised verb name.
+    # parser's normalisation to "meet"); otherwise the normalised verb name. None when
+    # there is no verb or no family for it.
     candidates = [n for n in (sdc.verb_lemma, sdc.verb_name) if n]
-    if not candidates:
-        return None
     registered = set(names("verb"))
     for name in candidates:
         if name.lower() in registered:
             return name.lower()
-    lookup("verb", sdc.verb_name or candidates[0])  # raises UnknownNameError listing verbs
     return None
+
+
+def _relation_name(sdc: SDC) -> str | None:
+    if not sdc.relation_name:
+        return None
+    try:
+        return lookup("relation", sdc.relation_name).name
+    except UnknownNameError:
+        return None
+
+
+def _unmodelled_verb(sdc: SDC) -> str | None:
+    has_verb = bool(sdc.verb_lemma or sdc.verb_name)
+    return (sdc.verb_name or sdc.verb_lemma) if has_verb and _verb_name(sdc) is None else None
+
+
+def _check_something_to_ground(sdcs: Sequence[SDC]) -> None:
+    # Lenient when some clause still grounds; strict (the old error) when the command is
+    # nothing but verbs no family models ("dance", "spin"): nothing would be left to plan.
+    empty = [
+        s for s in sdcs if _unmodelled_verb(s) and s.landmark is None and _relation_name(s) is None
+    ]
+    if sdcs and len(empty) == len(sdcs):
+        lookup("verb", _unmodelled_verb(empty[0]))  # raises UnknownNameError listing verbs
+
+
+def _unmodelled_relation_warning(name: str) -> str:
+    from factorgraph_nl.models.relations import UNMODELLED_RELATIONS
+
+    reason = UNMODELLED_RELATIONS.get(name.lower())
+    why = f" ({reason})" if reason else ""
+    return (
+        f"relation {name!r} is not modelled{why}; its factor is neutral (log 0) and the "
+        f"clause grounds on its verb and landmark; modelled relations: "
+        + ", ".join(names("relation"))
+    )
+
+
+def _unmodelled_verb_warning(name: str) -> str:
+    return (
+        f"verb {name!r} is not modelled; its factor is neutral (log 0) and the clause "
+        f"grounds on its relation and landmark; modelled verbs: " + ", ".join(names("verb"))
+    )
 
 
 def _movers(domain: Sequence[Entity], people: Sequence[str]) -> list[str]:
@@ -175,7 +234,9 @@ def plan_structure(
     >>> s.domains
     {'figure[0]': ('you',), 'landmark[0]': ('kitchen',)}
     """
+    _check_something_to_ground(sdcs)
     plan = StructurePlan()
+    notes: list[str] = []
     everything = list(entities.values())
     people = [e.name for e in everything if e.kind == "person"]
     movers = [e for e in everything if e.moves]
@@ -226,6 +287,8 @@ def plan_structure(
             domain = domain + [entities[label] for label in plan.domains[landmark]]
         state = _movers(domain, people)
         verb = _verb_name(sdc)
+        if _unmodelled_verb(sdc):
+            notes.append(_unmodelled_verb_warning(_unmodelled_verb(sdc)))
         if verb is not None:
             corr = (fig, landmark) if landmark else (fig,)
             plan.factors.append(
@@ -238,8 +301,10 @@ def plan_structure(
                     sdc.verb.lower if sdc.verb else verb,
                 )
             )
-        if sdc.relation_name:
-            family = lookup("relation", sdc.relation_name).name
+        family = _relation_name(sdc)
+        if sdc.relation_name and family is None:
+            notes.append(_unmodelled_relation_warning(sdc.relation_name))
+        if family is not None:
             segment = f"segment[{k}]"
             corr = (fig, landmark, segment) if landmark else (fig, segment)
             relation_state = state if "robot_path" in state else ["robot_path", *state]
@@ -277,4 +342,7 @@ def plan_structure(
             )
     for message in plan.warnings:
         warnings.warn(message, GroundingWarning, stacklevel=3)
+    for message in dict.fromkeys(notes):
+        warnings.warn(message, UnmodelledWarning, stacklevel=3)
+    plan.warnings.extend(dict.fromkeys(notes))
     return plan

@@ -1,20 +1,34 @@
 """Landmark families: p(phrase | entity) for places, objects and people (Eq. 4, last term).
 
-Scores are log-probabilities from a small ladder of match strengths, until the learned
-object-room co-occurrence statistics replace the hint table:
+Scores are log-probabilities from a small ladder of match strengths, and, as in the paper
+(Sec. 4.2), from object-to-room co-occurrence statistics: "the kitchen" grounds where the
+refrigerator is even when no place is named kitchen. The statistics are
+:func:`~factorgraph_nl.models.object_rooms.room_given_object`, P(room | object class),
+derived from the Housekeep and ProcTHOR placement data (see ``models/object_rooms.py``).
 
-================  =============================================================  ========
-match             example                                                        p
-================  =============================================================  ========
-exact             "the kitchen" ~ place kitchen (name or alias; plurals folded)   0.9
-head noun         "the big kitchen", "the men's restroom" ~ kitchen, restroom     0.6
-shared word       "the copy area" ~ "copy room"                                   0.3
-object hint       "the kitchen" ~ a place holding a refrigerator                  0.2
-generic person    "the person", "him" ~ any person                                0.5
-none              (a user-visible warning is raised by the graph)                 1e-4
-================  =============================================================  ========
+==============  ===========================================================  ============
+match           example                                                      p
+==============  ===========================================================  ============
+exact           "the kitchen" ~ place kitchen (name, alias; plurals folded)  0.9
+                "the fridge" ~ an object of class refrigerator
+head noun       "the big kitchen", "the men's restroom" ~ kitchen, restroom  0.6
+room type       "the bathroom" ~ place "women's restroom"                    0.6
+objects inside  "the kitchen" ~ a room of no known type with a refrigerator  0.9·P(r|c)
+objects near    ... the refrigerator stands within 2 m outside that room     0.225·P(r|c)
+generic person  "the person", "him" ~ any person                             0.5
+shared word     "the copy area" ~ "copy room"                                0.3
+object's room   "the copier" ~ a printer room with no copier known in it     0.25·P(r|c)
+room's object   "the kitchen" ~ the refrigerator object itself               0.25·P(r|c)
+none            (a user-visible warning is raised by the graph)              1e-4
+==============  ===========================================================  ============
 
-Synonyms ("bathroom" = "restroom", "fridge" = "refrigerator") are folded before matching.
+P(r|c) is P(room | object class) from the table. Every score is the best rule that applies,
+floored at the unmatched probability, so a phrase that matches nothing stays finite. A
+place whose own name or alias names another room type than the phrase ("the copy room"
+against the "men's room", "the kitchen" against a restroom holding a sink) matches only by
+its exact name; a place of the phrase's room type scores as a head-noun match whatever is
+in it. Generic head nouns ("room", "area") are not head-noun matches. Synonyms ("bathroom"
+= "restroom", "fridge" = "refrigerator") are folded before matching.
 """
 
 from __future__ import annotations
@@ -22,18 +36,21 @@ from __future__ import annotations
 import math
 import re
 from collections.abc import Sequence
+from functools import lru_cache
 
 import numpy as np
 
 from factorgraph_nl.entities import Entity
+from factorgraph_nl.models import object_rooms
 from factorgraph_nl.models.registry import landmark, lookup
 
 __all__ = [
     "EXACT",
     "GENERIC",
     "HEAD",
-    "HINT",
-    "OBJECT_ROOM_HINTS",
+    "INSIDE_WEIGHT",
+    "NEARBY_WEIGHT",
+    "OBJECT_ROOM_WEIGHT",
     "UNMATCHED",
     "WORD",
     "normalise",
@@ -43,9 +60,17 @@ __all__ = [
     "score_entities",
 ]
 
-EXACT, HEAD, GENERIC, WORD, HINT = (math.log(p) for p in (0.9, 0.6, 0.5, 0.3, 0.2))
+EXACT, HEAD, GENERIC, WORD = (math.log(p) for p in (0.9, 0.6, 0.5, 0.3))
 #: The low, finite log-probability of a phrase that matches nothing about an entity.
 UNMATCHED = math.log(1e-4)
+#: p = INSIDE_WEIGHT · P(room | object) for a place holding an object of that class.
+INSIDE_WEIGHT = 0.9
+#: Extra factor for an object just outside the place (the place is only near it).
+NEARBY_WEIGHT = 0.25
+#: p = OBJECT_ROOM_WEIGHT · P(room | class) linking an object and a room type either way.
+#: Low enough (log(0.9 / (0.25 · 0.88)) = 1.4 nats) that the refrigerator drops out of the
+#: candidates of "the kitchen" when a place matches, as the graph keeps 1.2 nats of margin.
+OBJECT_ROOM_WEIGHT = 0.25
 
 _DETERMINERS = {"the", "a", "an", "this", "that", "these", "those", "my", "your", "our"}
 _DETERMINERS |= {"his", "her", "their", "its", "some", "any", "one"}
@@ -67,22 +92,8 @@ _SYNONYMS = {
     "staircase": "stairs",
     "stairwell": "stairs",
 }
-#: object class -> room words it hints at (a small table; learned statistics come later).
-OBJECT_ROOM_HINTS: dict[str, tuple[str, ...]] = {
-    "refrigerator": ("kitchen",),
-    "microwave": ("kitchen",),
-    "coffee machine": ("kitchen",),
-    "sink": ("kitchen", "restroom"),
-    "toilet": ("restroom",),
-    "couch": ("lounge",),
-    "television": ("lounge",),
-    "printer": ("copy room", "office"),
-    "desk": ("office",),
-    "computer": ("office", "lab"),
-    "whiteboard": ("conference room", "office"),
-    "projector": ("conference room",),
-    "bed": ("bedroom",),
-}
+# Head nouns too generic to identify a place on their own ("the break room" ~ "men's room").
+_GENERIC_HEADS = frozenset({"room", "area", "space", "place", "zone", "spot"})
 _PEOPLE_WORDS = {"person", "people", "man", "woman", "guy", "lady", "someone", "somebody"}
 _PEOPLE_WORDS |= {"human", "him", "her", "them", "they", "gentleman", "individual"}
 _SPEAKER_WORDS = {"me", "myself", "speaker", "us"}
@@ -131,39 +142,90 @@ def _match(phrase: str, names: Sequence[str]) -> float:
         return EXACT
     words = set(phrase.split())
     head = phrase.split()[-1]
-    if any(name.split()[-1] == head or name == head for name in names if name):
+    if head not in _GENERIC_HEADS and any(name.split()[-1] == head for name in names if name):
         return HEAD
-    if any(words & set(name.split()) for name in names):
+    if any((words - _GENERIC_HEADS) & set(name.split()) for name in names):
         return WORD
     return UNMATCHED
 
 
+@lru_cache(maxsize=4096)
+def _room(text: str) -> str | None:
+    return object_rooms.canonical_room(text) if text else None
+
+
+@lru_cache(maxsize=4096)
+def _object_class(text: str) -> str | None:
+    return object_rooms.canonical_object(text) if text else None
+
+
+@lru_cache(maxsize=1024)
+def _room_probability(class_name: str, room: str) -> float:
+    return object_rooms.room_given_object(class_name).get(room, 0.0)
+
+
+def _log(p: float) -> float:
+    return math.log(p) if p > 0 else -math.inf
+
+
+def _place_score(raw: str, phrase: str, entity: Entity) -> float:
+    room = _room(raw)
+    labels = [n for n in (entity.name, *entity.aliases) if n]
+    place_rooms = {r for r in map(_room, labels) if r}
+    if room is not None and place_rooms and room not in place_rooms:
+        # The place's own name says it is another room type ("the copy room" is not the
+        # "men's room", the sink does not make a restroom a kitchen): only names count.
+        return UNMATCHED if phrase not in _names(entity) else EXACT
+    score = _match(phrase, _names(entity))
+    if room is not None and place_rooms:
+        score = max(score, HEAD)  # same room type under another name; objects add nothing
+    elif room is not None:
+        inside = max((_room_probability(c, room) for c in entity.inside), default=0.0)
+        near = max((_room_probability(c, room) for c in entity.nearby), default=0.0)
+        score = max(score, _log(INSIDE_WEIGHT * max(inside, NEARBY_WEIGHT * near)))
+    elif place_rooms and (named := _object_class(raw)) is not None:
+        # "the copier" with no copier about: the places of the room type copiers are in.
+        best = max(_room_probability(named, r) for r in place_rooms)
+        score = max(score, _log(OBJECT_ROOM_WEIGHT * best))
+    return max(score, UNMATCHED)
+
+
 @landmark("place")
 def place_landmark(phrase: str, entities: Sequence[Entity]) -> np.ndarray:
-    """log p(phrase | place): name/alias match, else a hint from the objects inside.
+    """log p(phrase | place): name/alias/room-type match, else what the objects in it suggest.
 
     Examples
     --------
     >>> from factorgraph_nl.entities import Entity
     >>> places = [Entity("kitchen", "place", "kitchen"),
-    ...           Entity("room 3", "place", "room 3", contents=("refrigerator",))]
-    >>> np.exp(place_landmark("the kitchen", places)).round(2).tolist()
-    [0.9, 0.2]
+    ...           Entity("room 3", "place", "room 3", contents=("refrigerator",)),
+    ...           Entity("room 4", "place", "room 4", contents=("couch",))]
+    >>> p = np.exp(place_landmark("the kitchen", places))
+    >>> bool(p[0] > p[1] > p[2])
+    True
     """
-    phrase = normalise(phrase)
-    scores = []
-    for entity in entities:
-        score = _match(phrase, _names(entity))
-        hinted = {room for c in entity.contents for room in OBJECT_ROOM_HINTS.get(normalise(c), ())}
-        if score == UNMATCHED and phrase and phrase in hinted:
-            score = HINT
-        scores.append(score)
-    return np.array(scores, dtype=float)
+    raw = (phrase or "").lower()
+    folded = normalise(phrase)
+    if not folded:
+        return np.full(len(entities), UNMATCHED)
+    return np.array([_place_score(raw, folded, e) for e in entities], dtype=float)
+
+
+def _object_score(raw: str, phrase: str, room: str | None, entity: Entity) -> float:
+    score = _match(phrase, _names(entity))
+    if entity.class_name:
+        named = _object_class(raw)
+        if named is not None and named == _object_class(entity.class_name.lower()):
+            score = EXACT
+        elif room is not None:
+            room_p = _room_probability(entity.class_name, room)
+            score = max(score, _log(OBJECT_ROOM_WEIGHT * room_p))
+    return max(score, UNMATCHED)
 
 
 @landmark("object")
 def object_landmark(phrase: str, entities: Sequence[Entity]) -> np.ndarray:
-    """log p(phrase | object): its name ("refrigerator 1") or class ("the fridge").
+    """log p(phrase | object): its name or class ("the fridge"), or a room it stands for.
 
     Examples
     --------
@@ -171,9 +233,15 @@ def object_landmark(phrase: str, entities: Sequence[Entity]) -> np.ndarray:
     >>> fridge = Entity("refrigerator 1", "object", "refrigerator 1", class_name="refrigerator")
     >>> np.exp(object_landmark("the fridge", [fridge])).round(2).tolist()
     [0.9]
+    >>> bool(np.exp(object_landmark("the kitchen", [fridge]))[0] > 0.2)
+    True
     """
-    phrase = normalise(phrase)
-    return np.array([_match(phrase, _names(e)) for e in entities], dtype=float)
+    raw = (phrase or "").lower()
+    folded = normalise(phrase)
+    if not folded:
+        return np.full(len(entities), UNMATCHED)
+    room = _room(raw)
+    return np.array([_object_score(raw, folded, room, e) for e in entities], dtype=float)
 
 
 @landmark("person")

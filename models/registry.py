@@ -82,6 +82,8 @@ _builtins_loaded = False
 # The first registration of every name by a built-in module, kept so tests (and users)
 # can go back to the geometric built-ins after learned models replaced them.
 _BUILTINS: dict[str, dict[str, Family]] = {kind: {} for kind in KINDS}
+# Built-in aliases a user's family took over, restored when that family is unregistered.
+_SHADOWED: dict[str, dict[str, Family]] = {kind: {} for kind in KINDS}
 
 
 @dataclass(frozen=True)
@@ -116,7 +118,7 @@ class Family:
         Examples
         --------
         >>> lookup("landmark", "place").description
-        'log p(phrase | place): name/alias match, else a hint from the objects inside.'
+        'log p(phrase | place): name/alias/room-type match, else what the objects in it suggest.'
         """
         doc = inspect.getdoc(self.function) or self.name
         return doc.strip().splitlines()[0]
@@ -174,7 +176,12 @@ def register(
     for key in (_normal(name), *(_normal(a) for a in aliases)):
         old = registry.get(key)
         same = old is not None and _same_function(old.function, function)
-        if old is not None and not same and not replace:
+        if old is not None and not same and not replace and _is_builtin_alias(old, key):
+            # A user's family may take over a name that is only a built-in alias (a
+            # plugin's own "beyond" over the built-in reading as "past"); unregistering
+            # the user's family gives the alias back.
+            _SHADOWED[kind].setdefault(key, old)
+        elif old is not None and not same and not replace:
             raise GraphError(
                 f"{kind} already registered",
                 value=key,
@@ -186,8 +193,14 @@ def register(
     return family
 
 
+def _is_builtin_alias(family: Family, key: str) -> bool:
+    return family.name != key and family.module.startswith(_BUILTIN_MODULES)
+
+
 def unregister(kind: str, name: str) -> None:
     """Remove a family (and every alias that points at it); unknown names are ignored.
+
+    A built-in alias the family had taken over points at its built-in family again.
 
     Examples
     --------
@@ -197,6 +210,9 @@ def unregister(kind: str, name: str) -> None:
     family = registry.get(_normal(name))
     for key in [k for k, v in registry.items() if v is family]:
         del registry[key]
+        shadowed = _SHADOWED[kind].pop(key, None)
+        if shadowed is not None:
+            registry[key] = shadowed
 
 
 def _decorator(kind: str) -> Callable[..., Callable[[Callable[..., Any]], Callable[..., Any]]]:

@@ -12,7 +12,7 @@ from factorgraph_nl.models.verbs._common import soft_at_least, soft_at_most
 _SQUARE = Region(np.array([[4.0, -1], [6, -1], [6, 1], [4, 1]]))
 
 
-@relation("to")
+@relation("to", aliases=("until",))
 def to(path: np.ndarray, landmark: Region) -> np.ndarray:
     """The path ends in the landmark: ``log sigmoid((0.25 m - d_end) / 0.25 m)``.
 
@@ -39,7 +39,7 @@ def into(path: np.ndarray, landmark: Region) -> np.ndarray:
     return soft_at_most(m.end, 0.25, 0.25) + soft_at_least(m.start, 0.25, 0.25)
 
 
-@relation("in", aliases=("at", "inside", "within", "on"))
+@relation("in", aliases=("at", "inside", "within", "on", "on top of", "among"))
 def in_(path: np.ndarray, landmark: Region) -> np.ndarray:
     """The path ends inside the landmark, and is inside for much of its last half.
 
@@ -54,7 +54,7 @@ def in_(path: np.ndarray, landmark: Region) -> np.ndarray:
     return soft_at_most(m.end, 0.25, 0.25) + np.log(0.5 + 0.5 * half)
 
 
-@relation("towards", aliases=("toward",))
+@relation("towards", aliases=("toward", "before"))
 def towards(path: np.ndarray, landmark: Region) -> np.ndarray:
     """The distance to the landmark's centre at least halves, or the path ends inside.
 
@@ -71,7 +71,21 @@ def towards(path: np.ndarray, landmark: Region) -> np.ndarray:
     return np.maximum(halved, soft_at_most(m.end, 0.25, 0.25))
 
 
-@relation("near", aliases=("close to", "next to", "beside"))
+# Without the landmark's orientation, "behind", "in front of", "to the left of", "to the right
+# of" and "opposite" are read as near: the path ends close to the landmark (on some side).
+@relation(
+    "near",
+    aliases=(
+        "close to",
+        "next to",
+        "beside",
+        "behind",
+        "in front of",
+        "to the left of",
+        "to the right of",
+        "opposite",
+    ),
+)
 def near(path: np.ndarray, landmark: Region) -> np.ndarray:
     """The path ends within 2 m of the landmark.
 

@@ -16,7 +16,7 @@ _BOTH = np.concatenate([_STRAIGHT, _STOP])
 _AWAY = np.concatenate([_STRAIGHT, _STRAIGHT + np.array([0.0, 5.0])])  # the second runs 5 m off
 
 
-@relation("past")
+@relation("past", aliases=("beyond", "after"))
 def past(path: np.ndarray, landmark: Region) -> np.ndarray:
     """The path comes within 3 m of the landmark and ends at least 3 m beyond it.
 
@@ -34,7 +34,7 @@ def past(path: np.ndarray, landmark: Region) -> np.ndarray:
     )
 
 
-@relation("through", aliases=("via",))
+@relation("through", aliases=("via", "between", "under"))
 def through(path: np.ndarray, landmark: Region) -> np.ndarray:
     """The path starts outside the landmark, enters it and ends outside.
 
@@ -78,7 +78,7 @@ def along(path: np.ndarray, landmark: Region) -> np.ndarray:
     return soft_at_most(m.distance, 1.5, 0.3).mean(axis=1) + soft_at_least(m.length, 3.0, 1.0)
 
 
-@relation("across")
+@relation("across", aliases=("over",))
 def across(path: np.ndarray, landmark: Region) -> np.ndarray:
     """The path crosses the landmark: it enters it, and ends on the far side of the centre.
 

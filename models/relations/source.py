@@ -12,7 +12,7 @@ from factorgraph_nl.models.verbs._common import soft_at_least, soft_at_most
 _SQUARE = Region(np.array([[-1.0, -1], [1, -1], [1, 1], [-1, 1]]))
 
 
-@relation("from")
+@relation("from", aliases=("from behind",))
 def from_(path: np.ndarray, landmark: Region) -> np.ndarray:
     """The path starts at (within 1 m of) the landmark and ends at least 2 m farther away.
 
@@ -26,7 +26,7 @@ def from_(path: np.ndarray, landmark: Region) -> np.ndarray:
     return soft_at_most(m.start, 1.0, 0.3) + soft_at_least(m.end - m.start, 2.0, 0.5)
 
 
-@relation("away from", aliases=("away",))
+@relation("away from", aliases=("away", "out of the way of"))
 def away_from(path: np.ndarray, landmark: Region) -> np.ndarray:
     """The path ends at least 5 m farther from the landmark's centre than it started.
 

@@ -5,6 +5,7 @@ Expected values come from the documented formulas (log sigmoid thresholds) by ha
 
 from __future__ import annotations
 
+import json
 import math
 
 import numpy as np
@@ -15,13 +16,13 @@ from factorgraph_nl.models.landmarks import (
     EXACT,
     GENERIC,
     HEAD,
-    HINT,
     UNMATCHED,
     normalise,
     object_landmark,
     person_landmark,
     place_landmark,
 )
+from factorgraph_nl.models.paramfile import params_dir
 from factorgraph_nl.models.prior import (
     REVERSAL_COST,
     person_path_log_prior,
@@ -177,7 +178,12 @@ def test_place_matches() -> None:
         Entity("32-331", "place", "32-331", contents=("refrigerator",)),
         Entity("copy room", "place", "copy room"),
     ]
-    assert place_landmark("the kitchen", places).tolist() == [EXACT, UNMATCHED, HINT, UNMATCHED]
+    kitchen = place_landmark("the kitchen", places).tolist()
+    # P(kitchen | refrigerator) from the shipped table, read independently of the family
+    table = json.loads((params_dir() / "object_rooms.json").read_text())["payload"]
+    fridge = table["rooms_given_object"]["refrigerator"]["kitchen"]
+    assert kitchen[0] == EXACT and kitchen[1] == UNMATCHED and kitchen[3] == UNMATCHED
+    assert kitchen[2] == pytest.approx(math.log(0.9 * fridge))
     assert place_landmark("the break room", places)[0] == EXACT
     assert place_landmark("the bathroom", places).tolist()[1] == HEAD
     assert place_landmark("the copy area", places).tolist()[3] == math.log(0.3)

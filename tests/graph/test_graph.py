@@ -12,7 +12,7 @@ from factorgraph_nl.candidates import CandidateConfig
 from factorgraph_nl.entities import PersonObservation
 from factorgraph_nl.errors import GraphError, UnknownNameError
 from factorgraph_nl.graph import GroundingGraph
-from factorgraph_nl.grounding import GroundingWarning
+from factorgraph_nl.grounding import GroundingWarning, UnmodelledWarning
 from factorgraph_nl.models.registry import builtin_families, lookup
 from factorgraph_nl.paths import PathSet
 from factorgraph_nl.testing import corridor_world, exhaustive_argmin, sdc
@@ -151,11 +151,18 @@ def test_with_evidence_equals_rebuild(world, follow_graph) -> None:
         assert np.array_equal(updated.tables()[name], table), name
 
 
-def test_unknown_verb_and_relation_are_one_line_errors(world) -> None:
+def test_unknown_verb_alone_is_an_error_else_neutral_with_a_warning(world) -> None:
+    # nothing but an unmodelled verb: nothing left to ground, the one-line error
     with pytest.raises(UnknownNameError, match=r"unknown verb 'dance'.*follow"):
-        build(world, [sdc("dance", None, "the kitchen")])
-    with pytest.raises(UnknownNameError, match="unknown relation 'beneath'"):
-        build(world, [sdc("go", "beneath", "the kitchen")])
+        build(world, [sdc("dance", None, None)])
+    # with a landmark (or a relation) the rest of the clause still grounds
+    with pytest.warns(UnmodelledWarning, match="verb 'dance' is not modelled"):
+        g = build(world, [sdc("dance", None, "the kitchen")])
+    assert not any(f.kind == "verb" for f in g.factors)
+    assert any("modelled verbs: avoid, bring" in w for w in g.warnings)
+    with pytest.warns(UnmodelledWarning, match="relation 'beneath' is not modelled"):
+        g = build(world, [sdc("go", "beneath", "the kitchen")])
+    assert [f.kind for f in g.factors if f.sdc == 0] == ["figure", "verb", "landmark"]
 
 
 def test_unmatched_landmark_warns_and_grounds_with_low_probability(world) -> None:
