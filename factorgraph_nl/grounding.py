@@ -199,7 +199,7 @@ def _unmodelled_relation_warning(name: str) -> str:
     return (
         f"relation {name!r} is not modelled{why}; its factor is neutral (log 0) and the "
         f"clause grounds on its verb and landmark; modelled relations: "
-        + ", ".join(names("relation"))
+        + ", ".join(n for n in names("relation") if lookup("relation", n).name == n)
     )
 
 

@@ -114,6 +114,8 @@ def command(command_text: str, scenario_path: str | None, out_path: str, engine:
     """Render the factor graph of COMMAND's first planning step (SVG, PNG or DOT)."""
     _check_out_path(out_path, engine)
     graph = first_step_graph(command_text, scenario_path)
+    for note in graph.warnings:  # unmodelled verbs and relations (their factors are neutral)
+        click.echo(f"fgnl: warning: {note}", err=True)
     from factorgraph_nl.render import render
 
     spec = graph.to_spec()
