@@ -56,7 +56,12 @@ def command(
         raise FgnlError("runs folder does not exist", value=runs_dir, fix="create it first")
     started = time.perf_counter()
     frame = evaluate_corpus(
-        entries, condition, backend, n_jobs=jobs, demonstrators=not no_demonstrators
+        entries,
+        condition,
+        backend,
+        n_jobs=jobs,
+        demonstrators=not no_demonstrators,
+        runs_dir=runs_dir,
     )
     elapsed = time.perf_counter() - started
     click.echo(format_table3(frame, backend_name))

@@ -253,7 +253,7 @@ def _still(track: list[np.ndarray], seconds_steps: int = 20) -> bool:
     return float(np.linalg.norm(recent[-1] - recent[0])) < 0.2
 
 
-def _run_clause(driver: _Driver, clause: _Clause) -> None:
+def _run_clause(driver: _Driver, clause: _Clause, last: bool = True) -> None:
     """Step the simulation until the clause is done (or time is up)."""
     sim, verb = driver.sim, clause.verb
     track: list[np.ndarray] = []
@@ -293,7 +293,7 @@ def _run_clause(driver: _Driver, clause: _Clause) -> None:
                 continue
             gap = driver.style.meet_gap
             if driver.distance_to(person) <= gap + 0.2:
-                if _still(track, 10) and (spot is None or driver.inside(spot)):
+                if (_still(track, 10) or not last) and (spot is None or driver.inside(spot)):
                     return
                 driver.drive_to(None)
                 continue
@@ -364,8 +364,9 @@ def demonstrate(
     from factorgraph_nl.sim.judge import judge
 
     driver = _Driver(scenario, world, DEMONSTRATOR_STYLES[style])
-    for clause in _clauses(expected):
-        _run_clause(driver, clause)
+    clauses = _clauses(expected)
+    for k, clause in enumerate(clauses):
+        _run_clause(driver, clause, last=k == len(clauses) - 1)
     # Standing orders (avoid without destination) hold until the time is up.
     if _clauses(expected)[-1].verb == "avoid" and _clauses(expected)[-1].destination is None:
         person = driver.person(_clauses(expected)[-1].landmark)

@@ -31,14 +31,19 @@ def draw_fig7(frame: Any, path: str | Path) -> Path:
     from factorgraph_nl._io import atomic_output
     from factorgraph_nl.evaluation.corpus import CATEGORIES
 
-    shown = [c for c in CATEGORIES if (frame["category"] == c).any()]
+    shown = [c for c in CATEGORIES if (frame["category"] == c).any()] or ["go"]
+    columns = min(3, len(shown))
+    rows = -(-len(shown) // columns)
     figure, axes = plt.subplots(
-        1, max(1, len(shown)), figsize=(3.0 * max(1, len(shown)), 3.3), squeeze=False
+        rows, columns, figsize=(3.1 * columns, 3.1 * rows + 0.4), squeeze=False
     )
-    top = float(max(frame["edit_robot_a"].max(), frame["edit_a_b"].max(), 1)) + 1
-    for ax, category in zip(axes[0], shown, strict=False):
+    for ax in axes.ravel()[len(shown) :]:
+        ax.set_visible(False)
+    for ax, category in zip(axes.ravel(), shown, strict=False):
         part = frame[frame["category"] == category]
         ok = part["success"].astype(bool)
+        # Each verb on its own scale: go paths are a few pathlets, compound ones dozens.
+        top = float(max(part["edit_robot_a"].max(), part["edit_a_b"].max(), 1)) * 1.08 + 1
         ax.scatter(
             part["edit_robot_a"][ok], part["edit_a_b"][ok], c="tab:blue", s=28, label="obeyed"
         )
@@ -48,17 +53,21 @@ def draw_fig7(frame: Any, path: str | Path) -> Path:
             facecolors="none",
             edgecolors="tab:red",
             s=28,
-            label="failed",
+            label="not obeyed",
         )
         ax.plot([0, top], [0, top], color="grey", lw=0.8)
         ax.set_xlim(-0.5, top)
         ax.set_ylim(-0.5, top)
-        ax.set_title(category)
-        ax.set_xlabel("robot vs demonstrator A")
+        ax.set_title(f"{category} ({int(ok.sum())}/{len(part)} obeyed)", fontsize=9)
+        ax.set_xlabel("robot vs demonstrator A", fontsize=8)
+        ax.set_ylabel("demonstrator A vs B", fontsize=8)
         ax.set_aspect("equal")
-    axes[0][0].set_ylabel("demonstrator A vs B")
     axes[0][0].legend(fontsize=7, loc="upper left")
-    figure.suptitle("Edit distance between pathlet sequences (cf. the paper's Fig. 7)", fontsize=9)
+    figure.suptitle(
+        "Edit distance between pathlet sequences (cf. the paper's Fig. 7); "
+        "above the line: robot closer to A than B is",
+        fontsize=8,
+    )
     figure.tight_layout()
     path = Path(path)
     with atomic_output(path) as out:

@@ -28,6 +28,8 @@ def tiny_run(tmp_path_factory):
                 "1",
                 "--out",
                 str(out / "results.csv"),
+                "--runs",
+                str(out),
                 "--figures",
                 str(out),
             ]
@@ -48,6 +50,9 @@ def test_writes_the_csv_with_the_expected_columns(tiny_run):
     assert (frame["wall_seconds"] > 0).all()
     assert frame.set_index("scenario").loc["tiny_go_dining", "success"]  # an easy one
     assert (out / "fig7.png").stat().st_size > 1000
+    assert all((out / f"{name}.json").is_file() for name in frame["scenario"])
+    failed = frame.loc[~frame["success"], "scenario"]
+    assert all((out / f"{name}.png").is_file() for name in failed)
 
 
 def test_prints_table_3_beside_the_paper(tiny_run):

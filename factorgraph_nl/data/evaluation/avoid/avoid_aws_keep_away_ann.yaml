@@ -2,11 +2,10 @@
 schema: factorgraph_nl/scenario@1
 map: aws-small-house
 command: Keep away from Ann.
-robot:
-  xy: [8.0, 2.0]
+robot: {at: living room}
 people:
 - name: ann
   at: bedroom
-  behavior: {kind: walk_to, goal: kitchen, speed: 0.6}
+  behavior: {kind: walk_to, goal: living room, speed: 0.6}
 limits: {max_time: 40}
 seed: 1307

@@ -6,6 +6,6 @@ robot: {at: lobby}
 people:
 - name: maria
   at: copy room
-  behavior: {kind: walk_to, goal: lobby, speed: 0.6}
+  behavior: {kind: walk_to, goal: central hallway, speed: 0.6}
 limits: {max_time: 60}
 seed: 1305
