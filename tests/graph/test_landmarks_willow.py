@@ -83,9 +83,8 @@ def test_the_break_room_and_the_restroom_are_exact_alias_matches(entities) -> No
 
 def test_the_kitchen_keeps_restrooms_with_sinks_out(entities) -> None:
     # A place whose name says it is a restroom is not a kitchen, whatever is in it.
-    scores = dict(
-        zip([e.label for e in entities], score_entities("landmark", "the kitchen", entities))
-    )
+    values = score_entities("landmark", "the kitchen", entities)
+    scores = dict(zip([e.label for e in entities], values, strict=True))
     assert scores["men's restroom"] == UNMATCHED
     assert scores["kitchen"] == EXACT
 
