@@ -17,7 +17,11 @@ import numpy as np
 
 from factorgraph_nl.entities import Entity, Region
 from factorgraph_nl.models.landmarks import score_entities
-from factorgraph_nl.models.prior import person_path_log_prior, robot_path_log_prior
+from factorgraph_nl.models.prior import (
+    occupancy_log_prior,
+    person_path_log_prior,
+    robot_path_log_prior,
+)
 from factorgraph_nl.models.registry import lookup
 
 if TYPE_CHECKING:
@@ -173,14 +177,30 @@ class PriorFactor(Factor):
         is_free = _not_occupied(world.map) if world is not None else None
         prior = robot_path_log_prior if self.family == "robot" else person_path_log_prior
         speed = config.robot_speed if self.family == "robot" else config.person_speed
-        return prior(
-            paths.states,
-            history_steps=paths.history_steps,
-            dt=paths.dt,
-            speed=speed,
-            is_free=is_free,
-            spacing=world.map.resolution if world is not None else 0.1,
+        spacing = world.map.resolution if world is not None else 0.1
+        score = prior(paths.states, history_steps=paths.history_steps, dt=paths.dt, speed=speed)
+        if is_free is None:
+            return score
+        # The prior adds the occupancy term last; it is computed here once per distinct step.
+        return score + _occupancy_by_step(
+            paths.states[:, paths.history_steps - 1 :], is_free, spacing
         )
+
+
+def _occupancy_by_step(states: np.ndarray, is_free, spacing: float) -> np.ndarray:
+    """``occupancy_log_prior(states, is_free, spacing)``, testing each distinct step once.
+
+    A path is free when every step between consecutive states is; candidates share most
+    steps (the history, common prefixes). ``densify`` cuts every step of a batch into as
+    many pieces as its longest step needs, and the distinct steps have the same longest
+    step, so each step is tested at exactly the same points as in the whole batch.
+    """
+    if states.shape[1] < 2:
+        return occupancy_log_prior(states, is_free, spacing)
+    steps = np.stack([states[:, :-1], states[:, 1:]], axis=2)  # (N, S, 2, 2)
+    distinct, where = _distinct_pieces(steps, np.ones(steps.shape[:2], dtype=bool))
+    step_free = occupancy_log_prior(distinct, is_free, spacing) == 0.0
+    return np.where(step_free[where].all(axis=1), 0.0, -np.inf)
 
 
 def _not_occupied(occupancy_map):

@@ -115,3 +115,36 @@ def test_axis_aligned_occupancy_test_matches_world_to_cell(world):
     np.testing.assert_array_equal(
         _not_occupied(occupancy)(xy.reshape(50, 100, 2)), expected.reshape(50, 100)
     )
+
+
+def test_prior_tested_per_distinct_step_equals_the_prior_on_every_path(graph):
+    from factorgraph_nl.models.prior import robot_path_log_prior
+
+    factor = next(f for f in graph.factors if f.name == "prior.robot_path")
+    paths = graph.paths("robot_path")
+    world = graph.world
+    expected = robot_path_log_prior(
+        paths.states,
+        history_steps=paths.history_steps,
+        dt=paths.dt,
+        speed=graph.config.robot_speed,
+        is_free=_not_occupied(world.map),
+        spacing=world.map.resolution,
+    )
+    np.testing.assert_array_equal(_fresh(graph).log_table(factor), expected)
+
+
+def test_occupancy_per_distinct_step_finds_a_wall_on_any_step():
+    from factorgraph_nl.factors import _occupancy_by_step
+    from factorgraph_nl.models.prior import occupancy_log_prior
+
+    def wall(xy):
+        return ~((xy[..., 0] > 2.4) & (xy[..., 0] < 2.6) & (xy[..., 1] < 1.0))
+
+    rng = np.random.default_rng(2)
+    shared = np.cumsum(rng.uniform(0, 0.6, (4, 2)), axis=0)
+    tails = np.cumsum(rng.uniform(-0.6, 0.6, (30, 6, 2)), axis=1) + shared[-1]
+    states = np.concatenate([np.broadcast_to(shared, (30, 4, 2)), tails], axis=1)
+    expected = occupancy_log_prior(states, wall, 0.1)
+    assert np.isinf(expected).any() and np.isfinite(expected).any()
+    np.testing.assert_array_equal(_occupancy_by_step(states, wall, 0.1), expected)
