@@ -161,9 +161,28 @@ def _adjacency(roadmap: Any) -> dict[int, list[tuple[int, bool, int]]]:
     return _ADJACENCY[roadmap]
 
 
+_PIECES: weakref.WeakKeyDictionary[Any, dict[tuple[int, bool], tuple[np.ndarray, float]]] = (
+    weakref.WeakKeyDictionary()
+)
+
+
 def _piece_polyline(roadmap: Any, pathlet_id: int, forward: bool) -> np.ndarray:
     poly = np.asarray(roadmap.pathlets[pathlet_id].polyline, dtype=float)
     return poly if forward else poly[::-1]
+
+
+def _piece(roadmap: Any, pathlet_id: int, forward: bool) -> tuple[np.ndarray, float]:
+    # A pathlet travelled one way and its length, computed once per roadmap (the search
+    # meets the same pathlets over and over, and every re-plan searches again).
+    if roadmap not in _PIECES:
+        _PIECES[roadmap] = {}
+    known = _PIECES[roadmap]
+    key = (pathlet_id, forward)
+    if key not in known:
+        poly = _piece_polyline(roadmap, pathlet_id, forward)
+        poly.setflags(write=False)
+        known[key] = (poly, _length(poly))
+    return known[key]
 
 
 def _split(poly: np.ndarray, arc: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -241,12 +260,12 @@ def extend_prefix(
     grown = []
     total = path.ends[-1] if path.ends else _length(np.vstack(path.parts))
     for pathlet_id, forward, other in allowed:
-        poly = _piece_polyline(roadmap, pathlet_id, forward)
+        poly, length = _piece(roadmap, pathlet_id, forward)
         grown.append(
             PathPrefix(
                 (*path.pieces, (pathlet_id, forward)),
                 (*path.parts, poly),
-                (*path.ends, total + _length(poly)),
+                (*path.ends, total + length),
                 other,
                 pathlet_id,
             )
@@ -322,7 +341,7 @@ def prefixes_to_path_set(
     (('stay', '-1', '+1'), (3, 3))
     """
     polylines = [np.asarray(xy, dtype=float).reshape(1, 2)]
-    polylines += [np.vstack(p.parts) for p in paths]
+    polylines += _join_parts([p.parts for p in paths])
     return build_path_set(
         ["stay"] + [_label(p.pieces) for p in paths],
         polylines,
@@ -335,6 +354,15 @@ def prefixes_to_path_set(
         depth=depth,
         segment_points=config.segment_points,
     )
+
+
+def _join_parts(parts: list[tuple[np.ndarray, ...]]) -> list[np.ndarray]:
+    """``[np.vstack(p) for p in parts]`` with one concatenation for all of them."""
+    if not parts:
+        return []
+    joined = np.concatenate([piece for path in parts for piece in path])
+    sizes = np.cumsum([sum(len(piece) for piece in path) for path in parts])
+    return np.split(joined, sizes[:-1])
 
 
 def robot_candidates(roadmap: Any, history_xy: np.ndarray, config: CandidateConfig) -> PathSet:
