@@ -171,6 +171,10 @@ def register(
         raise UnknownNameError("unknown family kind", value=kind, choices=KINDS)
     if not callable(function):
         raise GraphError(f"a {kind} family must be callable", value=repr(function))
+    if not function.__module__.startswith(_BUILTIN_MODULES):
+        # Built-ins first, so a user's family meets the built-in names (and may shadow a
+        # built-in alias) whatever the import order.
+        _load_builtins()
     family = Family(kind, _normal(name), function, _accepted_context(function), function.__module__)
     registry = _REGISTRIES[kind]
     for key in (_normal(name), *(_normal(a) for a in aliases)):

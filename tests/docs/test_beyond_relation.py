@@ -103,8 +103,25 @@ def test_fgnl_compare_with_the_plugin() -> None:
     assert done.returncode == 0, done.stderr
     assert "enumerate" in done.stdout and "kitchen" in done.stdout
     without = {k: v for k, v in os.environ.items() if k != "FGNL_PLUGINS"}
-    refused = subprocess.run(
+    builtin = subprocess.run(
         [sys.executable, "-c", code], env=without, capture_output=True, text=True
     )
-    assert refused.returncode == 2
-    assert "unknown relation 'beyond'" in refused.stderr
+    # without the plugin "beyond" is the built-in alias of "past"
+    assert builtin.returncode == 0, builtin.stderr
+    assert "kitchen" in builtin.stdout
+
+
+def test_a_plugin_loaded_before_the_built_ins_shadows_the_alias() -> None:
+    # A fresh process: the plugin is registered before anything loads the built-ins.
+    code = (
+        "from factorgraph_nl.models.registry import load_plugin, lookup, unregister; "
+        f"load_plugin({str(EXAMPLE)!r}); "
+        "print(lookup('relation', 'beyond').module); "
+        "unregister('relation', 'beyond'); "
+        "print(lookup('relation', 'beyond') is lookup('relation', 'past'))"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    module, restored = done.stdout.split()
+    assert module != "factorgraph_nl.models.learned" and "relations" not in module
+    assert restored == "True"
