@@ -102,7 +102,7 @@ def sdc_title(spec: GraphSpec, sdc: int) -> str:
 # may appear in the subscript, so arbitrary text never becomes broken mathtext.
 _SUBSCRIPTED = re.compile(
     r"(?<!\w)([A-Za-z\u0370-\u03ff]+)_"
-    r"(\{[\w:.,+\-*\u0370-\u03ff ]*\}|[A-Za-z0-9\u0370-\u03ff]+)"
+    r"(\{[A-Za-z0-9:.,+\-*\u0370-\u03ff ]*\}|[A-Za-z0-9\u0370-\u03ff]+)"
 )
 
 
@@ -124,6 +124,8 @@ def mathtext(text: str) -> str:
     '$φ_{\\\\mathrm{landmark}}$'
     >>> mathtext("costs $5 for r_1")
     'costs $5 for r_1'
+    >>> mathtext("Φ_{_}")  # an underscore is never part of a subscript
+    'Φ_{_}'
     """
     if "$" in text or "\\" in text:
         return text
