@@ -33,6 +33,7 @@ __all__ = [
     "GroundingWarning",
     "StructurePlan",
     "UnmodelledWarning",
+    "check_something_to_ground",
     "normalise_people",
     "plan_structure",
     "world_entities",
@@ -181,9 +182,23 @@ def _unmodelled_verb(sdc: SDC) -> str | None:
     return (sdc.verb_name or sdc.verb_lemma) if has_verb and _verb_name(sdc) is None else None
 
 
-def _check_something_to_ground(sdcs: Sequence[SDC]) -> None:
-    # Lenient when some clause still grounds; strict (the old error) when the command is
-    # nothing but verbs no family models ("dance", "spin"): nothing would be left to plan.
+def check_something_to_ground(sdcs: Sequence[SDC]) -> None:
+    """Raise UnknownNameError when the command is nothing but verbs no family models.
+
+    Lenient when some clause still grounds (its verb factor is then neutral, with a
+    warning); strict for "Dance." or "Spin.", where nothing would be left to plan.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.sdc import Phrase, SDC
+    >>> dance = SDC(verb=Phrase("Dance", 0, 5), verb_lemma="dance", verb_name="dance")
+    >>> check_something_to_ground([dance])  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    factorgraph_nl.errors.UnknownNameError: unknown verb 'dance'...
+    >>> go = SDC(verb=Phrase("Go", 0, 2), verb_lemma="go", verb_name="go")
+    >>> check_something_to_ground([go])
+    """
     empty = [
         s for s in sdcs if _unmodelled_verb(s) and s.landmark is None and _relation_name(s) is None
     ]
@@ -234,7 +249,7 @@ def plan_structure(
     >>> s.domains
     {'figure[0]': ('you',), 'landmark[0]': ('kitchen',)}
     """
-    _check_something_to_ground(sdcs)
+    check_something_to_ground(sdcs)
     plan = StructurePlan()
     notes: list[str] = []
     everything = list(entities.values())

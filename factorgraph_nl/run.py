@@ -99,6 +99,7 @@ def run_scenario(
     ...
     factorgraph_nl.errors.LanguageError: no command to follow...
     """
+    from factorgraph_nl.grounding import check_something_to_ground
     from factorgraph_nl.language.parser import parse_command
     from factorgraph_nl.sim.judge import judge
     from factorgraph_nl.sim.scenario import Limits
@@ -111,6 +112,8 @@ def run_scenario(
             "no command to follow", fix="give a COMMAND, or a scenario with a command: field"
         )
     parsed = parse_command(str(text))
+    # A command of nothing but unmodelled verbs is bad input (exit 2), not a failed run.
+    check_something_to_ground(parsed.sdcs)
     if seed is not None:
         scenario = replace(scenario, seed=int(seed))
     if max_time is not None:

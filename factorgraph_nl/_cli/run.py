@@ -29,9 +29,15 @@ def run_and_report(
 
     from factorgraph_nl.cli import set_exit_status
     from factorgraph_nl.draw_run import draw_run
+    from factorgraph_nl.grounding import check_something_to_ground
+    from factorgraph_nl.language import parse_command
     from factorgraph_nl.run import run_scenario
     from factorgraph_nl.sim.trace import write_trace
 
+    # Bad input is reported before the progress bar starts.
+    text = command if command is not None else scenario.command
+    if text and str(text).strip():
+        check_something_to_ground(parse_command(str(text)).sdcs)
     limit = scenario.limits.max_time
     with tqdm(
         total=limit,

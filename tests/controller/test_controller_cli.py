@@ -101,3 +101,11 @@ def test_gif_animation(scenario, tmp_path):
     out = tmp_path / "run.gif"
     main(["run", "Go to the lobby.", "--scenario", str(scenario), "--out", str(out)])
     assert Path(out).read_bytes()[:3] == b"GIF"
+
+
+def test_a_command_of_only_unmodelled_verbs_is_bad_input(scenario, tmp_path, capsys):
+    trace = tmp_path / "t.json"
+    assert main(["run", "Dance.", "--scenario", str(scenario), "--trace", str(trace)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "unknown verb 'dance'" in err[0] and "follow" in err[0]
+    assert not trace.exists()
