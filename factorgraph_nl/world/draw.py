@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import textwrap
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -221,7 +222,12 @@ def draw_world(world: World, out_path: str | Path) -> None:
         step = _tick_step(max(width, height))
         ax.set_xticks(np.arange(math.ceil(xmin / step) * step, xmax + 1e-9, step))
         ax.set_yticks(np.arange(math.ceil(ymin / step) * step, ymax + 1e-9, step))
-        ax.set_title(f"{world.name}: {world.summary().split(': ', 1)[1]}", fontsize=9)
+        # The summary can carry roadmap warnings: one line each, wrapped to the figure.
+        lines = [
+            f"{world.name}: {part}" if i == 0 else part
+            for i, part in enumerate(world.summary().split(": ", 1)[1].split("; ", 1))
+        ]
+        ax.set_title("\n".join(textwrap.fill(line, 130) for line in lines), fontsize=9)
         legend = [
             Line2D([], [], color=colours[0], lw=1.3, label=f"pathlet ({len(roadmap.pathlets)})"),
             Line2D([], [], ls="", marker="o", ms=4, mfc="#d62728", mec="black", mew=0.4,
