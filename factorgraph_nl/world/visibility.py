@@ -94,19 +94,42 @@ def _block_sizes():  # type: ignore[no-untyped-def]
         size = min(2 * size, 128)
 
 
-def _segments_clear(blocked: np.ndarray, start: np.ndarray, end: np.ndarray) -> np.ndarray:
+def _free_rings(blocked: np.ndarray) -> np.ndarray:
+    """Per cell (flat), how many rings of cells around it are all free (-1 for a blocker).
+
+    A sample in a cell with k free rings cannot meet a blocker before it has moved k cells
+    along either axis, which lets a walk skip ahead exactly (see ``_segments_clear_chunk``).
+    """
+    from scipy.ndimage import distance_transform_cdt
+
+    rings = distance_transform_cdt(~blocked, metric="chessboard").astype(np.int64) - 1
+    return rings.ravel()
+
+
+def _segments_clear(
+    blocked: np.ndarray, start: np.ndarray, end: np.ndarray, rings: np.ndarray | None = None
+) -> np.ndarray:
     """Exact line of sight between points (x=col, y=row, padded cell units); endpoints excluded."""
     chunk = 8192  # bounds the (pairs x samples) working arrays to a few MB
     if len(start) > chunk:
         parts = [
-            _segments_clear_chunk(blocked, start[i : i + chunk], end[i : i + chunk])
+            _segments_clear_chunk(blocked, start[i : i + chunk], end[i : i + chunk], rings)
             for i in range(0, len(start), chunk)
         ]
         return np.concatenate(parts)
-    return _segments_clear_chunk(blocked, start, end)
+    return _segments_clear_chunk(blocked, start, end, rings)
 
 
-def _segments_clear_chunk(blocked: np.ndarray, start: np.ndarray, end: np.ndarray) -> np.ndarray:
+def _segments_clear_chunk(
+    blocked: np.ndarray, start: np.ndarray, end: np.ndarray, rings: np.ndarray | None = None
+) -> np.ndarray:
+    """The sampled walk, in rounds of blocks of samples per segment.
+
+    With ``rings`` (from :func:`_free_rings`), after each block a segment jumps over the
+    samples that lie fewer than k cells (along both axes) from its last sample, k being the
+    free rings around that sample's cell: their cells, and the cells between diagonal
+    samples, are then all within those free rings, so the answer is exactly the full walk's.
+    """
     n = len(start)
     clear = np.ones(n, dtype=bool)
     if n == 0:
@@ -119,13 +142,14 @@ def _segments_clear_chunk(blocked: np.ndarray, start: np.ndarray, end: np.ndarra
     length = np.hypot(delta[:, 0], delta[:, 1])
     steps = np.ceil(length / _STEP).astype(np.int64)
     active = np.flatnonzero(steps > 0)
-    first = 1
+    first = np.ones(n, dtype=np.int64)  # per segment: the next sample to examine
     for size in _block_sizes():
         if not active.size:
             break
-        js = np.arange(first - 1, first + size, dtype=np.float64)  # previous sample + block
+        # previous sample + block, per segment
+        js = (first[active, None] - 1 + np.arange(size + 1)).astype(np.float64)
         with np.errstate(divide="ignore", invalid="ignore"):
-            frac = np.minimum(js[None, :] * _STEP / length[active, None], 1.0)
+            frac = np.minimum(js * _STEP / length[active, None], 1.0)
         points = start[active, None, :] + frac[..., None] * delta[active, None, :]
         cells = _cells_of(blocked, points)
         flat = cells[..., 1] * width + cells[..., 0]
@@ -145,8 +169,13 @@ def _segments_clear_chunk(blocked: np.ndarray, start: np.ndarray, end: np.ndarra
             )[0]
             hit[rows[blocks]] = True
         clear[active[hit]] = False
-        first += size
-        active = active[~hit & (steps[active] >= first)]
+        advance = np.full(len(active), size, dtype=np.int64)
+        if rings is not None:
+            # samples m * _STEP < k cells ahead of the last one are certainly clear
+            k = rings[flat[:, -1]].astype(np.float64) - 1e-6
+            advance += np.maximum(np.ceil(k / _STEP).astype(np.int64) - 1, 0)
+        first[active] += advance
+        active = active[~hit & (steps[active] >= first[active])]
     return clear
 
 
@@ -293,6 +322,7 @@ class Visibility:
         self._pair_seen = np.empty(0, dtype=bool)
         self._max_pairs = max(0, int(max_cached_pairs))
         self._blocked = _padded_blocked(np.asarray(occupancy_map.grid))
+        self._rings: np.ndarray | None = None  # free rings per cell, built on first use
         self._rows, self._cols = occupancy_map.grid.shape
         self._cache: OrderedDict[tuple[int, int], np.ndarray] = OrderedDict()
         self._max_cached = max(1, int(max_cached_maps))
@@ -300,6 +330,11 @@ class Visibility:
         rr, cc = np.mgrid[0 : self._rows, 0 : self._cols]
         self._centres = np.stack([cc + 1.5, rr + 1.5], axis=-1).reshape(-1, 2)
         self._index = np.arange(self._rows * self._cols).reshape(self._rows, self._cols)
+
+    def _free_rings(self) -> np.ndarray:
+        if self._rings is None:
+            self._rings = _free_rings(self._blocked)
+        return self._rings
 
     def _cells(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         rc = np.asarray(self.map.world_to_cell(np.asarray(xy, dtype=np.float64)), dtype=np.int64)
@@ -444,7 +479,9 @@ class Visibility:
             a_cell, b_cell = np.divmod(new, n_cells)
             starts = np.stack([a_cell % self._cols, a_cell // self._cols], axis=1) + 1.5
             ends = np.stack([b_cell % self._cols, b_cell // self._cols], axis=1) + 1.5
-            walked = _segments_clear(self._blocked, starts.astype(float), ends.astype(float))
+            walked = _segments_clear(
+                self._blocked, starts.astype(float), ends.astype(float), self._free_rings()
+            )
             seen[~known] = walked
             if len(self._pair_keys) + len(new) > self._max_pairs:
                 self._pair_keys = np.empty(0, dtype=np.int64)

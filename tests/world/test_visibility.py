@@ -210,3 +210,31 @@ def test_cached_pair_answers_equal_fresh_walks(synthetic) -> None:
     assert np.array_equal(mixed, fresh[order])
     assert np.array_equal(first, fresh[:400])
     assert np.mean(fresh == want) >= 0.99
+
+
+@pytest.mark.parametrize("name", ["synthetic", "willow"])
+def test_skipping_through_free_rings_gives_the_full_walk(name, request) -> None:
+    from factorgraph_nl.world.visibility import _free_rings, _segments_clear
+
+    occupancy_map, visibility, _ = request.getfixturevalue(name)
+    padded = visibility._blocked
+    a = _random_cells(occupancy_map, 3000, seed=21)
+    b = np.vstack(
+        [_random_cells(occupancy_map, 1500, seed=22), _near(a[1500:], occupancy_map, 30, 23)]
+    )
+    # padded (x=col, y=row) cell-centre coordinates, as the pair walk uses them
+    start, end = a[:, ::-1] + 1.5, b[:, ::-1] + 1.5
+    full = _segments_clear(padded, start, end)
+    skipping = _segments_clear(padded, start, end, _free_rings(padded))
+    np.testing.assert_array_equal(skipping, full)
+    assert 0.05 < full.mean() < 0.95
+
+
+def test_free_rings_count_the_free_cells_around() -> None:
+    from factorgraph_nl.world.visibility import _free_rings
+
+    blocked = np.zeros((7, 7), dtype=bool)
+    blocked[0, 0] = True
+    rings = _free_rings(blocked).reshape(7, 7)
+    # Chebyshev distance to the blocker, minus one: the blocker -1, its neighbours 0, ...
+    assert rings[0, 0] == -1 and rings[1, 1] == 0 and rings[0, 3] == 2 and rings[6, 6] == 5
