@@ -319,7 +319,11 @@ def _verb_scores(graph, family, figure: Entity, landmark: Entity | None):
         score_pairs = getattr(family.function, "pairs", None)
         if score_pairs is not None:  # shares the per-path work across the a x b pairs
             pairs = score_pairs(
-                f_states, l_states, dt=context["dt"], visibility=context["visibility"]
+                f_states,
+                l_states,
+                dt=context["dt"],
+                visibility=context["visibility"],
+                scratch=_scratch(graph),
             )
             return np.asarray(pairs, float).reshape(a, b), (f_var, l_var)
         pairs = family(np.repeat(f_states, b, axis=0), np.tile(l_states, (a, 1, 1)), **context)
@@ -327,6 +331,16 @@ def _verb_scores(graph, family, figure: Entity, landmark: Entity | None):
     if f_var is None and l_var is None:
         return np.asarray(family(f_states, l_states, **context), float).reshape(()), ()
     n = max(len(f_states), len(l_states))
+    score_pairs = getattr(family.function, "pairs", None)
+    if score_pairs is not None and f_var != l_var:  # a mover and a place: 1 x n or n x 1 pairs
+        pairs = score_pairs(
+            f_states,
+            l_states,
+            dt=context["dt"],
+            visibility=context["visibility"],
+            scratch=_scratch(graph),
+        )
+        return np.asarray(pairs, float).reshape(n), (f_var or l_var,)
     f_states = np.broadcast_to(f_states, (n, *f_states.shape[1:]))
     l_states = np.broadcast_to(l_states, (n, *l_states.shape[1:]))
     scores = np.asarray(family(f_states, l_states, **context), float).reshape(n)
@@ -358,9 +372,9 @@ class RelationFactor(Factor):
         landmarks = graph.domain_entities(landmark_var) if landmark_var else [None]
         segments = len(graph.variables[segment_var].labels)
         for i, fig in enumerate(graph.domain_entities(figure_var)):
-            pieces, valid, f_var = _pieces(graph, fig, segments)
+            distinct, where, f_var = _pieces(graph, fig, segments)
             for j, mark in enumerate(landmarks):
-                sub, sub_vars = _relation_scores(graph, family, pieces, valid, f_var, mark)
+                sub, sub_vars = _relation_scores(graph, family, distinct, where, f_var, mark)
                 sub_vars = tuple(segment_var if v == "segment" else v for v in sub_vars)
                 index = (i, j) if landmark_var else (i,)
                 table[index] = _place(sub, sub_vars, (segment_var, *states), shape[len(corr) - 1 :])
@@ -371,15 +385,23 @@ def _pieces(graph: GroundingGraph, figure: Entity, segments: int):
     variable = graph.state_variable_of(figure)
     paths = graph.paths(variable)
     if variable == "robot_path":
-        return paths.segments, paths.segment_valid, variable
+        # Every relation of the graph reads the same pieces: deduplicate them once.
+        scratch = _scratch(graph)
+        known = scratch.get(("distinct pieces", variable))
+        if known is None:
+            known = _distinct_pieces(paths.segments, paths.segment_valid)
+            scratch[("distinct pieces", variable)] = known
+        return (*known, variable)
     # Another mover as figure: every segment label means its whole path.
     whole = paths.segments[:, -1:]
     n, _, k, _ = whole.shape
-    return (
-        np.broadcast_to(whole, (n, segments, k, 2)),
-        np.ones((n, segments), dtype=bool),
-        variable,
-    )
+    pieces = np.broadcast_to(whole, (n, segments, k, 2))
+    return (*_distinct_pieces(pieces, np.ones((n, segments), dtype=bool)), variable)
+
+
+def _scratch(graph: GroundingGraph) -> dict:
+    # Shared per-graph work; a graph made some other way simply shares nothing.
+    return getattr(graph, "_scratch", {})
 
 
 def _distinct_pieces(pieces: np.ndarray, valid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -411,9 +433,8 @@ def _distinct_pieces(pieces: np.ndarray, valid: np.ndarray) -> tuple[np.ndarray,
     return chosen[first], where.reshape(n, s)
 
 
-def _relation_scores(graph, family, pieces, valid, f_var, landmark: Entity | None):
+def _relation_scores(graph, family, distinct, where, f_var, landmark: Entity | None):
     context = graph.family_context
-    distinct, where = _distinct_pieces(pieces, valid)
 
     def score(region: Region) -> np.ndarray:
         if not len(distinct):

@@ -139,6 +139,9 @@ class GroundingGraph:
         self._grounding = grounding
         self._evidence = evidence
         self._cache: dict[str, np.ndarray] = dict(cache or {})
+        # Work several factors of this graph share (distinct pieces, verb slots); it lives
+        # and dies with the evidence, like the tables.
+        self._scratch: dict[Any, Any] = {}
 
     # ----------------------------------------------------------------- building
     @classmethod
@@ -346,6 +349,7 @@ class GroundingGraph:
             variables, factors, title=self.title, grounding=self._grounding, evidence=self._evidence
         )
         graph._cache = self._cache  # same evidence, same tables
+        graph._scratch = self._scratch
         return graph
 
     def _require_grounding(self) -> tuple[_Grounding, Evidence]:

@@ -159,7 +159,7 @@ def _verb_family(name: str) -> Callable:
         )
         return _classifier("verb", name).predict_log_proba(features)[:, 1]
 
-    def pairs(figure, landmark, *, dt: float, visibility=None) -> np.ndarray:
+    def pairs(figure, landmark, *, dt: float, visibility=None, scratch=None) -> np.ndarray:
         # Every (figure path, landmark path) pair: (A, B), equal to family() on the pairs
         # spelled out, with the per-path work done once per path.
         loaded = load_models("verb")
@@ -177,7 +177,12 @@ def _verb_family(name: str) -> Callable:
             )
             return np.asarray(spelled).reshape(a, b)
         features = verb_features_pairs(
-            figure_r, landmark_r, dt=target, visibility=visibility, config=_verb_config(payload)
+            figure_r,
+            landmark_r,
+            dt=target,
+            visibility=visibility,
+            config=_verb_config(payload),
+            scratch=scratch,
         )
         scores = _classifier("verb", name).predict_log_proba(features.reshape(a * b, -1))
         return scores[:, 1].reshape(a, b)

@@ -112,6 +112,7 @@ def verb_features_pairs(
     dt: float,
     visibility: Visibility | None = None,
     config: VerbFeatureConfig | None = None,
+    scratch: dict | None = None,
 ) -> np.ndarray:
     """Verb features of every pair of ``A`` figure paths and ``B`` landmark paths.
 
@@ -123,6 +124,9 @@ def verb_features_pairs(
         ``(B, T, 2)`` landmark paths (the same ``T``).
     dt, visibility, config
         As for :func:`~factorgraph_nl.models.features.verb_features`.
+    scratch : dict, optional
+        Where to remember the figure's slots for another call with the same read-only
+        figure array (several verb factors of one graph score the same robot paths).
 
     Returns
     -------
@@ -162,7 +166,13 @@ def verb_features_pairs(
     duration = (high - low) * dt
     with np.errstate(divide="ignore", invalid="ignore"):
         inverse_duration = np.where(duration > 0, 1.0 / duration, 0.0)
-    figure_points, slot_point, slot_step, slot_path, slot_of = _slots(figure_xy, low, high)
+    key = ("verb slots", id(figure_xy), half)
+    known = scratch.get(key) if scratch is not None else None
+    if known is None or known[0] is not figure_xy:
+        known = (figure_xy, _slots(figure_xy, low, high))
+        if scratch is not None and not figure_xy.flags.writeable:
+            scratch[key] = known  # keeps figure_xy alive, so its id stays its own
+    figure_points, slot_point, slot_step, slot_path, slot_of = known[1]
     fx, fy, fdx, fdy, f_travel, f_moving = (
         a[slot_path, slot_step]
         for a in _motion(figure_xy, low, high, inverse_duration, config.moving_speed)

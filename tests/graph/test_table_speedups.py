@@ -148,3 +148,24 @@ def test_occupancy_per_distinct_step_finds_a_wall_on_any_step():
     expected = occupancy_log_prior(states, wall, 0.1)
     assert np.isinf(expected).any() and np.isfinite(expected).any()
     np.testing.assert_array_equal(_occupancy_by_step(states, wall, 0.1), expected)
+
+
+def test_tables_do_not_depend_on_the_order_factors_are_computed_in(world):
+    # Shared per-graph work (verb slots, distinct pieces) must not leak between factors.
+    sdcs = [sdc("go", "to", "the kitchen"), sdc("follow", None, "the person")]
+    sdcs.append(sdc("go", "to", "the lounge"))
+    robot = world.roadmap.free_point_in(world.places.place("lounge"))
+    person = world.roadmap.free_point_in(world.places.place("elevators"))
+    config = CandidateConfig(depth=5, max_paths=80, horizon_seconds=15, max_person_paths=4)
+    graph = GroundingGraph.build(
+        sdcs, world, history=robot, people={"person": [person]}, candidates=config
+    )
+    forward = _fresh(graph)
+    backward = _fresh(graph)
+    first = {f.name: forward.log_table(f) for f in forward.factors}
+    second = {f.name: backward.log_table(f) for f in reversed(backward.factors)}
+    for name in first:
+        np.testing.assert_array_equal(first[name], second[name])
+    lone = _fresh(graph)
+    verb = next(f for f in lone.factors if f.name == "sdc2.verb")
+    np.testing.assert_array_equal(lone.log_table(verb), first["sdc2.verb"])
