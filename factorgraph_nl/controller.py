@@ -70,7 +70,7 @@ from factorgraph_nl.candidates import CandidateConfig
 from factorgraph_nl.errors import FgnlError
 from factorgraph_nl.graph import GroundingGraph
 from factorgraph_nl.models.landmarks import UNMATCHED
-from factorgraph_nl.planning import DEFAULT_BACKEND, solve
+from factorgraph_nl.planning import DEFAULT_BACKEND, FALLBACK_BACKEND, solve_or_fallback
 from factorgraph_nl.prediction import moved_within, observe_people
 from factorgraph_nl.sdc import SDC
 
@@ -133,6 +133,8 @@ class Replan:
     --------
     >>> Replan(1.0, 0, 3.5, 3.9, "stay", 0.01).stay_cost
     3.9
+
+    ``note`` says when the chosen backend refused the graph and the fallback planned.
     """
 
     t: float
@@ -142,6 +144,7 @@ class Replan:
     robot_path: str
     seconds: float
     groundings: tuple[dict[str, Any], ...] = ()
+    note: str = ""
 
 
 @dataclass(frozen=True)
@@ -365,11 +368,11 @@ class Controller:
             graph = _likely_continuations(
                 self._graph_for(history, people), self.config.prediction_margin
             )
-            plan = solve(graph, self.config.backend, self.config.budget)
+            plan, note = solve_or_fallback(graph, self.config.backend, self.config.budget)
             if not math.isfinite(plan.cost):
                 raise _FailureError("no plan has a finite cost (every path is impossible)")
-            stay = solve(_restricted(graph, [0]), self.config.backend, self.config.budget)
-            executed, chosen = self._commit(graph, plan)
+            stay = self._score_candidates(_restricted(graph, [0]))
+            chosen = self._commit(graph, plan)
         except _FailureError as failure:
             self.outcome = Outcome("failed", str(failure))
             return
@@ -387,7 +390,7 @@ class Controller:
         except _FailureError as failure:
             self.outcome = Outcome("failed", str(failure))
             return
-        self.route = _route(executed, chosen)
+        self.route = _route(graph.evidence.history[-1], chosen)
         self._pieces = _pieces(chosen.assignment["robot_path"])
         record = Replan(
             self.sim.time,
@@ -397,11 +400,20 @@ class Controller:
             plan.assignment["robot_path"],
             time.perf_counter() - started,
             tuple({**g, "sdc": first + int(g["sdc"])} for g in chosen.groundings),
+            note,
         )
         self.replans.append(record)
         self._advance(record, plan, graph, first)
 
-    def _commit(self, graph: GroundingGraph, best: Any) -> tuple[GroundingGraph, Any]:
+    def _score_candidates(self, graph: GroundingGraph) -> Any:
+        # The best of the graph's own candidates. Beam and max_product grow paths of their
+        # own, so asked for the cost of "stay" they would return their best plan instead.
+        backend = self.config.backend
+        if backend not in ("exact", "enumerate", "pgmpy"):
+            backend = FALLBACK_BACKEND
+        return solve_or_fallback(graph, backend, self.config.budget)[0]
+
+    def _commit(self, graph: GroundingGraph, best: Any) -> Any:
         """The plan to execute: the previous one continued, unless the best beats it.
 
         Re-planning every second from a new position, near-equal plans (every path whose
@@ -409,17 +421,20 @@ class Controller:
         The continuations of the previous plan's pathlets are planned on their own; the
         best of them is kept while it costs at most ``hysteresis`` nats more than the best.
         """
+        # Plans are compared by label: a backend that grows its own paths (beam,
+        # max_product) returns a plan whose indices refer to its own candidates.
         if self.config.hysteresis <= 0 or self._pieces is None:
-            return graph, best
+            return best
+        if _continues(self._pieces, _pieces(best.assignment["robot_path"])):
+            return best
         labels = graph.evidence.robot.labels
         keep = [i for i, label in enumerate(labels) if _continues(self._pieces, _pieces(label))]
-        if not keep or int(best.indices["robot_path"]) in keep:
-            return graph, best
-        restricted = _restricted(graph, keep)
-        continued = solve(restricted, self.config.backend, self.config.budget)
+        if not keep:
+            return best
+        continued = self._score_candidates(_restricted(graph, keep))
         if continued.cost <= best.cost + self.config.hysteresis:
-            return restricted, continued
-        return graph, best
+            return continued
+        return best
 
     def _check_reachable(self, graph: GroundingGraph, plan: Any, first: int) -> None:
         roadmap = self.world.roadmap
@@ -560,12 +575,17 @@ def _continues(old: tuple[str, ...], new: tuple[str, ...]) -> bool:
     return any(new[: len(old) - j] == old[j:] for j in range(len(old)))
 
 
-def _route(graph: GroundingGraph, plan: Any) -> np.ndarray:
-    """The plan's path as a dense polyline from the robot (its pathlet pieces, in order)."""
-    paths = graph.evidence.robot
-    i = int(plan.indices["robot_path"])
-    here = graph.evidence.history[-1]
-    pieces = [paths.segments[i, d] for d in range(paths.depth) if paths.segment_valid[i, d]]
+def _route(here: np.ndarray, plan: Any) -> np.ndarray:
+    """The plan's path as a dense polyline from ``here`` (its pathlet pieces, in order).
+
+    Only the plan itself is read: backends that grow their own paths plan over another
+    candidate set than the controller's graph, so the plan's indices mean nothing there.
+
+    >>> from types import SimpleNamespace as P
+    >>> _route(np.zeros(2), P(robot_pieces=(), robot_states=np.ones((1, 2)))).tolist()
+    [[0.0, 0.0], [1.0, 1.0]]
+    """
+    pieces = list(getattr(plan, "robot_pieces", ()))
     if not pieces:
-        return np.vstack([here, paths.future[i]])
+        return np.vstack([here, np.asarray(plan.robot_states, dtype=float).reshape(-1, 2)])
     return np.vstack([here, *pieces])

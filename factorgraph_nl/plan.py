@@ -38,6 +38,12 @@ class Plan:
         Per SDC with a landmark: ``{"sdc": k, "landmark": {"kind", "name"}}`` (the trace's form).
     backend : str
         Which backend produced the plan.
+    explanation : tuple of tuple
+        Per factor: (clause, field, factor label, grounding, cost), for :meth:`explain`.
+    robot_pieces : tuple of array (K, 2)
+        The robot path's pathlet pieces, resampled densely, in order: the route to drive.
+        They come from the graph the backend planned on, which for ``beam`` and
+        ``max_product`` is not the graph they were given (they grow their own paths).
 
     Examples
     --------
@@ -57,6 +63,7 @@ class Plan:
     groundings: tuple[dict[str, Any], ...] = ()
     backend: str = ""
     explanation: tuple[tuple[str, str, str, str, float], ...] = ()
+    robot_pieces: tuple[np.ndarray, ...] = ()
 
     @classmethod
     def from_graph(
@@ -76,8 +83,14 @@ class Plan:
         robot = np.zeros((0, 2))
         people: dict[str, np.ndarray] = {}
         groundings = []
+        pieces: tuple[np.ndarray, ...] = ()
         if graph._evidence is not None:
-            robot = graph.paths("robot_path").future[indices["robot_path"]].copy()
+            paths = graph.paths("robot_path")
+            i = indices["robot_path"]
+            robot = paths.future[i].copy()
+            pieces = tuple(
+                paths.segments[i, d].copy() for d in range(paths.depth) if paths.segment_valid[i, d]
+            )
             for name, paths in graph.evidence.person_paths.items():
                 variable = f"person_path[{name}]"
                 if variable in indices:
@@ -111,6 +124,7 @@ class Plan:
             groundings=tuple(groundings),
             backend=backend,
             explanation=tuple(rows),
+            robot_pieces=pieces,
         )
 
     def explain(self) -> str:

@@ -20,10 +20,20 @@ if TYPE_CHECKING:
     from factorgraph_nl.graph import GroundingGraph
     from factorgraph_nl.plan import Plan
 
-__all__ = ["DEFAULT_BACKEND", "backend_choices", "check_backend", "solve"]
+__all__ = [
+    "DEFAULT_BACKEND",
+    "FALLBACK_BACKEND",
+    "backend_choices",
+    "check_backend",
+    "solve",
+    "solve_or_fallback",
+]
 
 #: The backend ``fgnl run`` uses unless told otherwise.
 DEFAULT_BACKEND = "enumerate"
+
+#: What plans on a graph the chosen backend's ``can_run`` refuses (it plans on any graph).
+FALLBACK_BACKEND = "enumerate"
 
 
 def _registry() -> Any:
@@ -93,3 +103,35 @@ def solve(graph: GroundingGraph, backend: str = DEFAULT_BACKEND, budget: Any = N
     if budget is None:
         return found.plan(graph)
     return found.plan(graph, budget=budget)
+
+
+def solve_or_fallback(
+    graph: GroundingGraph, backend: str = DEFAULT_BACKEND, budget: Any = None
+) -> tuple[Plan, str]:
+    """:func:`solve`, or :data:`FALLBACK_BACKEND` when ``backend`` refuses ``graph``; and why.
+
+    The second value is empty when ``backend`` planned, else a note naming the refusal
+    (``max_product`` refuses graphs in which no SDC decomposes over pathlets, e.g. "follow
+    the person"), so one re-plan falls back instead of the whole run failing.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import corridor_world, sdc
+    >>> from factorgraph_nl.graph import GroundingGraph
+    >>> from factorgraph_nl.candidates import CandidateConfig
+    >>> g = GroundingGraph.build([sdc("follow", None, "the person")], corridor_world(),
+    ...     history=[2.0, 1.0], people={"person": [[5.0, 1.0]]},
+    ...     candidates=CandidateConfig(depth=2, max_paths=10, horizon_seconds=8))
+    >>> plan, note = solve_or_fallback(g, "max_product")
+    >>> plan.backend, note[:40]
+    ('enumerate', 'max_product refused the graph (max_produ')
+    >>> solve_or_fallback(g, "enumerate")[1]
+    ''
+    """
+    registry = _registry()
+    if backend != "exact" and registry is not None:
+        ok, why = registry.can_run(registry.get_backend(backend), graph)
+        if not ok:
+            note = f"{backend} refused the graph ({why}); planned with {FALLBACK_BACKEND}"
+            return solve(graph, FALLBACK_BACKEND, budget), note
+    return solve(graph, backend, budget), ""
