@@ -29,6 +29,14 @@ against the "men's room", "the kitchen" against a restroom holding a sink) match
 its exact name; a place of the phrase's room type scores as a head-noun match whatever is
 in it. Generic head nouns ("room", "area") are not head-noun matches. Synonyms ("bathroom"
 = "restroom", "fridge" = "refrigerator") are folded before matching.
+
+A room number ("32-331") is one token and must appear whole in a name: "room 32-331" matches
+nothing about 32-333. When the phrase names some entity outright (its name, an alias, an
+object's class; failing those, "the person"/"him" names every person), every other entity
+scores as unmatched, so no head-noun, shared-word or object-statistics match can compete with
+it ("the women's restroom" is not the men's restroom, "the guest" not the "guest room"), except
+a place the phrase names less specifically: one of its names has the phrase's head and all its
+words ("the restroom" still fits the "women's restroom" when the men's has the alias).
 """
 
 from __future__ import annotations
@@ -53,6 +61,8 @@ __all__ = [
     "OBJECT_ROOM_WEIGHT",
     "UNMATCHED",
     "WORD",
+    "named_entities",
+    "names_entity",
     "normalise",
     "object_landmark",
     "person_landmark",
@@ -97,6 +107,8 @@ _GENERIC_HEADS = frozenset({"room", "area", "space", "place", "zone", "spot"})
 _PEOPLE_WORDS = {"person", "people", "man", "woman", "guy", "lady", "someone", "somebody"}
 _PEOPLE_WORDS |= {"human", "him", "her", "them", "they", "gentleman", "individual"}
 _SPEAKER_WORDS = {"me", "myself", "speaker", "us"}
+# A word, or a room number kept whole with its hyphens ("32-331", "32-g882").
+_TOKEN = re.compile(r"[a-z0-9]*[0-9][a-z0-9]*(?:-[a-z0-9]+)+|[a-z0-9]+")
 
 
 def _singular(word: str) -> str:
@@ -122,13 +134,28 @@ def normalise(phrase: str | None) -> str:
     if not phrase:
         return ""
     text = re.sub(r"'s\b", "", phrase.lower())
-    words = [w for w in re.findall(r"[a-z0-9]+", text) if w not in _DETERMINERS]
+    words = [w for w in _TOKEN.findall(text) if w not in _DETERMINERS]
     folded = []
     for word in words:
-        word = _SYNONYMS.get(word, word)
-        word = _SYNONYMS.get(_singular(word), _singular(word))
+        if not _is_number(word):  # "32-331" is one token, never singularised or folded
+            word = _SYNONYMS.get(word, word)
+            word = _SYNONYMS.get(_singular(word), _singular(word))
         folded.append(word)
     return " ".join(folded)
+
+
+def _is_number(word: str) -> bool:
+    return any(c.isdigit() for c in word)
+
+
+def _numbers(phrase: str) -> set[str]:
+    return {w for w in phrase.split() if _is_number(w)}
+
+
+def _numbers_agree(phrase: str, names: Sequence[str]) -> bool:
+    """A number in the phrase ("room 32-331") must appear whole in one of the names."""
+    wanted = _numbers(phrase)
+    return not wanted or any(wanted <= set(name.split()) for name in names)
 
 
 def _names(entity: Entity) -> list[str]:
@@ -140,6 +167,8 @@ def _match(phrase: str, names: Sequence[str]) -> float:
         return UNMATCHED
     if phrase in names:
         return EXACT
+    if not _numbers_agree(phrase, names):
+        return UNMATCHED  # "room 32-331" is not "room 32-333", however many words they share
     words = set(phrase.split())
     head = phrase.split()[-1]
     if head not in _GENERIC_HEADS and any(name.split()[-1] == head for name in names if name):
@@ -169,6 +198,8 @@ def _log(p: float) -> float:
 
 
 def _place_score(raw: str, phrase: str, entity: Entity) -> float:
+    if not _numbers_agree(phrase, _names(entity)):
+        return UNMATCHED
     room = _room(raw)
     labels = [n for n in (entity.name, *entity.aliases) if n]
     place_rooms = {r for r in map(_room, labels) if r}
@@ -212,6 +243,8 @@ def place_landmark(phrase: str, entities: Sequence[Entity]) -> np.ndarray:
 
 
 def _object_score(raw: str, phrase: str, room: str | None, entity: Entity) -> float:
+    if not _numbers_agree(phrase, _names(entity)):
+        return UNMATCHED
     score = _match(phrase, _names(entity))
     if entity.class_name:
         named = _object_class(raw)
@@ -293,4 +326,74 @@ def score_entities(kind: str, phrase: str, entities: Sequence[Entity], **context
         family = lookup(kind, entity_kind)
         values = np.asarray(family(phrase, [entities[i] for i in index], **context), dtype=float)
         scores[index] = values.reshape(len(index))
+    if kind == "landmark":
+        named = named_entities(phrase, entities)
+        if named.any():
+            # What the phrase names outright wins over every partial or statistical match: the
+            # "men's restroom" (same head noun) is not "the women's restroom", the study (alias
+            # "guest room") is not "the guest", a room with a projector is not "the seminar room".
+            # Only a place it names less specifically stays ("the restroom" ~ women's restroom).
+            folded = normalise(phrase)
+            for i in np.flatnonzero(~named):
+                if not _names_less_specifically(folded, entities[i]):
+                    scores[i] = min(scores[i], UNMATCHED)
     return scores
+
+
+def _names_less_specifically(phrase: str, entity: Entity) -> bool:
+    """A name of ``entity`` has the phrase's head noun and every one of its words."""
+    words = phrase.split()
+    return any(
+        name.split()[-1] == words[-1] and set(words) <= set(name.split())
+        for name in _names(entity)
+        if name
+    )
+
+
+def names_entity(phrase: str | None, entity: Entity) -> bool:
+    """Whether ``phrase`` names ``entity`` outright: its name, an alias, or an object's class.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.entities import Entity
+    >>> study = Entity("study", "place", "study", aliases=("guest room",))
+    >>> names_entity("the guest room", study), names_entity("the guest", study)
+    (True, False)
+    >>> fridge = Entity("fridge 1", "object", "fridge 1", class_name="refrigerator")
+    >>> names_entity("the refrigerator", fridge)
+    True
+    """
+    folded = normalise(phrase)
+    if not folded:
+        return False
+    if folded in _names(entity):
+        return True
+    if entity.kind == "object" and entity.class_name:
+        named = _object_class((phrase or "").lower())
+        return named is not None and named == _object_class(entity.class_name.lower())
+    return False
+
+
+def named_entities(phrase: str | None, entities: Sequence[Entity]) -> np.ndarray:
+    """Boolean mask of the ``entities`` that ``phrase`` names outright (:func:`names_entity`).
+
+    If it names none of them but its head is a person word ("the person", "the man"), it names
+    every person: a phrase for someone present never grounds to a place by a shared word.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.entities import Entity
+    >>> rooms = [Entity("men's restroom", "place", "men's restroom"),
+    ...          Entity("women's restroom", "place", "women's restroom")]
+    >>> named_entities("the women's restroom", rooms).tolist()
+    [False, True]
+    >>> scene = [Entity("guest", "person", "guest"), Entity("man", "person", "man"),
+    ...          Entity("study", "place", "study", aliases=("guest room",))]
+    >>> named_entities("the man", scene).tolist(), named_entities("the person", scene).tolist()
+    ([False, True, False], [True, True, False])
+    """
+    named = np.array([names_entity(phrase, e) for e in entities], dtype=bool)
+    folded = normalise(phrase)
+    if not named.any() and folded and folded.split()[-1] in _PEOPLE_WORDS:
+        named = np.array([e.kind == "person" for e in entities], dtype=bool)
+    return named
