@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+
+from factorgraph_nl.errors import FgnlError
 from factorgraph_nl.models.features import (
     BOOLEAN_NAMES,
     PAPER_FEATURE_NAMES,
@@ -14,8 +16,6 @@ from factorgraph_nl.models.features import (
     verb_features,
     window_half_steps,
 )
-
-from factorgraph_nl.errors import FgnlError
 
 DT = 0.1
 THIRDS = VerbFeatureConfig(temporal_thirds=True)
