@@ -19,6 +19,7 @@ import numpy as np
 from factorgraph_nl.errors import GraphError
 from factorgraph_nl.factors import TableFactor
 from factorgraph_nl.graph import GroundingGraph
+from factorgraph_nl.inference._scoring import correspondence_groups
 from factorgraph_nl.plan import Plan
 from factorgraph_nl.sdc import SDC, Phrase
 from factorgraph_nl.variables import Variable
@@ -90,29 +91,6 @@ def exhaustive_argmin(graph: GroundingGraph, max_entries: int = 10**7) -> Plan:
     return graph.plan(assignment, backend="exhaustive")
 
 
-def _correspondence_groups(graph: GroundingGraph) -> list[tuple[list[str], list]]:
-    # Correspondence variables joined by a factor form a group (in a built graph: one SDC).
-    parent = {v: v for v, var in graph.variables.items() if var.kind == "correspondence"}
-
-    def root(v: str) -> str:
-        while parent[v] != v:
-            v = parent[v]
-        return v
-
-    for factor in graph.factors:
-        corr = [v for v in factor.variables if v in parent]
-        for v in corr[1:]:
-            parent[root(v)] = root(corr[0])
-    groups: dict[str, tuple[list[str], list]] = {}
-    for v in parent:
-        groups.setdefault(root(v), ([], []))[0].append(v)
-    for factor in graph.factors:
-        corr = [v for v in factor.variables if v in parent]
-        if corr:
-            groups[root(corr[0])][1].append(factor)
-    return list(groups.values())
-
-
 def exact_argmin(graph: GroundingGraph, max_entries: int = 10**7) -> Plan:
     """The exact optimum, eliminating each group of correspondence variables first.
 
@@ -137,7 +115,7 @@ def exact_argmin(graph: GroundingGraph, max_entries: int = 10**7) -> Plan:
     total = np.zeros(shape)
     in_groups = set()
     choices = []
-    for corr, factors in _correspondence_groups(graph):
+    for corr, factors in correspondence_groups(graph):
         axes = states + corr
         cost = np.zeros(shape + tuple(graph.variables[v].size for v in corr))
         for factor in factors:
