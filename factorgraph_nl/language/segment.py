@@ -9,11 +9,14 @@ figure that came just before it). So "Go to the restroom" is one SDC (V, R, L) a
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from factorgraph_nl.language.features import fuzzy_verb
 from factorgraph_nl.language.lexicon import (
     PERSON_WORDS,
     PLACE_WORDS,
     VERB_NAMES,
+    VERBS_BRING_WITH_OBJECT,
     normalise_relation,
     normalise_verb,
 )
@@ -203,4 +206,62 @@ def build_sdcs(text: str, tokens: list[Token], tags: list[str]) -> tuple[SDC, ..
                 negated=negated,
             )
         )
-    return tuple(sdcs)
+    return _drop_reflexives_and_idioms(sdcs)
+
+
+# "Get yourself to the kitchen": a reflexive object of a motion verb is the figure itself,
+# so the verb is intransitive and the destination that follows belongs to it.
+_REFLEXIVES = frozenset({"yourself", "yourselves", "itself", "oneself"})
+# "on your way to the copy room": the idiom says "while going", it names no landmark.
+_WAY = frozenset({"your way", "the way", "my way", "its way", "our way", "their way"})
+
+
+def _drop_reflexives_and_idioms(sdcs: list[SDC]) -> tuple[SDC, ...]:
+    """Apply the two rules above after segmentation.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.language.tokens import tokenise
+    >>> text = "Get yourself to the kitchen"
+    >>> tags = ["B-V", "B-L", "B-R", "B-L", "I-L"]
+    >>> [s.to_json() for s in build_sdcs(text, tokenise(text), tags)]
+    [{'figure': 'you', 'verb': 'get', 'relation': 'to', 'landmark': 'the kitchen'}]
+    >>> text = "Avoid Maria on your way to the lab"
+    >>> tags = ["B-V", "B-L", "B-R", "B-L", "I-L", "B-R", "B-L", "I-L"]
+    >>> [s.to_json()["landmark"] for s in build_sdcs(text, tokenise(text), tags)]
+    ['maria', 'the lab']
+    """
+    out: list[SDC] = []
+    for sdc in sdcs:
+        if sdc.verb is None and sdc.relation_name in ("on", "along") and sdc.landmark_text in _WAY:
+            continue
+        previous = out[-1] if out else None
+        if (
+            previous is not None
+            and previous.landmark is None
+            and previous.relation is None
+            and previous.verb is not None
+            and previous.notes
+            and any("reflexive" in n for n in previous.notes)
+            and sdc.verb is None
+        ):
+            out[-1] = replace(
+                previous,
+                relation=sdc.relation,
+                landmark=sdc.landmark,
+                relation_name=sdc.relation_name,
+                landmark_refers_to=sdc.landmark_refers_to,
+            )
+            continue
+        if sdc.verb is not None and sdc.relation is None and sdc.landmark_text in _REFLEXIVES:
+            sdc = replace(
+                sdc,
+                landmark=None,
+                # "get/take/walk yourself to ...": without an object these verbs mean go
+                verb_name="go"
+                if sdc.verb_lemma in VERBS_BRING_WITH_OBJECT
+                else normalise_verb(sdc.verb_lemma, direct_object=False),
+                notes=(*sdc.notes, f"reflexive {sdc.landmark.text!r} is the figure itself"),
+            )
+        out.append(sdc)
+    return tuple(out)
