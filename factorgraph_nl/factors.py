@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from factorgraph_nl.comes_along import comes_along_column
 from factorgraph_nl.entities import Entity, Region
 from factorgraph_nl.models.landmarks import score_entities
 from factorgraph_nl.models.prior import (
@@ -315,19 +316,54 @@ def _verb_scores(graph, family, figure: Entity, landmark: Entity | None):
         return np.asarray(family(f_states, None, **context), float).reshape(-1), (f_var,)
     l_var, l_states = _motion(graph, landmark)
     if f_var is not None and l_var is not None and f_var != l_var:
-        a, b = len(f_states), len(l_states)
-        score_pairs = getattr(family.function, "pairs", None)
-        if score_pairs is not None:  # shares the per-path work across the a x b pairs
-            pairs = score_pairs(
-                f_states,
-                l_states,
-                dt=context["dt"],
-                visibility=context["visibility"],
-                scratch=_scratch(graph),
-            )
-            return np.asarray(pairs, float).reshape(a, b), (f_var, l_var)
-        pairs = family(np.repeat(f_states, b, axis=0), np.tile(l_states, (a, 1, 1)), **context)
+        pairs, pair_vars = _verb_pairs(graph, family, f_var, f_states, l_var, l_states)
+        return _with_comes_along(graph, family, pairs, pair_vars, f_states, l_states)
+    return _verb_single(graph, family, f_var, f_states, l_var, l_states)
+
+
+def _with_comes_along(graph, family, pairs, pair_vars, f_states, l_states):
+    """Overwrite a collected person's "comes along" column row-wise against ``robot_path``.
+
+    That column's states depend on the robot's path, so it is scored with the robot
+    candidate of the same row only (the factor's variables include both).
+    """
+    if "robot_path" not in pair_vars:
+        return pairs, pair_vars
+    person_axis = 1 - pair_vars.index("robot_path")
+    found = comes_along_column(graph, pair_vars[person_axis])
+    if found is None:
+        return pairs, pair_vars
+    column, person = found
+    robot = f_states if person_axis == 1 else l_states
+    if person_axis == 1:
+        scores = family(robot, person, **graph.family_context)
+    else:
+        scores = family(person, robot, **graph.family_context)
+    pairs = np.array(pairs, dtype=float)
+    index = (slice(None), column) if person_axis == 1 else (column, slice(None))
+    pairs[index] = np.asarray(scores, float).reshape(-1)
+    return pairs, pair_vars
+
+
+def _verb_pairs(graph, family, f_var, f_states, l_var, l_states):
+    context = graph.family_context
+    a, b = len(f_states), len(l_states)
+    score_pairs = getattr(family.function, "pairs", None)
+    if score_pairs is not None:  # shares the per-path work across the a x b pairs
+        pairs = score_pairs(
+            f_states,
+            l_states,
+            dt=context["dt"],
+            visibility=context["visibility"],
+            scratch=_scratch(graph),
+        )
         return np.asarray(pairs, float).reshape(a, b), (f_var, l_var)
+    pairs = family(np.repeat(f_states, b, axis=0), np.tile(l_states, (a, 1, 1)), **context)
+    return np.asarray(pairs, float).reshape(a, b), (f_var, l_var)
+
+
+def _verb_single(graph, family, f_var, f_states, l_var, l_states):
+    context = graph.family_context
     if f_var is None and l_var is None:
         return np.asarray(family(f_states, l_states, **context), float).reshape(()), ()
     n = max(len(f_states), len(l_states))

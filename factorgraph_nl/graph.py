@@ -23,10 +23,16 @@ from typing import Any
 import numpy as np
 
 from factorgraph_nl.candidates import CandidateConfig, person_candidates, robot_candidates
+from factorgraph_nl.comes_along import collects_landmark, with_comes_along
 from factorgraph_nl.entities import Entity, PersonObservation
 from factorgraph_nl.errors import GraphError
 from factorgraph_nl.factors import Factor
-from factorgraph_nl.grounding import normalise_people, plan_structure, world_entities
+from factorgraph_nl.grounding import (
+    _verb_name,
+    normalise_people,
+    plan_structure,
+    world_entities,
+)
 from factorgraph_nl.paths import PathSet
 from factorgraph_nl.plan import Plan
 from factorgraph_nl.sdc import SDC
@@ -63,6 +69,19 @@ class _Grounding:
     people_used: tuple[str, ...]
     warnings: tuple[str, ...] = field(default=())
     command: str = ""
+
+
+def _collected_people(grounding: _Grounding) -> list[str]:
+    """People in the landmark domain of a collecting verb (bring): they may come along."""
+    found = []
+    for k, sdc in enumerate(grounding.sdcs):
+        if not collects_landmark(_verb_name(sdc)):
+            continue
+        for label in grounding.domains.get(f"landmark[{k}]", ()):
+            entity = grounding.entities[label]
+            if entity.kind == "person" and entity.name in grounding.people_used:
+                found.append(entity.name)
+    return list(dict.fromkeys(found))
 
 
 def _history_array(history: Any, world: Any, keep: int | None) -> np.ndarray:
@@ -240,6 +259,8 @@ class GroundingGraph:
             )
             for name in grounding.people_used
         }
+        for name in _collected_people(grounding):
+            person_paths[name] = with_comes_along(person_paths[name], speed=config.person_speed)
         return Evidence(
             history, MappingProxyType(dict(observed)), robot, MappingProxyType(person_paths)
         )

@@ -10,6 +10,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from factorgraph_nl.comes_along import comes_along_column
+
 if TYPE_CHECKING:
     from factorgraph_nl.graph import GroundingGraph
 
@@ -95,6 +97,10 @@ class Plan:
                 variable = f"person_path[{name}]"
                 if variable in indices:
                     people[name] = paths.future[indices[variable]].copy()
+                    along = comes_along_column(graph, variable)
+                    if along is not None and indices[variable] == along[0]:
+                        # This candidate depends on the robot's path: the chosen row's states.
+                        people[name] = along[1][i, paths.history_steps :].copy()
             for k in range(len(graph.sdcs)):
                 label = assignment.get(f"landmark[{k}]")
                 if label is not None:

@@ -1,0 +1,165 @@
+"""The "comes along" continuation of a person the robot is to collect (bring, Sec. 7-8).
+
+The paper's bring fails because its cost is non-Markov: the robot must first collect the
+person, then take them along. A person's ordinary candidate continuations never depend on
+the robot, so no plan can have them come along. A person who is the landmark of a
+collecting verb (``bring``, or a user verb family whose function has
+``collects_landmark = True``) gets one more candidate, labelled :data:`COMES_ALONG`: they
+keep to their own most likely continuation (stored as that candidate's states) until the
+robot's path first comes within :data:`CATCH_RADIUS` of them, then follow the robot's
+trail about :data:`FOLLOW_GAP` behind it at up to the robot's speed.
+
+Its states are a function of the robot's candidate, (N_robot, T, 2):
+:func:`comes_along_states`. The factors pair that column row-wise with ``robot_path``
+(factors.py); the person prior scores the stored states (the own continuation), a
+constant that does not depend on the robot's path.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from factorgraph_nl.models.prior import person_path_log_prior
+from factorgraph_nl.paths import PathSet
+
+__all__ = [
+    "CATCH_RADIUS",
+    "COLLECTING_VERBS",
+    "COMES_ALONG",
+    "FOLLOW_GAP",
+    "collects_landmark",
+    "comes_along_column",
+    "comes_along_states",
+    "with_comes_along",
+]
+
+COMES_ALONG = "comes along"
+#: Metres: the robot collects the person when it first comes this close (the simulator's 1.5 m).
+CATCH_RADIUS = 1.5
+#: Metres the person keeps behind the robot once collected.
+FOLLOW_GAP = 1.0
+COLLECTING_VERBS = frozenset({"bring"})
+
+
+def collects_landmark(verb: str | None) -> bool:
+    """True when the verb family ``verb`` collects its landmark (the robot fetches them).
+
+    Examples
+    --------
+    >>> collects_landmark("bring"), collects_landmark("follow"), collects_landmark(None)
+    (True, False, False)
+    """
+    if verb is None:
+        return False
+    if verb in COLLECTING_VERBS:
+        return True
+    from factorgraph_nl.models.registry import lookup
+
+    try:
+        family = lookup("verb", verb)
+    except Exception:  # an unknown verb collects nothing
+        return False
+    return bool(getattr(getattr(family, "function", None), "collects_landmark", False))
+
+
+def with_comes_along(people: PathSet, *, speed: float) -> PathSet:
+    """``people`` plus a :data:`COMES_ALONG` candidate holding their most likely continuation.
+
+    The most likely continuation is the one the person prior (without the map) ranks first.
+
+    Examples
+    --------
+    >>> ps = PathSet.from_states(np.zeros((1, 2)), np.zeros((2, 3, 2)), dt=1.0)
+    >>> with_comes_along(ps, speed=0.8).labels
+    ('path 0', 'path 1', 'comes along')
+    >>> with_comes_along(with_comes_along(ps, speed=0.8), speed=0.8).labels[-1]
+    'comes along'
+    """
+    if COMES_ALONG in people.labels:
+        return people
+    prior = person_path_log_prior(
+        people.states, history_steps=people.history_steps, dt=people.dt, speed=speed
+    )
+    best = int(np.argmax(prior))
+    row = people.select([best])
+    return PathSet(
+        (*people.labels, COMES_ALONG),
+        np.concatenate([people.states, row.states]),
+        np.concatenate([people.pathlets, row.pathlets]),
+        np.concatenate([people.segments, row.segments]),
+        np.concatenate([people.segment_valid, row.segment_valid]),
+        people.history_steps,
+        people.dt,
+    )
+
+
+def comes_along_states(
+    robot: np.ndarray, own: np.ndarray, *, history_steps: int, dt: float, speed: float
+) -> np.ndarray:
+    """The person's states (N, T, 2) for each robot path (N, T, 2), given their own (T, 2).
+
+    Before the robot first comes within :data:`CATCH_RADIUS` (from the current state on)
+    the person keeps to ``own``; from then on each step moves them towards the robot's
+    previous state by at most ``speed * dt``, never closer than :data:`FOLLOW_GAP` to it.
+
+    Examples
+    --------
+    >>> robot = np.array([[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [3.0, 0.0], [4.0, 0.0]]])
+    >>> own = np.full((5, 2), [2.5, 0.0])
+    >>> comes_along_states(robot, own, history_steps=1, dt=1.0, speed=1.0)[0, :, 0].tolist()
+    [2.5, 2.5, 2.5, 2.5, 3.0]
+    """
+    robot = np.asarray(robot, dtype=float)
+    own = np.asarray(own, dtype=float)
+    n, steps, _ = robot.shape
+    states = np.broadcast_to(own, (n, steps, 2)).copy()
+    caught = np.zeros(n, dtype=bool)
+    now = history_steps - 1
+    for t in range(now, steps):
+        if t > now:
+            position = states[:, t - 1]
+            target = robot[:, t - 1]
+            offset = target - position
+            gap = np.linalg.norm(offset, axis=-1)
+            room = np.linalg.norm(robot[:, t] - position, axis=-1) - FOLLOW_GAP
+            step = np.clip(np.minimum(np.minimum(gap, speed * dt), room), 0.0, None)
+            moved = position + offset * (step / np.maximum(gap, 1e-9))[:, None]
+            states[caught, t] = moved[caught]
+        near = np.linalg.norm(robot[:, t] - states[:, t], axis=-1) <= CATCH_RADIUS
+        caught |= near
+    return states
+
+
+def comes_along_column(graph, variable: str | None) -> tuple[int, np.ndarray] | None:
+    """The :data:`COMES_ALONG` column of a person's state variable and its (N_robot, T, 2) states.
+
+    None when ``variable`` is not a person's or has no such candidate. Cached per graph.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import example_graph
+    >>> comes_along_column(example_graph(), "person_path[person]") is None
+    True
+    """
+    if variable is None or variable == "robot_path":
+        return None
+    paths = graph.paths(variable)
+    if COMES_ALONG not in paths.labels:
+        return None
+    scratch = getattr(graph, "_scratch", None)
+    key = ("comes along", variable)
+    if scratch is not None and key in scratch:
+        return scratch[key]
+    column = paths.labels.index(COMES_ALONG)
+    robot = graph.paths("robot_path")
+    states = comes_along_states(
+        robot.states,
+        paths.states[column],
+        history_steps=paths.history_steps,
+        dt=paths.dt,
+        speed=graph.config.robot_speed,
+    )
+    found = (column, states)
+    if scratch is not None:
+        scratch[key] = found
+    return found
