@@ -67,8 +67,10 @@ from typing import Any
 import numpy as np
 
 from factorgraph_nl.candidates import CandidateConfig
+from factorgraph_nl.comes_along import CATCH_RADIUS, collects_landmark
 from factorgraph_nl.errors import FgnlError
 from factorgraph_nl.graph import GroundingGraph
+from factorgraph_nl.grounding import _verb_name
 from factorgraph_nl.models.landmarks import UNMATCHED
 from factorgraph_nl.planning import DEFAULT_BACKEND, FALLBACK_BACKEND, solve_or_fallback
 from factorgraph_nl.prediction import moved_within, observe_people
@@ -330,9 +332,33 @@ class Controller:
         people = observe_people(self.sim.people_history(), self._every, start, speaker=self.speaker)
         return history, people
 
+    def _last(self) -> int:
+        # Bring is non-Markov (Sec. 7-8): until the robot has collected its person, the
+        # destination clauses after it are left out and the robot plans the fetch only.
+        start = self._group_start(self.active)
+        if start == self.active or not collects_landmark(_verb_name(self.sdcs[start])):
+            return self.active
+        return self.active if self._collected(start) else start
+
+    def _collected(self, k: int) -> bool:
+        """Whether the person clause ``k`` collects has come within reach since it began."""
+        grounded = self.groundings.get(k)
+        names = [grounded["name"]] if grounded and grounded["kind"] == "person" else []
+        robot = self.sim.robot_history()[self._started[k] :]
+        for name in names:
+            if name not in self.sim.people:
+                continue
+            track = self.sim.person_history(name)[self._started[k] :]
+            n = min(len(track), len(robot))
+            if n and np.min(np.linalg.norm(track[:n] - robot[:n], axis=-1)) <= CATCH_RADIUS:
+                return True
+        return False
+
     def _graph_for(self, history: np.ndarray, people: dict) -> GroundingGraph:
-        first = self._first()
-        key = (first, self.active, tuple(sorted(people)))
+        first, last = self._first(), self._last()
+        key = (first, last, tuple(sorted(people)))
+        if self._key is not None and key[:2] != self._key[:2]:
+            self._costs, self._pieces = [], None  # a new phase: earlier costs do not compare
         if self._graph is not None and key == self._key:
             return self._graph.with_evidence(history=history, people=people)
         import warnings
@@ -340,7 +366,7 @@ class Controller:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")  # unmatched phrases are checked below
             graph = GroundingGraph.build(
-                self.sdcs[first : self.active + 1],
+                self.sdcs[first : last + 1],
                 self.world,
                 history=history,
                 people=people,

@@ -24,6 +24,7 @@ from factorgraph_nl.models.prior import (
     robot_path_log_prior,
 )
 from factorgraph_nl.models.registry import lookup
+from factorgraph_nl.paths import whole_pieces
 
 if TYPE_CHECKING:
     from factorgraph_nl.graph import GroundingGraph
@@ -396,25 +397,60 @@ class RelationFactor(Factor):
     (('figure[1]', 'landmark[1]', 'segment[1]', 'robot_path'), (1, 1, 4, 10))
     """
 
+    #: In "bring X to L" the landmark variable of the bring clause: when it grounds to a
+    #: person, "to L" is scored on that person's path (they are what is brought to L).
+    carried: str = ""
+
     def compute(self, graph: GroundingGraph) -> np.ndarray:
         family = lookup("relation", self.family)
         k = self.sdc
         figure_var, segment_var = f"figure[{k}]", f"segment[{k}]"
         landmark_var = f"landmark[{k}]" if f"landmark[{k}]" in self.variables else None
         corr = tuple(v for v in (figure_var, landmark_var, segment_var) if v)
+        if self.carried:
+            corr = (*corr, self.carried)
         states = self.variables[len(corr) :]
         shape = tuple(len(graph.variables[v].labels) for v in self.variables)
         table = np.full(shape, -np.inf)
         landmarks = graph.domain_entities(landmark_var) if landmark_var else [None]
         segments = len(graph.variables[segment_var].labels)
+        block = shape[len(corr) - 1 :] if not self.carried else shape[len(corr) - 2 :]
+        block = block if not self.carried else (block[0], *block[2:])
         for i, fig in enumerate(graph.domain_entities(figure_var)):
             distinct, where, f_var = _pieces(graph, fig, segments)
             for j, mark in enumerate(landmarks):
                 sub, sub_vars = _relation_scores(graph, family, distinct, where, f_var, mark)
                 sub_vars = tuple(segment_var if v == "segment" else v for v in sub_vars)
                 index = (i, j) if landmark_var else (i,)
-                table[index] = _place(sub, sub_vars, (segment_var, *states), shape[len(corr) - 1 :])
+                placed = _place(sub, sub_vars, (segment_var, *states), block)
+                if not self.carried:
+                    table[index] = placed
+                    continue
+                for c, carried in enumerate(graph.domain_entities(self.carried)):
+                    person = graph.state_variable_of(carried)
+                    table[(*index, slice(None), c)] = placed
+                    along = comes_along_column(graph, person) if person in states else None
+                    if along is None or mark is None or mark.kind == "person":
+                        continue
+                    # Brought along, the person must reach L too: their path is scored.
+                    column, rows = along[0], _carried_scores(graph, family, along[1], mark)
+                    pair = ("robot_path", person)
+                    shape_pair = (len(rows), len(graph.variables[person].labels))
+                    chosen = np.zeros(shape_pair, dtype=bool)
+                    chosen[:, column] = True
+                    values = np.zeros(shape_pair)
+                    values[:, column] = rows
+                    mask = _place(chosen, pair, states, block[1:])
+                    added = _place(values, pair, states, block[1:])
+                    table[(*index, slice(None), c)] = np.where(mask[None], placed + added, placed)
         return table
+
+
+def _carried_scores(graph: GroundingGraph, family, states: np.ndarray, mark: Entity):
+    """The relation on a brought person's whole "comes along" path, one per robot path."""
+    points = graph.paths("robot_path").segments.shape[2]
+    pieces = whole_pieces(states, points)
+    return np.asarray(family(pieces, mark.region, **graph.family_context), float).reshape(-1)
 
 
 def _pieces(graph: GroundingGraph, figure: Entity, segments: int):

@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from factorgraph_nl.candidates import CandidateConfig
+from factorgraph_nl.comes_along import collects_landmark
 from factorgraph_nl.entities import NEARBY_PREFIX, Entity, PersonObservation, Region
 from factorgraph_nl.errors import GraphError, UnknownNameError
 from factorgraph_nl.factors import (
@@ -225,6 +226,17 @@ def _unmodelled_verb_warning(name: str) -> str:
     )
 
 
+def _bringing(k: int, verb: str, domain: Sequence[str], entities) -> tuple[str, list[str]] | None:
+    # A clause that collects its landmark (bring) opens a group its verb-less destination
+    # clauses continue; any other verb closes it.
+    people = [
+        person_path(entities[label].name) for label in domain if entities[label].kind == "person"
+    ]
+    if not collects_landmark(verb) or not people:
+        return None
+    return f"landmark[{k}]", people
+
+
 def _movers(domain: Sequence[Entity], people: Sequence[str]) -> list[str]:
     used = {("robot_path" if e.kind == "robot" else person_path(e.name)) for e in domain if e.moves}
     order = ["robot_path", *(person_path(p) for p in people)]
@@ -258,6 +270,7 @@ def plan_structure(
     landmarks = [e for e in everything if e.kind == "person"]
     landmarks += [e for e in everything if e.kind in ("place", "object")]
     used: set[str] = set()
+    bringing: tuple[str, list[str]] | None = None  # the open bring clause: its landmark, people
     for k, sdc in enumerate(sdcs):
         fig = f"figure[{k}]"
         figure_text = sdc.figure.lower if sdc.figure is not None else None
@@ -323,6 +336,13 @@ def plan_structure(
             segment = f"segment[{k}]"
             corr = (fig, landmark, segment) if landmark else (fig, segment)
             relation_state = state if "robot_path" in state else ["robot_path", *state]
+            carried = ""
+            if bringing is not None and plan.domains[fig] == ("you",):
+                # "bring X to L": the destination is X's too (scored on X's path).
+                carried, brought = bringing
+                corr = (*corr, carried)
+                relation_state = list(dict.fromkeys([*relation_state, *brought]))
+                state = list(dict.fromkeys([*state, *brought]))
             plan.factors.append(
                 RelationFactor(
                     f"sdc{k}.relation",
@@ -331,8 +351,11 @@ def plan_structure(
                     (*corr, *relation_state),
                     sdc.relation_name.lower(),
                     sdc.relation.lower if sdc.relation else family,
+                    carried=carried,
                 )
             )
+        if verb is not None:
+            bringing = _bringing(k, verb, plan.domains.get(landmark or "", ()), entities)
         if landmark is not None:
             plan.factors.append(
                 LandmarkFactor(
