@@ -46,8 +46,8 @@ def collects_landmark(verb: str | None) -> bool:
 
     Examples
     --------
-    >>> collects_landmark("bring"), collects_landmark("follow"), collects_landmark(None)
-    (True, False, False)
+    >>> collects_landmark("bring"), collects_landmark("escort"), collects_landmark("follow")
+    (True, True, False)
     """
     if verb is None:
         return False
@@ -59,13 +59,18 @@ def collects_landmark(verb: str | None) -> bool:
         family = lookup("verb", verb)
     except Exception:  # an unknown verb collects nothing
         return False
+    if family.name in COLLECTING_VERBS:  # an alias ("escort", "take", "lead")
+        return True
     return bool(getattr(getattr(family, "function", None), "collects_landmark", False))
 
 
-def with_comes_along(people: PathSet, *, speed: float) -> PathSet:
+def with_comes_along(
+    people: PathSet, *, speed: float, log_free: np.ndarray | None = None
+) -> PathSet:
     """``people`` plus a :data:`COMES_ALONG` candidate holding their most likely continuation.
 
-    The most likely continuation is the one the person prior (without the map) ranks first.
+    The most likely continuation is the one the person prior ranks first (``log_free``,
+    one per candidate, adds the map's occupancy term: 0 or -inf).
 
     Examples
     --------
@@ -80,6 +85,8 @@ def with_comes_along(people: PathSet, *, speed: float) -> PathSet:
     prior = person_path_log_prior(
         people.states, history_steps=people.history_steps, dt=people.dt, speed=speed
     )
+    if log_free is not None:
+        prior = prior + np.asarray(log_free, dtype=float)
     best = int(np.argmax(prior))
     row = people.select([best])
     return PathSet(

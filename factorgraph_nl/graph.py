@@ -84,6 +84,15 @@ def _collected_people(grounding: _Grounding) -> list[str]:
     return list(dict.fromkeys(found))
 
 
+def _log_free(paths: PathSet, world: Any) -> np.ndarray:
+    """The person prior's occupancy term of each candidate (0 free, -inf through a wall)."""
+    from factorgraph_nl.factors import _not_occupied, _occupancy_by_step
+
+    is_free = _not_occupied(world.map)
+    future = paths.states[:, paths.history_steps - 1 :]
+    return _occupancy_by_step(future, is_free, world.map.resolution)
+
+
 def _history_array(history: Any, world: Any, keep: int | None) -> np.ndarray:
     if history is None:
         if world is None:
@@ -260,7 +269,11 @@ class GroundingGraph:
             for name in grounding.people_used
         }
         for name in _collected_people(grounding):
-            person_paths[name] = with_comes_along(person_paths[name], speed=config.person_speed)
+            person_paths[name] = with_comes_along(
+                person_paths[name],
+                speed=config.person_speed,
+                log_free=_log_free(person_paths[name], world),
+            )
         return Evidence(
             history, MappingProxyType(dict(observed)), robot, MappingProxyType(person_paths)
         )
