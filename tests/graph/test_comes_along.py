@@ -90,3 +90,33 @@ def test_comes_along_column_is_paired_row_wise(bring_graph):
     rows = [0, 5, len(states) - 1]
     expected = bring(g.paths("robot_path").states[rows], states[rows], **g.family_context)
     np.testing.assert_allclose(table[0, 0, rows, column], expected)
+
+
+def test_destination_of_bring_is_scored_on_the_brought_person_too(bring_graph):
+    from factorgraph_nl.models.registry import lookup
+    from factorgraph_nl.paths import whole_pieces
+
+    g = bring_graph
+    relation = next(f for f in g.factors if f.name == "sdc1.relation")
+    assert relation.variables == (
+        "figure[1]",
+        "landmark[1]",
+        "segment[1]",
+        "landmark[0]",
+        "robot_path",
+        "person_path[visitor]",
+    )
+    table = g.log_table(relation)
+    to = lookup("relation", "to")
+    kitchen = g.entities[g.variables["landmark[1]"].labels[0]]
+    visitor = g.variables["landmark[0]"].labels.index("visitor")
+    column, along = comes_along_column(g, "person_path[visitor]")
+    robot = g.paths("robot_path")
+    whole = robot.segments.shape[1] - 1
+    rows = [1, 7, len(robot) - 1]
+    robot_to = to(robot.segments[rows, whole], kitchen.region, **g.family_context)
+    person_to = to(
+        whole_pieces(along[rows], robot.segments.shape[2]), kitchen.region, **g.family_context
+    )
+    np.testing.assert_allclose(table[0, 0, whole, visitor, rows, column], robot_to + person_to)
+    np.testing.assert_allclose(table[0, 0, whole, visitor, rows, 0], robot_to)  # "stay": robot only
