@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from factorgraph_nl.comes_along import comes_along_column
 from factorgraph_nl.entities import Entity, Region
 from factorgraph_nl.models.landmarks import score_entities
 from factorgraph_nl.models.prior import (
@@ -23,6 +24,7 @@ from factorgraph_nl.models.prior import (
     robot_path_log_prior,
 )
 from factorgraph_nl.models.registry import lookup
+from factorgraph_nl.paths import whole_pieces
 
 if TYPE_CHECKING:
     from factorgraph_nl.graph import GroundingGraph
@@ -315,19 +317,54 @@ def _verb_scores(graph, family, figure: Entity, landmark: Entity | None):
         return np.asarray(family(f_states, None, **context), float).reshape(-1), (f_var,)
     l_var, l_states = _motion(graph, landmark)
     if f_var is not None and l_var is not None and f_var != l_var:
-        a, b = len(f_states), len(l_states)
-        score_pairs = getattr(family.function, "pairs", None)
-        if score_pairs is not None:  # shares the per-path work across the a x b pairs
-            pairs = score_pairs(
-                f_states,
-                l_states,
-                dt=context["dt"],
-                visibility=context["visibility"],
-                scratch=_scratch(graph),
-            )
-            return np.asarray(pairs, float).reshape(a, b), (f_var, l_var)
-        pairs = family(np.repeat(f_states, b, axis=0), np.tile(l_states, (a, 1, 1)), **context)
+        pairs, pair_vars = _verb_pairs(graph, family, f_var, f_states, l_var, l_states)
+        return _with_comes_along(graph, family, pairs, pair_vars, f_states, l_states)
+    return _verb_single(graph, family, f_var, f_states, l_var, l_states)
+
+
+def _with_comes_along(graph, family, pairs, pair_vars, f_states, l_states):
+    """Overwrite a collected person's "comes along" column row-wise against ``robot_path``.
+
+    That column's states depend on the robot's path, so it is scored with the robot
+    candidate of the same row only (the factor's variables include both).
+    """
+    if "robot_path" not in pair_vars:
+        return pairs, pair_vars
+    person_axis = 1 - pair_vars.index("robot_path")
+    found = comes_along_column(graph, pair_vars[person_axis])
+    if found is None:
+        return pairs, pair_vars
+    column, person = found
+    robot = f_states if person_axis == 1 else l_states
+    if person_axis == 1:
+        scores = family(robot, person, **graph.family_context)
+    else:
+        scores = family(person, robot, **graph.family_context)
+    pairs = np.array(pairs, dtype=float)
+    index = (slice(None), column) if person_axis == 1 else (column, slice(None))
+    pairs[index] = np.asarray(scores, float).reshape(-1)
+    return pairs, pair_vars
+
+
+def _verb_pairs(graph, family, f_var, f_states, l_var, l_states):
+    context = graph.family_context
+    a, b = len(f_states), len(l_states)
+    score_pairs = getattr(family.function, "pairs", None)
+    if score_pairs is not None:  # shares the per-path work across the a x b pairs
+        pairs = score_pairs(
+            f_states,
+            l_states,
+            dt=context["dt"],
+            visibility=context["visibility"],
+            scratch=_scratch(graph),
+        )
         return np.asarray(pairs, float).reshape(a, b), (f_var, l_var)
+    pairs = family(np.repeat(f_states, b, axis=0), np.tile(l_states, (a, 1, 1)), **context)
+    return np.asarray(pairs, float).reshape(a, b), (f_var, l_var)
+
+
+def _verb_single(graph, family, f_var, f_states, l_var, l_states):
+    context = graph.family_context
     if f_var is None and l_var is None:
         return np.asarray(family(f_states, l_states, **context), float).reshape(()), ()
     n = max(len(f_states), len(l_states))
@@ -360,25 +397,60 @@ class RelationFactor(Factor):
     (('figure[1]', 'landmark[1]', 'segment[1]', 'robot_path'), (1, 1, 4, 10))
     """
 
+    #: In "bring X to L" the landmark variable of the bring clause: when it grounds to a
+    #: person, "to L" is scored on that person's path (they are what is brought to L).
+    carried: str = ""
+
     def compute(self, graph: GroundingGraph) -> np.ndarray:
         family = lookup("relation", self.family)
         k = self.sdc
         figure_var, segment_var = f"figure[{k}]", f"segment[{k}]"
         landmark_var = f"landmark[{k}]" if f"landmark[{k}]" in self.variables else None
         corr = tuple(v for v in (figure_var, landmark_var, segment_var) if v)
+        if self.carried:
+            corr = (*corr, self.carried)
         states = self.variables[len(corr) :]
         shape = tuple(len(graph.variables[v].labels) for v in self.variables)
         table = np.full(shape, -np.inf)
         landmarks = graph.domain_entities(landmark_var) if landmark_var else [None]
         segments = len(graph.variables[segment_var].labels)
+        block = shape[len(corr) - 1 :] if not self.carried else shape[len(corr) - 2 :]
+        block = block if not self.carried else (block[0], *block[2:])
         for i, fig in enumerate(graph.domain_entities(figure_var)):
             distinct, where, f_var = _pieces(graph, fig, segments)
             for j, mark in enumerate(landmarks):
                 sub, sub_vars = _relation_scores(graph, family, distinct, where, f_var, mark)
                 sub_vars = tuple(segment_var if v == "segment" else v for v in sub_vars)
                 index = (i, j) if landmark_var else (i,)
-                table[index] = _place(sub, sub_vars, (segment_var, *states), shape[len(corr) - 1 :])
+                placed = _place(sub, sub_vars, (segment_var, *states), block)
+                if not self.carried:
+                    table[index] = placed
+                    continue
+                for c, carried in enumerate(graph.domain_entities(self.carried)):
+                    person = graph.state_variable_of(carried)
+                    table[(*index, slice(None), c)] = placed
+                    along = comes_along_column(graph, person) if person in states else None
+                    if along is None or mark is None or mark.kind == "person":
+                        continue
+                    # Brought along, the person must reach L too: their path is scored.
+                    column, rows = along[0], _carried_scores(graph, family, along[1], mark)
+                    pair = ("robot_path", person)
+                    shape_pair = (len(rows), len(graph.variables[person].labels))
+                    chosen = np.zeros(shape_pair, dtype=bool)
+                    chosen[:, column] = True
+                    values = np.zeros(shape_pair)
+                    values[:, column] = rows
+                    mask = _place(chosen, pair, states, block[1:])
+                    added = _place(values, pair, states, block[1:])
+                    table[(*index, slice(None), c)] = np.where(mask[None], placed + added, placed)
         return table
+
+
+def _carried_scores(graph: GroundingGraph, family, states: np.ndarray, mark: Entity):
+    """The relation on a brought person's whole "comes along" path, one per robot path."""
+    points = graph.paths("robot_path").segments.shape[2]
+    pieces = whole_pieces(states, points)
+    return np.asarray(family(pieces, mark.region, **graph.family_context), float).reshape(-1)
 
 
 def _pieces(graph: GroundingGraph, figure: Entity, segments: int):
