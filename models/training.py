@@ -283,17 +283,13 @@ def train(
 def _shared_data() -> Path | None:
     """The third-party data folder the object-room table is derived from, if present.
 
-    ``FGNL_SHARED_DATA``, else ``../shared/data`` beside the source tree; a user's install
-    has neither and keeps the shipped table.
+    ``FGNL_SHARED_DATA``, else ``../shared/data`` beside the source tree (see
+    :func:`factorgraph_nl._shared.shared_data_dir`); a user's install has neither and keeps
+    the shipped table.
     """
-    import os
+    from factorgraph_nl._shared import shared_data_dir
 
-    candidates = [os.environ.get("FGNL_SHARED_DATA", "")]
-    candidates.append(str(Path(__file__).resolve().parents[2] / "shared" / "data"))
-    for candidate in candidates:
-        if candidate and (Path(candidate) / "housekeep-object-room").is_dir():
-            return Path(candidate)
-    return None
+    return shared_data_dir("housekeep-object-room")
 
 
 def held_out_scores(directory: str | Path | None = None) -> dict[str, dict]:

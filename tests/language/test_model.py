@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pytest
 
+from factorgraph_nl._shared import shared_data_dir
 from factorgraph_nl.errors import ModelFileError
 from factorgraph_nl.language import parse_command
 from factorgraph_nl.language.model import (
@@ -93,9 +94,10 @@ def test_grammar_corpus_regenerates_identically(tmp_path: Path) -> None:
 
 
 def test_huric_corpus_regenerates_identically(tmp_path: Path) -> None:
-    root = Path(__file__).resolve().parents[3] / "shared" / "data" / "huric"
-    if not (root / "en").is_dir():
+    data = shared_data_dir("huric/en")
+    if data is None:
         pytest.skip("HuRIC is not in ../shared")
+    root = data / "huric"
     (tmp_path / "corpus").mkdir()
     build_corpus(tmp_path, huric_root=root)
     for name in ("huric_train.txt", "huric_test.txt"):

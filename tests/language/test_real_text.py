@@ -3,22 +3,21 @@
 from __future__ import annotations
 
 from functools import lru_cache
-from pathlib import Path
 
 import pytest
 
+from factorgraph_nl._shared import shared_data_dir
 from factorgraph_nl.language import huric, parse_command
 from factorgraph_nl.language.evaluation import run_texts, sail_sentences
 from factorgraph_nl.language.training import load_split
 
-SHARED = Path(__file__).resolve().parents[3] / "shared" / "data"
-
 
 @lru_cache(maxsize=1)
 def _huric() -> list[huric.HuricCommand]:
-    if not (SHARED / "huric" / "en").is_dir():
+    shared = shared_data_dir("huric/en")
+    if shared is None:
         pytest.skip("HuRIC is not in ../shared")
-    return huric.read_huric(SHARED / "huric")
+    return huric.read_huric(shared / "huric")
 
 
 def test_all_huric_commands_parse_or_raise_the_documented_error() -> None:
@@ -46,9 +45,10 @@ def test_huric_agreement_on_held_out_subsets_at_least_080() -> None:
 
 
 def test_all_sail_sentences_run_without_crashing() -> None:
-    sentences = sail_sentences(SHARED / "sail-macmahon")
-    if not sentences:
+    shared = shared_data_dir("sail-macmahon")
+    if shared is None:
         pytest.skip("SAIL is not in ../shared")
+    sentences = sail_sentences(shared / "sail-macmahon")
     result = run_texts(sentences)
     assert result["texts"] == 3943
     assert result["parsed"] + result["errors"] == result["texts"]

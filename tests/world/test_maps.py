@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 import math
-import os
 from pathlib import Path
 
 import numpy as np
 import pytest
 from PIL import Image
 
+from factorgraph_nl._shared import shared_data_dir
 from factorgraph_nl.errors import MapError
 from factorgraph_nl.world.maps import (
     FREE,
@@ -21,18 +21,8 @@ from factorgraph_nl.world.maps import (
     load_map,
 )
 
-
-def _shared() -> Path | None:
-    sibling = Path(__file__).resolve().parents[2].parent / "shared"
-    if (sibling / "data").is_dir():
-        return sibling
-    env = os.environ.get("FGNL_SHARED")
-    if env and (Path(env) / "data").is_dir():
-        return Path(env)
-    return None
-
-
-SHARED = _shared()
+_DATA = shared_data_dir()
+SHARED = _DATA.parent if _DATA is not None else None
 needs_shared = pytest.mark.skipif(SHARED is None, reason="../shared (or $FGNL_SHARED) is absent")
 
 

@@ -3,29 +3,18 @@
 from __future__ import annotations
 
 import itertools
-import os
-from pathlib import Path
 
 import networkx as nx
 import numpy as np
 import pytest
 
+from factorgraph_nl._shared import shared_data_dir
 from factorgraph_nl.errors import MapError, PlacesError
 from factorgraph_nl.world.maps import OccupancyMap, load_map
 from factorgraph_nl.world.roadmap import Roadmap, build_roadmap
 
-
-def _shared() -> Path | None:
-    sibling = Path(__file__).resolve().parents[2].parent / "shared"
-    if (sibling / "data").is_dir():
-        return sibling
-    env = os.environ.get("FGNL_SHARED")
-    if env and (Path(env) / "data").is_dir():
-        return Path(env)
-    return None
-
-
-SHARED = _shared()
+_DATA = shared_data_dir()
+SHARED = _DATA.parent if _DATA is not None else None
 needs_shared = pytest.mark.skipif(SHARED is None, reason="../shared (or $FGNL_SHARED) is absent")
 
 
