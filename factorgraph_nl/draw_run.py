@@ -69,21 +69,9 @@ def _crop(world: Any, trace: Any, places: Sequence[Any]) -> tuple[float, float, 
 
 
 def _background(ax: Any, world: Any) -> None:
-    from factorgraph_nl.world.draw import occupancy_image
+    from factorgraph_nl.world.draw import draw_occupancy
 
-    rows, cols = world.map.shape
-    res = world.map.resolution
-    ox, oy, _ = world.map.origin
-    ax.imshow(
-        occupancy_image(world.map.grid),
-        cmap="gray",
-        vmin=0.0,
-        vmax=1.0,
-        origin="lower",
-        interpolation="nearest",
-        extent=(ox, ox + cols * res, oy, oy + rows * res),
-        zorder=0,
-    )
+    draw_occupancy(ax, world.map)
 
 
 def _outline_places(ax: Any, places: Sequence[Any]) -> None:

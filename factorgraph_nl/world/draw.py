@@ -53,6 +53,40 @@ def occupancy_image(grid: np.ndarray) -> np.ndarray:
     return np.where(values < 0, 0.65, image)
 
 
+def draw_occupancy(ax, occupancy_map) -> None:  # type: ignore[no-untyped-def]
+    """Draw the grid on matplotlib axes in map coordinates (metres), honouring ``yaw``.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> from factorgraph_nl.world.maps import OccupancyMap
+    >>> fig, ax = plt.subplots()
+    >>> draw_occupancy(ax, OccupancyMap.from_array(np.zeros((2, 3), np.int8), resolution=0.5))
+    >>> ax.images[0].get_extent()
+    [0.0, 1.5, 0.0, 1.0]
+    >>> plt.close(fig)
+    """
+    from matplotlib.transforms import Affine2D
+
+    rows, cols = occupancy_map.shape
+    res = occupancy_map.resolution
+    ox, oy, yaw = occupancy_map.origin
+    image = ax.imshow(
+        occupancy_image(occupancy_map.grid),
+        cmap="gray",
+        vmin=0.0,
+        vmax=1.0,
+        origin="lower",
+        interpolation="nearest",
+        extent=(ox, ox + cols * res, oy, oy + rows * res),
+        zorder=0,
+    )
+    if yaw:
+        image.set_transform(Affine2D().rotate_around(ox, oy, yaw) + ax.transData)
+
+
 def check_format(out_path: str | Path) -> str:
     """The picture format named by the file's suffix; FgnlError listing the valid ones.
 
@@ -135,7 +169,6 @@ def draw_world(world: World, out_path: str | Path) -> None:
     import matplotlib.pyplot as plt
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch, Polygon
-    from matplotlib.transforms import Affine2D
 
     occupancy_map, roadmap, places = world.map, world.roadmap, world.places
     xmin, xmax, ymin, ymax = occupancy_map.extent()
@@ -143,21 +176,7 @@ def draw_world(world: World, out_path: str | Path) -> None:
     fig_h = float(np.clip(10.0 * height / width + 0.6, 5.0, 11.0))
     fig, ax = plt.subplots(figsize=(10.0, fig_h))
     try:
-        rows, cols = occupancy_map.shape
-        res = occupancy_map.resolution
-        ox, oy, yaw = occupancy_map.origin
-        image = ax.imshow(
-            occupancy_image(occupancy_map.grid),
-            cmap="gray",
-            vmin=0.0,
-            vmax=1.0,
-            origin="lower",
-            interpolation="nearest",
-            extent=(ox, ox + cols * res, oy, oy + rows * res),
-            zorder=0,
-        )
-        if yaw:
-            image.set_transform(Affine2D().rotate_around(ox, oy, yaw) + ax.transData)
+        draw_occupancy(ax, occupancy_map)
 
         colours = plt.get_cmap("tab20").colors
         for pathlet in roadmap.pathlets:
