@@ -12,6 +12,7 @@ evenly, so the kept paths spread over every direction. Everything is determinist
 from __future__ import annotations
 
 import weakref
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -327,8 +328,14 @@ def prefixes_to_path_set(
     speed: float,
     depth: int,
     config: CandidateConfig,
+    *,
+    goals: Sequence[Any] = (),
+    segment_is_free: Any = None,
 ) -> PathSet:
     """Time prefixes (plus "stay", first) into a PathSet at ``speed`` after ``history``.
+
+    With ``goals``, goal-directed variants follow (:func:`~factorgraph_nl.goals.goal_routes`;
+    ``segment_is_free(a, b)`` checks their spurs).
 
     Examples
     --------
@@ -342,11 +349,29 @@ def prefixes_to_path_set(
     """
     polylines = [np.asarray(xy, dtype=float).reshape(1, 2)]
     polylines += _join_parts([p.parts for p in paths])
+    labels = ["stay"] + [_label(p.pieces) for p in paths]
+    ends = [[]] + [list(p.ends) for p in paths]
+    ids = [[]] + [[pid for pid, _ in p.pieces] for p in paths]
+    if goals:
+        from factorgraph_nl.goals import goal_routes
+
+        extra = goal_routes(
+            labels,
+            polylines,
+            ends,
+            ids,
+            list(goals),
+            reach=speed * config.dt * config.future_steps,
+            segment_is_free=segment_is_free or (lambda a, b: True),
+        )
+        labels, polylines, ends, ids = (
+            a + b for a, b in zip((labels, polylines, ends, ids), extra, strict=True)
+        )
     return build_path_set(
-        ["stay"] + [_label(p.pieces) for p in paths],
+        labels,
         polylines,
-        [[]] + [list(p.ends) for p in paths],
-        [[]] + [[pid for pid, _ in p.pieces] for p in paths],
+        ends,
+        ids,
         history=history,
         dt=config.dt,
         speed=speed,
@@ -365,8 +390,13 @@ def _join_parts(parts: list[tuple[np.ndarray, ...]]) -> list[np.ndarray]:
     return np.split(joined, sizes[:-1])
 
 
-def robot_candidates(roadmap: Any, history_xy: np.ndarray, config: CandidateConfig) -> PathSet:
+def robot_candidates(
+    roadmap: Any, history_xy: np.ndarray, config: CandidateConfig, goals: Sequence[Any] = ()
+) -> PathSet:
     """The robot's candidate paths from the last state of ``history_xy`` (H, 2).
+
+    ``goals`` (:class:`~factorgraph_nl.goals.Goal`) add one goal-directed candidate each,
+    after the breadth-first ones (:func:`~factorgraph_nl.goals.goal_routes`).
 
     Examples
     --------
@@ -383,7 +413,14 @@ def robot_candidates(roadmap: Any, history_xy: np.ndarray, config: CandidateConf
         roadmap, history[-1], depth=config.depth, budget=config.max_paths - 1, reach=reach
     )
     return prefixes_to_path_set(
-        found, history[-1], history, config.robot_speed, config.depth + 1, config
+        found,
+        history[-1],
+        history,
+        config.robot_speed,
+        config.depth + 1,
+        config,
+        goals=goals,
+        segment_is_free=roadmap.segment_is_free,
     )
 
 

@@ -50,7 +50,7 @@ class Evidence:
     >>> from factorgraph_nl.testing import example_graph
     >>> e = example_graph().evidence
     >>> e.history.tolist(), sorted(e.people), len(e.robot), sorted(e.person_paths)
-    ([[2.0, 1.0]], ['person'], 10, ['person'])
+    ([[2.0, 1.0]], ['person'], 12, ['person'])
     """
 
     history: np.ndarray  # (H, 2), the last row is the robot's current position
@@ -82,6 +82,19 @@ def _collected_people(grounding: _Grounding) -> list[str]:
             if entity.kind == "person" and entity.name in grounding.people_used:
                 found.append(entity.name)
     return list(dict.fromkeys(found))
+
+
+def _robot_goals(grounding: _Grounding, observed: Mapping) -> list:
+    """Goal points of every entity a landmark may ground to (goal-directed candidates)."""
+    from factorgraph_nl.goals import landmark_goals
+
+    labels = [
+        label
+        for k in range(len(grounding.sdcs))
+        for label in grounding.domains.get(f"landmark[{k}]", ())
+    ]
+    unique = list(dict.fromkeys(labels))
+    return landmark_goals(grounding.entities, unique, grounding.world, observed)
 
 
 def _log_free(paths: PathSet, world: Any) -> np.ndarray:
@@ -261,7 +274,9 @@ class GroundingGraph:
                 choices=list(observed),
                 fix="pass every person the graph was built with",
             )
-        robot = robot_candidates(world.roadmap, history, config)
+        robot = robot_candidates(
+            world.roadmap, history, config, goals=_robot_goals(grounding, observed)
+        )
         person_paths = {
             name: person_candidates(
                 world.roadmap, _align(observed[name].observed, len(history)), config
@@ -431,6 +446,21 @@ class GroundingGraph:
         return self._require_grounding()[1]
 
     @property
+    def goals(self) -> list:
+        """The goal points of the robot's goal-directed candidates (:mod:`factorgraph_nl.goals`).
+
+        Backends that grow paths of their own add the same goal variants to them.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> sorted(g.label for g in example_graph().goals)
+        ['kitchen', 'person']
+        """
+        grounding, evidence = self._require_grounding()
+        return _robot_goals(grounding, evidence.people)
+
+    @property
     def sdcs(self) -> tuple[SDC, ...]:
         """The SDCs the graph grounds (empty for hand-made graphs).
 
@@ -577,7 +607,7 @@ class GroundingGraph:
         >>> from factorgraph_nl.testing import example_graph
         >>> g = example_graph()
         >>> g.log_table(g.factors[1]).shape  # figure, landmark, robot_path, person_path
-        (1, 1, 10, 3)
+        (1, 1, 12, 3)
         """
         table = self._cache.get(factor.name)
         if table is None:

@@ -90,8 +90,12 @@ def label(path: Any) -> str:
     return ",".join(f"{'+' if forward else '-'}{pid}" for pid, forward in path.pieces)
 
 
-def to_path_set(graph: GroundingGraph, paths: list[Any], depth: int) -> PathSet:
+def to_path_set(
+    graph: GroundingGraph, paths: list[Any], depth: int, *, with_goals: bool = False
+) -> PathSet:
     """ "stay" plus ``paths`` as the robot's candidates, with ``depth`` pathlet slots.
+
+    ``with_goals`` adds the goal-directed variants of ``paths`` after them (``graph.goals``).
 
     Examples
     --------
@@ -103,8 +107,16 @@ def to_path_set(graph: GroundingGraph, paths: list[Any], depth: int) -> PathSet:
     """
     evidence = graph.evidence
     config = graph.config
+    goals = graph.goals if with_goals else ()
     return _candidates.prefixes_to_path_set(
-        list(paths), evidence.history[-1], evidence.history, config.robot_speed, depth, config
+        list(paths),
+        evidence.history[-1],
+        evidence.history,
+        config.robot_speed,
+        depth,
+        config,
+        goals=goals,
+        segment_is_free=graph.world.roadmap.segment_is_free if goals else None,
     )
 
 

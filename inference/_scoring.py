@@ -83,7 +83,7 @@ class StateCosts:
     >>> from factorgraph_nl.testing import example_graph
     >>> sc = state_costs(example_graph())
     >>> sc.states, sc.total.shape
-    (['robot_path', 'person_path[person]'], (10, 3))
+    (['robot_path', 'person_path[person]'], (12, 3))
     """
 
     states: list[str]
@@ -126,7 +126,7 @@ class StateCosts:
         --------
         >>> from factorgraph_nl.testing import example_graph
         >>> state_costs(example_graph()).per_robot_path().shape
-        (10,)
+        (12,)
         """
         axis = self.states.index("robot_path")
         other = tuple(i for i in range(self.total.ndim) if i != axis)

@@ -30,6 +30,7 @@ from factorgraph_nl.inference import _pathlets
 from factorgraph_nl.inference._scoring import state_costs
 from factorgraph_nl.inference.enumerate import has_paths, person_pairs
 from factorgraph_nl.inference.registry import UNLIMITED, Budget, BudgetClock, backend, report
+from factorgraph_nl.paths import PathSet
 
 if TYPE_CHECKING:
     from factorgraph_nl.graph import GroundingGraph
@@ -121,8 +122,8 @@ class BeamSearch:
                         seen.add(child.pieces)
                         children.append(child)
             left = clock.remaining_candidates()
-            if left is not None:
-                children = children[: max(0, left // pairs)]
+            if left is not None:  # each level also scores "stay" and the goal variants
+                children = children[: max(0, left // pairs - 1 - len(graph.goals))]
             if not children:
                 break
             level_paths, frontier = children, children
@@ -132,24 +133,40 @@ class BeamSearch:
             note=f"beam width {width}, {levels} levels past the first pathlet",
             depth_reached=levels,
         )
-        _, path, _ = best
-        view = _pathlets.with_robot_paths(
-            graph, _pathlets.to_path_set(graph, [path] if path else [], slots)
-        )
+        _, row, _ = best
+        candidates = _pathlets.to_path_set(graph, [], slots)
+        if row is not None:
+            candidates = row if row.labels[0] == "stay" else _stack(candidates, row)
+        view = _pathlets.with_robot_paths(graph, candidates)
         scored = state_costs(view)
         return view.plan(scored.argmin(), backend=self.name)
 
     def _score(self, graph, paths, slots, best, clock, pairs):
-        view = _pathlets.with_robot_paths(graph, _pathlets.to_path_set(graph, paths, slots))
+        # Each level's paths also get their goal-directed variants (graph.goals), scored
+        # with them: the beam never ranks or grows those, they only compete for the best.
+        candidates = _pathlets.to_path_set(graph, paths, slots, with_goals=True)
+        view = _pathlets.with_robot_paths(graph, candidates)
         scored = state_costs(view)
-        clock.charge(len(paths) * pairs + pairs)
+        clock.charge(len(candidates) * pairs)
         per_path = scored.per_robot_path()
         i = int(np.argmin(per_path))
         if per_path[i] < best[0]:
-            path = None if i == 0 else paths[i - 1]  # candidate 0 is "stay"
-            best = (float(per_path[i]), path, None)
-        order = np.argsort(per_path[1:], kind="stable")
+            best = (float(per_path[i]), candidates.select([i]), None)
+        order = np.argsort(per_path[1 : len(paths) + 1], kind="stable")  # 0 is "stay"
         return best, order
+
+
+def _stack(first: PathSet, second: PathSet) -> PathSet:
+    """Two path sets of the same mover as one (labels stay unique)."""
+    return PathSet(
+        (*first.labels, *second.labels),
+        np.concatenate([first.states, second.states]),
+        np.concatenate([first.pathlets, second.pathlets]),
+        np.concatenate([first.segments, second.segments]),
+        np.concatenate([first.segment_valid, second.segment_valid]),
+        first.history_steps,
+        first.dt,
+    )
 
 
 def _reduced(

@@ -51,8 +51,19 @@ class RouteQueries:
             )
         return nearest
 
+    def nearest_reachable(self, xy: np.ndarray) -> np.ndarray:
+        """Centre of the reachable cell nearest to a point's cell (the point may be in a wall).
+
+        Examples
+        --------
+        >>> from factorgraph_nl.world.roadmap import _example_roadmap
+        >>> roadmap = _example_roadmap()
+        >>> bool(roadmap.is_free(roadmap.nearest_reachable([0.0, 0.0])))
+        True
+        """
+        return self._nearest_reachable(xy)
+
     def _nearest_reachable(self, xy: np.ndarray) -> np.ndarray:
-        """Centre of the reachable cell nearest to a point's cell (the point may be in a wall)."""
         if "nearest_reachable" not in self._cache:
             _, indices = ndimage.distance_transform_edt(~self.reachable, return_indices=True)
             self._cache["nearest_reachable"] = indices

@@ -170,12 +170,18 @@ def test_adding_an_sdc_adds_exactly_its_factors(picked, seed) -> None:
     person_prior = {"prior.person_path[person]"} - old
     assert sdc_factors <= new <= sdc_factors | person_prior
     assert all(f.name.startswith(f"sdc{k}.") for f in after.factors if f.sdc == k)
+    # The new landmark may add goal-directed robot candidates (factorgraph_nl.goals); every
+    # candidate of the smaller graph is still there, under the same label.
+    old_paths = set(before.variables["robot_path"].labels)
+    assert old_paths <= set(after.variables["robot_path"].labels)
     rng = np.random.default_rng(seed)
     for _ in range(3):
-        assignment = random_assignment(after, rng)
-        shared = {n: assignment[n] for n in before.variables}
+        labels = {n: after.variables[n].labels[i] for n, i in random_assignment(after, rng).items()}
+        if labels["robot_path"] not in old_paths:
+            labels["robot_path"] = "stay"
+        shared = {n: labels[n] for n in before.variables}
         old_costs = before.factor_costs(shared)
-        new_costs = after.factor_costs(assignment)
+        new_costs = after.factor_costs(labels)
         for name, cost in old_costs.items():
             assert new_costs[name] == cost
 

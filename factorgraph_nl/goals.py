@@ -1,0 +1,189 @@
+"""Goal-directed candidates: breadth-first paths cut short where they pass a landmark.
+
+Breadth-first candidates (Alg. 1) end only at roadmap nodes, so no candidate ends *at* a
+person standing in the middle of a pathlet, or deep inside a room whose pathlet runs on
+through it: the end states the verbs care about most (meet, bring, go to) are missing from
+the search. For every entity a landmark may ground to, one more candidate is added: the
+candidate path that gets nearest to the entity's goal point soonest, cut at its closest
+approach and finished with a short straight spur to the goal (when that spur is free). The
+factors score these like any other candidate; nothing here decides which one wins.
+
+Goal points: a place's free point (:meth:`Roadmap.free_point_in`, its centroid when free);
+an object's nearest reachable point; a person's last observed position, stopping
+:data:`PERSON_STANDOFF` short of them.
+"""
+
+from __future__ import annotations
+
+import weakref
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from factorgraph_nl.errors import FgnlError
+
+__all__ = ["MAX_SPUR", "PERSON_STANDOFF", "Goal", "goal_routes", "landmark_goals"]
+
+#: Metres: the longest straight spur from a candidate path to a goal point.
+MAX_SPUR = 3.0
+
+#: Metres: how far short of a person a goal-directed path stops (not walking into them).
+PERSON_STANDOFF = 0.8
+
+_PLACE_POINTS: weakref.WeakKeyDictionary[Any, dict[str, np.ndarray | None]] = (
+    weakref.WeakKeyDictionary()
+)
+
+
+@dataclass(frozen=True)
+class Goal:
+    """Where a goal-directed candidate ends: a point, and how far short of it to stop.
+
+    Examples
+    --------
+    >>> Goal("kitchen", (1.0, 2.0)).standoff
+    0.0
+    """
+
+    label: str
+    point: tuple[float, float]
+    standoff: float = 0.0
+
+
+def _place_point(roadmap: Any, place: Any) -> np.ndarray | None:
+    # Places do not move: their free point is computed once per roadmap.
+    known = _PLACE_POINTS.setdefault(roadmap, {})
+    name = getattr(place, "name", str(id(place)))
+    if name not in known:
+        try:
+            known[name] = np.asarray(roadmap.free_point_in(place), dtype=float)
+        except FgnlError:
+            known[name] = None  # an unreachable place simply gets no goal candidate
+    return known[name]
+
+
+def landmark_goals(
+    entities: Mapping[str, Any],
+    labels: list[str],
+    world: Any,
+    people: Mapping[str, Any],
+) -> list[Goal]:
+    """The goal point of each entity in ``labels`` (those without one are left out).
+
+    ``people`` maps a person's name to their observation (with ``.position``).
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import corridor_world
+    >>> from factorgraph_nl.grounding import world_entities
+    >>> world = corridor_world()
+    >>> entities = {e.label: e for e in world_entities(world)}
+    >>> [g.label for g in landmark_goals(entities, ["kitchen"], world, {})]
+    ['kitchen']
+    """
+    goals = []
+    for label in labels:
+        entity = entities.get(label)
+        if entity is None:
+            continue
+        if entity.kind == "person":
+            seen = people.get(entity.name)
+            if seen is None or getattr(seen, "position", None) is None:
+                continue
+            point, standoff = np.asarray(seen.position, dtype=float), PERSON_STANDOFF
+        elif entity.kind == "place":
+            point, standoff = _place_point(world.roadmap, world.places.place(entity.name)), 0.0
+        elif entity.kind == "object" and entity.region is not None:
+            point = world.roadmap.nearest_reachable(entity.region.centroid)
+            standoff = 0.0
+        else:
+            continue
+        if point is not None:
+            goals.append(Goal(label, (float(point[0]), float(point[1])), standoff))
+    return goals
+
+
+def _closest_approach(polylines: np.ndarray, goal: np.ndarray):
+    """Per padded polyline (N, P, 2): (arc length, point, distance) of its nearest point."""
+    a, b = polylines[:, :-1], polylines[:, 1:]
+    step = b - a
+    length2 = np.einsum("npi,npi->np", step, step)
+    t = np.einsum("npi,npi->np", goal - a, step) / np.where(length2 > 0, length2, 1.0)
+    t = np.clip(t, 0.0, 1.0)
+    foot = a + t[..., None] * step
+    distance = np.linalg.norm(foot - goal, axis=-1)
+    seg_len = np.sqrt(length2)
+    cum = np.concatenate([np.zeros((len(a), 1)), np.cumsum(seg_len, axis=1)], axis=1)
+    arc = cum[:, :-1] + t * seg_len
+    best = np.argmin(distance + 1e-6 * arc, axis=1)  # the first of equally close points
+    rows = np.arange(len(a))
+    return arc[rows, best], foot[rows, best], distance[rows, best], best
+
+
+def goal_routes(
+    labels: list[str],
+    polylines: list[np.ndarray],
+    piece_ends: list[list[float]],
+    pieces: list[list[int]],
+    goals: list[Goal],
+    *,
+    reach: float,
+    segment_is_free: Any,
+) -> tuple[list[str], list[np.ndarray], list[list[float]], list[list[int]]]:
+    """One candidate per goal: the path nearest to it soonest, cut there, plus a spur.
+
+    The inputs describe the breadth-first candidates as :func:`build_path_set` takes them
+    (each polyline starts at the mover's position); the outputs describe the new ones, in
+    the same form. A goal that no path passes within :data:`MAX_SPUR` of (within ``reach``
+    metres), or whose spur crosses an obstacle, gets no candidate.
+
+    Examples
+    --------
+    >>> line = [np.array([[0.0, 0.0], [10.0, 0.0]])]
+    >>> out = goal_routes(["+1"], line, [[10.0]], [[1]], [Goal("door", (4.0, 1.0))],
+    ...                   reach=20.0, segment_is_free=lambda a, b: True)
+    >>> out[0], out[1][0].tolist(), out[2]
+    (['+1@door'], [[0.0, 0.0], [4.0, 0.0], [4.0, 1.0]], [[5.0]])
+    """
+    new: tuple[list, list, list, list] = ([], [], [], [])
+    if not goals or not polylines:
+        return new
+    longest = max(len(p) for p in polylines)
+    padded = np.empty((len(polylines), max(longest, 2), 2))
+    for i, poly in enumerate(polylines):
+        padded[i, : len(poly)] = poly
+        padded[i, len(poly) :] = poly[-1]
+    seen = set(labels)
+    for goal in goals:
+        target = np.asarray(goal.point, dtype=float)
+        arc, foot, distance, index = _closest_approach(padded, target)
+        ok = (arc <= reach) & (distance <= MAX_SPUR)
+        if not ok.any():
+            continue
+        order = np.flatnonzero(ok)[np.argsort((arc + distance)[ok], kind="stable")]
+        for n in order[:3]:  # the spur of the soonest may be blocked: try a few
+            if distance[n] > 1e-6 and not segment_is_free(foot[n], target):
+                continue
+            end = target
+            spur = float(distance[n])
+            if goal.standoff > 0:
+                keep = max(spur - goal.standoff, 0.0)
+                end = foot[n] + (target - foot[n]) * (keep / spur) if spur > 0 else foot[n]
+                spur = keep
+            poly = np.vstack([padded[n, : index[n] + 1], foot[n], end])
+            kept = [e for e in piece_ends[n] if e < arc[n]]
+            ids = list(pieces[n][: len(kept) + 1])
+            ends = [*kept, float(arc[n]) + spur][: len(ids) or 1]
+            base = ",".join(labels[n].split(",")[: len(ids)]) if ids else ""
+            label = f"{base}@{goal.label.replace(',', ';')}"
+            if label in seen:
+                break
+            seen.add(label)
+            new[0].append(label)
+            new[1].append(poly)
+            new[2].append(ends if ids else [])
+            new[3].append(ids)
+            break
+    return new
