@@ -105,7 +105,7 @@ def comes_along_states(
 ) -> np.ndarray:
     """The person's states (N, T, 2) for each robot path (N, T, 2), given their own (T, 2).
 
-    Before the robot first comes within :data:`CATCH_RADIUS` (from the current state on)
+    Until the robot first comes within :data:`CATCH_RADIUS` (in the history or the future)
     the person keeps to ``own``; from then on each step moves them towards the robot's
     previous state by at most ``speed * dt``, never closer than :data:`FOLLOW_GAP` to it.
 
@@ -115,13 +115,21 @@ def comes_along_states(
     >>> own = np.full((5, 2), [2.5, 0.0])
     >>> comes_along_states(robot, own, history_steps=1, dt=1.0, speed=1.0)[0, :, 0].tolist()
     [2.5, 2.5, 2.5, 2.5, 3.0]
+
+    Collected in the history (the robot passed them at step 0), they follow at once:
+
+    >>> own = np.full((5, 2), [0.5, 0.0])
+    >>> comes_along_states(robot, own, history_steps=2, dt=1.0, speed=1.0)[0, :, 0].tolist()
+    [0.5, 0.5, 1.0, 2.0, 3.0]
     """
     robot = np.asarray(robot, dtype=float)
     own = np.asarray(own, dtype=float)
     n, steps, _ = robot.shape
     states = np.broadcast_to(own, (n, steps, 2)).copy()
-    caught = np.zeros(n, dtype=bool)
     now = history_steps - 1
+    # Collected already: the history (shared by every row) came within reach of them.
+    past = np.linalg.norm(robot[:, :now] - states[:, :now], axis=-1)
+    caught = (past <= CATCH_RADIUS).any(axis=1) if now > 0 else np.zeros(n, dtype=bool)
     for t in range(now, steps):
         if t > now:
             position = states[:, t - 1]
