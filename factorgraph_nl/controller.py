@@ -398,7 +398,7 @@ class Controller:
             if not math.isfinite(plan.cost):
                 raise _FailureError("no plan has a finite cost (every path is impossible)")
             stay = self._score_candidates(_restricted(graph, [0]))
-            chosen = self._commit(graph, plan)
+            chosen = self._commit(graph, plan, stay)
         except _FailureError as failure:
             self.outcome = Outcome("failed", str(failure))
             return
@@ -439,14 +439,19 @@ class Controller:
             backend = FALLBACK_BACKEND
         return solve_or_fallback(graph, backend, self.config.budget)[0]
 
-    def _commit(self, graph: GroundingGraph, best: Any) -> Any:
+    def _commit(self, graph: GroundingGraph, best: Any, stay: Any) -> Any:
         """The plan to execute: the previous one continued, unless the best beats it.
 
         Re-planning every second from a new position, near-equal plans (every path whose
         piece ends in the kitchen scores alike) would take turns and the robot would dither.
         The continuations of the previous plan's pathlets are planned on their own; the
         best of them is kept while it costs at most ``hysteresis`` nats more than the best.
+        Staying put wins every near tie (within ``tolerance``): when no motion is a better
+        example of the command than stopping, moving on only invents new work (a brought
+        person keeps walking after a robot that keeps driving).
         """
+        if stay.cost <= best.cost + self.config.tolerance:
+            return stay
         # Plans are compared by label: a backend that grows its own paths (beam,
         # max_product) returns a plan whose indices refer to its own candidates.
         if self.config.hysteresis <= 0 or self._pieces is None:
