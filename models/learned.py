@@ -14,6 +14,8 @@ module is imported, or at run time by :func:`use_models`:
 ``logistic``  the calibrated logistic regression for every model
 ``naive_bayes``  the paper's naive Bayes for every model
 ``geometric``  the hand-written geometric families of models.verbs / models.relations
+``learned_verbs``  the shipped learned verbs with the geometric relations
+``learned_relations``  the geometric verbs with the shipped learned relations
 ============  ================================================================
 """
 
@@ -62,7 +64,14 @@ RELATIONS: tuple[str, ...] = (
     "by",
     "down",
 )
-VARIANTS: tuple[str, ...] = ("shipped", "logistic", "naive_bayes", "geometric")
+VARIANTS: tuple[str, ...] = (
+    "shipped",
+    "logistic",
+    "naive_bayes",
+    "geometric",
+    "learned_verbs",
+    "learned_relations",
+)
 VERB_FILE, RELATION_FILE = "verbs.json", "relations.json"
 
 _state: dict[str, object] = {"variant": "shipped", "dir": None}
@@ -132,7 +141,9 @@ def load_models(kind: str) -> dict:
 def _classifier(kind: str, name: str):
     models = load_models(kind)["models"][name]
     variant = _state["variant"]
-    return models[models["shipped"] if variant == "shipped" else variant]
+    if variant == "shipped" or variant not in models:  # or a mix using the shipped ones
+        variant = models["shipped"]
+    return models[variant]
 
 
 def _verb_config(payload: dict) -> VerbFeatureConfig:
@@ -260,7 +271,8 @@ def use_models(variant: str, *, directory: str | Path | None = None) -> None:
     for kind, group in (("verb", VERBS), ("relation", RELATIONS)):
         for name in group:
             function, aliases = _geometric.get((kind, name), (None, ()))
-            if variant == "geometric":
+            hand = {"geometric", f"learned_{'relations' if kind == 'verb' else 'verbs'}"}
+            if variant in hand:
                 if function is not None:
                     register(kind, name, function, aliases=aliases, replace=True)
                 continue
