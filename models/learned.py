@@ -9,14 +9,14 @@ from the classifier's ``predict_log_proba``.
 Which variant scores is chosen by the ``FGNL_MODELS`` environment variable, read when this
 module is imported, or at run time by :func:`use_models`:
 
-============  ================================================================
-``shipped``   (default) per model, the classifier with the better held-out log loss
-``logistic``  the calibrated logistic regression for every model
-``naive_bayes``  the paper's naive Bayes for every model
-``geometric``  the hand-written geometric families of models.verbs / models.relations
-``learned_verbs``  the shipped learned verbs with the geometric relations
+=====================  ====================================================================
+``shipped``            (default) per model, the classifier with the better held-out log loss
+``logistic``           the calibrated logistic regression for every model
+``naive_bayes``        the paper's naive Bayes for every model
+``geometric``          the hand-written geometric families of models.verbs / models.relations
+``learned_verbs``      the shipped learned verbs with the geometric relations
 ``learned_relations``  the geometric verbs with the shipped learned relations
-============  ================================================================
+=====================  ====================================================================
 """
 
 from __future__ import annotations
