@@ -39,11 +39,13 @@ def factor_offsets(graph: GroundingGraph) -> dict[str, float]:
     return offsets
 
 
-def to_pgmpy(graph: GroundingGraph) -> Any:
+def to_pgmpy(graph: GroundingGraph, *, state_names: bool = True) -> Any:
     """A pgmpy ``DiscreteMarkovNetwork``: one node per variable, one factor per factor.
 
-    State names are the variables' labels; two variables are joined by an edge when a
-    factor touches both. A factor whose table is all ``-inf`` cannot be exported.
+    State names are the variables' labels (with ``state_names=False``, pgmpy's own
+    integer states: the labels' indices, and about half the export time); two variables
+    are joined by an edge when a factor touches both. A factor whose table is all
+    ``-inf`` cannot be exported.
 
     Examples
     --------
@@ -52,6 +54,9 @@ def to_pgmpy(graph: GroundingGraph) -> Any:
     >>> network = g.to_pgmpy()
     >>> sorted(network.nodes()), len(network.get_factors())
     (['v0', 'v1'], 2)
+    >>> g.to_pgmpy().get_factors()[0].state_names["v0"][:1], to_pgmpy(g, state_names=False
+    ...     ).get_factors()[0].state_names["v0"][:1]
+    (['v0=0'], [0])
     """
     import warnings
 
@@ -76,13 +81,9 @@ def to_pgmpy(graph: GroundingGraph) -> Any:
         for i, a in enumerate(names):
             for b in names[i + 1 :]:
                 network.add_edge(a, b)
+        named = {v: list(graph.variables[v].labels) for v in names} if state_names else {}
         factors.append(
-            DiscreteFactor(
-                names,
-                [graph.variables[v].size for v in names],
-                values,
-                state_names={v: list(graph.variables[v].labels) for v in names},
-            )
+            DiscreteFactor(names, [graph.variables[v].size for v in names], values, named)
         )
     network.add_factors(*factors)
     return network

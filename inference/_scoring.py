@@ -9,8 +9,9 @@ by a factor form one group; factors on state variables only are added afterwards
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -133,8 +134,90 @@ class StateCosts:
         return self.total.min(axis=other) if other else self.total
 
 
+@dataclass(frozen=True)
+class _Term:
+    """One factor's table, transposed (``order``) and placed on ``positions`` of the axes."""
+
+    factor: Any
+    order: tuple[int, ...] | None  # None: the table's axes are already in order
+    positions: tuple[int, ...]
+
+
+@dataclass(frozen=True)
+class _Group:
+    corr: tuple[str, ...]
+    touched: tuple[str, ...]  # the state variables the group's factors read
+    terms: tuple[_Term, ...]
+
+
+@dataclass(frozen=True)
+class _Program:
+    """What :func:`state_costs` does on a graph structure, worked out once (sizes vary)."""
+
+    states: tuple[str, ...]
+    groups: tuple[_Group, ...]
+    rest: tuple[_Term, ...]
+
+
+def _term(factor, axes: tuple[str, ...]) -> _Term:
+    order = tuple(
+        sorted(range(len(factor.variables)), key=lambda i: axes.index(factor.variables[i]))
+    )
+    positions = tuple(axes.index(factor.variables[i]) for i in order)
+    return _Term(factor, None if order == tuple(range(len(order))) else order, positions)
+
+
+def _compile(graph: GroundingGraph) -> _Program:
+    states = tuple(v for v, var in graph.variables.items() if var.kind == "state")
+    groups, grouped = [], set()
+    for corr, factors in correspondence_groups(graph):
+        touched = tuple(v for v in states if any(v in f.variables for f in factors))
+        axes = touched + tuple(corr)
+        groups.append(_Group(tuple(corr), touched, tuple(_term(f, axes) for f in factors)))
+        grouped.update(f.name for f in factors)
+    rest = tuple(_term(f, states) for f in graph.factors if f.name not in grouped)
+    return _Program(states, tuple(groups), rest)
+
+
+# id(factors tuple) -> (that tuple, variable names and kinds, program). Graphs re-made with
+# new evidence or candidates share their factors tuple, so a re-plan finds its program here;
+# holding the tuple keeps its id from being reused while the entry lives.
+_PROGRAMS: dict[int, tuple[tuple, tuple, _Program]] = {}
+_MAX_PROGRAMS = 64
+
+
+def _program(graph: GroundingGraph) -> _Program:
+    factors = graph.factors
+    signature = tuple((name, var.kind) for name, var in graph.variables.items())
+    known = _PROGRAMS.get(id(factors))
+    if known is not None and known[0] is factors and known[1] == signature:
+        return known[2]
+    program = _compile(graph)
+    if len(_PROGRAMS) >= _MAX_PROGRAMS:
+        del _PROGRAMS[next(iter(_PROGRAMS))]
+    _PROGRAMS[id(factors)] = (factors, signature, program)
+    return program
+
+
+def _placed(graph: GroundingGraph, term: _Term, ndim: int) -> np.ndarray:
+    table = graph.log_table(term.factor)
+    if term.order is not None:
+        table = table.transpose(term.order)
+    shape = [1] * ndim
+    for position, size in zip(term.positions, table.shape, strict=True):
+        shape[position] = size
+    return table.reshape(shape)
+
+
 def state_costs(graph: GroundingGraph, max_entries: int = 5 * 10**7) -> StateCosts:
     """Score every joint state of ``graph`` (numpy over the factor tables).
+
+    Each correspondence group is minimised over the state axes its own factors read
+    only (a relation reads the robot's path, not the people's), then broadcast into the
+    total; a group whose Φ has one assignment needs no ``argmin``. Every entry of
+    ``total`` is the same sum of factor costs, in the same order, as over the whole
+    joint state space. The bookkeeping (groups, axis orders) is worked out once per
+    graph structure and reused by graphs that share its factors (every re-plan).
 
     Examples
     --------
@@ -143,30 +226,44 @@ def state_costs(graph: GroundingGraph, max_entries: int = 5 * 10**7) -> StateCos
     >>> g.cost(state_costs(g).argmin()) == g.best_plan_exhaustive().cost
     True
     """
-    states = [v for v, var in graph.variables.items() if var.kind == "state"]
-    shape = tuple(graph.variables[v].size for v in states)
+    program = _program(graph)
+    variables = graph.variables
+    states = list(program.states)
+    shape = tuple(variables[v].size for v in states)
     total = np.zeros(shape)
-    in_groups: set[str] = set()
     choices = []
-    for corr, factors in correspondence_groups(graph):
-        corr_shape = tuple(graph.variables[v].size for v in corr)
-        entries = float(np.prod(shape, dtype=float)) * float(np.prod(corr_shape, dtype=float))
+    for group in program.groups:
+        sub_shape = tuple(variables[v].size for v in group.touched)
+        corr_shape = tuple(variables[v].size for v in group.corr)
+        entries = math.prod(sub_shape) * math.prod(corr_shape)
         if entries > max_entries:
             raise BackendError(
                 "too many joint assignments to enumerate",
                 value=int(entries),
                 fix="use fewer candidate paths (CandidateConfig.max_paths) or another backend",
             )
-        axes = states + corr
-        cost = np.zeros(shape + corr_shape)
-        for factor in factors:
-            cost = cost + cost_on_axes(graph, factor, axes)
-            in_groups.add(factor.name)
-        flat = cost.reshape((*shape, -1))
-        best = flat.argmin(axis=-1)
-        total = total + np.take_along_axis(flat, best[..., None], axis=-1)[..., 0]
-        choices.append((corr, best, corr_shape))
-    for factor in graph.factors:
-        if factor.name not in in_groups:
-            total = total + cost_on_axes(graph, factor, states)
+        ndim = len(sub_shape) + len(corr_shape)
+        log = None  # the sum of the group's log tables; cost = -log (negation is exact)
+        for term in group.terms:
+            placed = _placed(graph, term, ndim)
+            log = placed if log is None else log + placed
+        if log is None:  # a Φ variable no factor reads: every value costs nothing
+            log = np.zeros(sub_shape + corr_shape)
+        elif log.shape != sub_shape + corr_shape:
+            log = np.broadcast_to(log, sub_shape + corr_shape)
+        flat = log.reshape((*sub_shape, -1))
+        if flat.shape[-1] == 1:  # Φ is decided: nothing to minimise
+            best = np.zeros(sub_shape, dtype=np.intp)
+            value = flat[..., 0]
+        else:
+            best = np.asarray(flat.argmax(axis=-1))  # first maximum = first minimum cost
+            value = np.take_along_axis(flat, best[..., None], axis=-1)[..., 0]
+        expand = [variables[v].size if v in group.touched else 1 for v in states]
+        total = total - value.reshape(expand)
+        best = best.reshape(expand)
+        if best.shape != shape:  # indexed by the whole joint state
+            best = np.broadcast_to(best, shape)
+        choices.append((list(group.corr), best, corr_shape))
+    for term in program.rest:
+        total = total - _placed(graph, term, len(states))
     return StateCosts(states, total, choices)

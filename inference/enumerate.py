@@ -67,8 +67,7 @@ def person_pairs(graph: GroundingGraph) -> int:
 
 
 def _joint_states(graph: GroundingGraph) -> int:
-    sizes = [v.size for v in graph.variables.values() if v.kind == "state"]
-    return int(np.prod(sizes, dtype=float)) if sizes else 1
+    return math.prod(v.size for v in graph.variables.values() if v.kind == "state")
 
 
 @backend("enumerate")
