@@ -17,6 +17,7 @@ BLAS is limited to one thread (threadpoolctl) so the numbers are single-core.
 from __future__ import annotations
 
 import contextlib
+import math
 import platform
 import statistics
 import sys
@@ -28,7 +29,17 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["COMMANDS", "PAIRS", "format_report", "plot", "run_benchmark", "update_markdown"]
+__all__ = [
+    "COMMANDS",
+    "PAIRS",
+    "PGMPY_MAX_JOINT",
+    "TARGETS",
+    "format_report",
+    "plot",
+    "run_benchmark",
+    "targets",
+    "update_markdown",
+]
 
 # The presentation lives in bench_report; re-exported so callers need one module.
 from factorgraph_nl.bench_report import format_report, plot, update_markdown
@@ -51,7 +62,10 @@ def _single_thread() -> contextlib.AbstractContextManager:
     return threadpool_limits(limits=1)
 
 
-def _median_ms(run: Callable[[], Any], repeats: int) -> tuple[float, Any]:
+def _median_ms(run: Callable[[], Any], repeats: int, warm: bool = True) -> tuple[float, Any]:
+    # One untimed call first (lazy caches, first-touch allocations) unless it is slow.
+    if warm:
+        run()
     times, result = [], None
     for _ in range(repeats):
         started = time.perf_counter()
@@ -100,7 +114,6 @@ def _latencies(graphs, pair_counts, repeats, loop_limit, progress) -> dict[str, 
     largest count too (seconds there; the other commands would add minutes).
     """
     from factorgraph_nl.inference.enumerate import Enumerate, alg1_loop
-    from factorgraph_nl.inference.pgmpy import PgmpyBP
 
     rows = []
     for k, graph in graphs.items():
@@ -117,29 +130,77 @@ def _latencies(graphs, pair_counts, repeats, loop_limit, progress) -> dict[str, 
                 lambda cached=cached: Enumerate().plan(cached), repeats
             )
             if row["pairs"] <= loop_limit or (k == 2 and pairs == max(pair_counts)):
-                ms, loop_plan = _median_ms(lambda base=base: alg1_loop(_fresh(base)), 1)
+                ms, loop_plan = _median_ms(lambda base=base: alg1_loop(_fresh(base)), 1, warm=False)
                 row["alg1_loop_ms"], row["alg1_loop_cost"] = ms, loop_plan.cost
                 row["loop_over_enumerate"] = ms / row["enumerate_ms"]
                 row["same_optimum_loop"] = abs(loop_plan.cost - plan.cost) <= 1e-9
-            pg = PgmpyBP()
-            fresh = _fresh(base)
-            if pg.can_run(fresh) is True:
-                ms, pg_plan = _median_ms(lambda fresh=fresh, pg=pg: pg.plan(_fresh(fresh)), 1)
-                row["pgmpy_ms"], row["pgmpy_cost"] = ms, pg_plan.cost
-                row["pgmpy_over_enumerate"] = ms / row["enumerate_ms"]
-                row["same_optimum_pgmpy"] = abs(pg_plan.cost - plan.cost) <= 1e-9
-                # Search alone: both on tables already computed (the export is pgmpy's).
-                ms, _ = _median_ms(lambda cached=cached, pg=pg: pg.plan(cached), repeats)
-                row["pgmpy_search_ms"] = ms
-                row["pgmpy_search_over_enumerate_search"] = ms / row["enumerate_search_ms"]
-            else:
-                row["pgmpy_refused"] = pg.can_run(fresh)
+            row.update(_pgmpy_columns(base, cached, row, repeats))
             tracemalloc.start()
             Enumerate().plan(_fresh(base))
             row["enumerate_peak_mb"] = tracemalloc.get_traced_memory()[1] / 2**20
             tracemalloc.stop()
             rows.append(row)
     return {"rows": rows}
+
+
+#: Largest joint table (product of all domain sizes) the benchmark hands to pgmpy. The
+#: registered backend refuses above 200,000 (see ``PgmpyBP.can_run``); the benchmark goes
+#: further because it checks pgmpy's optimum against enumeration's instead.
+PGMPY_MAX_JOINT = 5 * 10**6
+
+
+def _pgmpy_columns(base, cached, row: dict[str, Any], repeats: int) -> dict[str, Any]:
+    """pgmpy as its user would run it on the same factor tables, timed three ways.
+
+    Both of pgmpy's MAP routes run (belief propagation, variable elimination) on a network
+    built from the tables with integer states (the cheaper export), each answer evaluated
+    into the same :class:`~factorgraph_nl.plan.Plan` as enumeration's; the faster route
+    that reaches enumeration's optimum is pgmpy's number. Ratios: the whole re-plan
+    (tables computed in the timed call for both), inference only (export + MAP + plan
+    against enumeration's search on the same cached tables), and pgmpy's MAP call alone on
+    a network already built (against enumeration's whole search).
+    """
+    from factorgraph_nl.inference.pgmpy import METHODS, PgmpyBP, map_indices, solve_network
+    from factorgraph_nl.pgmpy_export import to_pgmpy
+
+    joint = math.prod(v.size for v in cached.variables.values())
+    if joint > PGMPY_MAX_JOINT:
+        return {
+            "pgmpy_refused": f"{joint} joint assignments (the benchmark's limit is "
+            f"{PGMPY_MAX_JOINT})"
+        }
+    out: dict[str, Any] = {"pgmpy_joint": joint}
+    accepted = PgmpyBP().can_run(cached)
+    if accepted is not True:
+        out["pgmpy_backend_refuses"] = accepted
+    timed = {}
+    for method in METHODS:
+        ms, plan = _median_ms(
+            lambda m=method: cached.plan(map_indices(cached, m), backend="pgmpy"), repeats
+        )
+        same = abs(plan.cost - row["enumerate_cost"]) <= 1e-9
+        out[f"pgmpy_{method}_search_ms"] = ms
+        out[f"same_optimum_pgmpy_{method}"] = same
+        timed[method] = (not same, ms)
+    method = min(timed, key=timed.get)
+    out["pgmpy_method"] = method
+    out["pgmpy_search_ms"] = out[f"pgmpy_{method}_search_ms"]
+
+    def replan(method=method):
+        fresh = _fresh(base)
+        return fresh.plan(map_indices(fresh, method), backend="pgmpy")
+
+    ms, plan = _median_ms(replan, repeats)
+    out["pgmpy_ms"], out["pgmpy_cost"] = ms, plan.cost
+    out["same_optimum_pgmpy"] = abs(plan.cost - row["enumerate_cost"]) <= 1e-9
+    out["pgmpy_export_ms"], network = _median_ms(
+        lambda: to_pgmpy(cached, state_names=False), repeats
+    )
+    out["pgmpy_map_ms"], _ = _median_ms(lambda: solve_network(network, method), repeats)
+    out["pgmpy_over_enumerate"] = out["pgmpy_ms"] / row["enumerate_ms"]
+    out["pgmpy_search_over_enumerate_search"] = out["pgmpy_search_ms"] / row["enumerate_search_ms"]
+    out["pgmpy_map_over_enumerate_search"] = out["pgmpy_map_ms"] / row["enumerate_search_ms"]
+    return out
 
 
 def _deep(graphs, repeats, progress) -> dict[str, Any]:
@@ -231,6 +292,70 @@ def _horizon_30(repeats: int, progress: bool) -> dict[str, Any]:
     }
 
 
+#: Issue #6's targets: enumeration of 1000 pairs and max-product over 30 pathlets (ms,
+#: at most), and how many times faster than pgmpy (at least, with the same optimum).
+TARGETS = {"enumerate_1000_pairs_ms": 20.0, "max_product_horizon_30_ms": 100.0, "pgmpy_ratio": 50.0}
+
+
+def _extremes(rows: list[dict[str, Any]], key: str) -> tuple[float | None, float | None]:
+    values = [r[key] for r in rows if key in r and r.get("same_optimum_pgmpy", True)]
+    return (min(values), max(values)) if values else (None, None)
+
+
+def targets(rows: list[dict[str, Any]], horizon: dict[str, Any]) -> dict[str, Any]:
+    """Each target of issue #6 with the measured value and whether it is met.
+
+    The pgmpy ratio is met in a sense when it holds on every instance pgmpy ran with the
+    same optimum; ``*_met_at`` lists the instances (SDCs, pairs) where it holds.
+
+    Examples
+    --------
+    >>> rows = [{"sdcs": 1, "pairs": 999, "enumerate_ms": 5.0, "enumerate_search_ms": 0.1,
+    ...          "pgmpy_over_enumerate": 1.5, "pgmpy_search_over_enumerate_search": 60.0,
+    ...          "pgmpy_map_over_enumerate_search": 20.0, "same_optimum_pgmpy": True}]
+    >>> t = targets(rows, {"plan_ms": 40.0})
+    >>> t["enumerate_1000_pairs_met"], t["pgmpy_whole_replan_met"], t["pgmpy_inference_met"]
+    (True, False, True)
+    """
+    at_1000 = [r for r in rows if 500 <= r["pairs"] <= 1500]
+    enum_1000 = max((r["enumerate_ms"] for r in at_1000), default=None)
+    h30 = horizon.get("plan_ms")
+    out: dict[str, Any] = {
+        "enumerate_1000_pairs_ms": enum_1000,
+        "enumerate_1000_pairs_target_ms": TARGETS["enumerate_1000_pairs_ms"],
+        "enumerate_1000_pairs_met": None
+        if enum_1000 is None
+        else enum_1000 <= TARGETS["enumerate_1000_pairs_ms"],
+        "enumerate_1000_pairs_search_ms": max(
+            (r["enumerate_search_ms"] for r in at_1000), default=None
+        ),
+        "max_product_horizon_30_ms": h30,
+        "max_product_horizon_30_target_ms": TARGETS["max_product_horizon_30_ms"],
+        "max_product_horizon_30_met": None
+        if h30 is None
+        else h30 <= TARGETS["max_product_horizon_30_ms"],
+        "pgmpy_over_enumerate_target": TARGETS["pgmpy_ratio"],
+        "pgmpy_same_optimum_everywhere": all(
+            r["same_optimum_pgmpy"] for r in rows if "same_optimum_pgmpy" in r
+        ),
+    }
+    senses = {
+        "whole_replan": "pgmpy_over_enumerate",
+        "inference": "pgmpy_search_over_enumerate_search",
+        "map_call": "pgmpy_map_over_enumerate_search",
+    }
+    for sense, key in senses.items():
+        low, high = _extremes(rows, key)
+        out[f"{key}_min"], out[f"{key}_max"] = low, high
+        out[f"pgmpy_{sense}_met"] = None if low is None else low >= TARGETS["pgmpy_ratio"]
+        out[f"pgmpy_{sense}_met_at"] = [
+            [r["sdcs"], r["pairs"]]
+            for r in rows
+            if r.get(key, 0.0) >= TARGETS["pgmpy_ratio"] and r.get("same_optimum_pgmpy")
+        ]
+    return out
+
+
 def run_benchmark(
     *, quick: bool = False, progress: bool = True, repeats: int | None = None
 ) -> dict[str, Any]:
@@ -263,7 +388,6 @@ def run_benchmark(
             n_paths=100 if quick else 1000, n_steps=50 if quick else 100, repeats=repeats
         )
     rows = latency["rows"]
-    at_1000 = [r for r in rows if r["pairs"] <= 1500 and r["pairs"] >= 500]
     return {
         "schema": "factorgraph_nl/bench@1",
         "quick": quick,
@@ -278,27 +402,6 @@ def run_benchmark(
         "deep": deep["rows"],
         "max_product_horizon_30": horizon,
         "features": {key: 1000.0 * value for key, value in features.items()},
-        "targets": {
-            "enumerate_1000_pairs_ms": max((r["enumerate_ms"] for r in at_1000), default=None),
-            "enumerate_1000_pairs_target_ms": 20.0,
-            "max_product_horizon_30_ms": horizon["plan_ms"],
-            "max_product_horizon_30_target_ms": 100.0,
-            "pgmpy_over_enumerate_min": min(
-                (r["pgmpy_over_enumerate"] for r in rows if "pgmpy_over_enumerate" in r),
-                default=None,
-            ),
-            "pgmpy_search_over_enumerate_search_min": min(
-                (
-                    r["pgmpy_search_over_enumerate_search"]
-                    for r in rows
-                    if "pgmpy_search_over_enumerate_search" in r
-                ),
-                default=None,
-            ),
-            "enumerate_1000_pairs_search_ms": max(
-                (r["enumerate_search_ms"] for r in at_1000), default=None
-            ),
-            "pgmpy_over_enumerate_target": 50.0,
-        },
+        "targets": targets(rows, horizon),
         "seconds": time.perf_counter() - started,
     }

@@ -11,8 +11,134 @@ from typing import Any
 __all__ = ["MARKERS", "format_report", "plot", "update_markdown"]
 
 
+def _num(value: Any, digits: int = 1) -> str:
+    if value is None:
+        return "-"
+    if isinstance(value, float) and math.isfinite(value):
+        return f"{value:.{digits}f}"
+    return str(value)
+
+
+def _table(head: tuple[str, ...], rows: list[tuple], width: int = 10) -> list[str]:
+    lines = ["  ".join(f"{h:>{width}}" for h in head)]
+    lines += ["  ".join(f"{c!s:>{width}}" for c in cells) for cells in rows]
+    return lines
+
+
+def _verdict(met: bool | None) -> str:
+    return "not measured" if met is None else ("MET" if met else "NOT MET")
+
+
+_METHOD = {"belief_propagation": "BP", "variable_elimination": "VE"}
+
+
+def _latency_lines(rows: list[dict[str, Any]]) -> list[str]:
+    lines = ["re-plan latency (median ms; the factor tables are computed inside the timed call)"]
+    head = ("SDCs", "pairs", "enumerate", "tables", "search", "Alg.1 loop", "loop/enum", "peak MB")
+    cells = [
+        (
+            r["sdcs"],
+            r["pairs"],
+            _num(r["enumerate_ms"], 2),
+            _num(r.get("tables_ms"), 2),
+            _num(r["enumerate_search_ms"], 3),
+            _num(r.get("alg1_loop_ms")),
+            _num(r.get("loop_over_enumerate")),
+            _num(r.get("enumerate_peak_mb")),
+        )
+        for r in rows
+    ]
+    return lines + _table(head, cells)
+
+
+def _pgmpy_lines(rows: list[dict[str, Any]]) -> list[str]:
+    lines = [
+        "pgmpy on the same factor tables (median ms; its faster MAP route, BP = belief",
+        "propagation, VE = variable elimination; ratios = pgmpy / enumerate, same run):",
+        "  whole = re-plan with the tables computed in the call, for both;",
+        "  infer = from the cached tables to the plan: pgmpy export + MAP vs enumerate's search;",
+        "  map   = pgmpy's MAP call alone on a network already built vs enumerate's search",
+    ]
+    head = (
+        "SDCs",
+        "pairs",
+        "route",
+        "re-plan",
+        "whole",
+        "BP infer",
+        "VE infer",
+        "export",
+        "MAP call",
+        "infer",
+        "map",
+        "same opt",
+    )
+    cells = []
+    for r in rows:
+        if "pgmpy_ms" not in r:
+            cells.append((r["sdcs"], r["pairs"], "refused", *(["-"] * 9)))
+            continue
+        route = _METHOD.get(r.get("pgmpy_method"), r.get("pgmpy_method", "BP"))
+        cells.append(
+            (
+                r["sdcs"],
+                r["pairs"],
+                route + ("*" if "pgmpy_backend_refuses" in r else ""),
+                _num(r["pgmpy_ms"], 2),
+                _num(r.get("pgmpy_over_enumerate")),
+                _num(r.get("pgmpy_belief_propagation_search_ms"), 2),
+                _num(r.get("pgmpy_variable_elimination_search_ms"), 2),
+                _num(r.get("pgmpy_export_ms"), 2),
+                _num(r.get("pgmpy_map_ms"), 2),
+                _num(r.get("pgmpy_search_over_enumerate_search")),
+                _num(r.get("pgmpy_map_over_enumerate_search")),
+                "yes" if r.get("same_optimum_pgmpy") else "NO",
+            )
+        )
+    lines += _table(head, cells)
+    if any("pgmpy_backend_refuses" in r for r in rows):
+        lines.append(
+            "  * beyond the registered pgmpy backend's limit (it refuses there); run here "
+            "and checked against enumeration"
+        )
+    return lines
+
+
+def _target_lines(t: dict[str, Any]) -> list[str]:
+    lines = ["targets (issue #6):"]
+    lines.append(
+        f"  enumerate 1000 pairs <= {_num(t.get('enumerate_1000_pairs_target_ms'), 0)} ms: "
+        f"{_num(t.get('enumerate_1000_pairs_ms'), 2)} ms (slowest command; search alone "
+        f"{_num(t.get('enumerate_1000_pairs_search_ms'), 3)} ms): "
+        f"{_verdict(t.get('enumerate_1000_pairs_met'))}"
+    )
+    lines.append(
+        f"  max_product over 30 pathlets <= {_num(t.get('max_product_horizon_30_target_ms'), 0)}"
+        f" ms: {_num(t.get('max_product_horizon_30_ms'))} ms: "
+        f"{_verdict(t.get('max_product_horizon_30_met'))}"
+    )
+    goal = _num(t.get("pgmpy_over_enumerate_target"), 0)
+    same = t.get("pgmpy_same_optimum_everywhere")
+    lines.append(
+        f"  >= {goal}x faster than pgmpy with the same optimum "
+        f"(same optimum on every instance: {'yes' if same else 'NO'}):"
+    )
+    for sense, key, words in (
+        ("whole_replan", "pgmpy_over_enumerate", "whole re-plan"),
+        ("inference", "pgmpy_search_over_enumerate_search", "inference only"),
+        ("map_call", "pgmpy_map_over_enumerate_search", "pgmpy's MAP call alone"),
+    ):
+        at = t.get(f"pgmpy_{sense}_met_at") or []
+        where = ", ".join(f"{k} SDC/{p}" for k, p in at) if at else "no instance"
+        lines.append(
+            f"    {words}: {_num(t.get(key + '_min'))}x to {_num(t.get(key + '_max'))}x: "
+            f"{_verdict(t.get(f'pgmpy_{sense}_met'))} (>= {goal}x at {where})"
+        )
+    return lines
+
+
 def format_report(result: dict[str, Any]) -> str:
-    """The benchmark as text tables (medians in ms, ratios).
+    """The benchmark as text tables (medians in ms, ratios) and the targets, met or not.
 
     Examples
     --------
@@ -20,88 +146,53 @@ def format_report(result: dict[str, Any]) -> str:
     ...     "max_product_horizon_30": {}, "features": {}}).splitlines()[0])
     re-plan latency (median ms; the factor tables are computed inside the timed call)
     """
-
-    def num(value: Any, digits: int = 1) -> str:
-        if value is None:
-            return "-"
-        if isinstance(value, float) and math.isfinite(value):
-            return f"{value:.{digits}f}"
-        return str(value)
-
-    lines = ["re-plan latency (median ms; the factor tables are computed inside the timed call)"]
-    head = (
-        "SDCs",
-        "pairs",
-        "enumerate",
-        "tables",
-        "search",
-        "Alg.1 loop",
-        "loop/enum",
-        "pgmpy",
-        "pgmpy/enum",
-        "pg search",
-        "pg/enum s",
-        "peak MB",
-    )
-    lines.append("  ".join(f"{h:>10}" for h in head))
-    for r in result["latency"]:
-        cells = (
-            r["sdcs"],
-            r["pairs"],
-            num(r["enumerate_ms"], 2),
-            num(r.get("tables_ms"), 2),
-            num(r["enumerate_search_ms"], 2),
-            num(r.get("alg1_loop_ms")),
-            num(r.get("loop_over_enumerate")),
-            num(r.get("pgmpy_ms")) if "pgmpy_ms" in r else "refused",
-            num(r.get("pgmpy_over_enumerate")),
-            num(r.get("pgmpy_search_ms"), 2),
-            num(r.get("pgmpy_search_over_enumerate_search")),
-            num(r.get("enumerate_peak_mb")),
-        )
-        lines.append("  ".join(f"{c!s:>10}" for c in cells))
+    rows = result["latency"]
+    lines = _latency_lines(rows)
+    if any("pgmpy_ms" in r or "pgmpy_refused" in r for r in rows):
+        lines += ["", *_pgmpy_lines(rows)]
     lines.append("")
     lines.append("deeper search within the budget of 1000 pairs (cost vs enumerate's)")
-    lines.append(
-        "  ".join(
-            f"{h:>11}" for h in ("SDCs", "backend", "depth", "ms", "cost", "enum cost", "pathlets")
-        )
+    lines += _table(
+        ("SDCs", "backend", "depth", "ms", "cost", "enum cost", "pathlets"),
+        [
+            (
+                r["sdcs"],
+                r["backend"],
+                r["depth"],
+                _num(r["ms"]),
+                _num(r["cost"], 2),
+                _num(r["enumerate_cost"], 2),
+                r["pathlets"],
+            )
+            for r in result["deep"]
+        ],
+        width=11,
     )
-    for r in result["deep"]:
-        cells = (
-            r["sdcs"],
-            r["backend"],
-            r["depth"],
-            num(r["ms"]),
-            num(r["cost"], 2),
-            num(r["enumerate_cost"], 2),
-            r["pathlets"],
-        )
-        lines.append("  ".join(f"{c!s:>11}" for c in cells))
     h30 = result["max_product_horizon_30"]
     if h30:
         lines.append("")
         lines.append(
             f"max_product, {h30['horizon_pathlets']}-pathlet horizon ({h30['command']}): chain "
-            f"{num(h30['chain_ms'])} ms over {h30['chain_states']} states, plan with exact "
-            f"re-scoring {num(h30['plan_ms'])} ms, path of {h30['plan_pathlets']} pathlets"
+            f"{_num(h30['chain_ms'])} ms over {h30['chain_states']} states, plan with exact "
+            f"re-scoring {_num(h30['plan_ms'])} ms, path of {h30['plan_pathlets']} pathlets"
         )
     if result["features"]:
         lines.append("")
         lines.append(
             "feature extractors (median ms): "
-            + ", ".join(f"{k} {num(v, 2)}" for k, v in result["features"].items())
+            + ", ".join(f"{k} {_num(v, 2)}" for k, v in result["features"].items())
         )
-    t = result["targets"]
-    if t:
+    if result["targets"]:
+        lines.append("")
+        lines += _target_lines(result["targets"])
+    env = result.get("environment", {})
+    if env:
         lines.append("")
         lines.append(
-            f"targets: enumerate 1000 pairs {num(t['enumerate_1000_pairs_ms'], 2)} ms (<= 20); "
-            f"max_product 30 pathlets {num(t['max_product_horizon_30_ms'])} ms (<= 100); "
-            f"pgmpy/enumerate {num(t['pgmpy_over_enumerate_min'])}x re-plan, "
-            f"{num(t.get('pgmpy_search_over_enumerate_search_min'))}x search alone (>= 50); "
-            f"enumerate search alone at 1000 pairs "
-            f"{num(t.get('enumerate_1000_pairs_search_ms'), 2)} ms"
+            f"noise: median of {env.get('repeats', '?')} timed run(s) after a warm-up, one BLAS "
+            "thread; other "
+            "processes on the machine move single numbers by tens of per cent, the ratios "
+            "less (both sides are measured in the same run)"
         )
     return "\n".join(lines)
 

@@ -172,7 +172,7 @@ def _compile(graph: GroundingGraph) -> _Program:
     groups, grouped = [], set()
     for corr, factors in correspondence_groups(graph):
         touched = tuple(v for v in states if any(v in f.variables for f in factors))
-        axes = touched + tuple(corr)
+        axes = tuple(corr) + touched  # the tables' own order: Φ axes first, no transposes
         groups.append(_Group(tuple(corr), touched, tuple(_term(f, axes) for f in factors)))
         grouped.update(f.name for f in factors)
     rest = tuple(_term(f, states) for f in graph.factors if f.name not in grouped)
@@ -248,16 +248,16 @@ def state_costs(graph: GroundingGraph, max_entries: int = 5 * 10**7) -> StateCos
             placed = _placed(graph, term, ndim)
             log = placed if log is None else log + placed
         if log is None:  # a Φ variable no factor reads: every value costs nothing
-            log = np.zeros(sub_shape + corr_shape)
-        elif log.shape != sub_shape + corr_shape:
-            log = np.broadcast_to(log, sub_shape + corr_shape)
-        flat = log.reshape((*sub_shape, -1))
-        if flat.shape[-1] == 1:  # Φ is decided: nothing to minimise
+            log = np.zeros(corr_shape + sub_shape)
+        elif log.shape != corr_shape + sub_shape:
+            log = np.broadcast_to(log, corr_shape + sub_shape)
+        flat = log.reshape((-1, *sub_shape))
+        if len(flat) == 1:  # Φ is decided: nothing to minimise
             best = np.zeros(sub_shape, dtype=np.intp)
-            value = flat[..., 0]
-        else:
-            best = np.asarray(flat.argmax(axis=-1))  # first maximum = first minimum cost
-            value = np.take_along_axis(flat, best[..., None], axis=-1)[..., 0]
+            value = flat[0]
+        else:  # the first maximum in C order over Φ = the first minimum cost
+            best = np.asarray(flat.argmax(axis=0))
+            value = flat.max(axis=0)
         expand = [variables[v].size if v in group.touched else 1 for v in states]
         total = total - value.reshape(expand)
         best = best.reshape(expand)
