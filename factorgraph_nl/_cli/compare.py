@@ -2,9 +2,10 @@
 
 For each backend: the plan's cost, the grounding chosen for each SDC (landmark, and the
 piece of the path that grounds its relation), the candidate path pairs it scored and
-the time it took. Each backend plans on a fresh copy of the graph, so no one profits
-from another's cached factor tables. A backend whose ``can_run`` refuses the graph
-shows its reason instead of a cost.
+the time it took. Each backend plans on a fresh copy of the graph (its ``can_run`` is
+asked on another), so every time includes computing the factor tables and no one
+profits from another's. pgmpy's one-off import (about 2 s) is done before timing. A
+backend whose ``can_run`` refuses the graph shows its reason instead of a cost.
 """
 
 from __future__ import annotations
@@ -25,6 +26,14 @@ def _groundings(plan: Any, sdc_count: int) -> str:
     return " ".join(parts)
 
 
+def _import_pgmpy() -> None:
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        import pgmpy.inference  # noqa: F401
+
+
 def compare_rows(graph: Any, names: list[str], budget: Any) -> list[dict[str, Any]]:
     """Run each backend on a fresh copy of ``graph``: one row (a dict) per backend.
 
@@ -41,11 +50,13 @@ def compare_rows(graph: Any, names: list[str], budget: Any) -> list[dict[str, An
     rows = []
     for name in names:
         chosen = get_backend(name)
-        fresh = graph.with_candidates(robot=graph.paths("robot_path"))
-        ok, reason = can_run(chosen, fresh)
+        ok, reason = can_run(chosen, graph.with_candidates(robot=graph.paths("robot_path")))
         if not ok:
             rows.append({"backend": name, "refused": reason})
             continue
+        if type(chosen).__module__.endswith("inference.pgmpy"):
+            _import_pgmpy()
+        fresh = graph.with_candidates(robot=graph.paths("robot_path"))
         with collect_stats() as stats:
             started = time.perf_counter()
             plan = chosen.plan(fresh, budget=budget)
