@@ -10,10 +10,10 @@ Which variant scores is chosen by the ``FGNL_MODELS`` environment variable, read
 module is imported, or at run time by :func:`use_models`:
 
 =====================  ====================================================================
-``shipped``            (default) per model, the classifier with the better held-out log loss
+``shipped``            per model, the classifier with the better held-out log loss
 ``logistic``           the calibrated logistic regression for every model
 ``naive_bayes``        the paper's naive Bayes for every model
-``geometric``          the hand-written geometric families of models.verbs / models.relations
+``geometric``          (default) the hand-written families of models.verbs / models.relations
 ``learned_verbs``      the shipped learned verbs with the geometric relations
 ``learned_relations``  the geometric verbs with the shipped learned relations
 =====================  ====================================================================
@@ -37,6 +37,7 @@ from factorgraph_nl.models.paramfile import params_dir, read_params
 from factorgraph_nl.models.registry import lookup, names, register
 
 __all__ = [
+    "DEFAULT_VARIANT",
     "RELATIONS",
     "VARIANTS",
     "VERBS",
@@ -291,4 +292,8 @@ def current_variant() -> str:
     return str(_state["variant"])
 
 
-use_models(os.environ.get("FGNL_MODELS", "shipped").strip().lower() or "shipped")
+#: The variant used when FGNL_MODELS is unset: the one that obeys most commands in closed
+#: loop (docs/evaluation.md measures every variant; the learned verbs lag behind).
+DEFAULT_VARIANT = "geometric"
+
+use_models(os.environ.get("FGNL_MODELS", DEFAULT_VARIANT).strip().lower() or DEFAULT_VARIANT)
