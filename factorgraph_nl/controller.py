@@ -41,8 +41,12 @@ moved yet is not done: it has not started).
 
 People's futures are the graph's candidate continuations over the roadmap, scored by the
 person prior; only those within ``prediction_margin`` nats of the most likely one are
-planned against (see :func:`_likely_continuations`; ``math.inf`` is the paper's joint
-search over all of them).
+planned against. With ``futures="expected"`` (the default) every plan is scored by its
+expected cost over them, weighted by the prior (:mod:`factorgraph_nl.expected_futures`): the
+robot does not get to pick the future that suits it. Backends that grow their own paths
+(beam, max_product) then score against the most likely continuation. ``futures="joint"``
+is the paper's joint search over robot and person paths (:func:`_likely_continuations`;
+with ``prediction_margin=math.inf``, over all of them).
 
 Between re-plans the robot drives the plan it committed to: a new best plan replaces it
 only when it is more than ``hysteresis`` nats better than the best continuation of the
@@ -69,6 +73,7 @@ import numpy as np
 from factorgraph_nl.candidates import CandidateConfig
 from factorgraph_nl.comes_along import CATCH_RADIUS, collects_landmark
 from factorgraph_nl.errors import FgnlError
+from factorgraph_nl.expected_futures import expected_futures
 from factorgraph_nl.graph import GroundingGraph
 from factorgraph_nl.grounding import _verb_name
 from factorgraph_nl.models.landmarks import UNMATCHED
@@ -80,11 +85,16 @@ from factorgraph_nl.sdc import SDC
 #: has moved ``lead_distance`` since it began (nobody has been followed, or brought, yet).
 LEADING_VERBS = frozenset({"follow", "bring"})
 
+#: How people's futures enter a plan: averaged out of the tables (expected cost,
+#: :mod:`factorgraph_nl.expected_futures`) or searched jointly with the robot's path.
+FUTURES = ("expected", "joint")
+
 #: Verbs whose destination clause is part of the event: it is active from the start.
 DESTINATION_VERBS = frozenset({"bring"})
 
 __all__ = [
     "DESTINATION_VERBS",
+    "FUTURES",
     "LEADING_VERBS",
     "Controller",
     "ControllerConfig",
@@ -122,9 +132,19 @@ class ControllerConfig:
     still_seconds: float = 3.0
     still_distance: float = 0.3
     lead_distance: float = 2.0
-    prediction_margin: float = 1.0
+    prediction_margin: float = 0.5
     hysteresis: float = 1.0
+    futures: str = "expected"
     budget: Any = None
+
+    def __post_init__(self) -> None:
+        if self.futures not in FUTURES:
+            raise FgnlError(
+                "unknown way to plan against people's futures",
+                value=self.futures,
+                choices=list(FUTURES),
+                fix="use 'expected' (average them out) or 'joint' (the paper's joint search)",
+            )
 
 
 @dataclass(frozen=True)
@@ -391,9 +411,11 @@ class Controller:
         started = time.perf_counter()
         try:
             history, people = self._evidence()
-            graph = _likely_continuations(
-                self._graph_for(history, people), self.config.prediction_margin
-            )
+            graph = self._graph_for(history, people)
+            if self.config.futures == "expected":
+                graph = expected_futures(graph, self.config.prediction_margin)
+            else:
+                graph = _likely_continuations(graph, self.config.prediction_margin)
             plan, note = solve_or_fallback(graph, self.config.backend, self.config.budget)
             if not math.isfinite(plan.cost):
                 raise _FailureError("no plan has a finite cost (every path is impossible)")

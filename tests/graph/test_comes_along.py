@@ -68,8 +68,12 @@ def test_only_the_brought_person_gets_the_candidate(bring_graph):
 
 
 def test_bring_plan_fetches_the_person_then_goes_to_the_destination(bring_graph):
-    plan = exact_argmin(bring_graph)
-    assert plan.assignment["person_path[visitor]"] == COMES_ALONG
+    from factorgraph_nl.expected_futures import expected_futures
+
+    # The controller's semantics: the brought person's future is the comes-along one.
+    planning = expected_futures(bring_graph)
+    assert planning.variables["person_path[visitor]"].labels == (COMES_ALONG,)
+    plan = exact_argmin(planning)
     robot, person = plan.robot_states, plan.people_states["visitor"]
     to_visitor = np.linalg.norm(robot - LOUNGE_VISITOR, axis=-1)
     reached = int(np.argmax(to_visitor <= CATCH_RADIUS))
@@ -119,4 +123,10 @@ def test_destination_of_bring_is_scored_on_the_brought_person_too(bring_graph):
         whole_pieces(along[rows], robot.segments.shape[2]), kitchen.region, **g.family_context
     )
     np.testing.assert_allclose(table[0, 0, whole, visitor, rows, column], robot_to + person_to)
-    np.testing.assert_allclose(table[0, 0, whole, visitor, rows, 0], robot_to)  # "stay": robot only
+    # Their own continuation ("stay") is scored too: a robot cannot deliver by assuming
+    # the person stays behind.
+    stay = g.paths("person_path[visitor]").states[:1]
+    person_stays = to(
+        whole_pieces(stay, robot.segments.shape[2]), kitchen.region, **g.family_context
+    )
+    np.testing.assert_allclose(table[0, 0, whole, visitor, rows, 0], robot_to + person_stays)
