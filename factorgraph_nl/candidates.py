@@ -331,11 +331,13 @@ def prefixes_to_path_set(
     *,
     goals: Sequence[Any] = (),
     segment_is_free: Any = None,
+    route: Any = None,
 ) -> PathSet:
     """Time prefixes (plus "stay", first) into a PathSet at ``speed`` after ``history``.
 
     With ``goals``, goal-directed variants follow (:func:`~factorgraph_nl.goals.goal_routes`;
-    ``segment_is_free(a, b)`` checks their spurs).
+    ``segment_is_free(a, b)`` checks their spurs, ``route(a, b)`` reaches the goals no
+    spur reaches).
 
     Examples
     --------
@@ -363,6 +365,7 @@ def prefixes_to_path_set(
             list(goals),
             reach=speed * config.dt * config.future_steps,
             segment_is_free=segment_is_free or (lambda a, b: True),
+            route=route,
         )
         labels, polylines, ends, ids = (
             a + b for a, b in zip((labels, polylines, ends, ids), extra, strict=True)
@@ -421,6 +424,7 @@ def robot_candidates(
         config,
         goals=goals,
         segment_is_free=roadmap.segment_is_free,
+        route=roadmap.route,
     )
 
 

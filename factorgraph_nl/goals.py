@@ -131,13 +131,17 @@ def goal_routes(
     *,
     reach: float,
     segment_is_free: Any,
+    route: Any = None,
 ) -> tuple[list[str], list[np.ndarray], list[list[float]], list[list[int]]]:
     """One candidate per goal: the path nearest to it soonest, cut there, plus a spur.
 
     The inputs describe the breadth-first candidates as :func:`build_path_set` takes them
-    (each polyline starts at the mover's position); the outputs describe the new ones, in
-    the same form. A goal that no path passes within :data:`MAX_SPUR` of (within ``reach``
-    metres), or whose spur crosses an obstacle, gets no candidate.
+    (each polyline starts at the mover's position, the first is "stay"); the outputs
+    describe the new ones, in the same form. A goal that no path passes within
+    :data:`MAX_SPUR` of (within ``reach`` metres) with a free spur is reached by
+    ``route(start, goal)`` instead (a room the pathlets do not enter, through a door the
+    route links through), labelled ``~@goal``, when that route is no longer than ``reach``
+    plus the spur; without ``route`` (or with no such route) it gets no candidate.
 
     Examples
     --------
@@ -160,9 +164,8 @@ def goal_routes(
         target = np.asarray(goal.point, dtype=float)
         arc, foot, distance, index = _closest_approach(padded, target)
         ok = (arc <= reach) & (distance <= MAX_SPUR)
-        if not ok.any():
-            continue
         order = np.flatnonzero(ok)[np.argsort((arc + distance)[ok], kind="stable")]
+        found = False
         for n in order[:3]:  # the spur of the soonest may be blocked: try a few
             if distance[n] > 1e-6 and not segment_is_free(foot[n], target):
                 continue
@@ -185,5 +188,39 @@ def goal_routes(
             new[1].append(poly)
             new[2].append(ends if ids else [])
             new[3].append(ids)
+            found = True
             break
+        if not found and route is not None:
+            _add_route(new, seen, goal, target, padded[0, 0], reach, route)
     return new
+
+
+def _add_route(new, seen, goal: Goal, target, start, reach: float, route: Any) -> None:
+    label = f"~@{goal.label.replace(',', ';')}"
+    if label in seen:
+        return
+    try:
+        poly = np.asarray(route(start, target), dtype=float)
+    except FgnlError:
+        return
+    length = float(np.linalg.norm(np.diff(poly, axis=0), axis=-1).sum())
+    if length > reach + MAX_SPUR:
+        return
+    if goal.standoff > 0:
+        poly = _stop_short(poly, goal.standoff)
+        length = float(np.linalg.norm(np.diff(poly, axis=0), axis=-1).sum())
+    seen.add(label)
+    new[0].append(label)
+    new[1].append(poly)
+    new[2].append([length])
+    new[3].append([-1])  # no roadmap pathlet: one piece of its own
+
+
+def _stop_short(poly: np.ndarray, standoff: float) -> np.ndarray:
+    """The polyline without its last ``standoff`` metres (at least its first point)."""
+    step = np.linalg.norm(np.diff(poly, axis=0), axis=-1)
+    cum = np.concatenate([[0.0], np.cumsum(step)])
+    stop = max(cum[-1] - standoff, 0.0)
+    i = int(np.clip(np.searchsorted(cum, stop, side="right") - 1, 0, len(poly) - 2))
+    t = (stop - cum[i]) / step[i] if step[i] > 0 else 0.0
+    return np.vstack([poly[: i + 1], poly[i] + t * (poly[i + 1] - poly[i])])

@@ -117,6 +117,7 @@ def to_path_set(
         config,
         goals=goals,
         segment_is_free=graph.world.roadmap.segment_is_free if goals else None,
+        route=graph.world.roadmap.route if goals else None,
     )
 
 

@@ -74,3 +74,40 @@ def test_graph_candidates_end_at_the_landmark_and_the_kitchen_goal_is_inside() -
     )
     shared = [label for label in paths.labels if "@" not in label]
     assert shared == [label for label in plain.paths("robot_path").labels if "@" not in label]
+
+
+def test_a_goal_no_spur_reaches_is_reached_by_the_route_fallback() -> None:
+    def route(a, b):  # round a wall: up, across, down
+        return np.array([a, [a[0], 4.0], [b[0], 4.0], b])
+
+    walled = Goal("room", (5.0, 2.0))
+    labels, polys, ends, ids = routes([walled], free=lambda a, b: False)
+    assert labels == []
+    labels, polys, ends, ids = goal_routes(
+        ["stay", "+0"],
+        [LINE[:1], LINE],
+        [[], [10.0]],
+        [[], [0]],
+        [walled, Goal("bob", (5.0, 2.0), standoff=1.0)],
+        reach=20.0,
+        segment_is_free=lambda a, b: False,
+        route=route,
+    )
+    assert labels == ["~@room", "~@bob"]
+    assert polys[0].tolist() == [[0.0, 0.0], [0.0, 4.0], [5.0, 4.0], [5.0, 2.0]]
+    assert ends[0] == [pytest.approx(4.0 + 5.0 + 2.0)] and ids[0] == [-1]
+    assert polys[1][-1].tolist() == [5.0, 3.0]  # 1 m short of bob, along the route
+    # Too long for the horizon: no candidate at all.
+    assert (
+        goal_routes(
+            ["stay"],
+            [LINE[:1]],
+            [[]],
+            [[]],
+            [walled],
+            reach=5.0,
+            segment_is_free=lambda a, b: False,
+            route=route,
+        )[0]
+        == []
+    )
