@@ -429,20 +429,18 @@ class RelationFactor(Factor):
                 for c, carried in enumerate(graph.domain_entities(self.carried)):
                     person = graph.state_variable_of(carried)
                     table[(*index, slice(None), c)] = placed
-                    along = comes_along_column(graph, person) if person in states else None
-                    if along is None or mark is None or mark.kind == "person":
+                    if person not in states or mark is None or mark.kind == "person":
                         continue
-                    # Brought along, the person must reach L too: their path is scored.
-                    column, rows = along[0], _carried_scores(graph, family, along[1], mark)
-                    pair = ("robot_path", person)
-                    shape_pair = (len(rows), len(graph.variables[person].labels))
-                    chosen = np.zeros(shape_pair, dtype=bool)
-                    chosen[:, column] = True
-                    values = np.zeros(shape_pair)
-                    values[:, column] = rows
-                    mask = _place(chosen, pair, states, block[1:])
-                    added = _place(values, pair, states, block[1:])
-                    table[(*index, slice(None), c)] = np.where(mask[None], placed + added, placed)
+                    # The brought person must reach L too: their path is scored, whichever
+                    # future they take (their own continuation, or coming along).
+                    own = _carried_scores(graph, family, graph.paths(person).states, mark)
+                    n_robot = len(graph.variables["robot_path"].labels)
+                    values = np.broadcast_to(own, (n_robot, len(own))).copy()
+                    along = comes_along_column(graph, person)
+                    if along is not None:
+                        values[:, along[0]] = _carried_scores(graph, family, along[1], mark)
+                    added = _place(values, ("robot_path", person), states, block[1:])
+                    table[(*index, slice(None), c)] = placed + added
         return table
 
 
