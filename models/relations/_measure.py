@@ -48,6 +48,13 @@ class PathMeasure:
         return self.region.distance(self.path[:, -1])
 
     @cached_property
+    def end_depth(self) -> np.ndarray:
+        """(N,): how far inside the region the last point is (negative: outside)."""
+        last = self.path[:, -1]
+        depth = self.region.boundary_distance(last)
+        return np.where(self.region.contains(last), depth, -depth)
+
+    @cached_property
     def closest(self) -> np.ndarray:
         """(N,): the closest approach."""
         return self.distance.min(axis=1)

@@ -12,17 +12,30 @@ from factorgraph_nl.models.verbs._common import soft_at_least, soft_at_most
 _SQUARE = Region(np.array([[4.0, -1], [6, -1], [6, 1], [4, 1]]))
 
 
+#: Metres: how far inside a place a path should end to be "in" it rather than on its edge.
+INSIDE_MARGIN = 0.25
+
+
+def _ends_inside(m) -> np.ndarray:
+    # Signed depth of the end point: a path ending on the boundary, or just outside, is not
+    # yet "in the kitchen" (a person would say it is at the door).
+    return soft_at_least(m.end_depth, INSIDE_MARGIN, 0.15)
+
+
 @relation("to", aliases=("until",))
 def to(path: np.ndarray, landmark: Region) -> np.ndarray:
-    """The path ends in the landmark: ``log sigmoid((0.25 m - d_end) / 0.25 m)``.
+    """The path ends inside the landmark, clear of its edge.
+
+    ``log sigmoid((depth_end - 0.25 m) / 0.15 m)``, with ``depth_end`` the signed distance
+    of the end point inside the landmark's boundary (negative outside).
 
     Examples
     --------
-    >>> paths = np.array([[[0.0, 0], [5, 0]], [[0.0, 0], [1, 0]]])
-    >>> (to(paths, _SQUARE) > -1).tolist()
-    [True, False]
+    >>> paths = np.array([[[0.0, 0], [5, 0]], [[0.0, 0], [3.9, 0]], [[0.0, 0], [1, 0]]])
+    >>> to(paths, _SQUARE).round(2).tolist()
+    [-0.01, -2.43, -21.67]
     """
-    return soft_at_most(measure(path, landmark).end, 0.25, 0.25)
+    return _ends_inside(measure(path, landmark))
 
 
 @relation("into")
@@ -36,7 +49,7 @@ def into(path: np.ndarray, landmark: Region) -> np.ndarray:
     [True, False]
     """
     m = measure(path, landmark)
-    return soft_at_most(m.end, 0.25, 0.25) + soft_at_least(m.start, 0.25, 0.25)
+    return _ends_inside(m) + soft_at_least(m.start, 0.25, 0.25)
 
 
 @relation("in", aliases=("at", "inside", "within", "on", "on top of", "among"))
@@ -51,7 +64,7 @@ def in_(path: np.ndarray, landmark: Region) -> np.ndarray:
     """
     m = measure(path, landmark)
     half = m.inside[:, m.inside.shape[1] // 2 :].mean(axis=1)
-    return soft_at_most(m.end, 0.25, 0.25) + np.log(0.5 + 0.5 * half)
+    return _ends_inside(m) + np.log(0.5 + 0.5 * half)
 
 
 @relation("towards", aliases=("toward", "before"))

@@ -152,8 +152,8 @@ def test_relation_prefers_the_matching_path(relation, good, bad) -> None:
 
 
 def test_to_formula() -> None:
-    # the end of SHORT is 6 m from the room: log sigmoid((0.25 - 6) / 0.25)
-    assert score("to", SHORT)[0] == pytest.approx(log_sigmoid((0.25 - 6.0) / 0.25))
+    # the end of SHORT is 6 m outside the room (depth -6 m): log sigmoid((-6 - 0.25) / 0.15)
+    assert score("to", SHORT)[0] == pytest.approx(log_sigmoid((-6.0 - 0.25) / 0.15))
 
 
 def test_around_needs_half_a_turn() -> None:

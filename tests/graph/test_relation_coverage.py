@@ -92,8 +92,15 @@ def test_aliases_resolve_to_the_same_family_learned_or_geometric(name: str) -> N
 
 
 def test_until_is_to_under_both_model_sets() -> None:
-    assert lookup("relation", "until") is lookup("relation", "to")
-    assert lookup("relation", "until").function.__name__ == "learned_to"
+    from factorgraph_nl.models.learned import current_variant, use_models
+
+    before = current_variant()
+    use_models("shipped")
+    try:
+        assert lookup("relation", "until") is lookup("relation", "to")
+        assert lookup("relation", "until").function.__name__ == "learned_to"
+    finally:
+        use_models(before)
     with builtin_families():
         assert lookup("relation", "until") is lookup("relation", "to")
         assert lookup("relation", "until").function.__name__ == "to"
