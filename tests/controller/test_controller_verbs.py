@@ -25,13 +25,9 @@ CASES = {
     "aws_avoid": ("avoid", "aws-small-house"),
     "aws_bring": ("bring", "aws-small-house"),
 }
-# Runs the current (learned) models do not get right; xfail, not strict, so a model that
-# fixes them shows up as XPASS. See docs/closed_loop.md, "What fails and why".
-KNOWN_MISSES: dict[str, str] = {
-    "willow_bring_visitor": "no prediction has the waiting visitor come along with the robot",
-    "aws_follow": "follows (93%) but 'to the kitchen' settles 1 m outside the small kitchen",
-    "aws_bring": "obeyed with the relation models of 00:05 UTC, not with the ones of 00:10",
-}
+# Runs the default models do not get right (none today); xfail, not strict, so a fix shows up
+# as XPASS. See docs/closed_loop.md, "What fails and why".
+KNOWN_MISSES: dict[str, str] = {}
 
 
 @cache
