@@ -74,6 +74,27 @@ def _median_ms(run: Callable[[], Any], repeats: int, warm: bool = True) -> tuple
     return statistics.median(times), result
 
 
+def _paired(ours: Callable[[], Any], theirs: Callable[[], Any], repeats: int) -> tuple:
+    """Alternate two calls ``repeats`` times (after a warm-up of each): their median ms and
+    the median of the per-repeat ratios theirs / ours, and each call's last result.
+
+    Alternating puts both under the same load at nearly the same moment, so the ratio is
+    steadier than a ratio of medians taken minutes apart on a shared machine.
+    """
+    ours(), theirs()
+    mine, other, ratios = [], [], []
+    for _ in range(repeats):
+        started = time.perf_counter()
+        a = ours()
+        middle = time.perf_counter()
+        b = theirs()
+        ended = time.perf_counter()
+        mine.append(1000.0 * (middle - started))
+        other.append(1000.0 * (ended - middle))
+        ratios.append((ended - middle) / max(middle - started, 1e-12))
+    return statistics.median(mine), statistics.median(other), statistics.median(ratios), a, b
+
+
 def _graphs(quick: bool) -> dict[int, Any]:
     from factorgraph_nl._cli.graph import first_step_graph
 
@@ -120,7 +141,7 @@ def _latencies(graphs, pair_counts, repeats, loop_limit, progress) -> dict[str, 
         for pairs in pair_counts:
             _log(f"{k} SDC(s), {pairs} pairs", progress)
             base = _view(graph, pairs)
-            row: dict[str, Any] = {"sdcs": k, "pairs": _pairs_of(base)}
+            row: dict[str, Any] = {"sdcs": k, "pairs": _pairs_of(base), "pairs_target": pairs}
             ms, plan = _median_ms(lambda base=base: Enumerate().plan(_fresh(base)), repeats)
             row["enumerate_ms"], row["enumerate_cost"] = ms, plan.cost
             row["tables_ms"], _ = _median_ms(lambda base=base: _fresh(base).tables(), repeats)
@@ -155,10 +176,11 @@ def _pgmpy_columns(base, cached, row: dict[str, Any], repeats: int) -> dict[str,
     Both of pgmpy's MAP routes run (belief propagation, variable elimination) on a network
     built from the tables with integer states (the cheaper export), each answer evaluated
     into the same :class:`~factorgraph_nl.plan.Plan` as enumeration's; the faster route
-    that reaches enumeration's optimum is pgmpy's number. Ratios: the whole re-plan
-    (tables computed in the timed call for both), inference only (export + MAP + plan
-    against enumeration's search on the same cached tables), and pgmpy's MAP call alone on
-    a network already built (against enumeration's whole search).
+    that reaches enumeration's optimum is pgmpy's number. Ratios (medians of per-repeat
+    ratios, the two calls alternating): the whole re-plan (tables computed in the timed
+    call for both), inference only (export + MAP + plan against enumeration's search on
+    the same cached tables), and pgmpy's MAP call alone on a network already built
+    (against enumeration's whole search).
     """
     from factorgraph_nl.inference.pgmpy import METHODS, PgmpyBP, map_indices, solve_network
     from factorgraph_nl.pgmpy_export import to_pgmpy
@@ -173,6 +195,8 @@ def _pgmpy_columns(base, cached, row: dict[str, Any], repeats: int) -> dict[str,
     accepted = PgmpyBP().can_run(cached)
     if accepted is not True:
         out["pgmpy_backend_refuses"] = accepted
+    from factorgraph_nl.inference.enumerate import Enumerate
+
     timed = {}
     for method in METHODS:
         ms, plan = _median_ms(
@@ -184,22 +208,30 @@ def _pgmpy_columns(base, cached, row: dict[str, Any], repeats: int) -> dict[str,
         timed[method] = (not same, ms)
     method = min(timed, key=timed.get)
     out["pgmpy_method"] = method
-    out["pgmpy_search_ms"] = out[f"pgmpy_{method}_search_ms"]
 
-    def replan(method=method):
+    def replan():
         fresh = _fresh(base)
         return fresh.plan(map_indices(fresh, method), backend="pgmpy")
 
-    ms, plan = _median_ms(replan, repeats)
-    out["pgmpy_ms"], out["pgmpy_cost"] = ms, plan.cost
+    # Whole re-plan and inference only, each timed alternately with enumeration's.
+    mine, ms, ratio, _, plan = _paired(lambda: Enumerate().plan(_fresh(base)), replan, repeats)
+    out["pgmpy_ms"], out["pgmpy_cost"], out["pgmpy_over_enumerate"] = ms, plan.cost, ratio
+    out["enumerate_paired_ms"] = mine
     out["same_optimum_pgmpy"] = abs(plan.cost - row["enumerate_cost"]) <= 1e-9
+    mine, ms, ratio, _, _ = _paired(
+        lambda: Enumerate().plan(cached),
+        lambda: cached.plan(map_indices(cached, method), backend="pgmpy"),
+        repeats,
+    )
+    out["pgmpy_search_ms"], out["pgmpy_search_over_enumerate_search"] = ms, ratio
+    out["enumerate_search_paired_ms"] = mine
     out["pgmpy_export_ms"], network = _median_ms(
         lambda: to_pgmpy(cached, state_names=False), repeats
     )
-    out["pgmpy_map_ms"], _ = _median_ms(lambda: solve_network(network, method), repeats)
-    out["pgmpy_over_enumerate"] = out["pgmpy_ms"] / row["enumerate_ms"]
-    out["pgmpy_search_over_enumerate_search"] = out["pgmpy_search_ms"] / row["enumerate_search_ms"]
-    out["pgmpy_map_over_enumerate_search"] = out["pgmpy_map_ms"] / row["enumerate_search_ms"]
+    mine, ms, ratio, _, _ = _paired(
+        lambda: Enumerate().plan(cached), lambda: solve_network(network, method), repeats
+    )
+    out["pgmpy_map_ms"], out["pgmpy_map_over_enumerate_search"] = ms, ratio
     return out
 
 
@@ -361,7 +393,7 @@ def run_benchmark(
 ) -> dict[str, Any]:
     """Run the benchmark; every number in one JSON-ready dict.
 
-    ``quick`` uses the 1- and 2-SDC commands at 100 pairs only, one repeat (for tests).
+    ``quick`` uses the 1- and 2-SDC commands at 100 pairs only, three repeats (for tests).
 
     Examples
     --------
@@ -369,7 +401,7 @@ def run_benchmark(
     >>> sorted(result)[:3]  # doctest: +SKIP
     ['deep', 'environment', 'features']
     """
-    repeats = repeats or (1 if quick else 5)
+    repeats = repeats or (3 if quick else 5)
     started = time.perf_counter()
     with _single_thread(), warnings.catch_warnings():
         warnings.simplefilter("ignore")

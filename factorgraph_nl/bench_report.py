@@ -54,7 +54,8 @@ def _latency_lines(rows: list[dict[str, Any]]) -> list[str]:
 def _pgmpy_lines(rows: list[dict[str, Any]]) -> list[str]:
     lines = [
         "pgmpy on the same factor tables (median ms; its faster MAP route, BP = belief",
-        "propagation, VE = variable elimination; ratios = pgmpy / enumerate, same run):",
+        "propagation, VE = variable elimination; a ratio is the median of pgmpy / enumerate",
+        "over pairs of calls made one after the other):",
         "  whole = re-plan with the tables computed in the call, for both;",
         "  infer = from the cached tables to the plan: pgmpy export + MAP vs enumerate's search;",
         "  map   = pgmpy's MAP call alone on a network already built vs enumerate's search",
@@ -190,9 +191,8 @@ def format_report(result: dict[str, Any]) -> str:
         lines.append("")
         lines.append(
             f"noise: median of {env.get('repeats', '?')} timed run(s) after a warm-up, one BLAS "
-            "thread; other "
-            "processes on the machine move single numbers by tens of per cent, the ratios "
-            "less (both sides are measured in the same run)"
+            "thread; other processes on the machine move single numbers by tens of per cent; "
+            "the pgmpy ratios are steadier (each from calls made back to back)"
         )
     return "\n".join(lines)
 
@@ -220,6 +220,7 @@ def plot(result: dict[str, Any], out_path: str) -> None:
         ("enumerate_search_ms", "enumerate (search only)", "x:"),
         ("alg1_loop_ms", "Alg. 1 loop", "s--"),
         ("pgmpy_ms", "pgmpy (re-plan)", "^-."),
+        ("pgmpy_search_ms", "pgmpy (inference only)", "v:"),
     )
     for k in sorted({r["sdcs"] for r in rows}):
         mine = [r for r in rows if r["sdcs"] == k]
@@ -252,13 +253,17 @@ def plot(result: dict[str, Any], out_path: str) -> None:
         axes[1].set_xticks(depths, [str(d) for d in depths])
         axes[1].minorticks_off()
     axes[1].set_title("latency vs depth (budget 1000 pairs)")
-    for pairs in sorted({r["pairs"] for r in rows}):
-        mine = sorted((r for r in rows if r["pairs"] == pairs), key=lambda r: r["sdcs"])
+
+    def nominal(r: dict[str, Any]) -> int:  # 9009 and 9018 pairs are both "10,000"
+        return r.get("pairs_target", r["pairs"])
+
+    for pairs in sorted({nominal(r) for r in rows}):
+        mine = sorted((r for r in rows if nominal(r) == pairs), key=lambda r: r["sdcs"])
         axes[2].plot(
             [r["sdcs"] for r in mine],
             [r["enumerate_ms"] for r in mine],
             "o-",
-            label=f"enumerate, {pairs} pairs",
+            label=f"enumerate, about {pairs} pairs",
         )
     axes[2].set(yscale="log", xlabel="SDCs in the command", ylabel="re-plan ms")
     axes[2].set_xticks(sorted({r["sdcs"] for r in rows}))
@@ -320,5 +325,7 @@ def update_markdown(path: str, result: dict[str, Any], plot_name: str | None = N
     ]
     if plot_name:
         body += [f"![scaling of the backends]({plot_name})", ""]
+    else:
+        body += ["The scaling plot is drawn by `fgnl bench --plot FILE.png`.", ""]
     with atomic_output(path) as tmp:
         tmp.write_text(head + MARKERS[0] + "\n".join(body) + MARKERS[1] + tail)

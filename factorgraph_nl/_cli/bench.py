@@ -17,7 +17,7 @@ import click
     help="Refresh the generated section of a Markdown file (e.g. docs/inference.md).",
 )
 @click.option("--quick", is_flag=True, help="A small run (seconds), for tests and smoke checks.")
-@click.option("--repeats", type=int, default=None, help="Repeats per median (default 5; quick 1).")
+@click.option("--repeats", type=int, default=None, help="Repeats per median (default 5; quick 3).")
 def command(
     json_path: str | None,
     plot_path: str | None,

@@ -78,5 +78,8 @@ def test_pgmpy_columns_on_a_small_graph_reach_enumerations_optimum() -> None:
     assert out["pgmpy_method"] in ("belief_propagation", "variable_elimination")
     for key in ("pgmpy_ms", "pgmpy_search_ms", "pgmpy_export_ms", "pgmpy_map_ms"):
         assert out[key] > 0
-    assert out["pgmpy_over_enumerate"] == pytest.approx(out["pgmpy_ms"] / 1.0)
+    # Ratios come from alternating pairs of calls, not from the row's own medians.
+    for key in ("pgmpy_over_enumerate", "pgmpy_search_over_enumerate_search"):
+        assert out[key] > 0
+    assert out["enumerate_paired_ms"] > 0 and out["enumerate_search_paired_ms"] > 0
     assert out["pgmpy_joint"] <= PGMPY_MAX_JOINT
