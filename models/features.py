@@ -25,6 +25,12 @@ Means over the whole path cannot say *when* something holds: "far at start, clos
 boolean's mean over the first and over the last third of the path, and
 ``distance_end_share = d_end / (d_start + d_end)``. They stay in [0, 1] and, like Eq. 7,
 do not depend on the path's duration or on the scale of the scene.
+
+Means also cannot say *whether* something ever happens: one step within 2.5 m of a person
+moves the ``close`` mean of a 60-step path by 0.017, yet it is what breaks "avoid", and one
+step within reach is what "bring" and "meet" need. With ``config.extremes=True`` the extractor
+appends :data:`EXTREME_FEATURE_NAMES`: each boolean's maximum over the path (``<name>_ever``)
+and its value at the last step (``<name>_at_end``).
 """
 
 from __future__ import annotations
@@ -46,6 +52,7 @@ from factorgraph_nl.models.feature_inputs import (
 
 __all__ = [
     "BOOLEAN_NAMES",
+    "EXTREME_FEATURE_NAMES",
     "PAPER_FEATURE_NAMES",
     "TEMPORAL_FEATURE_NAMES",
     "VerbFeatureConfig",
@@ -73,6 +80,10 @@ TEMPORAL_FEATURE_NAMES: tuple[str, ...] = (
     *(f"{name}_first_third" for name in BOOLEAN_NAMES),
     *(f"{name}_last_third" for name in BOOLEAN_NAMES),
     "distance_end_share",
+)
+EXTREME_FEATURE_NAMES: tuple[str, ...] = (
+    *(f"{name}_ever" for name in BOOLEAN_NAMES),
+    *(f"{name}_at_end" for name in BOOLEAN_NAMES),
 )
 _PAIR_ROWS = np.array([i for i, _ in _PAIRS])
 _PAIR_COLS = np.array([j for _, j in _PAIRS])
@@ -107,6 +118,8 @@ class VerbFeatureConfig:
         Distance (m) below which figure and landmark are close.
     temporal_thirds : bool
         Append :data:`TEMPORAL_FEATURE_NAMES` to the paper's 21 features.
+    extremes : bool
+        Append :data:`EXTREME_FEATURE_NAMES` (after the temporal ones).
 
     Examples
     --------
@@ -123,6 +136,7 @@ class VerbFeatureConfig:
     towards_cos: float = 0.5
     close_distance: float = 2.0
     temporal_thirds: bool = False
+    extremes: bool = False
 
     def __post_init__(self) -> None:
         checks = (
@@ -149,9 +163,15 @@ def verb_feature_names(config: VerbFeatureConfig | None = None) -> tuple[str, ..
     (21, 'close', 'landmark_moving_and_figure_moving')
     >>> len(verb_feature_names(VerbFeatureConfig(temporal_thirds=True)))
     34
+    >>> len(verb_feature_names(VerbFeatureConfig(temporal_thirds=True, extremes=True)))
+    46
     """
     config = config or VerbFeatureConfig()
-    return PAPER_FEATURE_NAMES + (TEMPORAL_FEATURE_NAMES if config.temporal_thirds else ())
+    return (
+        PAPER_FEATURE_NAMES
+        + (TEMPORAL_FEATURE_NAMES if config.temporal_thirds else ())
+        + (EXTREME_FEATURE_NAMES if config.extremes else ())
+    )
 
 
 def window_half_steps(dt: float, window_seconds: float = 1.0) -> int:
@@ -431,6 +451,10 @@ def verb_features(
     columns = [singles / counts, co_counts[:, _PAIR_ROWS, _PAIR_COLS] / counts]
     if config.temporal_thirds:
         columns.extend(_temporal_thirds(weights, valid, distance))
+    if config.extremes:
+        last = valid.sum(axis=1) - 1
+        columns.append((singles > 0).astype(np.float64))
+        columns.append(weights[np.arange(len(last)), :, last])
     return np.concatenate(columns, axis=1)
 
 

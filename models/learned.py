@@ -147,8 +147,11 @@ def _classifier(kind: str, name: str):
     return models[variant]
 
 
-def _verb_config(payload: dict) -> VerbFeatureConfig:
-    return VerbFeatureConfig(**payload["feature_config"])
+def _verb_config(payload: dict, name: str) -> VerbFeatureConfig:
+    # Each model may carry its own configuration (IsClose at the verb's own distance);
+    # files without one use the file-wide configuration.
+    entry = payload["models"].get(name, {})
+    return VerbFeatureConfig(**entry.get("feature_config", payload["feature_config"]))
 
 
 def _verb_family(name: str) -> Callable:
@@ -167,7 +170,11 @@ def _verb_family(name: str) -> Callable:
         if figure_r.shape[1] < 2:
             figure_r, landmark_r, target = figure, landmark, float(dt)
         features = verb_features(
-            figure_r, landmark_r, dt=target, visibility=visibility, config=_verb_config(payload)
+            figure_r,
+            landmark_r,
+            dt=target,
+            visibility=visibility,
+            config=_verb_config(payload, name),
         )
         return _classifier("verb", name).predict_log_proba(features)[:, 1]
 
@@ -193,7 +200,7 @@ def _verb_family(name: str) -> Callable:
             landmark_r,
             dt=target,
             visibility=visibility,
-            config=_verb_config(payload),
+            config=_verb_config(payload, name),
             scratch=scratch,
         )
         scores = _classifier("verb", name).predict_log_proba(features.reshape(a * b, -1))
@@ -204,7 +211,8 @@ def _verb_family(name: str) -> Callable:
     family.__doc__ = (
         f'Learned "{name}": log p({name} | Table 2 features) from the trained classifier.\n\n'
         "The paths are resampled to the training time step, turned into the averaged\n"
-        "Table 2 booleans with temporal thirds, and scored by the shipped classifier."
+        "Table 2 booleans with temporal thirds and extremes (IsClose at the verb's own\n"
+        "distance), and scored by the shipped classifier."
     )
     return family
 

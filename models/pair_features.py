@@ -214,6 +214,9 @@ def verb_features_pairs(
         total = start + end
         share = np.divide(end, total, out=np.full_like(total, 0.5), where=total > 0)
         columns.append(share[:, None])
+    if config.extremes:
+        columns.append((whole @ _BITS > 0).astype(np.float64))
+        columns.append(_BITS[per_pair[..., -1].reshape(-1)])
     features = np.concatenate(columns, axis=1).reshape(n_landmarks, n_figures, -1)
     return features.transpose(1, 0, 2)
 

@@ -42,12 +42,28 @@ __all__ = [
 FEATURE_DT = 1.0
 #: Points a relation path is resampled to by arc length (the graph's segment_points).
 SEGMENT_POINTS = 16
+#: The paper's features with temporal thirds (the configuration of the first shipped models).
 VERB_CONFIG = VerbFeatureConfig(temporal_thirds=True)
+#: Per verb. Avoid, meet and bring add the extremes (ever / at the end) and put IsClose at
+#: the distance the judge uses (DESIGN.md §6): 2.5 m to avoid, 1.5 m to reach for meet and
+#: bring. Go and follow keep :data:`VERB_CONFIG` (follow measured worse in closed loop with
+#: IsClose at 4 m).
+VERB_CONFIGS: dict[str, VerbFeatureConfig] = {
+    "go": VERB_CONFIG,
+    "follow": VERB_CONFIG,
+    **{
+        name: VerbFeatureConfig(temporal_thirds=True, extremes=True, close_distance=close)
+        for name, close in (("meet", 1.5), ("avoid", 2.5), ("bring", 1.5))
+    },
+}
 
 
-def verb_matrix(examples, dt: float, *, visibility_of=None) -> np.ndarray:
+def verb_matrix(
+    examples, dt: float, *, visibility_of=None, config: VerbFeatureConfig = VERB_CONFIG
+) -> np.ndarray:
     """Verb features (N, F) of verb examples, resampled to :data:`FEATURE_DT`.
 
+    ``dt`` is the step of the examples that do not carry their own (``VerbExample.dt``);
     ``visibility_of(map_name)`` gives the IsVisible object of a map (None: always visible).
 
     Examples
@@ -56,8 +72,10 @@ def verb_matrix(examples, dt: float, *, visibility_of=None) -> np.ndarray:
     >>> corpus = generate_corpus(_tiny_config())
     >>> verb_matrix(corpus.verbs[:3], 0.1).shape
     (3, 34)
+    >>> verb_matrix(corpus.verbs[:3], 0.1, config=VERB_CONFIGS["avoid"]).shape
+    (3, 46)
     """
-    rows = np.zeros((len(examples), len(verb_feature_names(VERB_CONFIG))))
+    rows = np.zeros((len(examples), len(verb_feature_names(config))))
     by_map: dict[str, list[int]] = {}
     for i, example in enumerate(examples):
         by_map.setdefault(example.map, []).append(i)
@@ -65,7 +83,8 @@ def verb_matrix(examples, dt: float, *, visibility_of=None) -> np.ndarray:
         figures, landmarks = [], []
         for i in indices:
             pair = np.stack([examples[i].figure, examples[i].landmark])
-            resampled = resample_in_time(pair, dt, FEATURE_DT)
+            own = examples[i].dt if getattr(examples[i], "dt", None) is not None else dt
+            resampled = resample_in_time(pair, own, FEATURE_DT)
             figures.append(resampled[0])
             landmarks.append(resampled[1])
         lengths = np.array([len(f) for f in figures])
@@ -80,10 +99,21 @@ def verb_matrix(examples, dt: float, *, visibility_of=None) -> np.ndarray:
             np.stack([pad(p) for p in landmarks]),
             dt=FEATURE_DT,
             visibility=visibility,
-            config=VERB_CONFIG,
+            config=config,
             lengths=lengths,
         )
     return rows
+
+
+def _verb_matrices(examples, dt: float, visibility_of) -> dict[str, np.ndarray]:
+    """Verb name -> the features of every example under that verb's configuration."""
+    by_config: dict[VerbFeatureConfig, np.ndarray] = {}
+    for name in VERBS:
+        if VERB_CONFIGS[name] not in by_config:
+            by_config[VERB_CONFIGS[name]] = verb_matrix(
+                examples, dt, visibility_of=visibility_of, config=VERB_CONFIGS[name]
+            )
+    return {name: by_config[VERB_CONFIGS[name]] for name in VERBS}
 
 
 def relation_matrix(examples) -> np.ndarray:
@@ -185,7 +215,7 @@ def train_models(config: CorpusConfig | None = None, *, progress: bool = True):
 
         bar = tqdm(total=2 + len(VERBS) + len(RELATIONS), desc="models", unit="step", leave=False)
     visibility_of = lambda name: load_world(name).visibility  # noqa: E731
-    verb_rows = verb_matrix(corpus.verbs, config.dt, visibility_of=visibility_of)
+    verb_rows = _verb_matrices(corpus.verbs, config.dt, visibility_of)
     rel_rows = relation_matrix(corpus.relations)
     if bar is not None:
         bar.update(2)
@@ -194,11 +224,11 @@ def train_models(config: CorpusConfig | None = None, *, progress: bool = True):
     verb_maps = np.array([e.map for e in corpus.verbs])
     rel_kinds = [e.kind for e in corpus.relations]
     rel_maps = np.array([e.map for e in corpus.relations])
-    verb_names, rel_names = verb_feature_names(VERB_CONFIG), relation_feature_names()
+    rel_names = relation_feature_names()
     verb_models, rel_models, report = {}, {}, {"verbs": {}, "relations": {}}
     for name in VERBS:
         verb_models[name], report["verbs"][name] = _fit_one(
-            verb_rows,
+            verb_rows[name],
             verb_kinds,
             verb_maps,
             "verb",
@@ -206,8 +236,9 @@ def train_models(config: CorpusConfig | None = None, *, progress: bool = True):
             train_maps,
             test_map,
             config.seed,
-            verb_names,
+            verb_feature_names(VERB_CONFIGS[name]),
         )
+        verb_models[name]["feature_config"] = VERB_CONFIGS[name].__dict__.copy()
         if bar is not None:
             bar.update(1)
     for name in RELATIONS:
@@ -317,14 +348,23 @@ def held_out_scores(directory: str | Path | None = None) -> dict[str, dict]:
     config = CorpusConfig(**{k: tuple(v) if isinstance(v, list) else v for k, v in stored.items()})
     corpus = generate_corpus(config)
     visibility_of = lambda m: load_world(m).visibility  # noqa: E731
-    verb_rows = verb_matrix(corpus.verbs, config.dt, visibility_of=visibility_of)
+    verb_rows = {
+        name: verb_matrix(
+            corpus.verbs,
+            config.dt,
+            visibility_of=visibility_of,
+            config=VerbFeatureConfig(**entry.get("feature_config", verbs["feature_config"])),
+        )
+        for name, entry in verbs["models"].items()
+    }
     rel_rows = relation_matrix(corpus.relations)
     out: dict[str, dict] = {}
-    for group, payload, x, examples in (
+    for group, payload, matrices, examples in (
         ("verb", verbs, verb_rows, corpus.verbs),
-        ("relation", relations, rel_rows, corpus.relations),
+        ("relation", relations, None, corpus.relations),
     ):
         for name, entry in payload["models"].items():
+            x = matrices[name] if matrices is not None else rel_rows
             labels = labels_for(group, name, [e.kind for e in examples])
             rows = labels >= 0
             result = {"group": group, "labels": labels[rows], "shipped": entry["shipped"]}

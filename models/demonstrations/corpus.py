@@ -8,6 +8,12 @@ the ambiguous ones in :data:`VERB_AMBIGUOUS` / :data:`RELATION_AMBIGUOUS` (walki
 person who stands still *is* going to them; a path into the kitchen is also towards it).
 Each (map, kind) pair draws from its own seeded stream, so the corpus is deterministic and
 adding a kind does not change the others.
+
+Beside the demonstrations, each map gets planner-like examples (:mod:`.candidates`): the
+planner's own candidate paths in planner situations, labelled by the judge's rule of the verb
+they were made for. Their kinds are ``"candidate/<verb>+"`` and ``"candidate/<verb>-"``; they
+are positives or negatives of that verb only (left out of the others, whose rules were not
+applied to them).
 """
 
 from __future__ import annotations
@@ -18,6 +24,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from factorgraph_nl.entities import Region
+from factorgraph_nl.models.demonstrations.candidates import (
+    CANDIDATE_DT,
+    CANDIDATE_VERBS,
+    candidate_examples,
+)
 from factorgraph_nl.models.demonstrations.motion import Router
 from factorgraph_nl.models.demonstrations.regions import LandmarkRegion, derive_regions
 from factorgraph_nl.models.demonstrations.relations import (
@@ -87,7 +98,9 @@ class CorpusConfig:
     verb_positives, near_misses, verb_random : examples per training map of each verb, of
         each near-miss kind and of random motion (the test map gets ``test_fraction`` of it).
     relation_positives, relation_random : the same for relations.
-    dt : seconds per step (the simulator's 0.1 s).
+    candidate_situations, candidate_rows : planner situations per training map and verb, and
+        labelled candidates kept per situation (:mod:`.candidates`).
+    dt : seconds per step of the demonstrations (the simulator's 0.1 s).
     seed : the root seed.
 
     Examples
@@ -103,6 +116,8 @@ class CorpusConfig:
     verb_random: int = 60
     relation_positives: int = 105
     relation_random: int = 120
+    candidate_situations: int = 120
+    candidate_rows: int = 12
     test_fraction: float = 0.4
     dt: float = 0.1
     seed: int = 0
@@ -120,12 +135,17 @@ class CorpusConfig:
 
 @dataclass(frozen=True, eq=False)
 class VerbExample:
-    """One verb demonstration: figure and landmark paths (T, 2) and the demonstrator kind."""
+    """One verb example: figure and landmark paths (T, 2), its kind, and its time step.
+
+    ``dt`` is None for demonstrations (the corpus's ``dt``), :data:`.candidates.CANDIDATE_DT`
+    for planner candidates.
+    """
 
     kind: str
     figure: np.ndarray
     landmark: np.ndarray
     map: str
+    dt: float | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -182,11 +202,20 @@ def labels_for(kind: str, name: str, example_kinds: list[str]) -> np.ndarray:
     --------
     >>> labels_for("verb", "go", ["go", "meet", "follow"]).tolist()
     [1, -1, 0]
+    >>> labels_for("verb", "avoid", ["candidate/avoid+", "candidate/avoid-", "candidate/meet+"])
+    array([ 1,  0, -1])
     """
     positives = positive_kinds(kind, name)
     table = VERB_AMBIGUOUS if kind == "verb" else RELATION_AMBIGUOUS
     ambiguous = table.get(name, frozenset())
-    return np.array([1 if k in positives else (-1 if k in ambiguous else 0) for k in example_kinds])
+
+    def label(k: str) -> int:
+        if k.startswith("candidate/"):
+            verb, sign = k[len("candidate/") : -1], k[-1]
+            return -1 if verb != name else int(sign == "+")
+        return 1 if k in positives else (-1 if k in ambiguous else 0)
+
+    return np.array([label(k) for k in example_kinds])
 
 
 def _stream(seed: int, map_name: str, kind: str) -> np.random.Generator:
@@ -222,6 +251,16 @@ def _map_examples(config: CorpusConfig, map_name: str, fraction: float, progress
         rng = _stream(config.seed, map_name, kind)
         for figure, landmark in _draw(n(count), lambda r, f=function: f(r, episode), rng):
             verbs.append(VerbExample(kind, figure, landmark, map_name))
+        if progress is not None:
+            progress.update(1)
+    for verb in CANDIDATE_VERBS:
+        rng = _stream(config.seed, map_name, f"candidates {verb}")
+        rows = candidate_examples(
+            world, router, rng, verb, n(config.candidate_situations), config.candidate_rows
+        )
+        for figure, landmark, label in rows:
+            kind = f"candidate/{verb}{'+' if label else '-'}"
+            verbs.append(VerbExample(kind, figure, landmark, map_name, CANDIDATE_DT))
         if progress is not None:
             progress.update(1)
 
@@ -265,6 +304,7 @@ def generate_corpus(config: CorpusConfig = CorpusConfig(), *, progress: bool = F
             len(VERB_DEMONSTRATORS)
             + len(NEAR_MISSES)
             + 2
+            + len(CANDIDATE_VERBS)
             + len(RELATION_DEMONSTRATORS)
             + len(STILL_DEMONSTRATORS)
         )
@@ -290,5 +330,7 @@ def _tiny_config() -> CorpusConfig:
         verb_random=1,
         relation_positives=3,
         relation_random=2,
+        candidate_situations=1,
+        candidate_rows=4,
         test_fraction=0.5,
     )

@@ -8,6 +8,7 @@ import pytest
 from factorgraph_nl.errors import FgnlError
 from factorgraph_nl.models.features import (
     BOOLEAN_NAMES,
+    EXTREME_FEATURE_NAMES,
     PAPER_FEATURE_NAMES,
     TEMPORAL_FEATURE_NAMES,
     VerbFeatureConfig,
@@ -19,6 +20,7 @@ from factorgraph_nl.models.features import (
 
 DT = 0.1
 THIRDS = VerbFeatureConfig(temporal_thirds=True)
+EXTREMES = VerbFeatureConfig(temporal_thirds=True, extremes=True, close_distance=2.5)
 
 
 def walk(start, velocity, n_steps, dt=DT):
@@ -355,7 +357,7 @@ def test_pair_features_equal_the_pairwise_extractor_bit_for_bit(landmark_moves):
     else:
         landmarks = np.tile([[0.3, -0.2]], (2, 12, 1))
     for visibility in (None, WallVisibility(0.5)):
-        for config in (VerbFeatureConfig(), THIRDS):
+        for config in (VerbFeatureConfig(), THIRDS, EXTREMES):
             pairs = verb_features_pairs(
                 figures, landmarks, dt=0.5, visibility=visibility, config=config
             )
@@ -380,3 +382,29 @@ def test_pair_features_ask_visibility_once_per_distinct_question():
     verb_features_pairs(figure, landmark, dt=1.0, visibility=visibility)
     asked = sum(len(a) for a, _ in visibility.calls)
     assert asked == 4  # 4 steps, not 2 paths x 4 steps
+
+
+def test_extremes_say_whether_and_how_it_ends():
+    # The figure walks 1 m/s along y = 2.4 past a still person at the origin (x = -5..5 in
+    # 0.5 m steps): closer than 2.5 m only where |x| < 0.7, at x = -0.5, 0 and 0.5.
+    figure = walk([-5.0, 2.4], [1.0, 0.0], 21, dt=0.5)
+    features = verb_features(figure[None], still([0.0, 0.0], 21), dt=0.5, config=EXTREMES)
+    row = named(features[0], EXTREMES)
+    assert len(features[0]) == 21 + 13 + 12
+    assert verb_feature_names(EXTREMES)[-12:] == EXTREME_FEATURE_NAMES
+    assert row["close"] == pytest.approx(3 / 21)  # the mean moves little...
+    assert row["close_ever"] == 1.0 and row["close_at_end"] == 0.0  # ...the extreme does
+    assert row["figure_moving_at_end"] == 1.0 and row["landmark_moving_ever"] == 0.0
+    farther = verb_features(figure[None] + [0, 0.2], still([0.0, 0.0], 21), dt=0.5, config=EXTREMES)
+    assert named(farther[0], EXTREMES)["close_ever"] == 0.0
+
+
+def test_extremes_respect_lengths():
+    # Truncated at step 5 (x = -2.5, 3.5 m away): never close, and the end is step 4.
+    figure = walk([-5.0, 2.4], [1.0, 0.0], 21, dt=0.5)
+    masked = verb_features(
+        figure[None], still([0.0, 0.0], 21), dt=0.5, config=EXTREMES, lengths=np.array([5])
+    )
+    cut = verb_features(figure[None, :5], still([0.0, 0.0], 5), dt=0.5, config=EXTREMES)
+    np.testing.assert_array_equal(masked, cut)
+    assert named(cut[0], EXTREMES)["close_ever"] == 0.0

@@ -163,3 +163,23 @@ def test_standing_still_is_only_in_or_near():
     for name in ("to", "through", "past", "across", "along", "around", "away from", "down"):
         for still in (inside, beside):
             assert np.exp(lookup("relation", name)(still, room)[0]) < 0.1, name
+
+
+def test_avoid_tells_a_2_m_pass_from_a_3_5_m_pass():
+    # The band the demonstrations never taught (1.8-2.7 m): a person walks at 0.8 m/s
+    # towards the robot's corridor and the robot drives past them at 1.2 m/s.
+    avoid = lookup("verb", "avoid")
+    person = _line([30.0, 20.0], [6.0, 20.0], 30)
+    near, clear = (_line([0.0, 20.0 + d], [36.0, 20.0 + d], 30) for d in (2.0, 3.5))
+    scores = avoid(np.stack([near, clear]), np.stack([person, person]), dt=DT)
+    assert scores[1] > scores[0] + 2.0 and np.exp(scores[1]) > 0.5
+
+
+def test_bring_is_not_driving_off_alone_at_top_speed():
+    # Planner-like: constant 1.2 m/s, the person left standing 6 m from the start.
+    bring = lookup("verb", "bring")
+    person = np.repeat(np.array([[16.0, 20.0]]), 31, 0)
+    alone = _line([10.0, 20.0], [10.0, 56.0], 30)
+    reach = np.concatenate([_line([10.0, 20.0], [15.0, 20.0], 5), np.repeat([[15.0, 20.0]], 25, 0)])
+    scores = bring(np.stack([reach, alone]), np.stack([person, person]), dt=DT)
+    assert scores[0] > scores[1] + 2.0 and scores[1] < -2.0
