@@ -74,24 +74,31 @@ def _median_ms(run: Callable[[], Any], repeats: int, warm: bool = True) -> tuple
     return statistics.median(times), result
 
 
-def _paired(ours: Callable[[], Any], theirs: Callable[[], Any], repeats: int) -> tuple:
-    """Alternate two calls ``repeats`` times (after a warm-up of each): their median ms and
-    the median of the per-repeat ratios theirs / ours, and each call's last result.
+def _timed(run: Callable[[], Any]) -> tuple[float, Any]:
+    started = time.perf_counter()
+    result = run()
+    return 1000.0 * (time.perf_counter() - started), result
 
-    Alternating puts both under the same load at nearly the same moment, so the ratio is
-    steadier than a ratio of medians taken minutes apart on a shared machine.
+
+def _paired(ours: Callable[[], Any], theirs: Callable[[], Any], repeats: int) -> tuple:
+    """Two calls timed back to back ``repeats`` times (after a warm-up of each): their
+    median ms, the median of the per-repeat ratios theirs / ours, and each last result.
+
+    Back to back puts both under the same load at nearly the same moment, so the ratio is
+    steadier than a ratio of medians taken minutes apart on a shared machine; the order
+    alternates, since the second call of a pair tends to pay for the first's garbage.
     """
     ours(), theirs()
     mine, other, ratios = [], [], []
-    for _ in range(repeats):
-        started = time.perf_counter()
-        a = ours()
-        middle = time.perf_counter()
-        b = theirs()
-        ended = time.perf_counter()
-        mine.append(1000.0 * (middle - started))
-        other.append(1000.0 * (ended - middle))
-        ratios.append((ended - middle) / max(middle - started, 1e-12))
+    a = b = None
+    for i in range(repeats):
+        if i % 2:
+            (tb, b), (ta, a) = _timed(theirs), _timed(ours)
+        else:
+            (ta, a), (tb, b) = _timed(ours), _timed(theirs)
+        mine.append(ta)
+        other.append(tb)
+        ratios.append(tb / max(ta, 1e-9))
     return statistics.median(mine), statistics.median(other), statistics.median(ratios), a, b
 
 
@@ -213,15 +220,17 @@ def _pgmpy_columns(base, cached, row: dict[str, Any], repeats: int) -> dict[str,
         fresh = _fresh(base)
         return fresh.plan(map_indices(fresh, method), backend="pgmpy")
 
-    # Whole re-plan and inference only, each timed alternately with enumeration's.
-    mine, ms, ratio, _, plan = _paired(lambda: Enumerate().plan(_fresh(base)), replan, repeats)
+    # Whole re-plan and inference only, each timed alternately with enumeration's, three
+    # times as often as a median elsewhere (a ratio of two noisy times needs more).
+    paired = 3 * repeats
+    mine, ms, ratio, _, plan = _paired(lambda: Enumerate().plan(_fresh(base)), replan, paired)
     out["pgmpy_ms"], out["pgmpy_cost"], out["pgmpy_over_enumerate"] = ms, plan.cost, ratio
     out["enumerate_paired_ms"] = mine
     out["same_optimum_pgmpy"] = abs(plan.cost - row["enumerate_cost"]) <= 1e-9
     mine, ms, ratio, _, _ = _paired(
         lambda: Enumerate().plan(cached),
         lambda: cached.plan(map_indices(cached, method), backend="pgmpy"),
-        repeats,
+        paired,
     )
     out["pgmpy_search_ms"], out["pgmpy_search_over_enumerate_search"] = ms, ratio
     out["enumerate_search_paired_ms"] = mine
@@ -229,7 +238,7 @@ def _pgmpy_columns(base, cached, row: dict[str, Any], repeats: int) -> dict[str,
         lambda: to_pgmpy(cached, state_names=False), repeats
     )
     mine, ms, ratio, _, _ = _paired(
-        lambda: Enumerate().plan(cached), lambda: solve_network(network, method), repeats
+        lambda: Enumerate().plan(cached), lambda: solve_network(network, method), paired
     )
     out["pgmpy_map_ms"], out["pgmpy_map_over_enumerate_search"] = ms, ratio
     return out

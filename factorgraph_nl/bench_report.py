@@ -55,7 +55,7 @@ def _pgmpy_lines(rows: list[dict[str, Any]]) -> list[str]:
     lines = [
         "pgmpy on the same factor tables (median ms; its faster MAP route, BP = belief",
         "propagation, VE = variable elimination; a ratio is the median of pgmpy / enumerate",
-        "over pairs of calls made one after the other):",
+        "over 3x as many pairs of calls made back to back, in alternating order):",
         "  whole = re-plan with the tables computed in the call, for both;",
         "  infer = from the cached tables to the plan: pgmpy export + MAP vs enumerate's search;",
         "  map   = pgmpy's MAP call alone on a network already built vs enumerate's search",
