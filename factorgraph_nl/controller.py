@@ -61,6 +61,7 @@ cannot be reached on the roadmap, or when no plan has a finite cost.
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import math
 import time
@@ -89,8 +90,10 @@ LEADING_VERBS = frozenset({"follow", "bring"})
 #: :mod:`factorgraph_nl.expected_futures`) or searched jointly with the robot's path.
 FUTURES = ("expected", "joint")
 
-#: Verbs whose destination clause is part of the event: it is active from the start.
-DESTINATION_VERBS = frozenset({"bring"})
+#: Verbs whose destination clause is part of the event: it is active from the start
+#: ("bring the visitor | to the lounge"; "avoid Maria | on your way to the copy room" is a
+#: way of going there, not a wait for Maria to leave first).
+DESTINATION_VERBS = frozenset({"bring", "avoid"})
 
 __all__ = [
     "DESTINATION_VERBS",
@@ -135,6 +138,7 @@ class ControllerConfig:
     prediction_margin: float = 0.5
     hysteresis: float = 1.0
     futures: str = "expected"
+    max_horizon: float = 60.0
     budget: Any = None
 
     def __post_init__(self) -> None:
@@ -393,8 +397,18 @@ class Controller:
                 candidates=self.config.candidates,
                 command=self.command,
             )
+            self._check_phrases(graph, first)
+            longer = _horizon_for(graph, self.world.roadmap, self.config.max_horizon)
+            if longer is not None:  # the landmark is farther than the horizon reaches
+                graph = GroundingGraph.build(
+                    self.sdcs[first : last + 1],
+                    self.world,
+                    history=history,
+                    people=people,
+                    candidates=longer,
+                    command=self.command,
+                )
         self._key = key
-        self._check_phrases(graph, first)
         return graph
 
     def _check_phrases(self, graph: GroundingGraph, first: int) -> None:
@@ -569,6 +583,37 @@ class Controller:
             self._started[k] = self.sim.step_count
         self._costs, self._pieces = [], None
         self._replan()  # act on the new clause at once
+
+
+def _horizon_for(graph: GroundingGraph, roadmap: Any, longest: float) -> CandidateConfig | None:
+    """A longer horizon when the best-matching landmark is beyond the graph's reach, or None.
+
+    Candidates cover ``horizon_seconds`` of driving; a landmark farther along the roadmap
+    than that (a person behind a wall, 35 m round) leaves every candidate short of it, and
+    the plan that gets nearest as the crow flies can be a dead end. The horizon is
+    stretched (up to ``longest`` seconds) so the route to that landmark fits, once per
+    phase: the graph is rebuilt only when the active clauses change.
+    """
+    config = graph.config
+    goals = {goal.label: goal for goal in graph.goals}
+    here = graph.evidence.history[-1]
+    needed = 0.0
+    for factor in graph.factors:
+        if factor.kind != "landmark":
+            continue
+        labels = graph.variables[factor.variables[0]].labels
+        goal = goals.get(labels[int(np.argmax(graph.log_table(factor)))])
+        if goal is None:
+            continue
+        try:
+            route = roadmap.route(here, np.asarray(goal.point))
+        except FgnlError:
+            continue
+        length = float(np.linalg.norm(np.diff(route, axis=0), axis=-1).sum())
+        needed = max(needed, length / config.robot_speed + 2.0)
+    if needed <= config.horizon_seconds:
+        return None
+    return dataclasses.replace(config, horizon_seconds=min(needed, longest))
 
 
 class _FailureError(Exception):
