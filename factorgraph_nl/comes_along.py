@@ -30,6 +30,7 @@ __all__ = [
     "collects_landmark",
     "comes_along_column",
     "comes_along_states",
+    "follows_robot",
     "with_comes_along",
 ]
 
@@ -62,6 +63,45 @@ def collects_landmark(verb: str | None) -> bool:
     if family.name in COLLECTING_VERBS:  # an alias ("escort", "take", "lead")
         return True
     return bool(getattr(getattr(family, "function", None), "collects_landmark", False))
+
+
+def follows_robot(
+    robot: np.ndarray, person: np.ndarray, *, dt: float, seconds: float = 3.0
+) -> bool:
+    """Whether the person has been walking the robot's track over the last ``seconds``.
+
+    At every one of those steps the person moved (faster than 0.3 m/s) and stood within
+    :data:`FOLLOW_GAP` of where the robot had been 1-10 s earlier, while the robot was no
+    longer there (it leads). Someone the robot follows fails this: the robot walks *their*
+    track, they do not walk the robot's. ``robot`` and ``person`` are aligned (T, 2)
+    tracks at ``dt``. Such a person gets a :data:`COMES_ALONG` future too: they will keep
+    following (a person already brought, or one who tags along).
+
+    Examples
+    --------
+    >>> t = np.arange(8.0)[:, None]
+    >>> robot = np.hstack([t + 2.0, np.zeros((8, 1))])   # 1 m/s east, 2 m ahead
+    >>> person = np.hstack([t, np.zeros((8, 1))])
+    >>> follows_robot(robot, person, dt=1.0), follows_robot(person, robot, dt=1.0)
+    (True, False)
+    """
+    robot = np.asarray(robot, dtype=float).reshape(-1, 2)
+    person = np.asarray(person, dtype=float).reshape(-1, 2)
+    n = min(len(robot), len(person))
+    robot, person = robot[-n:], person[-n:]
+    window = max(1, round(seconds / dt))
+    earliest, latest = max(1, round(1.0 / dt)), max(1, round(10.0 / dt))
+    if n < window + earliest + 1:
+        return False
+    for t in range(n - window, n):
+        if np.linalg.norm(person[t] - person[t - 1]) <= 0.3 * dt:
+            return False
+        trail = robot[max(0, t - latest) : t - earliest + 1]
+        if np.min(np.linalg.norm(trail - person[t], axis=-1)) > FOLLOW_GAP:
+            return False
+        if np.linalg.norm(robot[t] - person[t]) <= FOLLOW_GAP * 0.5:
+            return False  # side by side: nobody leads
+    return True
 
 
 def with_comes_along(

@@ -23,7 +23,7 @@ from typing import Any
 import numpy as np
 
 from factorgraph_nl.candidates import CandidateConfig, person_candidates, robot_candidates
-from factorgraph_nl.comes_along import collects_landmark, with_comes_along
+from factorgraph_nl.comes_along import collects_landmark, follows_robot, with_comes_along
 from factorgraph_nl.entities import Entity, PersonObservation
 from factorgraph_nl.errors import GraphError
 from factorgraph_nl.factors import Factor
@@ -50,7 +50,7 @@ class Evidence:
     >>> from factorgraph_nl.testing import example_graph
     >>> e = example_graph().evidence
     >>> e.history.tolist(), sorted(e.people), len(e.robot), sorted(e.person_paths)
-    ([[2.0, 1.0]], ['person'], 12, ['person'])
+    ([[2.0, 1.0]], ['person'], 13, ['person'])
     """
 
     history: np.ndarray  # (H, 2), the last row is the robot's current position
@@ -84,7 +84,7 @@ def _collected_people(grounding: _Grounding) -> list[str]:
     return list(dict.fromkeys(found))
 
 
-def _robot_goals(grounding: _Grounding, observed: Mapping) -> list:
+def _robot_goals(grounding: _Grounding, observed: Mapping, here: Any = None) -> list:
     """Goal points of every entity a landmark may ground to (goal-directed candidates)."""
     from factorgraph_nl.goals import landmark_goals
 
@@ -94,7 +94,7 @@ def _robot_goals(grounding: _Grounding, observed: Mapping) -> list:
         for label in grounding.domains.get(f"landmark[{k}]", ())
     ]
     unique = list(dict.fromkeys(labels))
-    return landmark_goals(grounding.entities, unique, grounding.world, observed)
+    return landmark_goals(grounding.entities, unique, grounding.world, observed, here)
 
 
 def _log_free(paths: PathSet, world: Any) -> np.ndarray:
@@ -275,7 +275,7 @@ class GroundingGraph:
                 fix="pass every person the graph was built with",
             )
         robot = robot_candidates(
-            world.roadmap, history, config, goals=_robot_goals(grounding, observed)
+            world.roadmap, history, config, goals=_robot_goals(grounding, observed, history[-1])
         )
         person_paths = {
             name: person_candidates(
@@ -283,7 +283,12 @@ class GroundingGraph:
             )
             for name in grounding.people_used
         }
-        for name in _collected_people(grounding):
+        following = [
+            name
+            for name in grounding.people_used
+            if follows_robot(history, _align(observed[name].observed, len(history)), dt=config.dt)
+        ]
+        for name in dict.fromkeys([*_collected_people(grounding), *following]):
             person_paths[name] = with_comes_along(
                 person_paths[name],
                 speed=config.person_speed,
@@ -455,10 +460,10 @@ class GroundingGraph:
         --------
         >>> from factorgraph_nl.testing import example_graph
         >>> sorted(g.label for g in example_graph().goals)
-        ['kitchen', 'person']
+        ['kitchen', 'kitchen|in', 'person']
         """
         grounding, evidence = self._require_grounding()
-        return _robot_goals(grounding, evidence.people)
+        return _robot_goals(grounding, evidence.people, evidence.history[-1])
 
     @property
     def sdcs(self) -> tuple[SDC, ...]:
@@ -607,7 +612,7 @@ class GroundingGraph:
         >>> from factorgraph_nl.testing import example_graph
         >>> g = example_graph()
         >>> g.log_table(g.factors[1]).shape  # figure, landmark, robot_path, person_path
-        (1, 1, 12, 3)
+        (1, 1, 13, 3)
         """
         table = self._cache.get(factor.name)
         if table is None:
