@@ -394,7 +394,7 @@ class RelationFactor(Factor):
     >>> g = example_graph()
     >>> relation = next(f for f in g.factors if f.kind == "relation")
     >>> relation.variables, g.log_table(relation).shape
-    (('figure[1]', 'landmark[1]', 'segment[1]', 'robot_path'), (1, 1, 4, 12))
+    (('figure[1]', 'landmark[1]', 'segment[1]', 'robot_path'), (1, 1, 4, 13))
     """
 
     #: In "bring X to L" the landmark variable of the bring clause: when it grounds to a

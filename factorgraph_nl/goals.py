@@ -8,8 +8,10 @@ candidate path that gets nearest to the entity's goal point soonest, cut at its 
 approach and finished with a short straight spur to the goal (when that spur is free). The
 factors score these like any other candidate; nothing here decides which one wins.
 
-Goal points: a place's free point (:meth:`Roadmap.free_point_in`, its centroid when free);
-an object's nearest reachable point; a person's last observed position, stopping
+Goal points: a place's free point (:meth:`Roadmap.free_point_in`, its centroid when free)
+and, given where the robot is, the nearest reachable point at least :data:`INSIDE_DEPTH`
+inside the place (the shortest way in; the free point may be taken, by a person standing
+there); an object's nearest reachable point; a person's last observed position, stopping
 :data:`PERSON_STANDOFF` short of them.
 """
 
@@ -32,9 +34,13 @@ MAX_SPUR = 3.0
 #: Metres: how far short of a person a goal-directed path stops (not walking into them).
 PERSON_STANDOFF = 0.8
 
+#: Metres: how far inside a place its near-side goal point lies.
+INSIDE_DEPTH = 0.6
+
 _PLACE_POINTS: weakref.WeakKeyDictionary[Any, dict[str, np.ndarray | None]] = (
     weakref.WeakKeyDictionary()
 )
+_INNER_POINTS: weakref.WeakKeyDictionary[Any, dict[str, np.ndarray]] = weakref.WeakKeyDictionary()
 
 
 @dataclass(frozen=True)
@@ -64,15 +70,31 @@ def _place_point(roadmap: Any, place: Any) -> np.ndarray | None:
     return known[name]
 
 
+def _inner_points(roadmap: Any, place: Any, region: Any) -> np.ndarray:
+    # Reachable grid points at least INSIDE_DEPTH inside the place, once per roadmap.
+    known = _INNER_POINTS.setdefault(roadmap, {})
+    name = getattr(place, "name", str(id(place)))
+    if name not in known:
+        cells = roadmap._candidate_cells(place)
+        points = roadmap.map.cell_to_world(cells)
+        ok = np.asarray(region.contains(points), dtype=bool)
+        ok &= roadmap.reachable[cells[:, 0], cells[:, 1]]
+        ok[ok] = region.boundary_distance(points[ok]) >= INSIDE_DEPTH
+        known[name] = points[ok]
+    return known[name]
+
+
 def landmark_goals(
     entities: Mapping[str, Any],
     labels: list[str],
     world: Any,
     people: Mapping[str, Any],
+    here: Any = None,
 ) -> list[Goal]:
-    """The goal point of each entity in ``labels`` (those without one are left out).
+    """The goal points of each entity in ``labels`` (those without one are left out).
 
-    ``people`` maps a person's name to their observation (with ``.position``).
+    ``people`` maps a person's name to their observation (with ``.position``); ``here``
+    (the robot's position) adds each place's near-side point, labelled ``"<place>|in"``.
 
     Examples
     --------
@@ -94,7 +116,12 @@ def landmark_goals(
                 continue
             point, standoff = np.asarray(seen.position, dtype=float), PERSON_STANDOFF
         elif entity.kind == "place":
-            point, standoff = _place_point(world.roadmap, world.places.place(entity.name)), 0.0
+            place = world.places.place(entity.name)
+            point, standoff = _place_point(world.roadmap, place), 0.0
+            inner = _inner_points(world.roadmap, place, entity.region) if here is not None else ()
+            if len(inner):
+                near = inner[int(np.argmin(np.linalg.norm(inner - np.asarray(here), axis=-1)))]
+                goals.append(Goal(f"{label}|in", (float(near[0]), float(near[1]))))
         elif entity.kind == "object" and entity.region is not None:
             point = world.roadmap.nearest_reachable(entity.region.centroid)
             standoff = 0.0

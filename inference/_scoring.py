@@ -84,7 +84,7 @@ class StateCosts:
     >>> from factorgraph_nl.testing import example_graph
     >>> sc = state_costs(example_graph())
     >>> sc.states, sc.total.shape
-    (['robot_path', 'person_path[person]'], (12, 3))
+    (['robot_path', 'person_path[person]'], (13, 3))
     """
 
     states: list[str]
@@ -127,7 +127,7 @@ class StateCosts:
         --------
         >>> from factorgraph_nl.testing import example_graph
         >>> state_costs(example_graph()).per_robot_path().shape
-        (12,)
+        (13,)
         """
         axis = self.states.index("robot_path")
         other = tuple(i for i in range(self.total.ndim) if i != axis)

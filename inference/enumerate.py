@@ -102,7 +102,7 @@ class Enumerate:
         --------
         >>> from factorgraph_nl.testing import example_graph
         >>> Enumerate(max_joint_states=5).can_run(example_graph())
-        'enumerate scores 36 joint states; its limit is 5 (use beam or max_product)'
+        'enumerate scores 39 joint states; its limit is 5 (use beam or max_product)'
         """
         joint = _joint_states(graph)
         if joint > self.max_joint_states:

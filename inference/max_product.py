@@ -139,7 +139,9 @@ class MaxProduct:
                 seen.add(path.pieces)
                 paths.append(path)
         slots = max([len(p.pieces) for p in paths] + [1])
-        view = _pathlets.with_robot_paths(graph, _pathlets.to_path_set(graph, paths, slots))
+        # The re-scored paths also get their goal-directed variants (graph.goals).
+        candidates = _pathlets.to_path_set(graph, paths, slots, with_goals=True)
+        view = _pathlets.with_robot_paths(graph, candidates)
         scored = state_costs(view)
         clock.charge(len(view.variables["robot_path"].labels) * pairs)
         report(

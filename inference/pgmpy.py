@@ -93,7 +93,7 @@ class PgmpyBP:
         --------
         >>> from factorgraph_nl.testing import example_graph
         >>> PgmpyBP(max_joint=100).can_run(example_graph())
-        'pgmpy: 144 joint assignments is more than 100 (use fewer candidates; ...)'
+        'pgmpy: 156 joint assignments is more than 100 (use fewer candidates; ...)'
         """
         joint = math.prod(v.size for v in graph.variables.values())
         if len(graph.variables) > self.max_variables:
