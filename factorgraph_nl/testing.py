@@ -136,11 +136,12 @@ def exact_argmin(graph: GroundingGraph, max_entries: int = 10**7) -> Plan:
     return graph.plan(assignment, backend="exact")
 
 
-@functools.lru_cache(maxsize=1)
 def example_graph() -> GroundingGraph:
     """A small graph for examples: "follow the person" then "go to the kitchen".
 
     On :func:`corridor_world`, robot at (2, 1), a person walking east from (4.2, 1).
+    One graph per model variant is kept (its tables are computed once, with the families
+    in use when it was built).
 
     Examples
     --------
@@ -148,6 +149,13 @@ def example_graph() -> GroundingGraph:
     >>> [f.name for f in g.factors][:3]
     ['sdc0.figure', 'sdc0.verb', 'sdc0.landmark']
     """
+    from factorgraph_nl.models.learned import current_variant
+
+    return _example_graph(current_variant())
+
+
+@functools.lru_cache(maxsize=8)
+def _example_graph(variant: str) -> GroundingGraph:
     from factorgraph_nl.candidates import CandidateConfig
 
     return GroundingGraph.build(
