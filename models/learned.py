@@ -74,6 +74,8 @@ VARIANTS: tuple[str, ...] = (
     "learned_relations",
 )
 VERB_FILE, RELATION_FILE = "verbs.json", "relations.json"
+#: A verb model entry with ``"landmark": OWN_END`` scores the figure against its own end point.
+OWN_END = "own end"
 
 _state: dict[str, object] = {"variant": "shipped", "dir": None}
 _geometric: dict[tuple[str, str], tuple[object, tuple[str, ...]]] = {}
@@ -154,11 +156,20 @@ def _verb_config(payload: dict, name: str) -> VerbFeatureConfig:
     return VerbFeatureConfig(**entry.get("feature_config", payload["feature_config"]))
 
 
+def _own_end(payload: dict, name: str) -> bool:
+    # A model trained with the figure's own end point as its landmark ("go": a going
+    # happens; where to is the relation's part, so "go away from / past L" is not pulled
+    # to L's centre) ignores the landmark it is given, and the visibility of its own end.
+    return payload["models"].get(name, {}).get("landmark") == OWN_END
+
+
 def _verb_family(name: str) -> Callable:
     def family(figure, landmark, *, dt: float, visibility=None) -> np.ndarray:
         loaded = load_models("verb")
         payload = loaded["payload"]
         figure = np.asarray(figure, dtype=np.float64)
+        if _own_end(payload, name):
+            landmark, visibility = None, None
         if landmark is None:
             if name != "go":  # a verb about a person with no person: uninformative
                 return np.zeros(len(figure))
@@ -183,6 +194,9 @@ def _verb_family(name: str) -> Callable:
         # spelled out, with the per-path work done once per path.
         loaded = load_models("verb")
         payload = loaded["payload"]
+        if _own_end(payload, name):  # the same score against every landmark path
+            own = family(figure, None, dt=dt)
+            return np.repeat(np.asarray(own)[:, None], len(landmark), axis=1)
         target = float(payload["feature_dt"])
         figure_r = resample_in_time(np.asarray(figure, dtype=np.float64), float(dt), target)
         landmark_r = resample_in_time(np.asarray(landmark, dtype=np.float64), float(dt), target)

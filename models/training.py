@@ -21,6 +21,7 @@ from factorgraph_nl.models.demonstrations import CorpusConfig, generate_corpus, 
 from factorgraph_nl.models.features import VerbFeatureConfig, verb_feature_names, verb_features
 from factorgraph_nl.models.geometry import relation_feature_names, relation_features
 from factorgraph_nl.models.learned import (
+    OWN_END,
     RELATION_FILE,
     RELATIONS,
     VERB_FILE,
@@ -58,13 +59,24 @@ VERB_CONFIGS: dict[str, VerbFeatureConfig] = {
 }
 
 
+#: verb -> what its landmark is in training and scoring, where not the example's own.
+VERB_LANDMARKS: dict[str, str] = {"go": OWN_END}
+
+
 def verb_matrix(
-    examples, dt: float, *, visibility_of=None, config: VerbFeatureConfig = VERB_CONFIG
+    examples,
+    dt: float,
+    *,
+    visibility_of=None,
+    config: VerbFeatureConfig = VERB_CONFIG,
+    own_end: bool = False,
 ) -> np.ndarray:
     """Verb features (N, F) of verb examples, resampled to :data:`FEATURE_DT`.
 
     ``dt`` is the step of the examples that do not carry their own (``VerbExample.dt``);
     ``visibility_of(map_name)`` gives the IsVisible object of a map (None: always visible).
+    ``own_end`` replaces each landmark by the figure's own end point (and sees it always),
+    as the learned family does for such a model.
 
     Examples
     --------
@@ -84,6 +96,8 @@ def verb_matrix(
         for i in indices:
             pair = np.stack([examples[i].figure, examples[i].landmark])
             own = examples[i].dt if getattr(examples[i], "dt", None) is not None else dt
+            if own_end:
+                pair[1] = pair[0][-1]
             resampled = resample_in_time(pair, own, FEATURE_DT)
             figures.append(resampled[0])
             landmarks.append(resampled[1])
@@ -93,7 +107,7 @@ def verb_matrix(
         def pad(p: np.ndarray, longest: int = int(longest)) -> np.ndarray:
             return np.concatenate([p, np.repeat(p[-1:], longest - len(p), 0)])
 
-        visibility = visibility_of(map_name) if visibility_of else None
+        visibility = visibility_of(map_name) if visibility_of and not own_end else None
         rows[indices] = verb_features(
             np.stack([pad(f) for f in figures]),
             np.stack([pad(p) for p in landmarks]),
@@ -107,13 +121,16 @@ def verb_matrix(
 
 def _verb_matrices(examples, dt: float, visibility_of) -> dict[str, np.ndarray]:
     """Verb name -> the features of every example under that verb's configuration."""
-    by_config: dict[VerbFeatureConfig, np.ndarray] = {}
+    by_config: dict[tuple, np.ndarray] = {}
     for name in VERBS:
-        if VERB_CONFIGS[name] not in by_config:
-            by_config[VERB_CONFIGS[name]] = verb_matrix(
-                examples, dt, visibility_of=visibility_of, config=VERB_CONFIGS[name]
+        key = (VERB_CONFIGS[name], VERB_LANDMARKS.get(name) == OWN_END)
+        if key not in by_config:
+            by_config[key] = verb_matrix(
+                examples, dt, visibility_of=visibility_of, config=key[0], own_end=key[1]
             )
-    return {name: by_config[VERB_CONFIGS[name]] for name in VERBS}
+    return {
+        name: by_config[(VERB_CONFIGS[name], VERB_LANDMARKS.get(name) == OWN_END)] for name in VERBS
+    }
 
 
 def relation_matrix(examples) -> np.ndarray:
@@ -239,6 +256,8 @@ def train_models(config: CorpusConfig | None = None, *, progress: bool = True):
             verb_feature_names(VERB_CONFIGS[name]),
         )
         verb_models[name]["feature_config"] = VERB_CONFIGS[name].__dict__.copy()
+        if name in VERB_LANDMARKS:
+            verb_models[name]["landmark"] = VERB_LANDMARKS[name]
         if bar is not None:
             bar.update(1)
     for name in RELATIONS:
@@ -354,6 +373,7 @@ def held_out_scores(directory: str | Path | None = None) -> dict[str, dict]:
             config.dt,
             visibility_of=visibility_of,
             config=VerbFeatureConfig(**entry.get("feature_config", verbs["feature_config"])),
+            own_end=entry.get("landmark") == OWN_END,
         )
         for name, entry in verbs["models"].items()
     }

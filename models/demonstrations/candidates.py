@@ -29,15 +29,30 @@ __all__ = ["CANDIDATE_DT", "CANDIDATE_VERBS", "OBEYS", "candidate_examples", "si
 
 #: Seconds between the states of a candidate (the grounding graph's step).
 CANDIDATE_DT = 1.0
-#: The verbs whose candidates are labelled. Not go (its landmark is a place, which the relation
-#: judges) nor follow: the judge's rule over a 30 s horizon prefers constant-speed candidates
-#: that overtake the person and wait at a node ahead of them, which is not following (the
-#: closed loop fell from 8/10 to 3/10 follow scenarios with such examples).
-CANDIDATE_VERBS: tuple[str, ...] = ("meet", "avoid", "bring")
+#: The verbs whose candidates are labelled. Go is judged as a going (its destination is the
+#: relation's part of the judge). Not follow: the judge's rule over a 30 s horizon prefers
+#: constant-speed candidates that overtake the person and wait at a node ahead of them, which
+#: is not following (the closed loop fell from 10/10 to 3/10 follow scenarios with them).
+CANDIDATE_VERBS: tuple[str, ...] = ("go", "meet", "avoid", "bring")
 
 
 def _gap(figure: np.ndarray, landmark: np.ndarray) -> np.ndarray:
     return np.linalg.norm(figure - landmark, axis=-1)
+
+
+def obeys_go(figure: np.ndarray, landmark: np.ndarray) -> np.ndarray:
+    """A going happened: the last state is at least 1 m from the first (landmark unused).
+
+    Where to is the relation's part of the judge ("to", "past", "away from" L).
+
+    Examples
+    --------
+    >>> still = np.zeros((1, 3, 2))
+    >>> went = still + [[0.0, 0], [2, 0], [2, 0]]
+    >>> obeys_go(went, still).tolist(), obeys_go(still, still).tolist()
+    ([True], [False])
+    """
+    return np.linalg.norm(figure[:, -1] - figure[:, 0], axis=-1) >= 1.0
 
 
 def obeys_avoid(figure: np.ndarray, landmark: np.ndarray) -> np.ndarray:
@@ -90,6 +105,7 @@ def obeys_bring(figure: np.ndarray, landmark: np.ndarray) -> np.ndarray:
 
 #: verb -> its judge rule on (N, T, 2) figure and landmark paths -> (N,) bool.
 OBEYS: dict[str, Callable[[np.ndarray, np.ndarray], np.ndarray]] = {
+    "go": obeys_go,
     "meet": obeys_meet,
     "avoid": obeys_avoid,
     "bring": obeys_bring,
@@ -136,7 +152,8 @@ def situation(rng, router: Router, verb: str, history_steps: int, future_steps: 
 
     Returns ``None`` when the draw does not fit the map. The person (by verb): *avoid*
     walks at the robot's current position from 6-25 m away (then stops or walks on);
-    *bring* and *meet* stand 3-25 m away (for meet sometimes walking towards the robot).
+    *bring* and *meet* stand 3-25 m away (for meet sometimes walking towards the robot);
+    for *go* there is no person (the path returned is the robot's current position).
 
     Examples
     --------
@@ -152,6 +169,8 @@ def situation(rng, router: Router, verb: str, history_steps: int, future_steps: 
         return None
     history, near = drawn
     here = history[-1]
+    if verb == "go":  # no person: the landmark is the figure's own end (see OBEYS["go"])
+        return history, np.repeat(here[None], total, axis=0)
     if verb == "avoid":
         pair = _node_pair(rng, router, 6.0, 25.0, start=near)
         if pair is None:
@@ -211,9 +230,12 @@ def candidate_examples(
         history, person_path = found
         person_now = person_path[history_steps - 1]
         goal = Goal("person", (float(person_now[0]), float(person_now[1])), PERSON_STANDOFF)
-        paths = robot_candidates(world.roadmap, history, config, goals=[goal])
+        goals = [] if verb == "go" else [goal]
+        paths = robot_candidates(world.roadmap, history, config, goals=goals)
         robot = paths.states
         person = np.broadcast_to(person_path, robot.shape)
+        if verb == "go":
+            person = np.broadcast_to(robot[:, -1:], robot.shape)
         if verb == "bring":
             person = comes_along_states(
                 robot, person_path, history_steps=history_steps, dt=config.dt, speed=0.8

@@ -60,6 +60,12 @@ VERB_AMBIGUOUS: dict[str, frozenset[str]] = {
     "go": frozenset({"meet"}),
     "meet": frozenset({"go"}),
 }
+#: verb -> kinds that also count as its positives. "go" is scored against the figure's own
+#: end point (the relation says where), so going elsewhere is still a going.
+VERB_ALSO: dict[str, frozenset[str]] = {"go": frozenset({"go/elsewhere"})}
+#: verb -> its only negative demonstration kinds (the rest are left out): every other
+#: demonstrator moves the figure, and a move is a going.
+VERB_NEGATIVES: dict[str, frozenset[str]] = {"go": frozenset({"go/stay", "meet/close"})}
 #: relation -> kinds that also count as its positives.
 RELATION_ALSO: dict[str, frozenset[str]] = {
     "to": frozenset({"into"}),
@@ -191,8 +197,8 @@ def positive_kinds(kind: str, name: str) -> frozenset[str]:
     >>> sorted(positive_kinds("relation", "towards"))
     ['into', 'to', 'towards']
     """
-    also = RELATION_ALSO.get(name, frozenset()) if kind == "relation" else frozenset()
-    return frozenset({name}) | also
+    table = RELATION_ALSO if kind == "relation" else VERB_ALSO
+    return frozenset({name}) | table.get(name, frozenset())
 
 
 def labels_for(kind: str, name: str, example_kinds: list[str]) -> np.ndarray:
@@ -200,8 +206,8 @@ def labels_for(kind: str, name: str, example_kinds: list[str]) -> np.ndarray:
 
     Examples
     --------
-    >>> labels_for("verb", "go", ["go", "meet", "follow"]).tolist()
-    [1, -1, 0]
+    >>> labels_for("verb", "go", ["go", "meet", "follow", "go/stay"]).tolist()
+    [1, -1, -1, 0]
     >>> labels_for("verb", "avoid", ["candidate/avoid+", "candidate/avoid-", "candidate/meet+"])
     array([ 1,  0, -1])
     """
@@ -213,8 +219,13 @@ def labels_for(kind: str, name: str, example_kinds: list[str]) -> np.ndarray:
         if k.startswith("candidate/"):
             verb, sign = k[len("candidate/") : -1], k[-1]
             return -1 if verb != name else int(sign == "+")
-        return 1 if k in positives else (-1 if k in ambiguous else 0)
+        if k in positives:
+            return 1
+        if k in ambiguous or (only is not None and k not in only):
+            return -1
+        return 0
 
+    only = VERB_NEGATIVES.get(name) if kind == "verb" else None
     return np.array([label(k) for k in example_kinds])
 
 

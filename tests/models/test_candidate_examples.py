@@ -70,6 +70,9 @@ def test_candidates_are_labelled_by_the_rule_and_deterministic(world, verb):
         gap = np.linalg.norm(figure - person, axis=1)
         if verb == "avoid":  # recomputed here from the distances, not by OBEYS
             assert label == int(gap.min() >= 2.5)
+        elif verb == "go":  # the landmark is the figure's own end
+            np.testing.assert_array_equal(person, np.repeat(figure[-1:], len(figure), 0))
+            assert label == int(np.linalg.norm(figure[-1] - figure[0]) >= 1.0)
         elif verb == "meet":
             assert label == int(gap[0] > 3.0 and gap[-1] <= 1.5)
         else:

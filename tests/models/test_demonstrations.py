@@ -132,6 +132,9 @@ def test_corpus_is_deterministic():
 
 def test_labels_leave_ambiguous_kinds_out():
     assert labels_for("verb", "meet", ["meet", "go", "meet/short"]).tolist() == [1, -1, 0]
+    # go is a going: going elsewhere counts, other movers are left out, staying is not.
+    kinds = ["go", "go/elsewhere", "follow", "go/stay", "meet/close", "random"]
+    assert labels_for("verb", "go", kinds).tolist() == [1, 1, -1, 0, 0, -1]
     assert labels_for("relation", "towards", ["to", "near", "from"]).tolist() == [1, -1, 0]
 
 

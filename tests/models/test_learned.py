@@ -183,3 +183,15 @@ def test_bring_is_not_driving_off_alone_at_top_speed():
     reach = np.concatenate([_line([10.0, 20.0], [15.0, 20.0], 5), np.repeat([[15.0, 20.0]], 25, 0)])
     scores = bring(np.stack([reach, alone]), np.stack([person, person]), dt=DT)
     assert scores[0] > scores[1] + 2.0 and scores[1] < -2.0
+
+
+def test_go_is_a_going_whatever_the_landmark():
+    # The relation says where ("to", "away from", "past"); go's model scores the figure
+    # against its own end, so the landmark given does not matter and staying is not going.
+    go = lookup("verb", "go")
+    moving = _line([0.0, 0.0], [20.0, 0.0], 20)
+    still = np.repeat(np.array([[0.0, 0.0]]), 21, 0)
+    place_behind = np.repeat(np.array([[-15.0, 0.0]]), 21, 0)
+    scores = go(np.stack([moving, still]), np.stack([place_behind, place_behind]), dt=DT)
+    np.testing.assert_allclose(scores, go(np.stack([moving, still]), None, dt=DT))
+    assert scores[0] > scores[1] + 2.0 and np.exp(scores[0]) > 0.5
