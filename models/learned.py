@@ -3,8 +3,10 @@
 Importing this module registers, with ``replace=True`` and under the geometric built-ins'
 names and aliases, one family per verb (go, follow, meet, avoid, bring) and per spatial
 relation. Each turns its inputs into the features it was trained on (Table 2 verb features
-with temporal thirds, or relation geometry) and returns ``log p(name = True | features)``
-from the classifier's ``predict_log_proba``.
+with temporal thirds, configured per model by the ``feature_config`` of its entry in the
+parameter file, or relation geometry) and returns ``log p(name = True | features)`` from the
+classifier's ``predict_log_proba``. A verb entry with ``"landmark": "own end"`` (go) scores the
+figure against its own end point whatever landmark it is given.
 
 Which variant scores is chosen by the ``FGNL_MODELS`` environment variable, read when this
 module is imported, or at run time by :func:`use_models`:
