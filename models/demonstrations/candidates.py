@@ -1,12 +1,13 @@
 """Planner-like verb examples: the planner's own candidate paths, labelled by the judge's rules.
 
-The scripted demonstrators (:mod:`.verbs`) move like people: smooth speed changes, wobble,
-pauses, whole episodes. The planner scores something else: a history of up to 30 s, then one
-of its candidates (:func:`factorgraph_nl.candidates.robot_candidates`), which drive at the
-robot's constant top speed along roadmap pathlets and stop at a node, at a goal point or not
-at all ("stay"). Classifiers fitted on demonstrations alone rank such candidates badly where
-the demonstrations teach nothing (an avoid path passing at 2 m, a bring path that never
-reaches the person), which is what the closed loop showed.
+The scripted demonstrators (:mod:`factorgraph_nl.models.demonstrations.verbs`) move like
+people: smooth speed changes, wobble, pauses, whole episodes. The planner scores something
+else: a history of up to 30 s, then one of its candidates
+(:func:`factorgraph_nl.candidates.robot_candidates`), which drive at the robot's constant top
+speed along roadmap pathlets and stop at a node, at a goal point or not at all ("stay").
+Classifiers fitted on demonstrations alone rank such candidates badly where the demonstrations
+teach nothing (an avoid path passing at 2 m, a bring path that never reaches the person), which
+is what the closed loop showed.
 
 :func:`candidate_examples` builds planner situations on a map (a robot history ending
 mid-pathlet, a person who stands, approaches or walks ahead), generates the robot's

@@ -9,12 +9,11 @@ person who stands still *is* going to them; a path into the kitchen is also towa
 Each (map, kind) pair draws from its own seeded stream, so the corpus is deterministic and
 adding a kind does not change the others.
 
-Beside the demonstrations, each map gets planner-like examples (:mod:`.candidates`): the
-planner's own candidate paths in planner situations, labelled by the judge's rule of the verb
-they were made for. Their kinds are ``"candidate/<verb>+"`` and ``"candidate/<verb>-"``; they
-are positives or negatives of that verb only (left out of the others, whose rules were not
-applied to them).
-"""
+Beside the demonstrations, each map gets planner-like examples
+(:mod:`factorgraph_nl.models.demonstrations.candidates`): the planner's own candidate paths in
+planner situations, labelled by the judge's rule of the verb they were made for. Their kinds
+are ``"candidate/<verb>+"`` and ``"candidate/<verb>-"``; they are positives or negatives of
+that verb only (left out of the others, whose rules were not applied to them)."""
 
 from __future__ import annotations
 
@@ -105,7 +104,8 @@ class CorpusConfig:
         each near-miss kind and of random motion (the test map gets ``test_fraction`` of it).
     relation_positives, relation_random : the same for relations.
     candidate_situations, candidate_rows : planner situations per training map and verb, and
-        labelled candidates kept per situation (:mod:`.candidates`).
+        labelled candidates kept per situation
+        (:mod:`factorgraph_nl.models.demonstrations.candidates`).
     dt : seconds per step of the demonstrations (the simulator's 0.1 s).
     seed : the root seed.
 
