@@ -128,16 +128,7 @@ def with_comes_along(
     if log_free is not None:
         prior = prior + np.asarray(log_free, dtype=float)
     best = int(np.argmax(prior))
-    row = people.select([best])
-    return PathSet(
-        (*people.labels, COMES_ALONG),
-        np.concatenate([people.states, row.states]),
-        np.concatenate([people.pathlets, row.pathlets]),
-        np.concatenate([people.segments, row.segments]),
-        np.concatenate([people.segment_valid, row.segment_valid]),
-        people.history_steps,
-        people.dt,
-    )
+    return people.concat(people.select([best]), labels=(COMES_ALONG,))
 
 
 def comes_along_states(

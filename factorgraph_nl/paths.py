@@ -170,6 +170,27 @@ class PathSet:
             self.dt,
         )
 
+    def concat(self, other: PathSet, labels: tuple[str, ...] | None = None) -> PathSet:
+        """These candidates followed by ``other``'s (the same mover, history and ``dt``).
+
+        ``labels`` renames ``other``'s candidates (labels must stay unique).
+
+        Examples
+        --------
+        >>> a = PathSet.from_states(np.zeros((1, 2)), np.ones((2, 3, 2)), dt=1.0)
+        >>> a.concat(a.select([0]), labels=("again",)).labels
+        ('path 0', 'path 1', 'again')
+        """
+        return PathSet(
+            (*self.labels, *(other.labels if labels is None else labels)),
+            np.concatenate([self.states, other.states]),
+            np.concatenate([self.pathlets, other.pathlets]),
+            np.concatenate([self.segments, other.segments]),
+            np.concatenate([self.segment_valid, other.segment_valid]),
+            self.history_steps,
+            self.dt,
+        )
+
     @classmethod
     def from_states(
         cls,

@@ -30,7 +30,6 @@ from factorgraph_nl.inference import _pathlets
 from factorgraph_nl.inference._scoring import state_costs
 from factorgraph_nl.inference.enumerate import has_paths, person_pairs
 from factorgraph_nl.inference.registry import UNLIMITED, Budget, BudgetClock, backend, report
-from factorgraph_nl.paths import PathSet
 
 if TYPE_CHECKING:
     from factorgraph_nl.graph import GroundingGraph
@@ -136,7 +135,7 @@ class BeamSearch:
         _, row, _ = best
         candidates = _pathlets.to_path_set(graph, [], slots)
         if row is not None:
-            candidates = row if row.labels[0] == "stay" else _stack(candidates, row)
+            candidates = row if row.labels[0] == "stay" else candidates.concat(row)
         view = _pathlets.with_robot_paths(graph, candidates)
         scored = state_costs(view)
         return view.plan(scored.argmin(), backend=self.name)
@@ -154,19 +153,6 @@ class BeamSearch:
             best = (float(per_path[i]), candidates.select([i]), None)
         order = np.argsort(per_path[1 : len(paths) + 1], kind="stable")  # 0 is "stay"
         return best, order
-
-
-def _stack(first: PathSet, second: PathSet) -> PathSet:
-    """Two path sets of the same mover as one (labels stay unique)."""
-    return PathSet(
-        (*first.labels, *second.labels),
-        np.concatenate([first.states, second.states]),
-        np.concatenate([first.pathlets, second.pathlets]),
-        np.concatenate([first.segments, second.segments]),
-        np.concatenate([first.segment_valid, second.segment_valid]),
-        first.history_steps,
-        first.dt,
-    )
 
 
 def _reduced(
