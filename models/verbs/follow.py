@@ -14,8 +14,9 @@ def follow(figure: np.ndarray, landmark: np.ndarray | None, *, history_steps: in
 
     With d_t the figure-landmark distance over the plan (the current state onwards):
     mean_t log sigmoid((4 m - d_t) / 0.5 m) + mean_t log sigmoid((d_t - 0.6 m) / 0.2 m)
-    + log sigmoid((3 m - d_T) / 0.5 m): near on most steps (the judge's 4 m), never
-    colliding, and within 3 m at the end. Without a landmark: 0 (uninformative).
+    + log sigmoid((2.5 m - d_T) / 0.5 m): near on most steps (the judge's 4 m), never
+    colliding, and within 2.5 m at the end (half a metre inside the judge's 3 m: a follower
+    closes up when the person stops). Without a landmark: 0 (uninformative).
 
     Examples
     --------
@@ -32,5 +33,5 @@ def follow(figure: np.ndarray, landmark: np.ndarray | None, *, history_steps: in
     return (
         soft_at_most(d, 4.0, 0.5).mean(axis=1)
         + soft_at_least(d, 0.6, 0.2).mean(axis=1)
-        + soft_at_most(d[:, -1], 3.0, 0.5)
+        + soft_at_most(d[:, -1], 2.5, 0.5)
     )

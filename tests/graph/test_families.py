@@ -65,7 +65,7 @@ def test_follow_prefers_staying_a_little_behind() -> None:
     scores = follow(np.stack([behind, far, touching]), np.stack([person] * 3), history_steps=1)
     assert scores[0] > scores[2] and scores[0] > scores[1]
     # behind: d = 1.5 everywhere
-    expected = log_sigmoid(2.5 / 0.5) + log_sigmoid(0.9 / 0.2) + log_sigmoid(1.5 / 0.5)
+    expected = log_sigmoid(2.5 / 0.5) + log_sigmoid(0.9 / 0.2) + log_sigmoid(1.0 / 0.5)
     assert scores[0] == pytest.approx(expected)
 
 
