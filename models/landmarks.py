@@ -36,7 +36,9 @@ object's class; failing those, "the person"/"him" names every person), every oth
 scores as unmatched, so no head-noun, shared-word or object-statistics match can compete with
 it ("the women's restroom" is not the men's restroom, "the guest" not the "guest room"), except
 a place the phrase names less specifically: one of its names has the phrase's head and all its
-words ("the restroom" still fits the "women's restroom" when the men's has the alias).
+words ("the restroom" still fits the "women's restroom" when the men's has the alias), unless
+the phrase is some entity's own name ("the lobby" is the lobby, not the elevators' alias
+"elevator lobby").
 """
 
 from __future__ import annotations
@@ -333,9 +335,12 @@ def score_entities(kind: str, phrase: str, entities: Sequence[Entity], **context
             # "men's restroom" (same head noun) is not "the women's restroom", the study (alias
             # "guest room") is not "the guest", a room with a projector is not "the seminar room".
             # Only a place it names less specifically stays ("the restroom" ~ women's restroom).
+            # Not even that when a place's own name is the phrase: "the lobby" is the lobby,
+            # not the elevators' alias "elevator lobby".
             folded = normalise(phrase)
+            own_name = any(normalise(entities[i].name) == folded for i in np.flatnonzero(named))
             for i in np.flatnonzero(~named):
-                if not _names_less_specifically(folded, entities[i]):
+                if own_name or not _names_less_specifically(folded, entities[i]):
                     scores[i] = min(scores[i], UNMATCHED)
     return scores
 

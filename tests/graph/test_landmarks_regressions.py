@@ -6,7 +6,8 @@ Each expected grounding is written by hand from the shipped places files
 - "the women's restroom" is the place of that name, never the men's restroom (same head noun);
 - "room 32-331" is office 32-331, never 32-333 (which shares the number's "32");
 - "the guest" is the person named guest, never the study (alias "guest room");
-- "the seminar room" is the seminar room even when the detector reports a table in 32-333.
+- "the seminar room" is the seminar room even when the detector reports a table in 32-333;
+- "the lobby" is the place named lobby, never the elevators (alias "elevator lobby").
 """
 
 from __future__ import annotations
@@ -80,6 +81,15 @@ def test_the_generic_restroom_still_offers_both_restrooms(willow) -> None:
     # "restroom" is an alias of the men's room only, but names the women's room as well.
     domain = _domain(_scene(willow), sdc("go", "to", "the restroom"))
     assert set(domain) == {"men's restroom", "women's restroom"}
+
+
+def test_the_lobby_is_the_lobby_not_the_elevator_lobby(willow) -> None:
+    # willow.places.yaml: a place named "lobby", and "elevators" with the alias "elevator lobby".
+    entities = _scene(willow)
+    scores = _scores(entities, "the lobby")
+    assert scores["lobby"] == EXACT
+    assert scores["elevators"] <= UNMATCHED
+    assert _domain(entities, sdc("go", "through", "the lobby")) == ("lobby",)
 
 
 @pytest.mark.parametrize("phrase", ["room 32-331", "office 32-331", "32-331"])
