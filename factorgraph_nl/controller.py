@@ -29,11 +29,16 @@ status ``completed``), when
   ``stay_margin`` nats more than the best plan: no future path is a much better example of
   the clause than what has been done (Fig. 5's "all future paths are worse").
 
+* **stalled**: over the last ``stall_replans`` re-plans (30 s) neither the best plan nor
+  the cost of staying put got below the best this clause had reached before them: nothing
+  the robot does gets it further (a conjunct that can no longer hold, "meet me | in the
+  living room" once the speaker has walked on), so the run moves on rather than circling.
+
 The first two rules also ask that the history has converged: the cost of *staying put from now
 on* (the clause scored on what the robot has already done) changed by at most
 ``tolerance`` between those plans. While it still falls the robot is closing in; while it
 rises the robot is in the middle of something the plan will make good later. Without it
-the rules fire on the noise of the best plan. All three rules wait for the people the
+the rules fire on the noise of the best plan. All the rules wait for the people the
 clause is about to stand still (a followed person who is walking has not arrived), and a
 ``follow`` or ``bring`` clause (:data:`LEADING_VERBS`) waits until its person has moved at
 least ``lead_distance`` since the clause began (following or bringing someone who has not
@@ -139,6 +144,7 @@ class ControllerConfig:
     hysteresis: float = 1.0
     futures: str = "expected"
     max_horizon: float = 60.0
+    stall_replans: int = 30
     budget: Any = None
 
     def __post_init__(self) -> None:
@@ -550,6 +556,18 @@ class Controller:
                     return False  # nobody has been followed (or brought) yet
         return True
 
+    def _stalled(self) -> bool:
+        # Neither the best plan nor the history improved on what this clause had already
+        # reached before the last `stall_replans` plans: nothing the robot does gets it further.
+        window, tolerance = self.config.stall_replans, self.config.tolerance
+        if window <= 0 or len(self._costs) <= window:
+            return False
+        earlier, recent = self._costs[:-window], self._costs[-window:]
+        return (
+            min(c for c, _ in recent) >= min(c for c, _ in earlier) - tolerance
+            and min(s for _, s in recent) >= min(s for _, s in earlier) - tolerance
+        )
+
     def _advance(self, record: Replan, plan: Any, graph: GroundingGraph, first: int) -> None:
         config = self.config
         self._costs.append((record.cost, record.stay_cost))
@@ -569,9 +587,14 @@ class Controller:
         gap = stay[-1] - best[-1]  # how much better the best future is than stopping now
         rising = rising and gap <= config.tolerance
         flat = flat and gap <= config.settle_margin
-        if not ((converged and (rising or flat)) or arrived) or not self._still(plan, graph):
+        stalled = self._stalled()
+        if not ((converged and (rising or flat)) or arrived or stalled):
             return
-        reason = "arrived" if arrived else "inflection" if rising else "settled"
+        if not self._still(plan, graph):
+            return
+        reason = (
+            "arrived" if arrived else "inflection" if rising else "settled" if flat else "stalled"
+        )
         xy = (float(self.sim.robot.xy[0]), float(self.sim.robot.xy[1]))
         self.switches.append(Switch(self.sim.time, self.active, reason, xy))
         if self.active == len(self.sdcs) - 1:

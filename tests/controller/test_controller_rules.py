@@ -113,3 +113,19 @@ def test_runs_are_deterministic():
 
     (robot_a, person_a), (robot_b, person_b) = once(), once()
     assert np.array_equal(robot_a, robot_b) and np.array_equal(person_a, person_b)
+
+
+def test_a_clause_that_stops_improving_is_stalled():
+    from factorgraph_nl.controller import Controller, ControllerConfig
+
+    controller = Controller.__new__(Controller)  # only the cost bookkeeping is exercised
+    controller.config = ControllerConfig(stall_replans=3)
+    # (best plan, stay) per re-plan: the best so far is (2.0, 6.0), reached before the window.
+    controller._costs = [(5.0, 9.0), (2.0, 6.0), (3.0, 7.0), (2.5, 6.5), (4.0, 8.0)]
+    assert controller._stalled()
+    controller._costs[-1] = (1.5, 8.0)  # the best plan improves: not stalled
+    assert not controller._stalled()
+    controller._costs[-1] = (4.0, 5.0)  # the history improves (closing in): not stalled
+    assert not controller._stalled()
+    controller._costs = controller._costs[:3]  # fewer plans than the window: never
+    assert not controller._stalled()
