@@ -28,7 +28,10 @@ def from_(path: np.ndarray, landmark: Region) -> np.ndarray:
 
 @relation("away from", aliases=("away", "out of the way of"))
 def away_from(path: np.ndarray, landmark: Region) -> np.ndarray:
-    """The path ends at least 5 m farther from the landmark's centre than it started.
+    """The path ends at least 5 m farther from the landmark than it started.
+
+    Distances are to the landmark's region (0 inside), as a person would measure "away from
+    the kitchen"; the path should gain 5.5 m (scale 0.5 m) so that it clears 5 m.
 
     Examples
     --------
@@ -37,7 +40,7 @@ def away_from(path: np.ndarray, landmark: Region) -> np.ndarray:
     [True, False]
     """
     m = measure(path, landmark)
-    return soft_at_least(m.centre[:, -1] - m.centre[:, 0], 5.0, 1.0)
+    return soft_at_least(m.end - m.start, 5.5, 0.5)
 
 
 @relation("for", aliases=("with",))
