@@ -342,6 +342,22 @@ def score_entities(kind: str, phrase: str, entities: Sequence[Entity], **context
             for i in np.flatnonzero(~named):
                 if own_name or not _names_less_specifically(folded, entities[i]):
                     scores[i] = min(scores[i], UNMATCHED)
+            # "The elevators" is the place of that name, not one of the elevator objects in
+            # it: an object named only by its class yields to a place it lies in.
+            rooms = [
+                e
+                for e in (entities[i] for i in np.flatnonzero(named))
+                if e.kind == "place" and normalise(e.name) == folded
+            ]
+            inside = {c for room in rooms for c in room.inside}
+            for i in np.flatnonzero(named):
+                entity = entities[i]
+                if (
+                    entity.kind == "object"
+                    and entity.class_name in inside
+                    and normalise(entity.name) != folded
+                ):
+                    scores[i] = min(scores[i], UNMATCHED)
     return scores
 
 

@@ -79,8 +79,9 @@ def towards(path: np.ndarray, landmark: Region) -> np.ndarray:
     """
     m = measure(path, landmark)
     start, end = m.centre[:, 0], m.centre[:, -1]
-    scale = np.maximum(0.1 * start, 0.3)
-    halved = soft_at_most(end, 0.5 * start, scale)
+    # A little past halfway (0.45), sharply: just short of half is not "towards" to a judge.
+    scale = np.maximum(0.05 * start, 0.3)
+    halved = soft_at_most(end, 0.45 * start, scale)
     return np.maximum(halved, soft_at_most(m.end, 0.25, 0.25))
 
 

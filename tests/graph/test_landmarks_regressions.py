@@ -7,7 +7,8 @@ Each expected grounding is written by hand from the shipped places files
 - "room 32-331" is office 32-331, never 32-333 (which shares the number's "32");
 - "the guest" is the person named guest, never the study (alias "guest room");
 - "the seminar room" is the seminar room even when the detector reports a table in 32-333;
-- "the lobby" is the place named lobby, never the elevators (alias "elevator lobby").
+- "the lobby" is the place named lobby, never the elevators (alias "elevator lobby");
+- "the elevators" is the place of that name, never one of the elevator objects inside it.
 """
 
 from __future__ import annotations
@@ -90,6 +91,15 @@ def test_the_lobby_is_the_lobby_not_the_elevator_lobby(willow) -> None:
     assert scores["lobby"] == EXACT
     assert scores["elevators"] <= UNMATCHED
     assert _domain(entities, sdc("go", "through", "the lobby")) == ("lobby",)
+
+
+def test_the_elevators_are_the_place_not_an_elevator_in_it(willow) -> None:
+    # willow.places.yaml: the place "elevators" holds the objects "elevator 1" and "elevator 2".
+    entities = _scene(willow)
+    scores = _scores(entities, "the elevators")
+    assert scores["elevators"] == EXACT
+    assert scores["elevator 1"] <= UNMATCHED and scores["elevator 2"] <= UNMATCHED
+    assert _domain(entities, sdc("go", "away from", "the elevators")) == ("elevators",)
 
 
 @pytest.mark.parametrize("phrase", ["room 32-331", "office 32-331", "32-331"])
