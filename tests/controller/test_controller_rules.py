@@ -129,3 +129,20 @@ def test_a_clause_that_stops_improving_is_stalled():
     assert not controller._stalled()
     controller._costs = controller._costs[:3]  # fewer plans than the window: never
     assert not controller._stalled()
+
+
+def test_a_person_standing_in_the_corridor_ends_with_a_status():
+    # The corridor is 2 m wide; the person stands in its middle, between robot and kitchen.
+    world = _world()
+    person = Person(
+        "person",
+        (10.0, 1.1),
+        BehaviorSpec("stay"),
+        Navigator.from_roadmap(world.roadmap),
+    )
+    sim = _sim(max_time=30.0, people=[person])
+    controller = Controller([sdc("go", "to", "kitchen")], world, sim, CONFIG)
+    outcome = controller.run()
+    assert outcome.status in {"completed", "timeout", "failed"}
+    assert sim.time <= 30.0
+    assert np.allclose(sim.person_history("person")[-1], (10.0, 1.1))  # nobody moved them
