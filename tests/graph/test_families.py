@@ -75,7 +75,7 @@ def test_meet_needs_apart_then_together() -> None:
     approach = line([6, 3, 1])
     together_all_along = line([0.5, 0.5, 0.5])
     scores = meet(np.stack([approach, together_all_along]), np.stack([person, person]))
-    assert scores[0] == pytest.approx(log_sigmoid(6.0) + 2 * log_sigmoid(1.0))
+    assert scores[0] == pytest.approx(log_sigmoid(6.0) + 2 * log_sigmoid(0.4))  # (1.2 - 1) / 0.5
     assert scores[0] > scores[1]
 
 
