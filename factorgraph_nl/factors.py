@@ -346,19 +346,26 @@ def _with_comes_along(graph, family, pairs, pair_vars, f_states, l_states):
     return pairs, pair_vars
 
 
+def _scored_pairs(graph, score_pairs, f_states, l_states) -> np.ndarray:
+    """A family's ``pairs`` scorer on every (figure, landmark) path pair (graph's scratch)."""
+    context = graph.family_context
+    pairs = score_pairs(
+        f_states,
+        l_states,
+        dt=context["dt"],
+        visibility=context["visibility"],
+        scratch=_scratch(graph),
+    )
+    return np.asarray(pairs, float)
+
+
 def _verb_pairs(graph, family, f_var, f_states, l_var, l_states):
     context = graph.family_context
     a, b = len(f_states), len(l_states)
     score_pairs = getattr(family.function, "pairs", None)
     if score_pairs is not None:  # shares the per-path work across the a x b pairs
-        pairs = score_pairs(
-            f_states,
-            l_states,
-            dt=context["dt"],
-            visibility=context["visibility"],
-            scratch=_scratch(graph),
-        )
-        return np.asarray(pairs, float).reshape(a, b), (f_var, l_var)
+        pairs = _scored_pairs(graph, score_pairs, f_states, l_states)
+        return pairs.reshape(a, b), (f_var, l_var)
     pairs = family(np.repeat(f_states, b, axis=0), np.tile(l_states, (a, 1, 1)), **context)
     return np.asarray(pairs, float).reshape(a, b), (f_var, l_var)
 
@@ -370,14 +377,8 @@ def _verb_single(graph, family, f_var, f_states, l_var, l_states):
     n = max(len(f_states), len(l_states))
     score_pairs = getattr(family.function, "pairs", None)
     if score_pairs is not None and f_var != l_var:  # a mover and a place: 1 x n or n x 1 pairs
-        pairs = score_pairs(
-            f_states,
-            l_states,
-            dt=context["dt"],
-            visibility=context["visibility"],
-            scratch=_scratch(graph),
-        )
-        return np.asarray(pairs, float).reshape(n), (f_var or l_var,)
+        pairs = _scored_pairs(graph, score_pairs, f_states, l_states)
+        return pairs.reshape(n), (f_var or l_var,)
     f_states = np.broadcast_to(f_states, (n, *f_states.shape[1:]))
     l_states = np.broadcast_to(l_states, (n, *l_states.shape[1:]))
     scores = np.asarray(family(f_states, l_states, **context), float).reshape(n)

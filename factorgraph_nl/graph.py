@@ -463,7 +463,12 @@ class GroundingGraph:
         ['kitchen', 'kitchen|in', 'person']
         """
         grounding, evidence = self._require_grounding()
-        return _robot_goals(grounding, evidence.people, evidence.history[-1])
+        # Beam search asks at every level: work out the goals once per evidence (a subgraph
+        # shares this scratch, so the key names the landmark domains they come from).
+        key = ("goals", tuple(sorted(grounding.domains.items())))
+        if key not in self._scratch:
+            self._scratch[key] = _robot_goals(grounding, evidence.people, evidence.history[-1])
+        return self._scratch[key]
 
     @property
     def sdcs(self) -> tuple[SDC, ...]:
