@@ -35,6 +35,7 @@ __all__ = [
     "PGMPY_MAX_JOINT",
     "TARGETS",
     "format_report",
+    "load_result",
     "plot",
     "run_benchmark",
     "targets",
@@ -446,3 +447,46 @@ def run_benchmark(
         "targets": targets(rows, horizon),
         "seconds": time.perf_counter() - started,
     }
+
+
+#: Keys every saved benchmark result has (what the report and the plot read).
+RESULT_KEYS = ("latency", "deep", "max_product_horizon_30", "features", "targets", "environment")
+
+
+def load_result(path: str) -> dict[str, Any]:
+    """A result that ``fgnl bench --json`` saved, checked, to report or plot it again.
+
+    Examples
+    --------
+    >>> import json, pathlib, tempfile
+    >>> saved = pathlib.Path(tempfile.mkdtemp()) / "bench.json"
+    >>> _ = saved.write_text(json.dumps({"schema": "factorgraph_nl/bench@1", "latency": []}))
+    >>> load_result(str(saved))
+    Traceback (most recent call last):
+    ...
+    factorgraph_nl.errors.FgnlError: the benchmark result misses keys ...
+    """
+    import json
+    from pathlib import Path
+
+    from factorgraph_nl.errors import FgnlError
+
+    fix = "pass a file that fgnl bench --json wrote"
+    try:
+        result = json.loads(Path(path).read_text())
+    except FileNotFoundError:
+        raise FgnlError("no such benchmark result", value=path, fix=fix) from None
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
+        raise FgnlError(f"cannot read the benchmark result ({err})", value=path, fix=fix) from None
+    schema = result.get("schema") if isinstance(result, dict) else None
+    if schema != "factorgraph_nl/bench@1":
+        raise FgnlError(
+            "not a benchmark result of this version",
+            value=f"{path} (schema {schema!r})",
+            choices=["factorgraph_nl/bench@1"],
+            fix=fix,
+        )
+    missing = [key for key in RESULT_KEYS if key not in result]
+    if missing:
+        raise FgnlError("the benchmark result misses keys", value=missing, fix=fix)
+    return result

@@ -44,6 +44,34 @@ def test_bench_quick_writes_json_with_the_expected_keys(tmp_path, capsys) -> Non
         assert key in row
     assert row["same_optimum_loop"] is True
     assert plot.stat().st_size > 10_000
+    measured = capsys.readouterr().out
+    # A saved run reports again, unchanged, without measuring: the docs draw from it.
+    again = tmp_path / "again.png"
+    assert main(["bench", "--from-json", str(out), "--plot", str(again)]) == 0
+    replayed = capsys.readouterr().out
+    assert replayed.split("wrote")[0] == measured.split("wrote")[0]
+    assert again.stat().st_size > 10_000
+
+
+def test_bench_from_json_rejects_bad_files_with_one_line(tmp_path, capsys) -> None:
+    broken = tmp_path / "broken.json"
+    broken.write_text("{not json")
+    other = tmp_path / "other.json"
+    other.write_text(json.dumps({"schema": "something/else@1"}))
+    partial = tmp_path / "partial.json"
+    partial.write_text(json.dumps({"schema": "factorgraph_nl/bench@1", "latency": []}))
+    cases = {
+        str(tmp_path / "missing.json"): "no such benchmark result",
+        str(broken): "cannot read the benchmark result",
+        str(other): "not a benchmark result of this version",
+        str(partial): "misses keys",
+    }
+    for path, message in cases.items():
+        assert main(["bench", "--from-json", path]) == 2
+        err = capsys.readouterr().err
+        assert message in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
+    assert main(["bench", "--from-json", str(partial), "--quick"]) == 2
+    assert "--quick and --repeats only apply" in capsys.readouterr().err
 
 
 def test_bench_refuses_a_non_png_plot(capsys) -> None:
