@@ -116,3 +116,36 @@ def _route(here: np.ndarray, plan: Any) -> np.ndarray:
     if not pieces:
         return np.vstack([here, np.asarray(plan.robot_states, dtype=float).reshape(-1, 2)])
     return np.vstack([here, *pieces])
+
+
+#: How close the robot must come to the person it is to meet (the geometric meet verb's
+#: end distance, a little inside the judge's 1.5 m: people who meet stand close).
+MEET_RADIUS = 1.2
+
+#: Relations that name where a meeting happens ("meet me | in the living room").
+MEETING_PLACE_RELATIONS = frozenset({"in", "at", "into", "inside", "to"})
+
+
+def met_in_history(robot: np.ndarray, person: np.ndarray, places: Sequence[Any] = ()) -> bool:
+    """Whether the robot has met the person: some step within :data:`MEET_RADIUS` of them,
+    inside every place in ``places`` at that step.
+
+    ``robot`` and ``person`` are the two tracks (T, 2) since the clause began, one state
+    per simulation step; ``places`` have ``contains(xy)``.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.world.places import Place
+    >>> room = Place.from_polygon("room", [[0, 0], [4, 0], [4, 4], [0, 4]])
+    >>> robot = np.array([[1.0, 1.0], [1.0, 1.0], [6.0, 1.0]])
+    >>> walker = np.array([[5.0, 1.0], [2.0, 1.0], [6.5, 1.0]])
+    >>> met_in_history(robot, walker), met_in_history(robot[[0, 2]], walker[[0, 2]], [room])
+    (True, False)
+    """
+    n = min(len(robot), len(person))
+    if n == 0:
+        return False
+    close = np.linalg.norm(robot[:n] - person[:n], axis=-1) <= MEET_RADIUS
+    for place in places:
+        close &= np.asarray(place.contains(robot[:n]), dtype=bool)
+    return bool(close.any())

@@ -34,11 +34,16 @@ status ``completed``), when
   the robot does gets it further (a conjunct that can no longer hold, "meet me | in the
   living room" once the speaker has walked on), so the run moves on rather than circling.
 
+* **met**: a ``meet`` clause is over once the robot has come within ``MEET_RADIUS``
+  (1.2 m) of its person, inside the meeting place when the command names one ("meet me |
+  in the living room"), even though the person walks on: a meeting is an event, and
+  waiting for them to stop would turn it into following them.
+
 The first two rules also ask that the history has converged: the cost of *staying put from now
 on* (the clause scored on what the robot has already done) changed by at most
 ``tolerance`` between those plans. While it still falls the robot is closing in; while it
 rises the robot is in the middle of something the plan will make good later. Without it
-the rules fire on the noise of the best plan. All the rules wait for the people the
+the rules fire on the noise of the best plan. All the rules but **met** wait for the people the
 clause is about to stand still (a followed person who is walking has not arrived), and a
 ``follow`` or ``bring`` clause (:data:`LEADING_VERBS`) waits until its person has moved at
 least ``lead_distance`` since the clause began (following or bringing someone who has not
@@ -76,12 +81,14 @@ from typing import Any
 import numpy as np
 
 from factorgraph_nl._replanning import (
+    MEETING_PLACE_RELATIONS,
     _continues,
     _horizon_for,
     _likely_continuations,
     _pieces,
     _restricted,
     _route,
+    met_in_history,
 )
 from factorgraph_nl.candidates import CandidateConfig
 from factorgraph_nl.comes_along import CATCH_RADIUS, collects_landmark
@@ -104,8 +111,9 @@ FUTURES = ("expected", "joint")
 
 #: Verbs whose destination clause is part of the event: it is active from the start
 #: ("bring the visitor | to the lounge"; "avoid Maria | on your way to the copy room" is a
-#: way of going there, not a wait for Maria to leave first).
-DESTINATION_VERBS = frozenset({"bring", "avoid"})
+#: way of going there, not a wait for Maria to leave first; "meet me | in the living room"
+#: says where the meeting happens, not where to go after it).
+DESTINATION_VERBS = frozenset({"bring", "avoid", "meet"})
 
 __all__ = [
     "DESTINATION_VERBS",
@@ -541,6 +549,30 @@ class Controller:
                     "cannot be reached from the robot"
                 ) from None
 
+    def _met(self) -> bool:
+        # A meeting is an event: once the robot has stood next to its person (inside the
+        # meeting place, when the command names one) it has happened, though the person
+        # walks on. Waiting for them to stop would turn "meet me" into "follow me".
+        start = self._group_start(self.active)
+        if _verb_name(self.sdcs[start]) != "meet":
+            return False
+        person = self.groundings.get(start)
+        if not person or person["kind"] != "person" or person["name"] not in self.sim.people:
+            return False
+        places = []
+        for k in range(start + 1, self.active + 1):
+            where = self.groundings.get(k)
+            relation = self.sdcs[k].relation_name or ""
+            if relation not in MEETING_PLACE_RELATIONS or not where or where["kind"] != "place":
+                return False  # a condition this rule cannot check: the other rules decide
+            places.append(self.world.places.place(where["name"]))
+        since = self._started[start]
+        return met_in_history(
+            self.sim.robot_history()[since:],
+            self.sim.person_history(person["name"])[since:],
+            places,
+        )
+
     def _still(self, plan: Any, graph: GroundingGraph) -> bool:
         # Every clause in the graph counts: "follow the person | to the lounge" is one task,
         # and it is not over while the person walks on to their spot in the lounge.
@@ -595,12 +627,21 @@ class Controller:
         rising = rising and gap <= config.tolerance
         flat = flat and gap <= config.settle_margin
         stalled = self._stalled()
-        if not ((converged and (rising or flat)) or arrived or stalled):
+        met = self._met()
+        if not ((converged and (rising or flat)) or arrived or stalled or met):
             return
-        if not self._still(plan, graph):
+        if not met and not self._still(plan, graph):
             return
         reason = (
-            "arrived" if arrived else "inflection" if rising else "settled" if flat else "stalled"
+            "met"
+            if met
+            else "arrived"
+            if arrived
+            else "inflection"
+            if rising
+            else "settled"
+            if flat
+            else "stalled"
         )
         xy = (float(self.sim.robot.xy[0]), float(self.sim.robot.xy[1]))
         self.switches.append(Switch(self.sim.time, self.active, reason, xy))

@@ -146,3 +146,30 @@ def test_a_person_standing_in_the_corridor_ends_with_a_status():
     assert outcome.status in {"completed", "timeout", "failed"}
     assert sim.time <= 30.0
     assert np.allclose(sim.person_history("person")[-1], (10.0, 1.1))  # nobody moved them
+
+
+def test_a_meeting_is_done_when_it_happens_though_the_person_walks_on():
+    # The person walks into the office, where the robot waits, and out again: "meet the
+    # person in the office" is over when they stand together there, not when they stop.
+    world = _world()
+    behavior = BehaviorSpec("waypoints", via=((1.0, 1.0), (15.0, 1.0)), speed=0.8)
+    person = Person(
+        "person",
+        (8.0, 1.0),
+        behavior,
+        Navigator.from_roadmap(world.roadmap),
+        goals=[np.array([1.0, 1.0]), np.array([15.0, 1.0])],
+    )
+    sim = _sim(max_time=60.0, people=[person], start=(2.0, 1.0))
+    sdcs = [sdc("meet", None, "the person"), sdc(None, "in", "office")]
+    controller = Controller(sdcs, world, sim, CONFIG)
+    outcome = controller.run()
+    assert outcome.status == "completed"
+    (switch,) = controller.switches
+    assert switch.reason == "met" and _inside("office", switch.xy)
+    step = int(np.argmin(np.abs(sim.times() - switch.t)))
+    track = sim.person_history("person")
+    gap = np.linalg.norm(track[: step + 1] - sim.robot_history()[: step + 1], axis=1)
+    assert gap.min() <= 1.2  # they did stand together before the switch
+    # and the person was still walking (0.8 m/s; the run ends at the switch, its last clause)
+    assert np.linalg.norm(track[step] - track[step - 2]) > 0.5
