@@ -12,7 +12,9 @@ trail about :data:`FOLLOW_GAP` behind it at up to the robot's speed.
 Its states are a function of the robot's candidate, (N_robot, T, 2):
 :func:`comes_along_states`. The factors pair that column row-wise with ``robot_path``
 (factors.py); the person prior scores the stored states (the own continuation), a
-constant that does not depend on the robot's path.
+constant that does not depend on the robot's path. A pursuer's candidate
+(:mod:`factorgraph_nl.pursuit`) is the other robot-dependent kind; :func:`comes_along_column`
+serves both.
 """
 
 from __future__ import annotations
@@ -21,25 +23,48 @@ import numpy as np
 
 from factorgraph_nl.models.prior import person_path_log_prior
 from factorgraph_nl.paths import PathSet
+from factorgraph_nl.pursuit import EVADING_VERBS, PURSUES, pursuit_states
 
 __all__ = [
     "CATCH_RADIUS",
     "COLLECTING_VERBS",
     "COMES_ALONG",
     "FOLLOW_GAP",
+    "ROBOT_DEPENDENT",
     "collects_landmark",
     "comes_along_column",
     "comes_along_states",
+    "evades_landmark",
     "follows_robot",
     "with_comes_along",
 ]
 
 COMES_ALONG = "comes along"
+#: The labels of the candidates whose states depend on the robot's path (one per person).
+ROBOT_DEPENDENT = (COMES_ALONG, PURSUES)
 #: Metres: the robot collects the person when it first comes this close (the simulator's 1.5 m).
 CATCH_RADIUS = 1.5
 #: Metres the person keeps behind the robot once collected.
 FOLLOW_GAP = 1.0
 COLLECTING_VERBS = frozenset({"bring"})
+
+
+def _family_in(verb: str | None, names: frozenset[str], attribute: str) -> bool:
+    # The verb, or the family it is an alias of, is one of ``names``, or a user family
+    # whose function sets ``attribute``.
+    if verb is None:
+        return False
+    if verb in names:
+        return True
+    from factorgraph_nl.models.registry import lookup
+
+    try:
+        family = lookup("verb", verb)
+    except Exception:  # an unknown verb has no such landmark
+        return False
+    if family.name in names:  # an alias ("escort", "take", "lead")
+        return True
+    return bool(getattr(getattr(family, "function", None), attribute, False))
 
 
 def collects_landmark(verb: str | None) -> bool:
@@ -50,19 +75,19 @@ def collects_landmark(verb: str | None) -> bool:
     >>> collects_landmark("bring"), collects_landmark("escort"), collects_landmark("follow")
     (True, True, False)
     """
-    if verb is None:
-        return False
-    if verb in COLLECTING_VERBS:
-        return True
-    from factorgraph_nl.models.registry import lookup
+    return _family_in(verb, COLLECTING_VERBS, "collects_landmark")
 
-    try:
-        family = lookup("verb", verb)
-    except Exception:  # an unknown verb collects nothing
-        return False
-    if family.name in COLLECTING_VERBS:  # an alias ("escort", "take", "lead")
-        return True
-    return bool(getattr(getattr(family, "function", None), "collects_landmark", False))
+
+def evades_landmark(verb: str | None) -> bool:
+    """True when the verb family ``verb`` keeps away from its landmark (``avoid``, its
+    aliases, or a user family whose function has ``evades_landmark = True``).
+
+    Examples
+    --------
+    >>> evades_landmark("avoid"), evades_landmark("meet")
+    (True, False)
+    """
+    return _family_in(verb, EVADING_VERBS, "evades_landmark")
 
 
 def follows_robot(
@@ -105,12 +130,18 @@ def follows_robot(
 
 
 def with_comes_along(
-    people: PathSet, *, speed: float, log_free: np.ndarray | None = None
+    people: PathSet,
+    *,
+    speed: float,
+    log_free: np.ndarray | None = None,
+    label: str = COMES_ALONG,
 ) -> PathSet:
-    """``people`` plus a :data:`COMES_ALONG` candidate holding their most likely continuation.
+    """``people`` plus a :data:`COMES_ALONG` candidate (or ``label``, e.g. a pursuer's)
+    holding their most likely continuation.
 
     The most likely continuation is the one the person prior ranks first (``log_free``,
-    one per candidate, adds the map's occupancy term: 0 or -inf).
+    one per candidate, adds the map's occupancy term: 0 or -inf). A person gets one
+    robot-dependent candidate at most (:data:`ROBOT_DEPENDENT`): one they have is kept.
 
     Examples
     --------
@@ -120,7 +151,7 @@ def with_comes_along(
     >>> with_comes_along(with_comes_along(ps, speed=0.8), speed=0.8).labels[-1]
     'comes along'
     """
-    if COMES_ALONG in people.labels:
+    if any(known in people.labels for known in ROBOT_DEPENDENT):
         return people
     prior = person_path_log_prior(
         people.states, history_steps=people.history_steps, dt=people.dt, speed=speed
@@ -128,7 +159,7 @@ def with_comes_along(
     if log_free is not None:
         prior = prior + np.asarray(log_free, dtype=float)
     best = int(np.argmax(prior))
-    return people.concat(people.select([best]), labels=(COMES_ALONG,))
+    return people.concat(people.select([best]), labels=(label,))
 
 
 def comes_along_states(
@@ -177,7 +208,8 @@ def comes_along_states(
 
 
 def comes_along_column(graph, variable: str | None) -> tuple[int, np.ndarray] | None:
-    """The :data:`COMES_ALONG` column of a person's state variable and its (N_robot, T, 2) states.
+    """The robot-dependent column of a person's state variable (:data:`ROBOT_DEPENDENT`: coming
+    along, or pursuing) and its (N_robot, T, 2) states.
 
     None when ``variable`` is not a person's or has no such candidate. Cached per graph.
 
@@ -190,21 +222,33 @@ def comes_along_column(graph, variable: str | None) -> tuple[int, np.ndarray] | 
     if variable is None or variable == "robot_path":
         return None
     paths = graph.paths(variable)
-    if COMES_ALONG not in paths.labels:
+    label = next((known for known in ROBOT_DEPENDENT if known in paths.labels), None)
+    if label is None:
         return None
     scratch = getattr(graph, "_scratch", None)
     key = ("comes along", variable)
     if scratch is not None and key in scratch:
         return scratch[key]
-    column = paths.labels.index(COMES_ALONG)
+    column = paths.labels.index(label)
     robot = graph.paths("robot_path")
-    states = comes_along_states(
-        robot.states,
-        paths.states[column],
-        history_steps=paths.history_steps,
-        dt=paths.dt,
-        speed=graph.config.robot_speed,
-    )
+    if label == PURSUES:
+        states = pursuit_states(
+            robot.states,
+            paths.states[column],
+            history_steps=paths.history_steps,
+            dt=paths.dt,
+            speed=graph.config.person_speed,
+            gap=FOLLOW_GAP,
+            roadmap=getattr(graph.world, "roadmap", None),
+        )
+    else:
+        states = comes_along_states(
+            robot.states,
+            paths.states[column],
+            history_steps=paths.history_steps,
+            dt=paths.dt,
+            speed=graph.config.robot_speed,
+        )
     found = (column, states)
     if scratch is not None:
         scratch[key] = found

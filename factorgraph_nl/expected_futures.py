@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from factorgraph_nl.comes_along import COMES_ALONG
+from factorgraph_nl.comes_along import ROBOT_DEPENDENT
 
 __all__ = ["expected_futures", "future_weights"]
 
@@ -34,7 +34,8 @@ __all__ = ["expected_futures", "future_weights"]
 def future_weights(graph, margin: float) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     """Per person variable: (kept candidate indices, their prior weights summing to 1).
 
-    A person who may come along (a :data:`COMES_ALONG` candidate) keeps that candidate only.
+    A person who may come along, or pursues the robot (a candidate whose states depend on the
+    robot's path), keeps that candidate only.
 
     Examples
     --------
@@ -49,11 +50,12 @@ def future_weights(graph, margin: float) -> dict[str, tuple[np.ndarray, np.ndarr
             continue
         variable = factor.variables[0]
         labels = graph.variables[variable].labels
-        if COMES_ALONG in labels:
-            # Their future is their own walk until the robot reaches them, then with it:
-            # exactly the comes-along candidate (the others would let the planner assume
-            # they walk to the destination by themselves).
-            found[variable] = (np.array([labels.index(COMES_ALONG)]), np.ones(1))
+        dependent = [labels.index(label) for label in ROBOT_DEPENDENT if label in labels]
+        if dependent:
+            # Their future is their own walk until the robot reaches them, then with it (or,
+            # for a pursuer, after the robot from now): exactly that candidate (the others
+            # would let the planner assume they walk to the destination by themselves).
+            found[variable] = (np.array(dependent[:1]), np.ones(1))
             continue
         scores = np.asarray(graph.log_table(factor), dtype=float)
         if not np.isfinite(scores.max()):

@@ -23,7 +23,13 @@ from typing import Any
 import numpy as np
 
 from factorgraph_nl.candidates import CandidateConfig, person_candidates, robot_candidates
-from factorgraph_nl.comes_along import collects_landmark, follows_robot, with_comes_along
+from factorgraph_nl.comes_along import (
+    COMES_ALONG,
+    collects_landmark,
+    evades_landmark,
+    follows_robot,
+    with_comes_along,
+)
 from factorgraph_nl.entities import Entity, PersonObservation
 from factorgraph_nl.errors import GraphError
 from factorgraph_nl.factors import Factor
@@ -35,6 +41,7 @@ from factorgraph_nl.grounding import (
 )
 from factorgraph_nl.paths import PathSet
 from factorgraph_nl.plan import Plan
+from factorgraph_nl.pursuit import PURSUES, approaches_robot
 from factorgraph_nl.sdc import SDC
 from factorgraph_nl.variables import Variable, person_path, segment_labels
 
@@ -71,11 +78,12 @@ class _Grounding:
     command: str = ""
 
 
-def _collected_people(grounding: _Grounding) -> list[str]:
-    """People in the landmark domain of a collecting verb (bring): they may come along."""
+def _landmark_people(grounding: _Grounding, verb_test: Any = collects_landmark) -> list[str]:
+    """People in the landmark domain of a verb that passes ``verb_test``: by default the
+    collecting verbs (bring), whose people may come along."""
     found = []
     for k, sdc in enumerate(grounding.sdcs):
-        if not collects_landmark(_verb_name(sdc)):
+        if not verb_test(_verb_name(sdc)):
             continue
         for label in grounding.domains.get(f"landmark[{k}]", ()):
             entity = grounding.entities[label]
@@ -283,17 +291,26 @@ class GroundingGraph:
             )
             for name in grounding.people_used
         }
-        following = [
+        tracks = {name: _align(observed[name].observed, len(history)) for name in person_paths}
+        following = [n for n in tracks if follows_robot(history, tracks[n], dt=config.dt)]
+        # Someone the robot keeps away from who walks at it, or after it, is a pursuer:
+        # that future comes first (a chaser does not wait to be "collected").
+        pursuing = [
             name
-            for name in grounding.people_used
-            if follows_robot(history, _align(observed[name].observed, len(history)), dt=config.dt)
+            for name in _landmark_people(grounding, evades_landmark)
+            if name in following or approaches_robot(history, tracks[name], dt=config.dt)
         ]
-        for name in dict.fromkeys([*_collected_people(grounding), *following]):
-            person_paths[name] = with_comes_along(
-                person_paths[name],
-                speed=config.person_speed,
-                log_free=_log_free(person_paths[name], world),
-            )
+        for label, names in (
+            (PURSUES, pursuing),
+            (COMES_ALONG, [*_landmark_people(grounding), *following]),
+        ):
+            for name in dict.fromkeys(names):
+                person_paths[name] = with_comes_along(  # kept if it has one already
+                    person_paths[name],
+                    speed=config.person_speed,
+                    log_free=_log_free(person_paths[name], world),
+                    label=label,
+                )
         return Evidence(
             history, MappingProxyType(dict(observed)), robot, MappingProxyType(person_paths)
         )

@@ -18,6 +18,7 @@ CASES = {
     "willow_default": ("follow", "willow"),
     "willow_meet_me": ("meet", "willow"),
     "willow_avoid_walker": ("avoid", "willow"),
+    "willow_avoid": ("avoid", "willow"),  # a two-minute chase: dead ends are traps
     "willow_bring_visitor": ("bring", "willow"),
     "aws_go": ("go", "aws-small-house"),
     "aws_follow": ("follow", "aws-small-house"),
