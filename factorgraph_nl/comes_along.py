@@ -231,24 +231,16 @@ def comes_along_column(graph, variable: str | None) -> tuple[int, np.ndarray] | 
         return scratch[key]
     column = paths.labels.index(label)
     robot = graph.paths("robot_path")
-    if label == PURSUES:
+    own, steps = paths.states[column], {"history_steps": paths.history_steps, "dt": paths.dt}
+    if label == PURSUES:  # at a person's pace, round the walls, from now
+        roadmap = getattr(graph.world, "roadmap", None)
+        speed = graph.config.person_speed
         states = pursuit_states(
-            robot.states,
-            paths.states[column],
-            history_steps=paths.history_steps,
-            dt=paths.dt,
-            speed=graph.config.person_speed,
-            gap=FOLLOW_GAP,
-            roadmap=getattr(graph.world, "roadmap", None),
+            robot.states, own, speed=speed, gap=FOLLOW_GAP, roadmap=roadmap, **steps
         )
-    else:
-        states = comes_along_states(
-            robot.states,
-            paths.states[column],
-            history_steps=paths.history_steps,
-            dt=paths.dt,
-            speed=graph.config.robot_speed,
-        )
+    else:  # collected people keep up with the robot
+        speed = graph.config.robot_speed
+        states = comes_along_states(robot.states, own, speed=speed, **steps)
     found = (column, states)
     if scratch is not None:
         scratch[key] = found

@@ -128,14 +128,22 @@ def pursuit_states(
     route_arc = _arc(route)
     walked = speed * dt * np.arange(1, steps - now)  # arc walked after each future step
     on_route = walked < route_arc[-1]
-    future = robot[:, now:]  # the robot's path from now, (N, T - now, 2)
+    future = robot[:, now:]  # the robot's path from now, (N, F, 2)
     future_arc = _arc(future)
-    for i in range(n):
-        # Not past the point ``gap`` behind where the robot has got to at that step.
-        ahead = np.maximum(future_arc[i, 1:] - gap, 0.0)
-        on_path = np.minimum(walked - route_arc[-1], ahead)
-        points = _along(future[i], future_arc[i], np.maximum(on_path, 0.0))
-        if on_route.any():
-            points[on_route] = _along(route, route_arc, walked[on_route])
-        states[i, now + 1 :] = points
+    if future.shape[1] < 2:
+        return states
+    # Along the robot's path, never past the point ``gap`` behind where it has got to.
+    ahead = np.maximum(future_arc[:, 1:] - gap, 0.0)
+    at = np.clip(np.minimum(walked - route_arc[-1], ahead), 0.0, None)  # (N, F - 1)
+    # Each row's polyline at its own arc lengths (np.interp, one row at a time, vectorised).
+    last = future.shape[1] - 2
+    index = np.clip((future_arc[:, None, :] <= at[:, :, None]).sum(-1) - 1, 0, last)
+    start = np.take_along_axis(future_arc, index, axis=1)
+    span = np.take_along_axis(future_arc, index + 1, axis=1) - start
+    frac = np.clip(np.where(span > 0, (at - start) / np.where(span > 0, span, 1.0), 0.0), 0, 1)
+    rows = np.arange(len(future))[:, None]
+    points = future[rows, index] + frac[..., None] * (future[rows, index + 1] - future[rows, index])
+    if on_route.any():
+        points[:, on_route] = _along(route, route_arc, walked[on_route])
+    states[:, now + 1 :] = points
     return states
