@@ -16,6 +16,7 @@ __all__ = [
     "RELATIONS",
     "RELATION_NAMES",
     "VERB_NAMES",
+    "VERB_RELATIONS",
     "normalise_relation",
     "normalise_verb",
 ]
@@ -75,6 +76,19 @@ VERB_NAMES: dict[str, str] = {
 VERB_NAMES["walk"] = "go"
 VERB_NAMES["drive"] = "go"
 VERBS_BRING_WITH_OBJECT = frozenset(_words("walk drive take get move roll"))
+#: Verbs whose path is in the verb ("leave the kitchen" is "go out of the kitchen"): lemma ->
+#: (modelled verb, the relation they mean when none is written). Kept out of VERB_NAMES,
+#: whose words are CRF features: these verbs tag as they did.
+VERB_RELATIONS: dict[str, tuple[str, str]] = {
+    "leave": ("go", "out of"),
+    "exit": ("go", "out of"),
+    "enter": ("go", "into"),
+    "cross": ("go", "through"),
+}
+# Not "pass": "pass me the remote" hands something over (HuRIC says so, often).
+# "get out of the kitchen", "get into the lounge": "get" with a relation and no person is go
+# (with a person, "get the visitor", it is bring).
+VERBS_GO_WITH_RELATION = frozenset({"get"})
 # "come with me", "go with the nurse": accompanying a person is following them.
 VERBS_FOLLOW_WITH = frozenset(_words("come go walk move head stay keep"))
 
@@ -227,10 +241,12 @@ def normalise_verb(lemma: str, *, direct_object: bool = False, with_person: bool
     ('bring', 'avoid', 'wave')
     >>> normalise_verb("walk"), normalise_verb("walk", direct_object=True)
     ('go', 'bring')
-    >>> normalise_verb("come", with_person=True)
-    'follow'
+    >>> normalise_verb("come", with_person=True), normalise_verb("leave")
+    ('follow', 'go')
     """
     key = " ".join(lemma.lower().split())
+    if key in VERB_RELATIONS:
+        return VERB_RELATIONS[key][0]
     if direct_object and key in VERBS_BRING_WITH_OBJECT:
         return "bring"
     if with_person and key in VERBS_FOLLOW_WITH:

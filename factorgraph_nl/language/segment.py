@@ -16,7 +16,9 @@ from factorgraph_nl.language.lexicon import (
     PERSON_WORDS,
     PLACE_WORDS,
     VERB_NAMES,
+    VERB_RELATIONS,
     VERBS_BRING_WITH_OBJECT,
+    VERBS_GO_WITH_RELATION,
     normalise_relation,
     normalise_verb,
 )
@@ -193,8 +195,14 @@ def build_sdcs(text: str, tokens: list[Token], tags: list[str]) -> tuple[SDC, ..
                 verb_name = "turn"  # "take a left", "make the second right": a turn, not bring
             if verb_name not in VERB_NAMES.values():
                 notes.append(f"verb {verb_lemma!r} is not one of the five modelled verbs")
+        person = landmark is not None and (is_person(landmark) or refers_to is not None)
         if "R" in group:
             relation_name = normalise_relation(fields["relation"].text)
+            if verb_lemma in VERBS_GO_WITH_RELATION and not person:
+                verb_name = "go"  # "get out of the kitchen"
+        elif verb_lemma in VERB_RELATIONS and landmark is not None and not person:
+            verb_name, relation_name = VERB_RELATIONS[verb_lemma]
+            notes.append(f"read {verb_lemma!r} as {verb_name!r} {relation_name!r}")
         sdcs.append(
             SDC(
                 **fields,

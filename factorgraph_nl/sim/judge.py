@@ -70,34 +70,45 @@ VERB_SYNONYMS: dict[str, str] = {
     **dict.fromkeys(["meet", "find", "join", "greet", "intercept", "approach"], "meet"),
 }
 _BRING_WITH_PERSON = frozenset({"walk", "drive", "take", "get", "move"})
+_GO_WITH_RELATION = frozenset({"get"})
 
 
 @functools.cache
 def _verb_table() -> dict[str, str]:
     try:
-        from factorgraph_nl.language.lexicon import VERB_NAMES
+        from factorgraph_nl.language.lexicon import VERB_NAMES, VERB_RELATIONS
 
-        return {**VERB_SYNONYMS, **VERB_NAMES}
+        implied = {lemma: verb for lemma, (verb, _) in VERB_RELATIONS.items()}
+        return {**VERB_SYNONYMS, **VERB_NAMES, **implied}
     except Exception:  # the language package is optional for judging
         return VERB_SYNONYMS
 
 
-def normalise_verb(lemma: str | None, *, person_object: bool = False) -> str:
+def normalise_verb(
+    lemma: str | None, *, person_object: bool = False, relation: str | None = None
+) -> str:
     """The judged verb for a lemma: :data:`VERB_SYNONYMS`, extended by the language
-    package's table (``factorgraph_nl.language.lexicon.VERB_NAMES``) when it is importable.
+    package's tables (``factorgraph_nl.language.lexicon.VERB_NAMES``, and the verbs of
+    ``VERB_RELATIONS``: "leave" is go) when it is importable.
 
     ``person_object``: the landmark is a person, so "take"/"walk the visitor" is bring.
+    ``relation``: the clause's relation; "get" with one and no person is go ("get out of
+    the kitchen").
 
     Examples
     --------
     >>> normalise_verb("escort"), normalise_verb(None), normalise_verb("take", person_object=True)
     ('bring', 'go', 'bring')
+    >>> normalise_verb("get", relation="out of"), normalise_verb("get", person_object=True)
+    ('go', 'bring')
     """
     if lemma is None:
         return "go"
     key = " ".join(lemma.lower().split())
     if person_object and key in _BRING_WITH_PERSON:
         return "bring"
+    if relation is not None and key in _GO_WITH_RELATION:
+        return "go"
     return _verb_table().get(key, key)
 
 
@@ -322,7 +333,7 @@ def judge(
     for number, clause in enumerate(clauses):
         final = number == len(clauses) - 1
         person_object = landmarks.person(clause.sdcs[0], clause.landmark) is not None
-        verb = normalise_verb(clause.lemma, person_object=person_object)
+        verb = normalise_verb(clause.lemma, person_object=person_object, relation=clause.relation)
         relation, landmark, destination = clause.relation, clause.landmark, None
         if clause.destination is not None:
             destination = f"{clause.destination[1]} {clause.destination[2]!r}"

@@ -57,13 +57,21 @@ def for_(path: np.ndarray, landmark: Region) -> np.ndarray:
 
 @relation("out of", aliases=("outside", "out"))
 def out_of(path: np.ndarray, landmark: Region) -> np.ndarray:
-    """The path starts inside the landmark and ends outside it.
+    """The path starts inside the landmark and ends outside it, clear of its edge.
+
+    ``log sigmoid((0.25 m - d_start) / 0.25 m) + log sigmoid((-depth_end - 0.5 m) / 0.25 m)``,
+    with ``depth_end`` the signed depth of the end inside the boundary (negative outside):
+    an end deep inside costs more than one just inside, as for "to", so a robot still in
+    the kitchen has not nearly left it.
 
     Examples
     --------
     >>> paths = np.array([[[0.0, 0], [4, 0]], [[4.0, 0], [0, 0]]])
     >>> (out_of(paths, _SQUARE) > -1).tolist()
     [True, False]
+    >>> stays = np.array([[[0.0, 0], [0, 0]], [[0.0, 0], [0.95, 0]]])
+    >>> out_of(stays, _SQUARE).round(1).tolist()  # ends 1 m inside, then 0.05 m inside
+    [-6.3, -2.6]
     """
     m = measure(path, landmark)
-    return soft_at_most(m.start, 0.25, 0.25) + soft_at_least(m.end, 0.5, 0.25)
+    return soft_at_most(m.start, 0.25, 0.25) + soft_at_least(-m.end_depth, 0.5, 0.25)

@@ -33,3 +33,30 @@ def test_a_real_object_is_still_brought() -> None:
     (sdc, destination) = parse_command("Get the visitor to the lobby.").sdcs
     assert sdc.verb_name == "bring" and sdc.landmark_text == "the visitor"
     assert destination.landmark_text == "the lobby"
+
+
+@pytest.mark.parametrize(
+    ("command", "relation", "landmark"),
+    [
+        ("Leave the kitchen.", "out of", "the kitchen"),
+        ("Exit the lounge.", "out of", "the lounge"),
+        ("Enter the copy room.", "into", "the copy room"),
+        ("Cross the lobby.", "through", "the lobby"),
+        ("Get out of the kitchen.", "out of", "the kitchen"),
+    ],
+)
+def test_a_verb_that_names_its_path_is_go_with_that_relation(command, relation, landmark) -> None:
+    (sdc,) = parse_command(command).sdcs
+    assert sdc.verb_name == "go"
+    assert sdc.relation_name == relation and sdc.landmark_text == landmark
+    assert sdc.to_json()["relation"] == relation  # what the trace (and the judge) read
+
+
+def test_a_written_relation_wins_over_the_one_a_verb_implies() -> None:
+    first, second = parse_command("Leave the kitchen through the lobby.").sdcs
+    assert (first.verb_name, first.relation_name) == ("go", "out of")
+    assert (second.relation_name, second.landmark_text) == ("through", "the lobby")
+    exit_to = parse_command("Exit to the lobby.").sdcs[0]
+    assert (exit_to.verb_name, exit_to.relation_name) == ("go", "to")
+    # "pass me the remote" hands something over: no path is read into it
+    assert parse_command("Can you pass me the remote?").sdcs[0].relation_name is None

@@ -156,3 +156,20 @@ def test_place_grounding_wins_over_the_text() -> None:
 
     grounding = [Grounding(0, "place", "kitchen")]
     assert run(path((11, 0, 11)), sdc("go", "to", "the break room"), groundings=grounding).ok
+
+
+@pytest.mark.parametrize("lemma", ["go", "leave", "exit", "get"])
+def test_leaving_a_place_is_judged_as_go_out_of(lemma: str) -> None:
+    # start in the kitchen (11, 0), drive out west to x = 8; then back in and stay
+    left = run(path((8, 0, 6), start=(11.0, 0.0)), sdc(lemma, "out of", "the kitchen"))
+    assert left.ok, left.summary
+    assert left.clauses[0].verb == "go"
+    stayed = run(path((11.5, 0, 6), start=(11.0, 0.0)), sdc(lemma, "out of", "the kitchen"))
+    assert not stayed.ok and "ends inside" in stayed.clauses[0].reason
+
+
+def test_get_with_a_person_is_still_bring() -> None:
+    from factorgraph_nl.sim.judge import normalise_verb
+
+    assert normalise_verb("get", person_object=True, relation="to") == "bring"
+    assert normalise_verb("get", relation="out of") == "go"
