@@ -30,7 +30,9 @@ def _parse_matches(sdcs: Sequence[Any], expected: Sequence[Any]) -> bool:
     if len(sdcs) != len(expected):
         return False
     for got, want in zip(sdcs, expected, strict=True):
-        verb = normalise_verb(got.get("verb")) if got.get("verb") else None
+        verb = (
+            normalise_verb(got["verb"], relation=got.get("relation")) if got.get("verb") else None
+        )
         if verb != want.get("verb") or got.get("relation") != want.get("relation"):
             return False
         if (got.get("landmark") or "").lower() != (want.get("landmark") or "").lower():

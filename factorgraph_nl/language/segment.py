@@ -214,7 +214,7 @@ def build_sdcs(text: str, tokens: list[Token], tags: list[str]) -> tuple[SDC, ..
                 negated=negated,
             )
         )
-    return _drop_reflexives_and_idioms(sdcs)
+    return _while_going(text, _drop_reflexives_and_idioms(sdcs))
 
 
 # "Get yourself to the kitchen": a reflexive object of a motion verb is the figure itself,
@@ -272,4 +272,48 @@ def _drop_reflexives_and_idioms(sdcs: list[SDC]) -> tuple[SDC, ...]:
                 notes=(*sdc.notes, f"reflexive {sdc.landmark.text!r} is the figure itself"),
             )
         out.append(sdc)
+    return tuple(out)
+
+
+# "avoid the nurse while you go to the lab": the go clause is how the avoiding is done (its
+# destination), not a second task after it, as in "avoid the nurse on your way to the lab".
+_WHILE = ("while", "as", "whilst", "on the way", "on your way")
+
+
+def _while_going(text: str, sdcs: tuple[SDC, ...]) -> tuple[SDC, ...]:
+    """Make "while (you) go(ing) to L" after an avoid clause that clause's destination.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.language.tokens import tokenise
+    >>> text = "Avoid Kim while going to the lab"
+    >>> tags = ["B-V", "B-L", "O", "B-V", "B-R", "B-L", "I-L"]
+    >>> [s.to_json()["verb"] for s in build_sdcs(text, tokenise(text), tags)]
+    ['avoid', None]
+    """
+    out = list(sdcs)
+    for i in range(1, len(out)):
+        sdc, before = out[i], out[i - 1]
+        if sdc.verb is None or sdc.verb_name != "go" or sdc.relation is None:
+            continue
+        owner = next((s for s in reversed(out[:i]) if s.verb is not None), None)
+        if owner is None or owner.verb_name != "avoid":
+            continue
+        last = max(
+            p.end for p in (before.figure, before.verb, before.relation, before.landmark) if p
+        )
+        gap = text[last : sdc.verb.start].lower()
+        words = " ".join(gap.replace(",", " ").split())
+        if not any(words == w or words.startswith(w + " ") for w in _WHILE):
+            continue
+        out[i] = replace(
+            sdc,
+            verb=None,
+            verb_lemma=None,
+            verb_name=None,
+            notes=(
+                *sdc.notes,
+                f"{words!r} {sdc.verb.text!r}: read as the avoid clause's destination",
+            ),
+        )
     return tuple(out)

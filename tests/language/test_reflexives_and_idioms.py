@@ -60,3 +60,22 @@ def test_a_written_relation_wins_over_the_one_a_verb_implies() -> None:
     assert (exit_to.verb_name, exit_to.relation_name) == ("go", "to")
     # "pass me the remote" hands something over: no path is read into it
     assert parse_command("Can you pass me the remote?").sdcs[0].relation_name is None
+
+
+@pytest.mark.parametrize(
+    "command",
+    [
+        "Avoid Kim while going to the lounge.",
+        "Keep clear of the visitor while you go to the kitchen.",
+        "Stay away from Bob as you head to the kitchen.",
+    ],
+)
+def test_while_going_is_the_avoid_clauses_destination(command) -> None:
+    avoid, destination = parse_command(command).sdcs
+    assert avoid.verb_name == "avoid"
+    assert destination.verb is None and destination.relation_name == "to"
+
+
+def test_a_second_task_after_avoid_keeps_its_verb() -> None:
+    avoid, go = parse_command("Avoid the nurse and go to the lab.").sdcs
+    assert avoid.verb_name == "avoid" and go.verb_name == "go"
