@@ -40,6 +40,27 @@ polygon and centroid together leaves every column unchanged.
 ``region_elongation``               ``sqrt`` of its principal-moment ratio (1 for a disc)
 ==================================  =============================================================
 
+The columns after those (:data:`JUDGE_FEATURE_NAMES`) restate the judge's conditions
+(DESIGN.md §6) in forms a linear classifier can threshold sharply: distances clipped to the
+few metres around where the judge decides, so their scale is not set by paths 30 m away.
+
+==================================  =============================================================
+``end_depth_clipped_m``             how far the end lies inside the region (negative outside),
+``start_depth_clipped_m``           the same at the start, both clipped to [-2, 2] m (to, in,
+                                    into, at: the end well inside; out of: the start inside)
+``end_distance_clipped_m``          the end's distance to the region clipped to [0, 6] m (near,
+``min_distance_clipped_m``          past) and the closest approach's, clipped likewise (past)
+``centroid_distance_ratio``         centroid distance at the end / at the start, clipped to
+                                    [0, 2] (1 for a start at the centroid; towards: <= 1/2)
+``region_distance_gain_m``          end distance - start distance to the region, clipped to
+                                    [-10, 10] m (away from: >= 5)
+``centroid_between_ends``           0/1: start and end lie on opposite sides of the centroid
+                                    along the chord (past: "beyond" it)
+``entered_ends_outside``            0/1: some step inside and the end outside (through)
+``along_length_clipped_m``          arc length of the steps with both ends within 0.5 m of the
+                                    region, clipped to [0, 10] m (along, down: >= 5)
+==================================  =============================================================
+
 The major axis of a near-isotropic region (``region_elongation`` close to 1: a disc, a square)
 is fixed by roundoff, so the two ``axis`` features carry information only for elongated
 regions (corridors); classifiers should read them together with ``region_elongation``.
@@ -69,7 +90,9 @@ from factorgraph_nl.models.polygon import (
 )
 
 __all__ = [
+    "JUDGE_FEATURE_NAMES",
     "RELATION_FEATURE_NAMES",
+    "TABLE2_FEATURE_NAMES",
     "RegionShape",
     "RelationFeatureConfig",
     "disc_polygon",
@@ -113,6 +136,21 @@ RELATION_FEATURE_NAMES: tuple[str, ...] = (
     "region_radius_m",
     "region_elongation",
 )
+#: Features restating the judge's conditions (module docstring), after the Table 2 ones.
+JUDGE_FEATURE_NAMES: tuple[str, ...] = (
+    "end_depth_clipped_m",
+    "start_depth_clipped_m",
+    "end_distance_clipped_m",
+    "min_distance_clipped_m",
+    "centroid_distance_ratio",
+    "region_distance_gain_m",
+    "centroid_between_ends",
+    "entered_ends_outside",
+    "along_length_clipped_m",
+)
+#: The paper-style features alone (what relation models trained before the judge's were fit on).
+TABLE2_FEATURE_NAMES: tuple[str, ...] = RELATION_FEATURE_NAMES
+RELATION_FEATURE_NAMES = TABLE2_FEATURE_NAMES + JUDGE_FEATURE_NAMES
 
 
 @dataclass(frozen=True)
@@ -145,8 +183,8 @@ def relation_feature_names() -> tuple[str, ...]:
     Examples
     --------
     >>> names = relation_feature_names()
-    >>> len(names), names[:2]
-    (31, ('start_distance_m', 'end_distance_m'))
+    >>> len(names), names[:2], names[31]
+    (40, ('start_distance_m', 'end_distance_m'), 'end_depth_clipped_m')
     """
     return RELATION_FEATURE_NAMES
 
@@ -284,8 +322,38 @@ def relation_features(
         _ratio(np.abs(chord @ shape.major_axis), chord_length),
         np.full(n_paths, radius),
         np.full(n_paths, shape.elongation),
+        *_judge_columns(distance, inside, centre_distance, rel, step_length),
     ]
     return np.stack([np.asarray(c, dtype=np.float64) for c in columns], axis=1)
+
+
+def _judge_columns(
+    distance: np.ndarray,
+    inside: np.ndarray,
+    centre_distance: np.ndarray,
+    rel: np.ndarray,
+    step_length: np.ndarray,
+) -> list[np.ndarray]:
+    """The :data:`JUDGE_FEATURE_NAMES` columns (see the module docstring)."""
+    start_d, end_d = distance[:, 0], distance[:, -1]
+    start_c, end_c = centre_distance[:, 0], centre_distance[:, -1]
+    ratio = np.where(start_c > 0, _ratio(end_c, start_c), 1.0)
+    travel = rel[:, -1] - rel[:, 0]
+    # The judge's "beyond": (start - centre) . travel < 0 < (end - centre) . travel.
+    start_side = (rel[:, 0] * travel).sum(axis=1)
+    end_side = (rel[:, -1] * travel).sum(axis=1)
+    close = distance <= 0.5  # the judge's along_distance (0 inside)
+    return [
+        np.clip(-end_d, -2.0, 2.0),
+        np.clip(-start_d, -2.0, 2.0),
+        np.clip(end_d, 0.0, 6.0),
+        np.clip(distance.min(axis=1), 0.0, 6.0),
+        np.clip(ratio, 0.0, 2.0),
+        np.clip(end_d - start_d, -10.0, 10.0),
+        (start_side < 0) & (end_side > 0),
+        inside.any(axis=1) & ~inside[:, -1],
+        np.clip((step_length * (close[:, 1:] & close[:, :-1])).sum(axis=1), 0.0, 10.0),
+    ]
 
 
 def _heading_features(

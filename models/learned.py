@@ -33,7 +33,7 @@ import numpy as np
 from factorgraph_nl.errors import FgnlError, ModelFileError
 from factorgraph_nl.models.classifiers import classifier_from_dict
 from factorgraph_nl.models.features import VerbFeatureConfig, verb_features
-from factorgraph_nl.models.geometry import relation_features
+from factorgraph_nl.models.geometry import relation_feature_names, relation_features
 from factorgraph_nl.models.pair_features import verb_features_pairs
 from factorgraph_nl.models.paramfile import params_dir, read_params
 from factorgraph_nl.models.registry import lookup, names, register
@@ -233,11 +233,37 @@ def _verb_family(name: str) -> Callable:
     return family
 
 
+def _feature_columns(classifier) -> np.ndarray:
+    """Where each feature a relation model was fitted on sits among the relation features.
+
+    A model fitted on a subset (or on the Table 2 features alone, as older parameter files
+    were) reads just those columns, in its own order.
+
+    Examples
+    --------
+    >>> class Model:
+    ...     feature_names = ("end_distance_m", "start_distance_m")
+    >>> _feature_columns(Model()).tolist()
+    [1, 0]
+    """
+    index = {feature: i for i, feature in enumerate(relation_feature_names())}
+    unknown = [f for f in classifier.feature_names if f not in index]
+    if unknown:
+        raise ModelFileError(
+            "relation model uses an unknown feature",
+            value=unknown[0],
+            choices=relation_feature_names(),
+            fix="run fgnl train",
+        )
+    return np.array([index[f] for f in classifier.feature_names], dtype=np.int64)
+
+
 def _relation_family(name: str) -> Callable:
     def family(path, landmark) -> np.ndarray:
         path = np.asarray(path, dtype=np.float64)
         features = relation_features(path, landmark.polygon, landmark.centroid)
-        return _classifier("relation", name).predict_log_proba(features)[:, 1]
+        classifier = _classifier("relation", name)
+        return classifier.predict_log_proba(features[:, _feature_columns(classifier)])[:, 1]
 
     family.__name__ = family.__qualname__ = f"learned_{name.replace(' ', '_')}"
     family.__doc__ = (

@@ -33,6 +33,7 @@ from factorgraph_nl.models.paramfile import params_dir, write_params
 __all__ = [
     "FEATURE_DT",
     "SEGMENT_POINTS",
+    "relation_columns",
     "relation_matrix",
     "train",
     "train_models",
@@ -58,6 +59,11 @@ VERB_CONFIGS: dict[str, VerbFeatureConfig] = {
     },
 }
 
+
+#: relation -> the relation features its models are fitted on, where not all of them (the
+#: Table 2 ones, :data:`~factorgraph_nl.models.geometry.TABLE2_FEATURE_NAMES`, and the
+#: judge's, :data:`~factorgraph_nl.models.geometry.JUDGE_FEATURE_NAMES`).
+RELATION_FEATURES: dict[str, tuple[str, ...]] = {}
 
 #: verb -> what its landmark is in training and scoring, where not the example's own.
 VERB_LANDMARKS: dict[str, str] = {"go": OWN_END}
@@ -140,15 +146,38 @@ def relation_matrix(examples) -> np.ndarray:
     --------
     >>> from factorgraph_nl.models.demonstrations.corpus import _tiny_config
     >>> relation_matrix(generate_corpus(_tiny_config()).relations[:2]).shape
-    (2, 31)
+    (2, 40)
     """
     from factorgraph_nl.paths import whole_pieces
 
     rows = np.zeros((len(examples), len(relation_feature_names())))
+    # Rows are independent: batch the paths of one region and length together.
+    groups: dict[tuple[int, int], list[int]] = {}
     for i, example in enumerate(examples):
-        path = whole_pieces(example.path[None], SEGMENT_POINTS)
-        rows[i] = relation_features(path, example.region.polygon, example.region.centroid)[0]
+        groups.setdefault((id(example.region), len(example.path)), []).append(i)
+    for indices in groups.values():
+        region = examples[indices[0]].region
+        paths = whole_pieces(np.stack([examples[i].path for i in indices]), SEGMENT_POINTS)
+        rows[indices] = relation_features(paths, region.polygon, region.centroid)
     return rows
+
+
+def relation_columns(name: str) -> np.ndarray:
+    """The columns of :func:`relation_matrix` relation ``name`` is fitted on.
+
+    Examples
+    --------
+    >>> len(relation_columns("to")) == len(relation_feature_names())
+    True
+    """
+    wanted = RELATION_FEATURES.get(name, relation_feature_names())
+    return np.array([relation_feature_names().index(f) for f in wanted], dtype=np.int64)
+
+
+def _columns_of(model) -> np.ndarray:
+    # A relation model reads the columns it was fitted on (older files: Table 2 only).
+    names = relation_feature_names()
+    return np.array([names.index(f) for f in model.feature_names], dtype=np.int64)
 
 
 def _finite(value: float) -> float | None:
@@ -261,8 +290,9 @@ def train_models(config: CorpusConfig | None = None, *, progress: bool = True):
         if bar is not None:
             bar.update(1)
     for name in RELATIONS:
+        columns = relation_columns(name)
         rel_models[name], report["relations"][name] = _fit_one(
-            rel_rows,
+            rel_rows[:, columns],
             rel_kinds,
             rel_maps,
             "relation",
@@ -270,7 +300,7 @@ def train_models(config: CorpusConfig | None = None, *, progress: bool = True):
             train_maps,
             test_map,
             config.seed,
-            rel_names,
+            tuple(rel_names[c] for c in columns),
         )
         if bar is not None:
             bar.update(1)
@@ -390,6 +420,7 @@ def held_out_scores(directory: str | Path | None = None) -> dict[str, dict]:
             result = {"group": group, "labels": labels[rows], "shipped": entry["shipped"]}
             for classifier in CLASSIFIER_KINDS:
                 model = classifier_from_dict(entry[classifier])
-                result[classifier] = model.predict_log_proba(x[rows])[:, 1]
+                columns = x if matrices is not None else x[:, _columns_of(model)]
+                result[classifier] = model.predict_log_proba(columns[rows])[:, 1]
             out[name] = result
     return out

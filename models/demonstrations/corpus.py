@@ -13,7 +13,11 @@ Beside the demonstrations, each map gets planner-like examples
 (:mod:`factorgraph_nl.models.demonstrations.candidates`): the planner's own candidate paths in
 planner situations, labelled by the judge's rule of the verb they were made for. Their kinds
 are ``"candidate/<verb>+"`` and ``"candidate/<verb>-"``; they are positives or negatives of
-that verb only (left out of the others, whose rules were not applied to them)."""
+that verb only (left out of the others, whose rules were not applied to them). Likewise for
+relations (:mod:`factorgraph_nl.models.demonstrations.relation_candidates`): pieces of the
+planner's candidates near, inside and outside the map's landmark regions, labelled by the
+judge's rule of each relation, kinds ``"candidate/<relation>+"`` / ``"candidate/<relation>-"``
+(the same ``candidate_situations`` and ``candidate_rows`` counts)."""
 
 from __future__ import annotations
 
@@ -30,6 +34,7 @@ from factorgraph_nl.models.demonstrations.candidates import (
 )
 from factorgraph_nl.models.demonstrations.motion import Router
 from factorgraph_nl.models.demonstrations.regions import LandmarkRegion, derive_regions
+from factorgraph_nl.models.demonstrations.relation_candidates import relation_candidate_examples
 from factorgraph_nl.models.demonstrations.relations import (
     RELATION_DEMONSTRATORS,
     STILL_DEMONSTRATORS,
@@ -292,6 +297,15 @@ def _map_examples(config: CorpusConfig, map_name: str, fraction: float, progress
             relations.append(RelationExample(kind, path, region, map_name))
         if progress is not None:
             progress.update(1)
+    rng = _stream(config.seed, map_name, "relation candidates")
+    rows = relation_candidate_examples(
+        world, router, regions, rng, n(config.candidate_situations), config.candidate_rows
+    )
+    for relation, piece, landmark, label in rows:
+        kind = f"candidate/{relation}{'+' if label else '-'}"
+        relations.append(RelationExample(kind, piece, landmark.region, map_name))
+    if progress is not None:
+        progress.update(1)
     return verbs, relations, [r.to_dict() for r in regions]
 
 
@@ -316,6 +330,7 @@ def generate_corpus(config: CorpusConfig = CorpusConfig(), *, progress: bool = F
             + len(NEAR_MISSES)
             + 2
             + len(CANDIDATE_VERBS)
+            + 1
             + len(RELATION_DEMONSTRATORS)
             + len(STILL_DEMONSTRATORS)
         )

@@ -64,23 +64,34 @@ def _cut_where(line: np.ndarray, mask: np.ndarray, rng) -> np.ndarray | None:
     return line[: end + 1] if end >= 1 else None
 
 
+#: Metres inside the boundary a demonstration of "to", "into" or "in" ends (or an inside
+#: point lies): the judge's "inside" with the margin of the planner-like examples, so an end at the
+#: door is never a positive (the planner-like examples are labelled with the same margin).
+INSIDE_DEPTH = 0.35
+
+
+def _well_inside(landmark: LandmarkRegion, xy: np.ndarray) -> np.ndarray:
+    region = landmark.region
+    return region.contains(xy) & (np.asarray(region.boundary_distance(xy)) >= INSIDE_DEPTH)
+
+
 def to(rng, episode, landmark):
-    """Start outside (at least 1 m), end inside."""
+    """Start outside (at least 1 m), end inside (at least 0.35 m)."""
     line = _approach(rng, episode, landmark)
     if line is None:
         return None
-    inside = landmark.region.contains(line)
+    inside = _well_inside(landmark, line)
     cut = _cut_where(line, inside, rng)
     return None if cut is None else _finish(rng, cut, 0.08)
 
 
 def towards(rng, episode, landmark):
-    """Head for the region and stop outside it, having closed at least half the distance."""
+    """Head for the region and stop outside it, having closed 58-75% of the distance."""
     line = _approach(rng, episode, landmark, 8.0, 35.0)
     if line is None:
         return None
     centre = np.linalg.norm(line - landmark.region.centroid, axis=1)
-    ok = (centre <= rng.uniform(0.25, 0.5) * centre[0]) & (_distance(landmark, line) >= 1.0)
+    ok = (centre <= rng.uniform(0.25, 0.42) * centre[0]) & (_distance(landmark, line) >= 1.0)
     cut = _cut_where(line, ok, rng)
     return None if cut is None else _finish(rng, cut)
 
@@ -103,7 +114,7 @@ def _inside_points(rng, landmark, count):
     polygon = landmark.region.polygon
     low, high = polygon.min(axis=0), polygon.max(axis=0)
     points = rng.uniform(low, high, (count * 20, 2))
-    points = points[landmark.region.contains(points)]
+    points = points[_well_inside(landmark, points)]
     return points[:count] if len(points) >= count else None
 
 

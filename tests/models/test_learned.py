@@ -154,13 +154,16 @@ def test_every_verb_and_relation_is_learned():
 
 
 def test_standing_still_is_only_in_or_near():
-    # The planner always offers "stay": a still figure is "in" a room it is in and "near" one
+    # The planner always offers "stay": a still figure is "in" a room it is in (and "to" it:
+    # the judge's "to" is ending inside, so a robot already there has obeyed) and "near" one
     # it stands next to, and no motion relation at all.
     room = Region(np.array([[0.0, 0], [4, 0], [4, 4], [0, 4]]))
     inside, beside = np.full((1, 16, 2), 2.0), np.tile([[5.0, 2.0]], (1, 16, 1))
     assert np.exp(lookup("relation", "in")(inside, room)[0]) > 0.9
+    assert np.exp(lookup("relation", "to")(inside, room)[0]) > 0.9
     assert np.exp(lookup("relation", "near")(beside, room)[0]) > 0.9
-    for name in ("to", "through", "past", "across", "along", "around", "away from", "down"):
+    assert np.exp(lookup("relation", "to")(beside, room)[0]) < 0.1
+    for name in ("through", "past", "across", "along", "around", "away from", "down"):
         for still in (inside, beside):
             assert np.exp(lookup("relation", name)(still, room)[0]) < 0.1, name
 
