@@ -168,3 +168,37 @@ def test_candidate_relation_kinds_label_only_their_relation():
     labels = labels_for("relation", "to", ["candidate/to+", "candidate/to-", "candidate/in+"])
     assert labels.tolist() == [1, 0, -1]
     assert labels_for("relation", "away from", ["candidate/away from+"]).tolist() == [1]
+
+
+def test_a_relation_file_fitted_on_table2_features_still_scores(tmp_path):
+    # A model fitted on the 31 Table 2 columns alone (the shipped files before the judge's
+    # features) reads those columns: its score equals the classifier on them by hand.
+    import shutil
+
+    from factorgraph_nl.models import learned
+    from factorgraph_nl.models.classifiers import fit_classifier
+    from factorgraph_nl.models.paramfile import params_dir, write_params
+    from factorgraph_nl.models.registry import lookup
+
+    rng = np.random.default_rng(0)
+    x = rng.normal(size=(200, len(TABLE2_FEATURE_NAMES)))
+    y = (x[:, 1] < 0).astype(int)  # "end_distance_m" small
+    entry = {
+        kind: fit_classifier(kind, x, y, TABLE2_FEATURE_NAMES).to_dict()
+        for kind in ("naive_bayes", "logistic")
+    }
+    entry["shipped"] = "logistic"
+    payload = {"segment_points": 16, "corpus": {}, "models": {n: entry for n in learned.RELATIONS}}
+    write_params(tmp_path / "relations.json", "relation-models", payload)
+    shutil.copy(params_dir() / "verbs.json", tmp_path / "verbs.json")
+    paths = np.stack([_line([-6.0, 2.0], [1.0, 2.0]), _line([-6.0, 2.0], [-1.0, 2.0])])
+    expected = fit_classifier("logistic", x, y, TABLE2_FEATURE_NAMES).predict_log_proba(
+        relation_features(paths, SQUARE.polygon, SQUARE.centroid)[:, :31]
+    )[:, 1]
+    previous = learned.current_variant()
+    try:
+        learned.use_models("learned_relations", directory=tmp_path)
+        scores = lookup("relation", "to")(paths, SQUARE)
+    finally:
+        learned.use_models(previous)
+    np.testing.assert_allclose(scores, expected)
