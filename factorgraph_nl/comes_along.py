@@ -36,6 +36,7 @@ __all__ = [
     "comes_along_states",
     "evades_landmark",
     "follows_robot",
+    "most_likely",
     "with_comes_along",
 ]
 
@@ -153,13 +154,28 @@ def with_comes_along(
     """
     if any(known in people.labels for known in ROBOT_DEPENDENT):
         return people
+    best = most_likely(people, speed=speed, log_free=log_free)
+    return people.concat(people.select([best]), labels=(label,))
+
+
+def most_likely(people: PathSet, *, speed: float, log_free: np.ndarray | None = None) -> int:
+    """Index of the continuation the person prior ranks first (``log_free``, one per
+    candidate, adds the map's occupancy term: 0 or -inf).
+
+    Examples
+    --------
+    >>> still = np.zeros((1, 3, 2))
+    >>> walk = np.array([[[0.0, 0], [0.8, 0], [1.6, 0]]])
+    >>> ps = PathSet.from_states(np.zeros((1, 2)), np.concatenate([still, walk])[:, 1:], dt=1.0)
+    >>> most_likely(ps, speed=0.8, log_free=np.array([-np.inf, 0.0]))
+    1
+    """
     prior = person_path_log_prior(
         people.states, history_steps=people.history_steps, dt=people.dt, speed=speed
     )
     if log_free is not None:
         prior = prior + np.asarray(log_free, dtype=float)
-    best = int(np.argmax(prior))
-    return people.concat(people.select([best]), labels=(label,))
+    return int(np.argmax(prior))
 
 
 def comes_along_states(

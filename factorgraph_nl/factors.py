@@ -25,6 +25,7 @@ from factorgraph_nl.models.prior import (
 )
 from factorgraph_nl.models.registry import lookup
 from factorgraph_nl.paths import whole_pieces
+from factorgraph_nl.trail import trail_column
 
 if TYPE_CHECKING:
     from factorgraph_nl.graph import GroundingGraph
@@ -318,7 +319,8 @@ def _verb_scores(graph, family, figure: Entity, landmark: Entity | None):
     l_var, l_states = _motion(graph, landmark)
     if f_var is not None and l_var is not None and f_var != l_var:
         pairs, pair_vars = _verb_pairs(graph, family, f_var, f_states, l_var, l_states)
-        return _with_comes_along(graph, family, pairs, pair_vars, f_states, l_states)
+        pairs, pair_vars = _with_comes_along(graph, family, pairs, pair_vars, f_states, l_states)
+        return _with_trail(graph, family, pairs, pair_vars)
     return _verb_single(graph, family, f_var, f_states, l_var, l_states)
 
 
@@ -342,6 +344,30 @@ def _with_comes_along(graph, family, pairs, pair_vars, f_states, l_states):
         scores = family(person, robot, **graph.family_context)
     pairs = np.array(pairs, dtype=float)
     index = (slice(None), column) if person_axis == 1 else (column, slice(None))
+    pairs[index] = np.asarray(scores, float).reshape(-1)
+    return pairs, pair_vars
+
+
+def _with_trail(graph, family, pairs, pair_vars):
+    """Overwrite the robot's trail row with each person column's own trailing states.
+
+    The trail candidate follows the person whatever they do (:mod:`factorgraph_nl.trail`),
+    so against each of their continuations it is scored with the states that trail that one.
+    """
+    if "robot_path" not in pair_vars:
+        return pairs, pair_vars
+    robot_axis = pair_vars.index("robot_path")
+    found = trail_column(graph, pair_vars[1 - robot_axis])
+    if found is None:
+        return pairs, pair_vars
+    row, robot = found
+    person = graph.paths(pair_vars[1 - robot_axis]).states
+    context = graph.family_context
+    scores = (
+        family(robot, person, **context) if robot_axis == 0 else family(person, robot, **context)
+    )
+    pairs = np.array(pairs, dtype=float)
+    index = (row, slice(None)) if robot_axis == 0 else (slice(None), row)
     pairs[index] = np.asarray(scores, float).reshape(-1)
     return pairs, pair_vars
 

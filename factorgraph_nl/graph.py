@@ -28,6 +28,7 @@ from factorgraph_nl.comes_along import (
     collects_landmark,
     evades_landmark,
     follows_robot,
+    most_likely,
     with_comes_along,
 )
 from factorgraph_nl.entities import Entity, PersonObservation
@@ -43,6 +44,7 @@ from factorgraph_nl.paths import PathSet
 from factorgraph_nl.plan import Plan
 from factorgraph_nl.pursuit import PURSUES, approaches_robot
 from factorgraph_nl.sdc import SDC
+from factorgraph_nl.trail import FOLLOWING_VERBS, trail_candidate
 from factorgraph_nl.variables import Variable, person_path, segment_labels
 
 __all__ = ["Evidence", "GroundingGraph"]
@@ -90,6 +92,39 @@ def _landmark_people(grounding: _Grounding, verb_test: Any = collects_landmark) 
             if entity.kind == "person" and entity.name in grounding.people_used:
                 found.append(entity.name)
     return list(dict.fromkeys(found))
+
+
+def _follows(verb: str | None) -> bool:
+    if verb is None:
+        return False
+    from factorgraph_nl.models.registry import lookup
+
+    try:
+        return lookup("verb", verb).name in FOLLOWING_VERBS
+    except Exception:  # an unknown verb follows nobody
+        return False
+
+
+def _with_trails(robot: PathSet, grounding, tracks, person_paths, config, world) -> PathSet:
+    """The robot's candidates plus a trail candidate per person a follow clause follows."""
+    for name in _landmark_people(grounding, _follows):
+        paths = person_paths[name]
+        best = most_likely(paths, speed=config.person_speed, log_free=_log_free(paths, world))
+        trail = trail_candidate(
+            robot.states[0, : robot.history_steps],
+            tracks[name],
+            paths.future[best],
+            name=name,
+            dt=config.dt,
+            robot_speed=config.robot_speed,
+            future_steps=config.future_steps,
+            depth=robot.pathlets.shape[1],
+            segment_points=config.segment_points,
+            segment_is_free=world.roadmap.segment_is_free,
+        )
+        if trail is not None and trail.labels[0] not in robot.labels:
+            robot = robot.concat(trail)
+    return robot
 
 
 def _robot_goals(grounding: _Grounding, observed: Mapping, here: Any = None) -> list:
@@ -311,6 +346,7 @@ class GroundingGraph:
                     log_free=_log_free(person_paths[name], world),
                     label=label,
                 )
+        robot = _with_trails(robot, grounding, tracks, person_paths, config, world)
         return Evidence(
             history, MappingProxyType(dict(observed)), robot, MappingProxyType(person_paths)
         )

@@ -173,3 +173,18 @@ def test_a_meeting_is_done_when_it_happens_though_the_person_walks_on():
     assert gap.min() <= 1.2  # they did stand together before the switch
     # and the person was still walking (0.8 m/s; the run ends at the switch, its last clause)
     assert np.linalg.norm(track[step] - track[step - 2]) > 0.5
+
+
+def test_a_follower_goes_where_the_person_went():
+    # The person walks east along the corridor and turns north up the branch to the lounge;
+    # the robot, behind, must take the same turn and keep to their footsteps.
+    person = _walker(goal=(10.0, 5.5), start=(4.0, 1.0))
+    sim = _sim(max_time=60.0, people=[person], start=(1.5, 1.0))
+    controller = Controller([sdc("follow", None, "the person")], _world(), sim, CONFIG)
+    controller.run()
+    robot, track = sim.robot_history(), sim.person_history("person")
+    on_way = robot[:, 0] >= track[0, 0]  # from where the person started
+    off_track = [np.linalg.norm(track - p, axis=1).min() for p in robot[on_way]]
+    assert max(off_track) <= 1.0  # never more than a metre from where the person walked
+    assert robot[-1][1] > 3.0  # up the branch, behind them
+    assert np.linalg.norm(robot[-1] - track[-1]) <= 3.0

@@ -1,0 +1,225 @@
+"""The "trail" candidate of a robot that follows someone: their own footsteps, then behind them.
+
+Breadth-first candidates run along the roadmap's skeleton, which in open areas and round
+obstacles differs from where people walk, and a follower that guesses the person's next
+turn commits to it: at a junction the robot set off north while the person turned west,
+and round a block of desks it took the skeleton's long way. A follower should go where the
+person went. For the person a ``follow`` clause follows (:data:`FOLLOWING_VERBS`), the
+robot gets one more candidate, labelled ``trail@<name>`` (:func:`trail_candidate`):
+
+- its route (what the robot drives until the next re-plan) joins the person's observed
+  track at the point nearest the robot that a straight free segment reaches, then walks the
+  track up to :data:`TRAIL_GAP` behind where the person is now;
+- its timed states (what the factors score) go on, after that, :data:`TRAIL_GAP` behind the
+  person along their most likely continuation, at up to the robot's speed: the plan is
+  "keep following", re-planned every second from what the person really does.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from factorgraph_nl.paths import (
+    PathSet,
+    arc_lengths,
+    build_path_set,
+    resample_polylines,
+    whole_pieces,
+)
+
+__all__ = [
+    "FOLLOWING_VERBS",
+    "TRAIL_GAP",
+    "TRAIL_PREFIX",
+    "follow_states",
+    "trail_candidate",
+    "trail_column",
+    "trail_walk",
+]
+
+#: Verbs whose landmark person gets a trail candidate.
+FOLLOWING_VERBS = frozenset({"follow"})
+#: Metres the trail keeps behind the person (inside the follow verb's 2.5 m end distance).
+TRAIL_GAP = 1.5
+TRAIL_PREFIX = "trail@"
+_TRACK_SECONDS = 30.0  # how far back along the person's track the robot may join it
+
+
+def _join(robot: np.ndarray, track: np.ndarray, segment_is_free: Any) -> int | None:
+    """Index of the track point nearest the robot that a free straight segment reaches."""
+    distance = np.linalg.norm(track - robot, axis=-1)
+    for index in np.argsort(distance, kind="stable")[:12].tolist():
+        if distance[index] < 1e-6 or segment_is_free(robot, track[index]):
+            return int(index)
+    return None
+
+
+def trail_walk(
+    here: np.ndarray, person_track: np.ndarray, *, dt: float, segment_is_free: Any
+) -> np.ndarray | None:
+    """The robot's walk (P, 2) to the person along their footsteps, or None.
+
+    From ``here`` a straight free segment to the nearest point of the person's track (the
+    last :data:`_TRACK_SECONDS` of it, at ``dt``), then the track to where they are now.
+    None when the person has not moved (nothing to follow) or no free segment joins.
+
+    Examples
+    --------
+    >>> track = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]])
+    >>> trail_walk(np.array([0.0, 0.5]), track, dt=1.0, segment_is_free=lambda a, b: True
+    ...            ).tolist()
+    [[0.0, 0.5], [0.0, 0.0], [1.0, 0.0], [2.0, 0.0]]
+    """
+    here = np.asarray(here, dtype=float).reshape(2)
+    track = np.asarray(person_track, dtype=float).reshape(-1, 2)
+    track = track[-max(2, round(_TRACK_SECONDS / dt)) :]
+    moving = np.linalg.norm(np.diff(track, axis=0), axis=-1) > 1e-6
+    if not moving.any():
+        return None
+    track = np.vstack([track[:1], track[1:][moving]])  # no repeated points
+    joined = _join(here, track, segment_is_free)
+    if joined is None:
+        return None
+    return np.vstack([here, track[joined:]])
+
+
+def follow_states(
+    walk: np.ndarray, continuations: np.ndarray, *, dt: float, robot_speed: float
+) -> np.ndarray:
+    """The robot's future (K, F, 2) that trails each of the person's continuations (K, F, 2).
+
+    The robot drives ``walk`` (which ends where the person is) and then the person's own
+    continuation, at up to ``robot_speed``, never within :data:`TRAIL_GAP` behind them
+    along that way, and never back.
+
+    Examples
+    --------
+    >>> walk = np.array([[0.0, 0.0], [3.0, 0.0]])
+    >>> ahead = np.array([[[3.5, 0.0], [4.0, 0.0], [4.5, 0.0]], [[3.0, 0.0]] * 3])
+    >>> follow_states(walk, ahead, dt=1.0, robot_speed=1.2)[:, :, 0].round(1).tolist()
+    [[1.2, 2.4, 3.0], [1.2, 1.5, 1.5]]
+    """
+    walk = np.asarray(walk, dtype=float).reshape(-1, 2)
+    ahead = np.asarray(continuations, dtype=float)
+    count, steps, _ = ahead.shape
+    rollout = np.concatenate([np.broadcast_to(walk, (count, *walk.shape)), ahead], axis=1)
+    cum = arc_lengths(rollout)
+    person_arc = cum[:, len(walk) :]  # where the person is along it at each future step
+    reach = robot_speed * dt * np.arange(1, steps + 1)
+    robot_arc = np.clip(np.minimum(reach, person_arc - TRAIL_GAP), 0.0, None)
+    robot_arc = np.maximum.accumulate(robot_arc, axis=1)  # never back along the trail
+    return resample_polylines(rollout, cum, robot_arc)
+
+
+def trail_candidate(
+    robot_history: np.ndarray,
+    person_track: np.ndarray,
+    continuation: np.ndarray,
+    *,
+    name: str,
+    dt: float,
+    robot_speed: float,
+    future_steps: int,
+    depth: int,
+    segment_points: int,
+    segment_is_free: Any,
+) -> PathSet | None:
+    """One robot candidate that follows the person's footsteps, or None when it cannot.
+
+    ``robot_history`` (H, 2) ends at the robot's position; ``person_track`` (H', 2) is the
+    person's observed track at ``dt``, ending where they are; ``continuation`` (F, 2) their
+    most likely future states after that (F = ``future_steps``). Its route is
+    :func:`trail_walk` cut :data:`TRAIL_GAP` short; its states :func:`follow_states` on
+    ``continuation`` (the grounding graph scores it against each continuation with the
+    states that trail that one: :func:`trail_column`). None as for :func:`trail_walk`.
+
+    Examples
+    --------
+    >>> track = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [3.0, 0.0], [4.0, 0.0]])
+    >>> ahead = np.array([[4.8, 0.0], [5.6, 0.0], [6.4, 0.0], [7.2, 0.0]])
+    >>> ps = trail_candidate(np.array([[0.0, 0.5]]), track, ahead, name="bob", dt=1.0,
+    ...     robot_speed=1.2, future_steps=4, depth=2, segment_points=3,
+    ...     segment_is_free=lambda a, b: True)
+    >>> ps.labels, ps.future[0, :, 0].round(1).tolist()
+    (('trail@bob',), [0.7, 1.9, 3.1, 4.3])
+    >>> ps.segments[0, 0, -1].tolist()  # the route stops 1.5 m behind the person
+    [2.5, 0.0]
+    """
+    robot = np.asarray(robot_history, dtype=float).reshape(-1, 2)
+    here = robot[-1]
+    walk = trail_walk(here, person_track, dt=dt, segment_is_free=segment_is_free)
+    if walk is None:
+        return None
+    ahead = np.asarray(continuation, dtype=float).reshape(1, -1, 2)[:, :future_steps]
+    if ahead.shape[1] < future_steps:  # pad with the last state (the person stops)
+        pad = np.repeat(ahead[:, -1:], future_steps - ahead.shape[1], axis=1)
+        ahead = np.concatenate([ahead, pad], axis=1)
+    future = follow_states(walk, ahead, dt=dt, robot_speed=robot_speed)
+    cum = arc_lengths(walk[None])[0]
+    route_end = max(float(cum[-1]) - TRAIL_GAP, 0.0)
+    inside = cum < route_end - 1e-9  # the route: the walk, cut at route_end
+    cut = resample_polylines(walk[None], cum[None], np.array([[route_end]]))[0]
+    route = np.vstack([walk[inside], cut]) if inside.any() else np.vstack([here, here])
+    built = build_path_set(
+        [f"{TRAIL_PREFIX}{name}"],
+        [route],
+        [[route_end]],
+        [[-1]],
+        history=robot,
+        dt=dt,
+        speed=robot_speed,
+        future_steps=future_steps,
+        depth=depth,
+        segment_points=segment_points,
+    )
+    states = np.concatenate([built.states[:, : len(robot)], future], axis=1)
+    segments = built.segments.copy()
+    segments[:, -1] = whole_pieces(states, segment_points)  # "whole" is the timed path
+    return PathSet(
+        built.labels, states, built.pathlets, segments, built.segment_valid, len(robot), dt
+    )
+
+
+def trail_column(graph: Any, variable: str | None) -> tuple[int, np.ndarray] | None:
+    """The robot's trail row for the person of ``variable`` and its states against each of
+    that person's continuations, (N_person, T, 2); None when there is no such row.
+
+    Cached per graph.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import example_graph
+    >>> trail_column(example_graph(), "person_path[person]") is None  # the person stands
+    True
+    """
+    if variable is None or variable == "robot_path" or graph._evidence is None:
+        return None
+    names = [n for n, paths in graph.evidence.person_paths.items() if variable.endswith(f"[{n}]")]
+    robot = graph.paths("robot_path")
+    label = f"{TRAIL_PREFIX}{names[0]}" if names else None
+    if label not in robot.labels:
+        return None
+    scratch = getattr(graph, "_scratch", None)
+    key = ("trail", variable)
+    if scratch is not None and key in scratch:
+        return scratch[key]
+    from factorgraph_nl.graph import _align
+
+    history = robot.states[0, : robot.history_steps]
+    track = _align(graph.evidence.people[names[0]].observed, len(history))
+    walk = trail_walk(
+        history[-1], track, dt=robot.dt, segment_is_free=graph.world.roadmap.segment_is_free
+    )
+    person = graph.paths(variable)
+    if walk is None:
+        return None
+    future = follow_states(walk, person.future, dt=robot.dt, robot_speed=graph.config.robot_speed)
+    states = np.concatenate(
+        [np.broadcast_to(history, (len(future), *history.shape)), future], axis=1
+    )
+    found = (robot.labels.index(label), states)
+    if scratch is not None:
+        scratch[key] = found
+    return found
