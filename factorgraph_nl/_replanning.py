@@ -122,9 +122,6 @@ def _route(here: np.ndarray, plan: Any) -> np.ndarray:
 #: end distance, a little inside the judge's 1.5 m: people who meet stand close).
 MEET_RADIUS = 1.2
 
-#: Relations that name where a meeting happens ("meet me | in the living room").
-MEETING_PLACE_RELATIONS = frozenset({"in", "at", "into", "inside", "to"})
-
 
 def met_in_history(robot: np.ndarray, person: np.ndarray, places: Sequence[Any] = ()) -> bool:
     """Whether the robot has met the person: some step within :data:`MEET_RADIUS` of them,

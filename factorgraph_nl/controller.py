@@ -81,7 +81,6 @@ from typing import Any
 import numpy as np
 
 from factorgraph_nl._replanning import (
-    MEETING_PLACE_RELATIONS,
     _continues,
     _horizon_for,
     _likely_continuations,
@@ -95,7 +94,7 @@ from factorgraph_nl.comes_along import CATCH_RADIUS, collects_landmark
 from factorgraph_nl.errors import FgnlError
 from factorgraph_nl.expected_futures import expected_futures
 from factorgraph_nl.graph import GroundingGraph
-from factorgraph_nl.grounding import _verb_name
+from factorgraph_nl.grounding import MEETING_PLACE_RELATIONS, _verb_name
 from factorgraph_nl.models.landmarks import UNMATCHED
 from factorgraph_nl.planning import DEFAULT_BACKEND, FALLBACK_BACKEND, solve_or_fallback
 from factorgraph_nl.prediction import moved_within, observe_people

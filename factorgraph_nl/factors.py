@@ -427,8 +427,14 @@ class RelationFactor(Factor):
     #: In "bring X to L" the landmark variable of the bring clause: when it grounds to a
     #: person, "to L" is scored on that person's path (they are what is brought to L).
     carried: str = ""
+    #: In "meet X | in L" the landmark variable of the meet clause: when it grounds to a
+    #: person, "in L" is scored where the robot is when it comes closest to that person
+    #: (where they meet), whichever piece of its path Φ picks.
+    meeting: str = ""
 
     def compute(self, graph: GroundingGraph) -> np.ndarray:
+        if self.meeting:
+            return _meeting_table(self, graph)
         family = lookup("relation", self.family)
         k = self.sdc
         figure_var, segment_var = f"figure[{k}]", f"segment[{k}]"
@@ -469,6 +475,46 @@ class RelationFactor(Factor):
                     added = _place(values, ("robot_path", person), states, block[1:])
                     table[(*index, slice(None), c)] = placed + added
         return table
+
+
+def _meeting_table(factor: RelationFactor, graph: GroundingGraph) -> np.ndarray:
+    """The table of a place clause of a meet ("meet X | in L"; ``RelationFactor.meeting``).
+
+    For a robot path and a future of person X, the meeting point is the robot's state at
+    their closest approach from now on; the relation is scored on the robot standing there.
+    For a meeting landmark that is not a person, the robot's whole path as usual.
+    """
+    family = lookup("relation", factor.family)
+    k = factor.sdc
+    landmark_var = f"landmark[{k}]" if f"landmark[{k}]" in factor.variables else None
+    corr = tuple(v for v in (f"figure[{k}]", landmark_var, f"segment[{k}]", factor.meeting) if v)
+    states = factor.variables[len(corr) :]
+    shape = tuple(len(graph.variables[v].labels) for v in factor.variables)
+    table = np.full(shape, -np.inf)
+    robot = graph.paths("robot_path")
+    future = robot.states[:, robot.history_steps - 1 :]
+    points = graph.config.segment_points
+    whole = robot.segments[:, -1]  # the whole path, for a meeting with no one to meet
+    landmarks = graph.domain_entities(landmark_var) if landmark_var else [None]
+    for j, mark in enumerate(landmarks):
+        if mark is None or mark.region is None or mark.moves:
+            continue  # a moving or missing place: impossible (the landmark prefers places)
+        plain = np.asarray(family(whole, mark.region, **graph.family_context), float)
+        for c, person in enumerate(graph.domain_entities(factor.meeting)):
+            index = (0, j, slice(None), c) if landmark_var else (0, slice(None), c)
+            variable = graph.state_variable_of(person)
+            if variable is None or variable not in states:
+                table[index] = _place(plain, ("robot_path",), states, table[index].shape[1:])
+                continue
+            people = graph.paths(variable).states[:, graph.paths(variable).history_steps - 1 :]
+            gap = np.linalg.norm(future[:, None] - people[None], axis=-1)  # (N, M, T)
+            closest = np.argmin(gap, axis=-1)  # the first of the nearest states
+            where = np.take_along_axis(future[:, None], closest[..., None, None], axis=2)[:, :, 0]
+            still = np.repeat(where.reshape(-1, 1, 2), points, axis=1)  # standing there
+            scores = np.asarray(family(still, mark.region, **graph.family_context), float)
+            values = scores.reshape(len(future), len(people))
+            table[index] = _place(values, ("robot_path", variable), states, table[index].shape[1:])
+    return table
 
 
 def _carried_scores(graph: GroundingGraph, family, states: np.ndarray, mark: Entity):

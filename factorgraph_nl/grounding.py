@@ -31,6 +31,7 @@ from factorgraph_nl.sdc import SDC
 from factorgraph_nl.variables import person_path
 
 __all__ = [
+    "MEETING_PLACE_RELATIONS",
     "GroundingWarning",
     "StructurePlan",
     "UnmodelledWarning",
@@ -41,6 +42,10 @@ __all__ = [
 ]
 
 OBJECT_RADIUS = 0.5  # metres: the extent given to a detected object
+#: Relations that name where a meeting happens ("meet me | in the lounge"): after a ``meet``
+#: clause they are scored where the robot meets its person (``RelationFactor.meeting``).
+MEETING_PLACE_RELATIONS = frozenset({"in", "at", "into", "inside", "to"})
+_MEETING_VERBS = frozenset({"meet"})
 #: metres: objects this close outside a place count as "what is near it" (down-weighted).
 NEARBY_DISTANCE = 2.0
 
@@ -237,6 +242,21 @@ def _bringing(k: int, verb: str, domain: Sequence[str], entities) -> tuple[str, 
     return f"landmark[{k}]", people
 
 
+def _meeting(k: int, verb: str, domain: Sequence[str], entities) -> tuple[str, list[str]] | None:
+    # A meet clause with a person to meet opens a group its verb-less place clauses continue
+    # ("meet me | in the lounge": where they meet); any other verb closes it.
+    try:
+        meets = lookup("verb", verb).name in _MEETING_VERBS
+    except UnknownNameError:
+        meets = False
+    people = [
+        person_path(entities[label].name) for label in domain if entities[label].kind == "person"
+    ]
+    if not meets or not people:
+        return None
+    return f"landmark[{k}]", people
+
+
 def _movers(domain: Sequence[Entity], people: Sequence[str]) -> list[str]:
     used = {("robot_path" if e.kind == "robot" else person_path(e.name)) for e in domain if e.moves}
     order = ["robot_path", *(person_path(p) for p in people)]
@@ -271,6 +291,7 @@ def plan_structure(
     landmarks += [e for e in everything if e.kind in ("place", "object")]
     used: set[str] = set()
     bringing: tuple[str, list[str]] | None = None  # the open bring clause: its landmark, people
+    meeting: tuple[str, list[str]] | None = None  # the open meet clause: its landmark, people
     for k, sdc in enumerate(sdcs):
         fig = f"figure[{k}]"
         figure_text = sdc.figure.lower if sdc.figure is not None else None
@@ -336,13 +357,24 @@ def plan_structure(
             segment = f"segment[{k}]"
             corr = (fig, landmark, segment) if landmark else (fig, segment)
             relation_state = state if "robot_path" in state else ["robot_path", *state]
-            carried = ""
+            carried = met = ""
             if bringing is not None and plan.domains[fig] == ("you",):
                 # "bring X to L": the destination is X's too (scored on X's path).
                 carried, brought = bringing
                 corr = (*corr, carried)
                 relation_state = list(dict.fromkeys([*relation_state, *brought]))
                 state = list(dict.fromkeys([*state, *brought]))
+            elif (
+                meeting is not None
+                and verb is None
+                and plan.domains[fig] == ("you",)
+                and sdc.relation_name.lower() in MEETING_PLACE_RELATIONS
+            ):
+                # "meet X | in L": the robot is in L where it meets X, not anywhere on its way.
+                met, met_people = meeting
+                corr = (*corr, met)
+                relation_state = list(dict.fromkeys([*relation_state, *met_people]))
+                state = list(dict.fromkeys([*state, *met_people]))
             plan.factors.append(
                 RelationFactor(
                     f"sdc{k}.relation",
@@ -352,10 +384,12 @@ def plan_structure(
                     sdc.relation_name.lower(),
                     sdc.relation.lower if sdc.relation else family,
                     carried=carried,
+                    meeting=met,
                 )
             )
         if verb is not None:
             bringing = _bringing(k, verb, plan.domains.get(landmark or "", ()), entities)
+            meeting = _meeting(k, verb, plan.domains.get(landmark or "", ()), entities)
         if landmark is not None:
             plan.factors.append(
                 LandmarkFactor(

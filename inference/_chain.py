@@ -48,8 +48,8 @@ def decomposable_sdcs(graph: GroundingGraph) -> list[int]:
     """
     found = []
     for factor in graph.factors:
-        if factor.kind != "relation" or factor.sdc is None:
-            continue
+        if factor.kind != "relation" or factor.sdc is None or getattr(factor, "meeting", ""):
+            continue  # (a meeting place is scored where the robot meets a person: no pathlet)
         k = factor.sdc
         if graph.variables[f"figure[{k}]"].labels != ("you",):
             continue
