@@ -7,12 +7,12 @@ and round a block of desks it took the skeleton's long way. A follower should go
 person went. For the person a ``follow`` clause follows (:data:`FOLLOWING_VERBS`), the
 robot gets one more candidate, labelled ``trail@<name>`` (:func:`trail_candidate`):
 
-- its route (what the robot drives until the next re-plan) joins the person's observed
-  track at the point nearest the robot that a straight free segment reaches, then walks the
-  track up to :data:`TRAIL_GAP` behind where the person is now;
-- its timed states (what the factors score) go on, after that, :data:`TRAIL_GAP` behind the
-  person along their most likely continuation, at up to the robot's speed: the plan is
-  "keep following", re-planned every second from what the person really does.
+- it joins the person's observed track at the point nearest the robot that a straight free
+  segment reaches, walks the track to where the person is now and then their most likely
+  continuation, never within :data:`TRAIL_GAP` behind them, at up to the robot's speed;
+- against each of the person's continuations the factors score it as trailing *that* one
+  (:func:`trail_column`): the plan is "keep following", re-planned every second from what
+  the person really does. The robot drives its first second, which lies on the footsteps.
 """
 
 from __future__ import annotations
@@ -47,12 +47,19 @@ TRAIL_PREFIX = "trail@"
 _TRACK_SECONDS = 30.0  # how far back along the person's track the robot may join it
 
 
-def _join(robot: np.ndarray, track: np.ndarray, segment_is_free: Any) -> int | None:
-    """Index of the track point nearest the robot that a free straight segment reaches."""
-    distance = np.linalg.norm(track - robot, axis=-1)
+def _join(robot: np.ndarray, track: np.ndarray, segment_is_free: Any):
+    """Where the robot joins the track: (segment index, point) of the nearest point on it
+    that a free straight segment reaches, or None. A point on a segment, not a vertex, so
+    the robot never drives back to a footstep it has already passed."""
+    start, end = track[:-1], track[1:]
+    along = end - start
+    length2 = np.maximum(np.einsum("ij,ij->i", along, along), 1e-12)
+    t = np.clip(np.einsum("ij,ij->i", robot - start, along) / length2, 0.0, 1.0)
+    feet = start + t[:, None] * along
+    distance = np.linalg.norm(feet - robot, axis=-1)
     for index in np.argsort(distance, kind="stable")[:12].tolist():
-        if distance[index] < 1e-6 or segment_is_free(robot, track[index]):
-            return int(index)
+        if distance[index] < 1e-6 or segment_is_free(robot, feet[index]):
+            return int(index), feet[index]
     return None
 
 
@@ -61,16 +68,16 @@ def trail_walk(
 ) -> np.ndarray | None:
     """The robot's walk (P, 2) to the person along their footsteps, or None.
 
-    From ``here`` a straight free segment to the nearest point of the person's track (the
+    From ``here`` a straight free segment to the nearest point on the person's track (the
     last :data:`_TRACK_SECONDS` of it, at ``dt``), then the track to where they are now.
     None when the person has not moved (nothing to follow) or no free segment joins.
 
     Examples
     --------
     >>> track = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]])
-    >>> trail_walk(np.array([0.0, 0.5]), track, dt=1.0, segment_is_free=lambda a, b: True
+    >>> trail_walk(np.array([0.4, 0.5]), track, dt=1.0, segment_is_free=lambda a, b: True
     ...            ).tolist()
-    [[0.0, 0.5], [0.0, 0.0], [1.0, 0.0], [2.0, 0.0]]
+    [[0.4, 0.5], [0.4, 0.0], [1.0, 0.0], [2.0, 0.0]]
     """
     here = np.asarray(here, dtype=float).reshape(2)
     track = np.asarray(person_track, dtype=float).reshape(-1, 2)
@@ -82,7 +89,8 @@ def trail_walk(
     joined = _join(here, track, segment_is_free)
     if joined is None:
         return None
-    return np.vstack([here, track[joined:]])
+    index, foot = joined
+    return np.vstack([here, foot, track[index + 1 :]])
 
 
 def follow_states(
@@ -130,10 +138,10 @@ def trail_candidate(
 
     ``robot_history`` (H, 2) ends at the robot's position; ``person_track`` (H', 2) is the
     person's observed track at ``dt``, ending where they are; ``continuation`` (F, 2) their
-    most likely future states after that (F = ``future_steps``). Its route is
-    :func:`trail_walk` cut :data:`TRAIL_GAP` short; its states :func:`follow_states` on
-    ``continuation`` (the grounding graph scores it against each continuation with the
-    states that trail that one: :func:`trail_column`). None as for :func:`trail_walk`.
+    most likely future states after that (F = ``future_steps``). Its states are
+    :func:`follow_states` on ``continuation`` and its route the way they go (the grounding
+    graph scores it against each continuation with the states that trail that one:
+    :func:`trail_column`). None as for :func:`trail_walk`.
 
     Examples
     --------
@@ -144,8 +152,8 @@ def trail_candidate(
     ...     segment_is_free=lambda a, b: True)
     >>> ps.labels, ps.future[0, :, 0].round(1).tolist()
     (('trail@bob',), [0.7, 1.9, 3.1, 4.3])
-    >>> ps.segments[0, 0, -1].tolist()  # the route stops 1.5 m behind the person
-    [2.5, 0.0]
+    >>> ps.segments[0, 0, -1].round(1).tolist()  # 1.5 m behind where the person will be
+    [3.3, 0.0]
     """
     robot = np.asarray(robot_history, dtype=float).reshape(-1, 2)
     here = robot[-1]
@@ -157,11 +165,16 @@ def trail_candidate(
         pad = np.repeat(ahead[:, -1:], future_steps - ahead.shape[1], axis=1)
         ahead = np.concatenate([ahead, pad], axis=1)
     future = follow_states(walk, ahead, dt=dt, robot_speed=robot_speed)
-    cum = arc_lengths(walk[None])[0]
-    route_end = max(float(cum[-1]) - TRAIL_GAP, 0.0)
-    inside = cum < route_end - 1e-9  # the route: the walk, cut at route_end
-    cut = resample_polylines(walk[None], cum[None], np.array([[route_end]]))[0]
-    route = np.vstack([walk[inside], cut]) if inside.any() else np.vstack([here, here])
+    # The route (driven at full speed until the next re-plan) ends TRAIL_GAP behind where
+    # the person will be a step from now: ending behind where they are now, the robot would
+    # brake at its end every second and never close up; ending where the timed states end,
+    # it would drive past them.
+    rollout = np.vstack([walk, ahead[0]])
+    cum = arc_lengths(rollout[None])[0]
+    route_end = max(float(cum[len(walk)]) - TRAIL_GAP, 0.0)
+    inside = cum < route_end - 1e-9
+    cut = resample_polylines(rollout[None], cum[None], np.array([[route_end]]))[0]
+    route = np.vstack([rollout[inside], cut]) if inside.any() else np.vstack([here, here])
     built = build_path_set(
         [f"{TRAIL_PREFIX}{name}"],
         [route],

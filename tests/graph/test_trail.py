@@ -22,18 +22,16 @@ def _line(xs, y=1.0):
     return np.stack([xs, np.full_like(xs, y)], axis=-1)
 
 
-def test_the_walk_joins_the_nearest_footstep_it_can_reach():
+def test_the_walk_joins_the_nearest_point_of_the_track_it_can_reach():
     track = _line([4.0, 5.0, 6.0, 7.0])
     walk = trail_walk(np.array([5.2, 2.0]), track, dt=1.0, segment_is_free=lambda a, b: True)
-    np.testing.assert_allclose(walk, [[5.2, 2.0], [5.0, 1.0], [6.0, 1.0], [7.0, 1.0]])
-    # the nearest footstep behind a wall is skipped for the next one in sight
+    # straight down onto the track (not back to the footstep at x = 5), then along it
+    np.testing.assert_allclose(walk, [[5.2, 2.0], [5.2, 1.0], [6.0, 1.0], [7.0, 1.0]])
+    # a join behind a wall is skipped for the nearest one in sight
     blocked = trail_walk(
-        np.array([5.2, 2.0]),
-        track,
-        dt=1.0,
-        segment_is_free=lambda a, b: not np.allclose(b, [5.0, 1.0]),
+        np.array([5.2, 2.0]), track, dt=1.0, segment_is_free=lambda a, b: b[0] >= 6.0
     )
-    np.testing.assert_allclose(blocked[1], [6.0, 1.0])
+    np.testing.assert_allclose(blocked, [[5.2, 2.0], [6.0, 1.0], [7.0, 1.0]])
     standing = _line([4.0, 4.0, 4.0])
     assert trail_walk(np.zeros(2), standing, dt=1.0, segment_is_free=lambda a, b: True) is None
 
