@@ -1,4 +1,4 @@
-""""Meet X | in L": L is scored where the robot meets X (RelationFactor.meeting)."""
+""" "Meet X | in L": L is scored where the robot meets X (RelationFactor.meeting)."""
 
 import numpy as np
 import pytest
