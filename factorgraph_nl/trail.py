@@ -12,7 +12,8 @@ robot gets one more candidate, labelled ``trail@<name>`` (:func:`trail_candidate
   continuation, never within :data:`TRAIL_GAP` behind them, at up to the robot's speed;
 - against each of the person's continuations the factors score it as trailing *that* one
   (:func:`trail_column`): the plan is "keep following", re-planned every second from what
-  the person really does. The robot drives its first second, which lies on the footsteps.
+  the person really does. The robot drives it up to :data:`TRAIL_GAP` behind where the
+  person will be at the next re-plan (the footsteps, while it is behind them).
 """
 
 from __future__ import annotations
@@ -139,9 +140,10 @@ def trail_candidate(
     ``robot_history`` (H, 2) ends at the robot's position; ``person_track`` (H', 2) is the
     person's observed track at ``dt``, ending where they are; ``continuation`` (F, 2) their
     most likely future states after that (F = ``future_steps``). Its states are
-    :func:`follow_states` on ``continuation`` and its route the way they go (the grounding
-    graph scores it against each continuation with the states that trail that one:
-    :func:`trail_column`). None as for :func:`trail_walk`.
+    :func:`follow_states` on ``continuation`` (the grounding graph scores it against each
+    continuation with the states that trail that one: :func:`trail_column`); its route,
+    what the robot drives, runs the same way to :data:`TRAIL_GAP` behind the person's next
+    state. None as for :func:`trail_walk`.
 
     Examples
     --------
