@@ -216,6 +216,12 @@ def _pgmpy_columns(base, cached, row: dict[str, Any], repeats: int) -> dict[str,
         timed[method] = (not same, ms)
     method = min(timed, key=timed.get)
     out["pgmpy_method"] = method
+    if out.get("same_optimum_pgmpy_belief_propagation"):
+        # The registered backend's route (DESIGN.md §3): its MAP from the cached tables
+        # against enumeration's search, from the two medians.
+        out["pgmpy_bp_over_enumerate_search"] = out["pgmpy_belief_propagation_search_ms"] / max(
+            row["enumerate_search_ms"], 1e-9
+        )
 
     def replan():
         fresh = _fresh(base)
@@ -385,6 +391,7 @@ def targets(rows: list[dict[str, Any]], horizon: dict[str, Any]) -> dict[str, An
         "whole_replan": "pgmpy_over_enumerate",
         "inference": "pgmpy_search_over_enumerate_search",
         "map_call": "pgmpy_map_over_enumerate_search",
+        "registered_backend": "pgmpy_bp_over_enumerate_search",
     }
     for sense, key in senses.items():
         low, high = _extremes(rows, key)

@@ -128,6 +128,11 @@ def _target_lines(t: dict[str, Any]) -> list[str]:
         ("whole_replan", "pgmpy_over_enumerate", "whole re-plan"),
         ("inference", "pgmpy_search_over_enumerate_search", "inference only"),
         ("map_call", "pgmpy_map_over_enumerate_search", "pgmpy's MAP call alone"),
+        (
+            "registered_backend",
+            "pgmpy_bp_over_enumerate_search",
+            "inference only, the registered backend's route (belief propagation)",
+        ),
     ):
         at = t.get(f"pgmpy_{sense}_met_at") or []
         where = ", ".join(f"{k} SDC/{p}" for k, p in at) if at else "no instance"

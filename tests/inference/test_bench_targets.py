@@ -83,3 +83,18 @@ def test_pgmpy_columns_on_a_small_graph_reach_enumerations_optimum() -> None:
         assert out[key] > 0
     assert out["enumerate_paired_ms"] > 0 and out["enumerate_search_paired_ms"] > 0
     assert out["pgmpy_joint"] <= PGMPY_MAX_JOINT
+
+
+def test_the_registered_backends_route_is_a_sense_of_its_own() -> None:
+    # belief propagation is what the registered pgmpy backend runs (DESIGN.md §3)
+    rows = [
+        {**_row(1, 999, 1.2, 8.0, 4.0), "pgmpy_bp_over_enumerate_search": 20.0},
+        {**_row(2, 999, 1.3, 9.0, 5.0), "pgmpy_bp_over_enumerate_search": 70.0},
+    ]
+    t = targets(rows, {})
+    assert t["pgmpy_registered_backend_met"] is False
+    assert t["pgmpy_registered_backend_met_at"] == [[2, 999]]
+    assert (t["pgmpy_bp_over_enumerate_search_min"], t["pgmpy_bp_over_enumerate_search_max"]) == (
+        20.0,
+        70.0,
+    )
