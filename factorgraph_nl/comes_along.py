@@ -53,18 +53,16 @@ COLLECTING_VERBS = frozenset({"bring"})
 def _family_in(verb: str | None, names: frozenset[str], attribute: str) -> bool:
     # The verb, or the family it is an alias of, is one of ``names``, or a user family
     # whose function sets ``attribute``.
+    from factorgraph_nl.models.registry import in_families, lookup
+
     if verb is None:
         return False
-    if verb in names:
+    if verb in names or in_families("verb", verb, names):
         return True
-    from factorgraph_nl.models.registry import lookup
-
     try:
         family = lookup("verb", verb)
     except Exception:  # an unknown verb has no such landmark
         return False
-    if family.name in names:  # an alias ("escort", "take", "lead")
-        return True
     return bool(getattr(getattr(family, "function", None), attribute, False))
 
 

@@ -95,14 +95,9 @@ def _landmark_people(grounding: _Grounding, verb_test: Any = collects_landmark) 
 
 
 def _follows(verb: str | None) -> bool:
-    if verb is None:
-        return False
-    from factorgraph_nl.models.registry import lookup
+    from factorgraph_nl.models.registry import in_families
 
-    try:
-        return lookup("verb", verb).name in FOLLOWING_VERBS
-    except Exception:  # an unknown verb follows nobody
-        return False
+    return in_families("verb", verb, FOLLOWING_VERBS)
 
 
 def _with_trails(robot: PathSet, grounding, tracks, person_paths, config, world) -> PathSet:

@@ -26,7 +26,7 @@ from factorgraph_nl.factors import (
     VerbFactor,
 )
 from factorgraph_nl.models.landmarks import UNMATCHED, score_entities
-from factorgraph_nl.models.registry import lookup, names
+from factorgraph_nl.models.registry import in_families, lookup, names
 from factorgraph_nl.sdc import SDC
 from factorgraph_nl.variables import person_path
 
@@ -231,28 +231,16 @@ def _unmodelled_verb_warning(name: str) -> str:
     )
 
 
-def _bringing(k: int, verb: str, domain: Sequence[str], entities) -> tuple[str, list[str]] | None:
-    # A clause that collects its landmark (bring) opens a group its verb-less destination
-    # clauses continue; any other verb closes it.
+def _person_group(
+    k: int, opens: bool, domain: Sequence[str], entities
+) -> tuple[str, list[str]] | None:
+    # A clause whose verb ``opens`` a group (bring: its destinations; meet: its places),
+    # with people in its landmark domain: (its landmark variable, their state variables).
+    # Its verb-less clauses continue it; any other verb closes it.
     people = [
         person_path(entities[label].name) for label in domain if entities[label].kind == "person"
     ]
-    if not collects_landmark(verb) or not people:
-        return None
-    return f"landmark[{k}]", people
-
-
-def _meeting(k: int, verb: str, domain: Sequence[str], entities) -> tuple[str, list[str]] | None:
-    # A meet clause with a person to meet opens a group its verb-less place clauses continue
-    # ("meet me | in the lounge": where they meet); any other verb closes it.
-    try:
-        meets = lookup("verb", verb).name in _MEETING_VERBS
-    except UnknownNameError:
-        meets = False
-    people = [
-        person_path(entities[label].name) for label in domain if entities[label].kind == "person"
-    ]
-    if not meets or not people:
+    if not opens or not people:
         return None
     return f"landmark[{k}]", people
 
@@ -388,8 +376,11 @@ def plan_structure(
                 )
             )
         if verb is not None:
-            bringing = _bringing(k, verb, plan.domains.get(landmark or "", ()), entities)
-            meeting = _meeting(k, verb, plan.domains.get(landmark or "", ()), entities)
+            landmark_domain = plan.domains.get(landmark or "", ())
+            bringing = _person_group(k, collects_landmark(verb), landmark_domain, entities)
+            meeting = _person_group(
+                k, in_families("verb", verb, _MEETING_VERBS), landmark_domain, entities
+            )
         if landmark is not None:
             plan.factors.append(
                 LandmarkFactor(

@@ -40,7 +40,7 @@ import importlib.util
 import inspect
 import os
 import sys
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -53,6 +53,7 @@ __all__ = [
     "Family",
     "builtin_families",
     "figure",
+    "in_families",
     "landmark",
     "load_plugin",
     "lookup",
@@ -368,3 +369,21 @@ def lookup(kind: str, name: str) -> Family:
             f"@{kind}({_normal(name)!r}) from factorgraph_nl.models.registry",
         )
     return family
+
+
+def in_families(kind: str, name: str | None, families: Iterable[str]) -> bool:
+    """Whether ``name`` is registered as one of ``families`` (itself, or an alias of one).
+
+    An unknown name is in none.
+
+    Examples
+    --------
+    >>> in_families("verb", "escort", {"bring"}), in_families("verb", "dance", {"bring"})
+    (True, False)
+    """
+    if name is None:
+        return False
+    try:
+        return lookup(kind, name).name in set(families)
+    except UnknownNameError:
+        return False
