@@ -96,6 +96,7 @@ from factorgraph_nl.expected_futures import expected_futures
 from factorgraph_nl.graph import GroundingGraph
 from factorgraph_nl.grounding import MEETING_PLACE_RELATIONS, _verb_name
 from factorgraph_nl.models.landmarks import UNMATCHED
+from factorgraph_nl.models.registry import in_families
 from factorgraph_nl.planning import DEFAULT_BACKEND, FALLBACK_BACKEND, solve_or_fallback
 from factorgraph_nl.prediction import moved_within, observe_people
 from factorgraph_nl.sdc import SDC
@@ -553,7 +554,7 @@ class Controller:
         # meeting place, when the command names one) it has happened, though the person
         # walks on. Waiting for them to stop would turn "meet me" into "follow me".
         start = self._group_start(self.active)
-        if _verb_name(self.sdcs[start]) != "meet":
+        if not in_families("verb", _verb_name(self.sdcs[start]), {"meet"}):
             return False
         person = self.groundings.get(start)
         if not person or person["kind"] != "person" or person["name"] not in self.sim.people:
