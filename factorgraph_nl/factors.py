@@ -319,57 +319,50 @@ def _verb_scores(graph, family, figure: Entity, landmark: Entity | None):
     l_var, l_states = _motion(graph, landmark)
     if f_var is not None and l_var is not None and f_var != l_var:
         pairs, pair_vars = _verb_pairs(graph, family, f_var, f_states, l_var, l_states)
-        pairs, pair_vars = _with_comes_along(graph, family, pairs, pair_vars, f_states, l_states)
-        return _with_trail(graph, family, pairs, pair_vars)
+        return _with_robot_dependent(graph, family, pairs, pair_vars, f_states, l_states)
     return _verb_single(graph, family, f_var, f_states, l_var, l_states)
 
 
-def _with_comes_along(graph, family, pairs, pair_vars, f_states, l_states):
-    """Overwrite a collected person's "comes along" column row-wise against ``robot_path``.
+def _with_robot_dependent(graph, family, pairs, pair_vars, f_states, l_states):
+    """Rescore the lines of a (robot, person) pair table whose states depend on the other side.
 
-    That column's states depend on the robot's path, so it is scored with the robot
-    candidate of the same row only (the factor's variables include both).
-    """
-    if "robot_path" not in pair_vars:
-        return pairs, pair_vars
-    person_axis = 1 - pair_vars.index("robot_path")
-    found = comes_along_column(graph, pair_vars[person_axis])
-    if found is None:
-        return pairs, pair_vars
-    column, person = found
-    robot = f_states if person_axis == 1 else l_states
-    if person_axis == 1:
-        scores = family(robot, person, **graph.family_context)
-    else:
-        scores = family(person, robot, **graph.family_context)
-    pairs = np.array(pairs, dtype=float)
-    index = (slice(None), column) if person_axis == 1 else (column, slice(None))
-    pairs[index] = np.asarray(scores, float).reshape(-1)
-    return pairs, pair_vars
-
-
-def _with_trail(graph, family, pairs, pair_vars):
-    """Overwrite the robot's trail row with each person column's own trailing states.
-
-    The trail candidate follows the person whatever they do (:mod:`factorgraph_nl.trail`),
-    so against each of their continuations it is scored with the states that trail that one.
+    A collected person's "comes along" column follows each robot row, so it is scored
+    row-wise against ``robot_path`` (:func:`~factorgraph_nl.comes_along.comes_along_column`);
+    the robot's trail row follows each person column (:mod:`factorgraph_nl.trail`), so it is
+    scored column-wise with the states that trail that continuation.
     """
     if "robot_path" not in pair_vars:
         return pairs, pair_vars
     robot_axis = pair_vars.index("robot_path")
-    found = trail_column(graph, pair_vars[1 - robot_axis])
-    if found is None:
-        return pairs, pair_vars
-    row, robot = found
-    person = graph.paths(pair_vars[1 - robot_axis]).states
-    context = graph.family_context
-    scores = (
-        family(robot, person, **context) if robot_axis == 0 else family(person, robot, **context)
-    )
-    pairs = np.array(pairs, dtype=float)
-    index = (row, slice(None)) if robot_axis == 0 else (slice(None), row)
-    pairs[index] = np.asarray(scores, float).reshape(-1)
+    person_var = pair_vars[1 - robot_axis]
+    along = comes_along_column(graph, person_var)
+    if along is not None:
+        column, person = along
+        robot = (f_states, l_states)[robot_axis]
+        pairs = _rescore_line(
+            graph, family, pairs, robot_axis, 1 - robot_axis, column, robot, person
+        )
+    trail = trail_column(graph, person_var)
+    if trail is not None:
+        row, robot = trail
+        person = graph.paths(person_var).states
+        pairs = _rescore_line(graph, family, pairs, robot_axis, robot_axis, row, robot, person)
     return pairs, pair_vars
+
+
+def _rescore_line(graph, family, pairs, robot_axis, axis, line, robot, person) -> np.ndarray:
+    """``pairs`` with line ``line`` of ``axis`` scored on ``robot`` and ``person`` paired
+    one to one along the other axis (the family's figure is whichever ``robot_axis`` says)."""
+    context = graph.family_context
+    if robot_axis == 0:
+        scores = family(robot, person, **context)
+    else:
+        scores = family(person, robot, **context)
+    pairs = np.array(pairs, dtype=float)
+    index = [slice(None), slice(None)]
+    index[axis] = line
+    pairs[tuple(index)] = np.asarray(scores, float).reshape(-1)
+    return pairs
 
 
 def _scored_pairs(graph, score_pairs, f_states, l_states) -> np.ndarray:

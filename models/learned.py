@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Callable
-from functools import lru_cache
+from functools import cache, lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -246,8 +246,14 @@ def _feature_columns(classifier) -> np.ndarray:
     >>> _feature_columns(Model()).tolist()
     [1, 0]
     """
+    return _columns(tuple(classifier.feature_names))
+
+
+@cache
+def _columns(fitted: tuple[str, ...]) -> np.ndarray:
+    # Worked out once per feature list: the family runs at every re-plan.
     index = {feature: i for i, feature in enumerate(relation_feature_names())}
-    unknown = [f for f in classifier.feature_names if f not in index]
+    unknown = [f for f in fitted if f not in index]
     if unknown:
         raise ModelFileError(
             "relation model uses an unknown feature",
@@ -255,7 +261,9 @@ def _feature_columns(classifier) -> np.ndarray:
             choices=relation_feature_names(),
             fix="run fgnl train",
         )
-    return np.array([index[f] for f in classifier.feature_names], dtype=np.int64)
+    columns = np.array([index[f] for f in fitted], dtype=np.int64)
+    columns.setflags(write=False)
+    return columns
 
 
 def _relation_family(name: str) -> Callable:
