@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["COLUMNS", "evaluate_corpus", "evaluate_entry"]
+__all__ = ["COLUMNS", "PERTURBED_COLUMNS", "evaluate_corpus", "evaluate_entry"]
 
 COLUMNS: tuple[str, ...] = (
     "scenario", "command", "category", "verbs", "map", "condition", "backend", "success",
@@ -22,6 +22,8 @@ COLUMNS: tuple[str, ...] = (
     "replan_mean_seconds", "demo_a_obeyed", "demo_b_obeyed", "edit_robot_a", "edit_robot_b",
     "edit_a_b", "objects", "detected_objects",
 )  # fmt: skip
+#: The rows of perturbed runs (``evaluate_entry(..., perturbation=k)``) add the copy's index.
+PERTURBED_COLUMNS: tuple[str, ...] = (*COLUMNS, "variant")
 
 
 def _parse_matches(sdcs: Sequence[Any], expected: Sequence[Any]) -> bool:
@@ -46,11 +48,17 @@ def evaluate_entry(
     backend: str | None = None,
     demonstrators: bool = True,
     runs_dir: str | None = None,
+    perturbation: int | None = None,
+    perturb_seed: int = 0,
 ) -> dict[str, Any]:
     """Run one corpus entry with the controller and judge it against the gold clauses.
 
     With ``runs_dir``, the run's trace (the parser's SDCs and the robot's groundings) goes to
     ``<runs_dir>/<id>.json`` and, for a failed run, its picture to ``<id>.png``.
+
+    With ``perturbation=k`` the run is of the k-th perturbed copy of the scenario
+    (:mod:`factorgraph_nl.evaluation.perturb`, drawn from ``perturb_seed``); its files are
+    ``<id>.v<k>.json`` / ``.png`` and its row has :data:`PERTURBED_COLUMNS`.
 
     Examples
     --------
@@ -70,6 +78,11 @@ def evaluate_entry(
     started, cpu_started = time.perf_counter(), time.process_time()
     scenario = entry.load()
     world = scenario.load_world()
+    if perturbation is not None:
+        from factorgraph_nl.evaluation.perturb import perturb_scenario, variant_rng
+
+        rng = variant_rng(entry.id, perturb_seed, perturbation)
+        scenario = perturb_scenario(scenario, rng=rng, world=world)
     run_world = auto_world(world, scenario.seed) if condition == "auto" else world
     parsed = parse_command(str(scenario.command))
     config = ControllerConfig() if backend is None else replace(ControllerConfig(), backend=backend)
@@ -96,7 +109,7 @@ def evaluate_entry(
     if runs_dir is not None:
         _write_run(
             runs_dir,
-            entry.id,
+            entry.id if perturbation is None else f"{entry.id}.v{perturbation}",
             sim,
             parsed,
             sdcs,
@@ -138,7 +151,10 @@ def evaluate_entry(
         )
     row["wall_seconds"] = time.perf_counter() - started
     row["cpu_seconds"] = time.process_time() - cpu_started
-    return {column: row.get(column) for column in COLUMNS}
+    if perturbation is None:
+        return {column: row.get(column) for column in COLUMNS}
+    row["variant"] = perturbation
+    return {column: row.get(column) for column in PERTURBED_COLUMNS}
 
 
 def _write_run(runs_dir, name, sim, parsed, sdcs, status, scenario, controller, world, failed):
@@ -169,8 +185,13 @@ def evaluate_corpus(
     progress: bool = True,
     demonstrators: bool = True,
     runs_dir: str | None = None,
+    perturb: int = 0,
+    perturb_seed: int = 0,
 ) -> Any:
     """Evaluate every entry (joblib over ``n_jobs`` processes); a pandas DataFrame of rows.
+
+    With ``perturb=N`` (N > 0) every entry runs as its N perturbed copies instead (rows in
+    entry order, then copy order, with :data:`PERTURBED_COLUMNS`).
 
     Examples
     --------
@@ -183,19 +204,28 @@ def evaluate_corpus(
     from joblib import Parallel, delayed
     from tqdm import tqdm
 
-    jobs = (
-        delayed(evaluate_entry)(e, condition, backend, demonstrators, runs_dir) for e in entries
-    )
+    if perturb > 0:
+        jobs = (
+            delayed(evaluate_entry)(e, condition, backend, demonstrators, runs_dir, k, perturb_seed)
+            for e in entries
+            for k in range(perturb)
+        )
+        total, unit, columns = len(entries) * perturb, "run", PERTURBED_COLUMNS
+    else:
+        jobs = (
+            delayed(evaluate_entry)(e, condition, backend, demonstrators, runs_dir) for e in entries
+        )
+        total, unit, columns = len(entries), "scenario", COLUMNS
     parallel = Parallel(n_jobs=n_jobs, return_as="generator", batch_size=1)
     rows = []
     with tqdm(
-        total=len(entries),
-        desc=f"evaluate ({condition})",
-        unit="scenario",
+        total=total,
+        desc=f"evaluate ({condition}{', perturbed' if perturb > 0 else ''})",
+        unit=unit,
         file=sys.stderr,
         disable=not progress,
     ) as bar:
         for row in parallel(jobs):
             rows.append(row)
             bar.update(1)
-    return pd.DataFrame(rows, columns=list(COLUMNS))
+    return pd.DataFrame(rows, columns=list(columns))
