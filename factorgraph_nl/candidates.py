@@ -332,12 +332,14 @@ def prefixes_to_path_set(
     goals: Sequence[Any] = (),
     segment_is_free: Any = None,
     route: Any = None,
+    groups: Sequence[int] | None = None,
 ) -> PathSet:
     """Time prefixes (plus "stay", first) into a PathSet at ``speed`` after ``history``.
 
     With ``goals``, goal-directed variants follow (:func:`~factorgraph_nl.goals.goal_routes`;
     ``segment_is_free(a, b)`` checks their spurs, ``route(a, b)`` reaches the goals no
-    spur reaches).
+    spur reaches). ``groups`` (sizes of consecutive runs of ``paths``) gives each run its
+    own variants, as if each were built alone; a variant already made is not repeated.
 
     Examples
     --------
@@ -355,14 +357,10 @@ def prefixes_to_path_set(
     ends = [[]] + [list(p.ends) for p in paths]
     ids = [[]] + [[pid for pid, _ in p.pieces] for p in paths]
     if goals:
-        from factorgraph_nl.goals import goal_routes
-
-        extra = goal_routes(
-            labels,
-            polylines,
-            ends,
-            ids,
+        extra = _goal_variants(
+            (labels, polylines, ends, ids),
             list(goals),
+            groups if groups is not None else [len(paths)],
             reach=speed * config.dt * config.future_steps,
             segment_is_free=segment_is_free or (lambda a, b: True),
             route=route,
@@ -382,6 +380,25 @@ def prefixes_to_path_set(
         depth=depth,
         segment_points=config.segment_points,
     )
+
+
+def _goal_variants(columns, goals, groups, **options) -> tuple[list, list, list, list]:
+    # Each group is offered with "stay" first, exactly as a set of its own would be.
+    from factorgraph_nl.goals import goal_routes
+
+    out: tuple[list, list, list, list] = ([], [], [], [])
+    made = set(columns[0])
+    start = 1
+    for size in groups:
+        rows = [0, *range(start, start + size)]
+        start += size
+        extra = goal_routes(*([column[i] for i in rows] for column in columns), goals, **options)
+        for row in zip(*extra, strict=True):
+            if row[0] not in made:
+                made.add(row[0])
+                for column, value in zip(out, row, strict=True):
+                    column.append(value)
+    return out
 
 
 def _join_parts(parts: list[tuple[np.ndarray, ...]]) -> list[np.ndarray]:

@@ -91,11 +91,18 @@ def label(path: Any) -> str:
 
 
 def to_path_set(
-    graph: GroundingGraph, paths: list[Any], depth: int, *, with_goals: bool = False
+    graph: GroundingGraph,
+    paths: list[Any],
+    depth: int,
+    *,
+    with_goals: bool = False,
+    groups: list[int] | None = None,
 ) -> PathSet:
     """ "stay" plus ``paths`` as the robot's candidates, with ``depth`` pathlet slots.
 
-    ``with_goals`` adds the goal-directed variants of ``paths`` after them (``graph.goals``).
+    ``with_goals`` adds the goal-directed variants of ``paths`` after them (``graph.goals``);
+    ``groups`` (sizes of consecutive runs of ``paths``) makes them per run, the same
+    variants as one set per run would have.
 
     Examples
     --------
@@ -118,6 +125,7 @@ def to_path_set(
         goals=goals,
         segment_is_free=graph.world.roadmap.segment_is_free if goals else None,
         route=graph.world.roadmap.route if goals else None,
+        groups=groups,
     )
 
 

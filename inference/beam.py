@@ -54,6 +54,11 @@ class BeamSearch:
     variable_width : int
         Partial assignments kept per level by the beam over variables (cheap: no paths
         are scored), wide enough that small graphs are searched exactly.
+    batch_levels : bool
+        Score a level the beam keeps whole (no more than ``width`` paths) later, together
+        with the next level that has to be cut: the same paths and costs, fewer fixed
+        costs per re-plan. False scores every level as it comes. Without effect under a
+        candidate budget, which counts each level as it goes.
 
     Examples
     --------
@@ -71,6 +76,7 @@ class BeamSearch:
     depth: int = 16
     extend: bool = True
     variable_width: int = 4096
+    batch_levels: bool = True
 
     def plan(self, graph: GroundingGraph, *, budget: Budget = UNLIMITED) -> Plan:
         """The best plan the beam finds within ``budget``.
@@ -106,11 +112,20 @@ class BeamSearch:
         best = (math.inf, None, None)  # cost, path, assignment labels
         level_paths = scored_paths
         levels = 0
+        # A level kept whole need not be ranked yet (see batch_levels).
+        batch = self.batch_levels and clock.budget.max_candidates is None
+        pending: list[list] = []
         while True:
-            best, order = self._score(graph, level_paths, slots, best, clock, pairs)
-            if clock.exhausted() or levels >= self.depth:
-                break
-            keep = [level_paths[i] for i in order[:width]]
+            pending.append(level_paths)
+            final = levels >= self.depth or clock.exhausted()
+            if final or not batch or len(level_paths) > width:
+                best, order = self._score(graph, pending, slots, best, clock, pairs)
+                pending = []
+                if clock.exhausted() or levels >= self.depth:
+                    break
+                keep = [level_paths[i] for i in order[:width]]
+            else:
+                keep = list(level_paths)
             # Pieceless roots (the robot is at a node) still have to grow.
             keep += [p for p in frontier if not p.pieces and levels == 0]
             growing = [p for p in keep if _pathlets.path_length(p) < horizon]
@@ -124,6 +139,8 @@ class BeamSearch:
             if left is not None:  # each level also scores "stay" and the goal variants
                 children = children[: max(0, left // pairs - 1 - len(graph.goals))]
             if not children:
+                if pending:
+                    best, _ = self._score(graph, pending, slots, best, clock, pairs)
                 break
             level_paths, frontier = children, children
             levels += 1
@@ -140,10 +157,14 @@ class BeamSearch:
         scored = state_costs(view)
         return view.plan(scored.argmin(), backend=self.name)
 
-    def _score(self, graph, paths, slots, best, clock, pairs):
+    def _score(self, graph, levels, slots, best, clock, pairs):
         # Each level's paths also get their goal-directed variants (graph.goals), scored
         # with them: the beam never ranks or grows those, they only compete for the best.
-        candidates = _pathlets.to_path_set(graph, paths, slots, with_goals=True)
+        # The order returned ranks the last level's paths.
+        paths = [p for level in levels for p in level]
+        candidates = _pathlets.to_path_set(
+            graph, paths, slots, with_goals=True, groups=[len(level) for level in levels]
+        )
         view = _pathlets.with_robot_paths(graph, candidates)
         scored = state_costs(view)
         clock.charge(len(candidates) * pairs)
@@ -151,7 +172,8 @@ class BeamSearch:
         i = int(np.argmin(per_path))
         if per_path[i] < best[0]:
             best = (float(per_path[i]), candidates.select([i]), None)
-        order = np.argsort(per_path[1 : len(paths) + 1], kind="stable")  # 0 is "stay"
+        first = 1 + len(paths) - len(levels[-1])  # 0 is "stay"
+        order = np.argsort(per_path[first : len(paths) + 1], kind="stable")
         return best, order
 
 

@@ -121,3 +121,32 @@ def test_prefix_primitives_rebuild_the_search(world) -> None:
     for label in mine.labels:
         i, j = mine.labels.index(label), searched.labels.index(label)
         assert np.array_equal(mine.states[i], searched.states[j])
+
+
+def test_grouped_goal_variants_are_each_groups_own(world) -> None:
+    from factorgraph_nl.candidates import extend_prefix, prefixes_to_path_set, start_prefixes
+    from factorgraph_nl.goals import Goal
+
+    roots = [p for p in start_prefixes(world.roadmap, START) if p.pieces]
+    grown = [child for p in roots for child in extend_prefix(world.roadmap, p)]
+    # The first pathlets end short of (15, 1): alone, they reach it by a roadmap route.
+    goals = [Goal("far", (15.0, 1.0)), Goal("near", (9.0, 1.0))]
+
+    def build(paths, groups=None):
+        return prefixes_to_path_set(
+            paths, START, START[None], CONFIG.robot_speed, CONFIG.depth + 1, CONFIG,
+            goals=goals, segment_is_free=world.roadmap.segment_is_free,
+            route=world.roadmap.route, groups=groups,
+        )  # fmt: skip
+
+    together = build(roots + grown, groups=[len(roots), len(grown)])
+    alone = [build(roots), build(grown)]
+    expected: dict[str, np.ndarray] = {}
+    for part in alone:
+        for label, states in zip(part.labels, part.states, strict=True):
+            expected.setdefault(label, states)
+    assert sorted(together.labels) == sorted(expected)  # the union, each variant once
+    for label, states in zip(together.labels, together.states, strict=True):
+        assert np.array_equal(states, expected[label])
+    assert "~@far" in together.labels  # the first group's own variant
+    assert "~@far" not in build(roots + grown).labels  # one group: a pathlet reaches it

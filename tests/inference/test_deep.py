@@ -52,6 +52,19 @@ def test_beam_finds_at_least_enumerations_optimum(follow_graph) -> None:
     assert deep.cost <= Enumerate().plan(follow_graph).cost + 1e-9
 
 
+@pytest.mark.parametrize("width", [2, 3, 400])
+def test_batching_levels_changes_nothing_but_the_number_of_scoring_calls(
+    go_graph, follow_graph, width
+) -> None:
+    # Width 400 keeps every level whole (one batch); widths 2 and 3 cut most levels.
+    for graph in (go_graph, follow_graph):
+        batched = BeamSearch(width=width, depth=8).plan(graph)
+        level_by_level = BeamSearch(width=width, depth=8, batch_levels=False).plan(graph)
+        assert batched.cost == level_by_level.cost
+        assert batched.assignment == level_by_level.assignment
+        assert np.array_equal(batched.robot_states, level_by_level.robot_states)
+
+
 def test_beam_honours_a_candidate_budget(follow_graph) -> None:
     pairs = follow_graph.variables["person_path[person]"].size
     with collect_stats() as stats:
