@@ -26,8 +26,10 @@ The moves are kept *realistic, not adversarial* by rules that keep the scenario 
   if larger) from the robot still does: a meet or avoid scenario is never lost at step 0;
 - no two of them (robot or people) start closer than 0.8 m (the scenario files sometimes put
   two starts in one place, which resolves to one point);
-- the time limit grows with the slowest person's slow-down and the added delay (plus the
-  time the robot needs for 1.5 m at top speed), so the person's walk still fits in it.
+- when someone walks to a destination (``walk_to``, ``waypoints``), the time limit grows with
+  the slowest such walker's slow-down and added delay (plus the time the robot needs for
+  1.5 m at top speed), so the walk still fits in it; otherwise it stays (a longer limit would
+  only lengthen a chase by an ``approach_robot`` person, making the copy harder, not fairer).
 
 All the starts are drawn together; a draw that breaks a rule is drawn again (up to
 ``attempts`` times; after that the starts stay where they were, speeds and delays still
@@ -49,6 +51,7 @@ __all__ = ["Perturbation", "perturb_scenario", "variant_rng"]
 
 _KINDS_WITH_SPEED = ("walk_to", "waypoints", "approach_robot", "wander")
 _KINDS_WITH_DELAY = ("walk_to", "waypoints", "approach_robot")
+_KINDS_WITH_DESTINATION = ("walk_to", "waypoints")
 _CANDIDATES = 32  # points drawn at once when looking for one new start
 
 
@@ -77,7 +80,8 @@ class Perturbation:
     min_gap : float
         m at least between any two starts, robot or person (discs do not overlap).
     stretch_limits : bool
-        Whether ``max_time`` grows with the slow-down and the delays.
+        Whether ``max_time`` grows with the slow-down and the delays of people who walk to
+        a destination.
     attempts : int
         Joint draws of the starts before keeping the original starts.
 
@@ -242,13 +246,15 @@ def perturb_scenario(
         if _starts_ok(robot_try, people_try, robot0, people0, settings, floor):
             robot, people = robot_try, people_try
             break
-    specs, slowdown, added = [], 1.0, 0.0
+    specs, slowdown, added, walkers = [], 1.0, 0.0, False
     for person, start in zip(scenario.people, people, strict=True):
         behavior, person_slowdown, person_added = _behavior(person.behavior, rng, settings)
-        slowdown, added = max(slowdown, person_slowdown), max(added, person_added)
+        if behavior.kind in _KINDS_WITH_DESTINATION:
+            walkers = True
+            slowdown, added = max(slowdown, person_slowdown), max(added, person_added)
         specs.append(replace(person, at=_as_xy(start), behavior=behavior))
     limits = scenario.limits
-    if settings.stretch_limits:
+    if settings.stretch_limits and walkers:
         from factorgraph_nl.sim.robot import ROBOT_TOP_SPEED
 
         extra = added + settings.start_radius / ROBOT_TOP_SPEED

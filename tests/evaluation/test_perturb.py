@@ -97,6 +97,27 @@ def test_speeds_delays_seed_and_time_limit_within_their_ranges(perturbed):
                     assert new.behavior.delay == old.behavior.delay
 
 
+def test_the_time_limit_stretches_only_for_walkers_with_a_destination(perturbed):
+    stretched = 0
+    for entry, scenario, _, copies in perturbed:
+        for copy in copies:
+            pairs = [
+                (old.behavior, new.behavior)
+                for old, new in zip(scenario.people, copy.people, strict=True)
+                if old.behavior.kind in ("walk_to", "waypoints")
+            ]
+            if not pairs:  # nobody, or only chasers / wanderers / people who stay
+                assert copy.limits.max_time == scenario.limits.max_time, entry.id
+                continue
+            # The documented rule: T * slowest slow-down + largest added delay + 1.5 m / 1.2 m/s.
+            slowdown = max(max(1.0, (old.speed or 0.8) / new.speed) for old, new in pairs)
+            added = max(new.delay - old.delay for old, new in pairs)
+            expected = scenario.limits.max_time * slowdown + added + 1.5 / 1.2
+            assert copy.limits.max_time == pytest.approx(expected, abs=0.051), entry.id
+            stretched += 1
+    assert stretched > 0
+
+
 def test_people_keep_their_distance_from_the_robot(perturbed):
     for entry, scenario, world, copies in perturbed:
         robot0 = scenario.resolve(scenario.robot_at, world)
