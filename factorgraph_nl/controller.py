@@ -56,7 +56,10 @@ expected cost over them, weighted by the prior (:mod:`factorgraph_nl.expected_fu
 robot does not get to pick the future that suits it. Backends that grow their own paths
 (beam, max_product) then score against the most likely continuation. ``futures="joint"``
 is the paper's joint search over robot and person paths (:func:`_likely_continuations`;
-with ``prediction_margin=math.inf``, over all of them).
+with ``prediction_margin=math.inf``, over all of them). A person to avoid on the way to a
+place ("avoid Kim while going to the lounge") who walks down the robot's way against it is
+planned against as walking on, and the robot gets candidates that step aside, wait for them
+to pass and go on (:mod:`factorgraph_nl.yielding`).
 
 Between re-plans the robot drives the plan it committed to: a new best plan replaces it
 only when it is more than ``hysteresis`` nats better than the best continuation of the
@@ -100,6 +103,7 @@ from factorgraph_nl.models.registry import in_families
 from factorgraph_nl.planning import DEFAULT_BACKEND, FALLBACK_BACKEND, solve_or_fallback
 from factorgraph_nl.prediction import moved_within, observe_people
 from factorgraph_nl.sdc import SDC
+from factorgraph_nl.yielding import Yielder
 
 #: Verbs whose event is the person's own motion: their clause is not done until the person
 #: has moved ``lead_distance`` since it began (nobody has been followed, or brought, yet).
@@ -289,6 +293,7 @@ class Controller:
         self._key: tuple | None = None
         self._checked: set[tuple[int, str, str]] = set()
         self._pieces: tuple[str, ...] | None = None  # pathlets of the plan being driven
+        self._yielder = Yielder()  # letting an avoided person pass (factorgraph_nl.yielding)
 
     # ----------------------------------------------------------------- the loop
     def run(self, progress: Callable[[float], None] | None = None) -> Outcome:
@@ -447,6 +452,9 @@ class Controller:
         try:
             history, people = self._evidence()
             graph = self._graph_for(history, people)
+            graph = self._yielder.augment(
+                graph, key=(self._first(), self._last()), driving=self._pieces or ()
+            )
             if self.config.futures == "expected":
                 graph = expected_futures(graph, self.config.prediction_margin)
             else:

@@ -27,6 +27,7 @@ from __future__ import annotations
 import numpy as np
 
 from factorgraph_nl.comes_along import ROBOT_DEPENDENT
+from factorgraph_nl.yielding import ONCOMING
 
 __all__ = ["expected_futures", "future_weights"]
 
@@ -51,6 +52,10 @@ def future_weights(graph, margin: float) -> dict[str, tuple[np.ndarray, np.ndarr
         variable = factor.variables[0]
         labels = graph.variables[variable].labels
         dependent = [labels.index(label) for label in ROBOT_DEPENDENT if label in labels]
+        if ONCOMING in labels:
+            # Someone coming down the robot's way keeps coming (:mod:`factorgraph_nl.yielding`);
+            # this future replaces the pursuer's, which would walk them into a side room.
+            dependent = [labels.index(ONCOMING)]
         if dependent:
             # Their future is their own walk until the robot reaches them, then with it (or,
             # for a pursuer, after the robot from now): exactly that candidate (the others
