@@ -19,7 +19,10 @@ The moves are kept *realistic, not adversarial* by rules that keep the scenario 
   to the roadmap, the straight step from the old start to it crosses only free cells (no
   jumping through a wall), and it lies in exactly the same places as the old start (a start
   given as ``at: kitchen`` stays in the kitchen; one given by ``xy`` stays in, or out of, the
-  places it was in or out of);
+  places it was in or out of); it is also open floor: at least 0.6 m from the nearest
+  obstacle, or as far as the old start was if that is less (a person wedged between desks
+  is not a second take of "the person in the cubicles", and there a simulated follower can
+  get stuck);
 - each person's start distance to the robot stays within ±20% of the original (or ±1 m, if
   that is more: a person who started beside the robot may start a metre away), and a person
   who started farther than the *separation* (3 m, or the judge's meet-start or avoid distance
@@ -79,6 +82,8 @@ class Perturbation:
         if larger) from the robot still starts farther.
     min_gap : float
         m at least between any two starts, robot or person (discs do not overlap).
+    min_clearance : float
+        m from a new start to the nearest obstacle (or the old start's clearance, if less).
     stretch_limits : bool
         Whether ``max_time`` grows with the slow-down and the delays of people who walk to
         a destination.
@@ -99,6 +104,7 @@ class Perturbation:
     distance_slack: float = 1.0
     separation: float = 3.0
     min_gap: float = 0.8
+    min_clearance: float = 0.6
     stretch_limits: bool = True
     attempts: int = 50
 
@@ -136,17 +142,22 @@ def _in_mask(world: Any, mask: np.ndarray, points: np.ndarray) -> np.ndarray:
 
 
 def _draw_start(
-    world: Any, origin: np.ndarray, rng: np.random.Generator, radius: float
+    world: Any, origin: np.ndarray, rng: np.random.Generator, settings: Perturbation
 ) -> np.ndarray:
-    """A free, reachable point within ``radius`` of ``origin`` in the same places (or origin)."""
+    """A free, open, reachable point near ``origin`` in the same places (or origin itself)."""
     from factorgraph_nl.world._queries import segment_in_mask
 
     roadmap = world.roadmap
     angle = rng.uniform(0.0, 2.0 * np.pi, _CANDIDATES)
-    distance = radius * np.sqrt(rng.uniform(0.0, 1.0, _CANDIDATES))  # uniform over the disc
+    distance = settings.start_radius * np.sqrt(
+        rng.uniform(0.0, 1.0, _CANDIDATES)
+    )  # uniform over the disc
     points = origin + np.column_stack([np.cos(angle), np.sin(angle)]) * distance[:, None]
     # The robot's disc fits (inflated free space) and the roadmap reaches the point.
     ok = np.asarray(roadmap.is_free(points), bool) & _in_mask(world, roadmap.reachable, points)
+    # Open floor, not wedged between desks (where a simulated follower can get stuck).
+    needed = min(settings.min_clearance, float(roadmap.clearance_at(origin)))
+    ok &= np.asarray(roadmap.clearance_at(points), float) >= needed - 1e-9
     # The straight step from the old start stays on the floor the robot can reach (or, for
     # a person who started closer to a wall than the robot could, on free cells).
     step_mask = roadmap.reachable if _in_mask(world, roadmap.reachable, origin) else world.map.free
@@ -241,8 +252,8 @@ def perturb_scenario(
     floor = max(settings.separation, judge.meet_start_distance, judge.avoid_distance)
     robot, people = robot0, people0
     for _ in range(settings.attempts):
-        robot_try = _draw_start(world, robot0, rng, settings.start_radius)
-        people_try = [_draw_start(world, p, rng, settings.start_radius) for p in people0]
+        robot_try = _draw_start(world, robot0, rng, settings)
+        people_try = [_draw_start(world, p, rng, settings) for p in people0]
         if _starts_ok(robot_try, people_try, robot0, people0, settings, floor):
             robot, people = robot_try, people_try
             break

@@ -69,6 +69,9 @@ def test_starts_stay_in_their_place_in_free_space_and_within_the_radius(perturbe
                 assert np.linalg.norm(after - before) <= 1.5 + 1e-9, (entry.id, what)
                 # The robot's 0.3 m disc fits: the roadmap's inflated free space.
                 assert bool(world.roadmap.is_free(after)), (entry.id, what)
+                # Open floor: 0.6 m from the nearest obstacle, unless the old start had less.
+                wanted = min(0.6, float(world.roadmap.clearance_at(before)))
+                assert float(world.roadmap.clearance_at(after)) >= wanted - 1e-9, (entry.id, what)
                 if isinstance(written, str):
                     assert bool(world.places.place(written).contains(after)), (entry.id, what)
                 inside_before = {p.name for p in world.places.places if p.contains(before)}
