@@ -103,7 +103,7 @@ from factorgraph_nl.models.registry import in_families
 from factorgraph_nl.planning import DEFAULT_BACKEND, FALLBACK_BACKEND, solve_or_fallback
 from factorgraph_nl.prediction import moved_within, observe_people
 from factorgraph_nl.sdc import SDC
-from factorgraph_nl.yielding import Yielder
+from factorgraph_nl.yielding import Yielder, stretched
 
 #: Verbs whose event is the person's own motion: their clause is not done until the person
 #: has moved ``lead_distance`` since it began (nobody has been followed, or brought, yet).
@@ -293,7 +293,7 @@ class Controller:
         self._key: tuple | None = None
         self._checked: set[tuple[int, str, str]] = set()
         self._pieces: tuple[str, ...] | None = None  # pathlets of the plan being driven
-        self._yielder = Yielder()  # letting an avoided person pass (factorgraph_nl.yielding)
+        self._yielder = Yielder(self.config.max_horizon)  # letting an avoided person pass
 
     # ----------------------------------------------------------------- the loop
     def run(self, progress: Callable[[float], None] | None = None) -> Outcome:
@@ -452,9 +452,12 @@ class Controller:
         try:
             history, people = self._evidence()
             graph = self._graph_for(history, people)
-            graph = self._yielder.augment(
-                graph, key=(self._first(), self._last()), driving=self._pieces or ()
-            )
+            phase = {"key": (self._first(), self._last()), "driving": self._pieces or ()}
+            graph = self._yielder.augment(graph, **phase)
+            if self._yielder.wanted and self._yielder.wanted > graph.config.horizon_seconds:
+                # A wait for someone to pass ends beyond the horizon: plan over a longer one
+                # (kept for the rest of the phase, as a longer way to the landmark is).
+                graph = self._yielder.augment(stretched(graph, self._yielder.wanted), **phase)
             if self.config.futures == "expected":
                 graph = expected_futures(graph, self.config.prediction_margin)
             else:

@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import contextlib
 import weakref
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -49,8 +50,11 @@ __all__ = [
     "ONCOMING",
     "SAFE_DISTANCE",
     "YIELD_PREFIX",
+    "Yielder",
+    "Yields",
     "oncoming_walk",
     "project",
+    "stretched",
     "timed_wait",
     "yield_candidates",
 ]
@@ -248,6 +252,23 @@ def _spots(
     return [*[n for n in keep if n in index and n not in chosen], *chosen]
 
 
+@dataclass(frozen=True)
+class Yields:
+    """What :func:`yield_candidates` found: the candidates (or None) and the soonest arrival.
+
+    ``arrival`` is the number of steps after which the soonest safe plan reaches the goal
+    (None when none does within the person's predicted states).
+
+    Examples
+    --------
+    >>> Yields(None, 42).arrival
+    42
+    """
+
+    paths: PathSet | None
+    arrival: int | None
+
+
 def yield_candidates(
     roadmap: Any,
     history: np.ndarray,
@@ -261,27 +282,31 @@ def yield_candidates(
     segment_points: int,
     keep: tuple[int, ...] = (),
     limit: int = 3,
-) -> PathSet | None:
+) -> Yields:
     """Up to ``limit`` yield candidates (labels ``yield@<node>``), soonest arrival first.
 
     ``history`` (H, 2) ends at the robot; ``goal`` is the destination point; ``person``
-    (F, 2) the oncoming person's predicted states. Nodes in ``keep`` (the spot of the plan
-    being driven) are tried first and kept whenever they are still safe, so the plan does
-    not hop between equally good spots. None when no spot is safe.
+    (M, 2) the oncoming person's predicted states, M >= ``future_steps``: plans are timed
+    and checked over all M steps (so a wait that ends beyond the horizon is found, and
+    :attr:`Yields.arrival` says how long the horizon should be) and cut to ``future_steps``.
+    Nodes in ``keep`` (the spot of the plan being driven) are tried first and kept whenever
+    they are still safe, so the plan does not hop between equally good spots.
 
     Examples
     --------
     >>> from factorgraph_nl.testing import corridor_world
     >>> world = corridor_world()
     >>> walker = np.stack([np.linspace(14.0, 2.0, 13)[1:], np.ones(12)], -1)
-    >>> ps = yield_candidates(world.roadmap, np.array([[2.0, 1.0]]), np.array([14.0, 1.0]),
+    >>> found = yield_candidates(world.roadmap, np.array([[2.0, 1.0]]), np.array([14.0, 1.0]),
     ...     walker, dt=1.0, speed=1.2, future_steps=12, depth=3, segment_points=4)
-    >>> ps is None or all(label.startswith("yield@") for label in ps.labels)
+    >>> found.paths is None or all(label.startswith("yield@") for label in found.paths.labels)
     True
     """
     history = np.asarray(history, dtype=float).reshape(-1, 2)
     here = history[-1]
-    reach = speed * dt * future_steps
+    person = np.asarray(person, dtype=float)
+    steps = max(future_steps, len(person))
+    reach = speed * dt * steps
     found = []
     for node in _spots(roadmap, here, np.asarray(goal, float), person, reach, keep):
         spot = np.asarray(roadmap.node_xy(node), dtype=float)
@@ -290,15 +315,16 @@ def yield_candidates(
             onward = _onward(roadmap, node, spot, np.asarray(goal, dtype=float))
         except FgnlError:
             continue
-        timed = timed_wait(to_spot, onward, person, speed=speed, dt=dt, future_steps=future_steps)
+        timed = timed_wait(to_spot, onward, person, speed=speed, dt=dt, future_steps=steps)
         if timed is None:
             continue
         states, wait = timed
         arrival = np.flatnonzero(np.linalg.norm(states - goal, axis=-1) < 0.5)
-        soon = int(arrival[0]) if len(arrival) else future_steps + 1
-        found.append((node not in keep, soon, node, states, to_spot, onward, wait))
+        soon = int(arrival[0]) + 1 if len(arrival) else steps + 1
+        found.append((node not in keep, soon, node, states[:future_steps], to_spot, onward, wait))
     if not found:
-        return None
+        return Yields(None, None)
+    arrives = min(item[1] for item in found)
     found.sort(key=lambda item: item[:3])
     chosen = found[:limit]
     labels, drives, ends, states = [], [], [], []
@@ -327,9 +353,10 @@ def yield_candidates(
     full = np.concatenate([built.states[:, : len(history)], future], axis=1)
     segments = built.segments.copy()
     segments[:, -1] = whole_pieces(full, segment_points)  # "whole" is the timed path
-    return PathSet(
+    paths = PathSet(
         built.labels, full, built.pathlets, segments, built.segment_valid, len(history), dt
     )
+    return Yields(paths, arrives if arrives <= steps else None)
 
 
 def _best(graph: Any, variable: str) -> Any:
@@ -366,6 +393,10 @@ def _task(graph: Any) -> tuple[str, Any] | None:
 class Yielder:
     """The controller's side of yielding: reference routes per task, candidates per re-plan.
 
+    ``max_horizon`` (seconds) is how far ahead yield plans are timed; when the soonest safe
+    one arrives beyond the graph's horizon, :meth:`augment` asks for a longer one
+    (:attr:`wanted`, seconds), so that a wait for a slow walker can be planned at all.
+
     Examples
     --------
     >>> from factorgraph_nl.testing import example_graph
@@ -374,7 +405,9 @@ class Yielder:
     True
     """
 
-    def __init__(self) -> None:
+    def __init__(self, max_horizon: float = 60.0) -> None:
+        self.max_horizon = max_horizon
+        self.wanted: float | None = None
         self._reference: dict[tuple, np.ndarray] = {}
 
     def augment(self, graph: Any, *, key: tuple, driving: tuple[str, ...]) -> Any:
@@ -382,8 +415,9 @@ class Yielder:
 
         ``key`` names the controller's phase (the reference route is worked out once per
         phase, from where the robot was); ``driving`` is the label pieces of the plan being
-        driven (its spot is kept while still safe).
+        driven (its spot is kept while still safe). Sets :attr:`wanted`.
         """
+        self.wanted = None
         task = _task(graph)
         if task is None:
             return graph
@@ -400,19 +434,21 @@ class Yielder:
         variable = f"person_path[{name}]"
         paths = graph.paths(variable)
         config = graph.config
+        steps = config.future_steps
+        longest = max(steps, round(self.max_horizon / config.dt))
         track = paths.states[0, : paths.history_steps]
         future = oncoming_walk(
             self._reference[ref_key],
             track,
             dt=config.dt,
-            future_steps=config.future_steps,
+            future_steps=longest,
             route=world.roadmap.route,
         )
         if future is None or ONCOMING in paths.labels:
             return graph
         oncoming = PathSet.from_states(
             track,
-            future[None],
+            future[None, :steps],
             dt=config.dt,
             labels=(ONCOMING,),
             depth=paths.depth,
@@ -424,18 +460,50 @@ class Yielder:
             for p in driving
             if p.startswith(YIELD_PREFIX) and p[len(YIELD_PREFIX) :].isdigit()
         )
-        extra = yield_candidates(
+        found = yield_candidates(
             world.roadmap,
             history,
             point,
             future,
             dt=config.dt,
             speed=config.robot_speed,
-            future_steps=config.future_steps,
+            future_steps=steps,
             depth=robot.depth,
             segment_points=config.segment_points,
             keep=keep,
         )
-        if extra is not None:
-            robot = robot.concat(extra)
+        if found.arrival is not None and found.arrival > steps:
+            self.wanted = min((found.arrival + 2) * config.dt, self.max_horizon)
+        if found.paths is not None:
+            robot = robot.concat(found.paths)
         return graph.with_candidates(robot=robot, people={name: paths.concat(oncoming)})
+
+
+def stretched(graph: Any, seconds: float) -> Any:
+    """``graph`` built again over a ``seconds`` horizon (same clauses and evidence).
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import corridor_world, sdc
+    >>> from factorgraph_nl.graph import GroundingGraph
+    >>> from factorgraph_nl.candidates import CandidateConfig
+    >>> g = GroundingGraph.build([sdc("go", "to", "kitchen")], corridor_world(),
+    ...     history=[2.0, 1.0], candidates=CandidateConfig(max_paths=20, horizon_seconds=8))
+    >>> stretched(g, 12.0).config.horizon_seconds
+    12.0
+    """
+    import dataclasses
+    import warnings
+
+    from factorgraph_nl.graph import GroundingGraph
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the phrases were checked when it was first built
+        return GroundingGraph.build(
+            graph.sdcs,
+            graph.world,
+            history=graph.evidence.history,
+            people=graph.evidence.people,
+            candidates=dataclasses.replace(graph.config, horizon_seconds=seconds),
+            command=graph.title,
+        )

@@ -21,6 +21,7 @@ from factorgraph_nl.yielding import (
     Yielder,
     oncoming_walk,
     project,
+    stretched,
     timed_wait,
     yield_candidates,
 )
@@ -119,7 +120,7 @@ def test_yield_candidates_wait_in_the_side_room_and_end_at_the_destination():
     world = _world()
     walker = _line(23.0 - 0.8 * np.arange(1, 41))  # from the kitchen end, west at 0.8 m/s
     goal = np.array([22.0, 1.0])
-    found = yield_candidates(
+    yields = yield_candidates(
         world.roadmap,
         _line([8.0]),
         goal,
@@ -130,6 +131,7 @@ def test_yield_candidates_wait_in_the_side_room_and_end_at_the_destination():
         depth=4,
         segment_points=8,
     )
+    found = yields.paths
     assert found is not None and all(label.startswith(YIELD_PREFIX) for label in found.labels)
     future = found.future[0]
     # Every step keeps the distance from the walker, the robot stands still for a while
@@ -211,3 +213,26 @@ def test_the_robot_steps_into_the_side_room_lets_the_person_pass_and_goes_on(mon
 def test_without_yielding_the_robot_meets_the_person_in_the_corridor(monkeypatch):
     _, closest, inside, _ = _run(False, monkeypatch)
     assert inside and closest < 2.5  # the run the mechanism mends
+
+
+def test_a_wait_beyond_the_horizon_asks_for_a_longer_one_and_fits_in_it():
+    coming = _line([22.0, 21.6, 21.2, 20.8])  # a slow walker: 0.4 m/s, long to pass
+    graph = GroundingGraph.build(
+        [sdc("avoid", None, "the person"), sdc(None, "to", "kitchen")],
+        _world(),
+        history=_line([6.0, 7.0, 8.0, 9.0]),
+        people={"person": coming},
+        candidates=CandidateConfig(depth=4, max_paths=60, horizon_seconds=20),
+    )
+    yielder = Yielder(max_horizon=60.0)
+    yielder.augment(graph, key=(0, 1), driving=())
+    assert yielder.wanted is not None and 20.0 < yielder.wanted <= 60.0
+    longer = stretched(graph, yielder.wanted)
+    assert longer.config.horizon_seconds == yielder.wanted
+    augmented = yielder.augment(longer, key=(0, 1), driving=())
+    robot = augmented.paths("robot_path")
+    rows = [i for i, label in enumerate(robot.labels) if label.startswith(YIELD_PREFIX)]
+    kitchen = _world().places.place("kitchen")
+    assert rows and kitchen.contains(robot.states[rows[0], -1])  # the whole wait fits now
+    walker = augmented.paths("person_path[person]").future[-1]  # the oncoming future
+    assert np.linalg.norm(robot.future[rows[0]] - walker, axis=-1).min() >= SAFE_DISTANCE
