@@ -372,22 +372,22 @@ def _task(graph: Any) -> tuple[str, Any] | None:
     """(avoided person's name, destination goal) when the graph is "avoid X | to L", else None."""
     from factorgraph_nl.comes_along import evades_landmark
 
-    person = goal = None
-    goals = {g.label: g for g in graph.goals}
-    for k, sdc in enumerate(graph.sdcs):
-        variable = f"landmark[{k}]"
-        if variable not in graph.variables:
-            continue
-        entity = _best(graph, variable)
-        if entity is None:
-            continue
-        if evades_landmark(sdc.verb_name) and entity.kind == "person":
-            person = entity.name
-        elif sdc.verb is None and sdc.relation_name and entity.kind == "place":
-            goal = goals.get(entity.label, goal)
-    if person is None or goal is None or f"person_path[{person}]" not in graph.variables:
+    evading = [k for k, sdc in enumerate(graph.sdcs) if evades_landmark(sdc.verb_name)]
+    places = [k for k, sdc in enumerate(graph.sdcs) if sdc.verb is None and sdc.relation_name]
+    if not evading or not places:  # most commands: nothing to look up
         return None
-    return person, goal
+    person = destination = None
+    for k in (*evading, *places):
+        variable = f"landmark[{k}]"
+        entity = _best(graph, variable) if variable in graph.variables else None
+        if entity is not None and entity.kind == "person" and k in evading:
+            person = entity.name
+        elif entity is not None and entity.kind == "place" and k in places:
+            destination = entity.label
+    if person is None or destination is None or f"person_path[{person}]" not in graph.variables:
+        return None
+    goal = next((g for g in graph.goals if g.label == destination), None)
+    return None if goal is None else (person, goal)
 
 
 class Yielder:
