@@ -103,7 +103,7 @@ from factorgraph_nl.models.registry import in_families
 from factorgraph_nl.planning import DEFAULT_BACKEND, FALLBACK_BACKEND, solve_or_fallback
 from factorgraph_nl.prediction import moved_within, observe_people
 from factorgraph_nl.sdc import SDC
-from factorgraph_nl.yielding import Yielder, stretched
+from factorgraph_nl.yielder import Yielder, stretched
 
 #: Verbs whose event is the person's own motion: their clause is not done until the person
 #: has moved ``lead_distance`` since it began (nobody has been followed, or brought, yet).

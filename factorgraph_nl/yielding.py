@@ -6,8 +6,9 @@ lounge"):
 
 - **The oncoming future** (:func:`oncoming_walk`). A person who walks along the robot's
   reference route (the roadmap route from where the task began to the destination) against
-  its direction is predicted to keep walking it, back towards where the robot came from, at
-  the speed they have been seen walking, and to stop at its start. Their ordinary
+  its direction is predicted to keep walking, by their own roadmap route to the reference
+  route's start (where the robot came from), at the speed they have been seen walking, and
+  to stop there. Their ordinary
   continuations end after a few pathlets (standing in the middle of the corridor), and the
   pursuer future (:mod:`factorgraph_nl.pursuit`) would walk them into any side room the
   robot steps into; someone coming down a corridor keeps coming down it. The candidate is
@@ -22,7 +23,9 @@ lounge"):
   relation on the whole timed path); nothing here decides that one wins.
 
 The controller drives a yield candidate's route only up to the spot (it waits there until
-a re-plan sends it on), never more than :data:`DRIVE_AHEAD` metres of it per plan.
+a re-plan sends it on), never more than :data:`DRIVE_AHEAD` metres of it per plan. Its side
+(finding the task in a graph, adding the candidates, a longer horizon when a wait ends
+beyond it) is :class:`factorgraph_nl.yielder.Yielder`.
 """
 
 from __future__ import annotations
@@ -50,11 +53,9 @@ __all__ = [
     "ONCOMING",
     "SAFE_DISTANCE",
     "YIELD_PREFIX",
-    "Yielder",
     "Yields",
     "oncoming_walk",
     "project",
-    "stretched",
     "timed_wait",
     "yield_candidates",
 ]
@@ -357,153 +358,3 @@ def yield_candidates(
         built.labels, full, built.pathlets, segments, built.segment_valid, len(history), dt
     )
     return Yields(paths, arrives if arrives <= steps else None)
-
-
-def _best(graph: Any, variable: str) -> Any:
-    """The entity the landmark factor of ``variable`` matches best, or None."""
-    for factor in graph.factors:
-        if factor.kind == "landmark" and factor.variables[0] == variable:
-            labels = graph.variables[variable].labels
-            return graph.entities[labels[int(np.argmax(graph.log_table(factor)))]]
-    return None
-
-
-def _task(graph: Any) -> tuple[str, Any] | None:
-    """(avoided person's name, destination goal) when the graph is "avoid X | to L", else None."""
-    from factorgraph_nl.comes_along import evades_landmark
-
-    evading = [k for k, sdc in enumerate(graph.sdcs) if evades_landmark(sdc.verb_name)]
-    places = [k for k, sdc in enumerate(graph.sdcs) if sdc.verb is None and sdc.relation_name]
-    if not evading or not places:  # most commands: nothing to look up
-        return None
-    person = destination = None
-    for k in (*evading, *places):
-        variable = f"landmark[{k}]"
-        entity = _best(graph, variable) if variable in graph.variables else None
-        if entity is not None and entity.kind == "person" and k in evading:
-            person = entity.name
-        elif entity is not None and entity.kind == "place" and k in places:
-            destination = entity.label
-    if person is None or destination is None or f"person_path[{person}]" not in graph.variables:
-        return None
-    goal = next((g for g in graph.goals if g.label == destination), None)
-    return None if goal is None else (person, goal)
-
-
-class Yielder:
-    """The controller's side of yielding: reference routes per task, candidates per re-plan.
-
-    ``max_horizon`` (seconds) is how far ahead yield plans are timed; when the soonest safe
-    one arrives beyond the graph's horizon, :meth:`augment` asks for a longer one
-    (:attr:`wanted`, seconds), so that a wait for a slow walker can be planned at all.
-
-    Examples
-    --------
-    >>> from factorgraph_nl.testing import example_graph
-    >>> g = example_graph()
-    >>> Yielder().augment(g, key=(0, 0), driving=()) is g  # no "avoid X | to L" in it
-    True
-    """
-
-    def __init__(self, max_horizon: float = 60.0) -> None:
-        self.max_horizon = max_horizon
-        self.wanted: float | None = None
-        self._reference: dict[tuple, np.ndarray] = {}
-
-    def augment(self, graph: Any, *, key: tuple, driving: tuple[str, ...]) -> Any:
-        """``graph`` with the oncoming future and yield candidates, when they apply.
-
-        ``key`` names the controller's phase (the reference route is worked out once per
-        phase, from where the robot was); ``driving`` is the label pieces of the plan being
-        driven (its spot is kept while still safe). Sets :attr:`wanted`.
-        """
-        self.wanted = None
-        task = _task(graph)
-        if task is None:
-            return graph
-        name, goal = task
-        world = graph.world
-        history = graph.evidence.history
-        point = np.asarray(goal.point, dtype=float)
-        ref_key = (key, name, goal.label)
-        if ref_key not in self._reference:
-            try:
-                self._reference[ref_key] = world.roadmap.route(history[0], point)
-            except FgnlError:
-                self._reference[ref_key] = np.vstack([history[0], point])
-        variable = f"person_path[{name}]"
-        paths = graph.paths(variable)
-        config = graph.config
-        steps = config.future_steps
-        longest = max(steps, round(self.max_horizon / config.dt))
-        track = paths.states[0, : paths.history_steps]
-        future = oncoming_walk(
-            self._reference[ref_key],
-            track,
-            dt=config.dt,
-            future_steps=longest,
-            route=world.roadmap.route,
-        )
-        if future is None or ONCOMING in paths.labels:
-            return graph
-        oncoming = PathSet.from_states(
-            track,
-            future[None, :steps],
-            dt=config.dt,
-            labels=(ONCOMING,),
-            depth=paths.depth,
-            segment_points=config.segment_points,
-        )
-        robot = graph.evidence.robot
-        keep = tuple(
-            int(p[len(YIELD_PREFIX) :])
-            for p in driving
-            if p.startswith(YIELD_PREFIX) and p[len(YIELD_PREFIX) :].isdigit()
-        )
-        found = yield_candidates(
-            world.roadmap,
-            history,
-            point,
-            future,
-            dt=config.dt,
-            speed=config.robot_speed,
-            future_steps=steps,
-            depth=robot.depth,
-            segment_points=config.segment_points,
-            keep=keep,
-        )
-        if found.arrival is not None and found.arrival > steps:
-            self.wanted = min((found.arrival + 2) * config.dt, self.max_horizon)
-        if found.paths is not None:
-            robot = robot.concat(found.paths)
-        return graph.with_candidates(robot=robot, people={name: paths.concat(oncoming)})
-
-
-def stretched(graph: Any, seconds: float) -> Any:
-    """``graph`` built again over a ``seconds`` horizon (same clauses and evidence).
-
-    Examples
-    --------
-    >>> from factorgraph_nl.testing import corridor_world, sdc
-    >>> from factorgraph_nl.graph import GroundingGraph
-    >>> from factorgraph_nl.candidates import CandidateConfig
-    >>> g = GroundingGraph.build([sdc("go", "to", "kitchen")], corridor_world(),
-    ...     history=[2.0, 1.0], candidates=CandidateConfig(max_paths=20, horizon_seconds=8))
-    >>> stretched(g, 12.0).config.horizon_seconds
-    12.0
-    """
-    import dataclasses
-    import warnings
-
-    from factorgraph_nl.graph import GroundingGraph
-
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # the phrases were checked when it was first built
-        return GroundingGraph.build(
-            graph.sdcs,
-            graph.world,
-            history=graph.evidence.history,
-            people=graph.evidence.people,
-            candidates=dataclasses.replace(graph.config, horizon_seconds=seconds),
-            command=graph.title,
-        )

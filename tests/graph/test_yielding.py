@@ -1,4 +1,4 @@
-"""Letting an avoided person pass on the way to a place (factorgraph_nl.yielding)."""
+"""Letting an avoided person pass on the way to a place (factorgraph_nl.yielding, .yielder)."""
 
 import itertools
 from functools import lru_cache
@@ -14,14 +14,13 @@ from factorgraph_nl.sim.people import BehaviorSpec, Navigator, Person
 from factorgraph_nl.sim.robot import Robot
 from factorgraph_nl.sim.simulation import Simulation
 from factorgraph_nl.testing import sdc
+from factorgraph_nl.yielder import Yielder, stretched
 from factorgraph_nl.yielding import (
     ONCOMING,
     SAFE_DISTANCE,
     YIELD_PREFIX,
-    Yielder,
     oncoming_walk,
     project,
-    stretched,
     timed_wait,
     yield_candidates,
 )
