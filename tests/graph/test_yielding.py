@@ -10,6 +10,7 @@ from factorgraph_nl.candidates import CandidateConfig
 from factorgraph_nl.controller import Controller, ControllerConfig
 from factorgraph_nl.expected_futures import future_weights
 from factorgraph_nl.graph import GroundingGraph
+from factorgraph_nl.pursuit import PURSUES
 from factorgraph_nl.sim.people import BehaviorSpec, Navigator, Person
 from factorgraph_nl.sim.robot import Robot
 from factorgraph_nl.sim.simulation import Simulation
@@ -235,3 +236,22 @@ def test_a_wait_beyond_the_horizon_asks_for_a_longer_one_and_fits_in_it():
     assert rows and kitchen.contains(robot.states[rows[0], -1])  # the whole wait fits now
     walker = augmented.paths("person_path[person]").future[-1]  # the oncoming future
     assert np.linalg.norm(robot.future[rows[0]] - walker, axis=-1).min() >= SAFE_DISTANCE
+
+
+def test_the_oncoming_future_replaces_the_pursuers():
+    # Eight seconds of walking at the robot make the person a pursuer (pursuit.approaches_robot);
+    # coming down the robot's way to the kitchen, they are planned against as oncoming only.
+    coming = _line(np.linspace(22.0, 16.4, 8))  # 0.8 m/s west
+    graph = GroundingGraph.build(
+        [sdc("avoid", None, "the person"), sdc(None, "to", "kitchen")],
+        _world(),
+        history=_line(np.linspace(4.0, 8.2, 8)),  # the robot drives east, towards them
+        people={"person": coming},
+        candidates=CandidateConfig(depth=4, max_paths=60, horizon_seconds=40),
+    )
+    labels = graph.variables["person_path[person]"].labels
+    assert PURSUES in labels
+    augmented = Yielder().augment(graph, key=(0, 1), driving=())
+    labels = augmented.variables["person_path[person]"].labels
+    kept, _ = future_weights(augmented, margin=10.0)["person_path[person]"]
+    assert [labels[i] for i in kept] == [ONCOMING]
