@@ -16,8 +16,9 @@ little the way a second take of the same situation would differ:
 The moves are kept *realistic, not adversarial* by rules that keep the scenario winnable:
 
 - a new start is in the roadmap's free space (the robot's 0.3 m disc fits there) and connected
-  to the roadmap, the straight step from the old start to it crosses only free cells (no
-  jumping through a wall), and it lies in exactly the same places as the old start (a start
+  to the roadmap, the straight step from the old start to it stays on floor the robot can
+  reach (free cells, for a person who started nearer a wall than the robot could): no jumping
+  through a wall; and it lies in exactly the same places as the old start (a start
   given as ``at: kitchen`` stays in the kitchen; one given by ``xy`` stays in, or out of, the
   places it was in or out of); it is also open floor: at least 0.6 m from the nearest
   obstacle, or as far as the old start was if that is less (a person wedged between desks
