@@ -214,7 +214,7 @@ def start_prefixes(roadmap: Any, xy: np.ndarray) -> list[PathPrefix]:
     >>> len(start_prefixes(corridor_world().roadmap, np.array([10.0, 1.0])))
     2
     """
-    pid, _, arc = roadmap.nearest_pathlet(xy)
+    pid, _, arc = roadmap.nearest_joinable_pathlet(xy)  # never a connector through a wall
     pathlet = roadmap.pathlets[int(pid)]
     point, back, ahead = _split(np.asarray(pathlet.polyline, dtype=float), float(arc))
     connector = np.vstack([xy, point])

@@ -124,6 +124,39 @@ class RoadmapQueries:
         distance, index = tree.query(np.asarray(xy, dtype=np.float64))
         return int(owners[index]), float(distance), float(positions[index])
 
+    def nearest_joinable_pathlet(
+        self, xy: np.ndarray, *, within: float = 5.0, checks: int = 256
+    ) -> tuple[int, float, float]:
+        """Like :meth:`nearest_pathlet`, but the closest point a free straight line reaches.
+
+        The closest pathlet point can lie behind a thin wall; a mover joins the roadmap
+        at the nearest point, no more than ``within`` metres farther than the closest,
+        whose straight segment from ``xy`` stays in free space (at most ``checks`` of
+        them are tried, spread evenly by distance). When none does, or ``xy`` is not in
+        free space itself, it is the closest point, as :meth:`nearest_pathlet` gives.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.world.roadmap import _example_roadmap
+        >>> roadmap = _example_roadmap()
+        >>> roadmap.nearest_joinable_pathlet([2.45, 4.0]) == roadmap.nearest_pathlet([2.45, 4.0])
+        True
+        """
+        tree, xy_samples, owners, positions = self._samples()
+        point = np.asarray(xy, dtype=np.float64)
+        closest, index = tree.query(point)
+        if self.segment_is_free(point, xy_samples[index]) or not self.is_free(point[None])[0]:
+            return int(owners[index]), float(closest), float(positions[index])
+        near = np.asarray(tree.query_ball_point(point, closest + within), dtype=int)
+        distances = np.linalg.norm(xy_samples[near] - point, axis=1)
+        order = near[np.argsort(distances, kind="stable")]
+        for index in order[:: max(1, len(order) // checks)]:
+            if self.segment_is_free(point, xy_samples[index]):
+                distance = float(np.linalg.norm(xy_samples[index] - point))
+                return int(owners[index]), distance, float(positions[index])
+        _, index = tree.query(point)
+        return int(owners[index]), float(closest), float(positions[index])
+
     # --- free space ---------------------------------------------------------------------
     def _mask_at(self, mask: np.ndarray, xy: np.ndarray) -> np.ndarray:
         cells = self.map.world_to_cell(np.asarray(xy, dtype=np.float64))
