@@ -151,7 +151,9 @@ def person_path_log_prior(
     """log p(person path): a person's speed, their observed velocity, no walls, few reversals.
 
     The velocity over the first planned seconds is compared with the velocity over the
-    last observed seconds: ``-|v_plan - v_seen|^2 / (2 sigma^2)`` with sigma 0.4 m/s.
+    last observed seconds: ``-|v_plan - v_seen|^2 / (2 sigma^2)`` with sigma 0.4 m/s, or
+    the same on the walking speeds when they differ more (a walk out and back nets a small
+    velocity, but it is no way to go on standing still).
 
     Examples
     --------
@@ -171,6 +173,10 @@ def person_path_log_prior(
     if ahead >= 1:
         plan = (states[:, now + ahead] - states[:, now]) / (ahead * dt)
         change = np.sum((plan - seen) ** 2, axis=-1)
+        # The speed too: a walk out to the roadmap and back nets little displacement.
+        walked = np.linalg.norm(np.diff(states[:, now : now + ahead + 1], axis=1), axis=-1)
+        seen_speed = np.linalg.norm(seen, axis=-1) if now >= 1 else 0.0
+        change = np.maximum(change, (walked.sum(axis=1) / (ahead * dt) - seen_speed) ** 2)
     else:
         change = np.zeros(len(states))
     score = 0.0 - change / (2 * velocity_sigma**2)

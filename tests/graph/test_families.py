@@ -250,6 +250,27 @@ def test_person_prior_prefers_their_observed_velocity() -> None:
     assert prior.tolist() == pytest.approx([0.0, -2.0, -8.0 - REVERSAL_COST])
 
 
+def test_a_still_persons_walk_out_and_round_costs_its_speed() -> None:
+    # Standing at the origin for 2 s, then two 0.8 m steps turning by 120 degrees (no
+    # reversal): the net velocity is only 0.4 m/s (0.4^2 / 0.32 = 0.5 nats) but the
+    # walking speed is 0.8 m/s: 0.8^2 / (2 * 0.4^2) = 2 nats.
+    still = np.zeros((3, 2))
+    out = np.array([[0.8, 0.0], [0.4, 0.8 * np.sin(np.deg2rad(60.0))]])
+    round_walk = np.concatenate([still, out])
+    stay = np.zeros((5, 2))
+    prior = person_path_log_prior(np.stack([stay, round_walk]), history_steps=3, dt=1.0, speed=0.8)
+    assert prior.tolist() == pytest.approx([0.0, -2.0])
+
+
+def test_a_walkers_turn_costs_its_velocity_change_only() -> None:
+    # Walking east at 0.8 m/s, then north at 0.8 m/s: |(-0.8, 0.8)|^2 / 0.32 = 4 nats; the
+    # speed is unchanged, so nothing more.
+    seen = np.array([[0.0, 0.0], [0.8, 0.0], [1.6, 0.0]])
+    north = np.concatenate([seen, [[1.6, 0.8], [1.6, 1.6]]])
+    prior = person_path_log_prior(north[None], history_steps=3, dt=1.0, speed=0.8)
+    assert prior.tolist() == pytest.approx([-4.0])
+
+
 def test_person_overspeed_is_penalised() -> None:
     walk = line([0, 0.8, 1.6])
     run = line([0, 3.0, 6.0])
