@@ -116,6 +116,7 @@ def _with_trails(robot: PathSet, grounding, tracks, person_paths, config, world)
             depth=robot.pathlets.shape[1],
             segment_points=config.segment_points,
             segment_is_free=world.roadmap.segment_is_free,
+            route=getattr(world.roadmap, "route", None),
         )
         if trail is not None and trail.labels[0] not in robot.labels:
             robot = robot.concat(trail)

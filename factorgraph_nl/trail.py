@@ -8,8 +8,12 @@ person went. For the person a ``follow`` clause follows (:data:`FOLLOWING_VERBS`
 robot gets one more candidate, labelled ``trail@<name>`` (:func:`trail_candidate`):
 
 - it joins the person's observed track at the point nearest the robot that a straight free
-  segment reaches, walks the track to where the person is now and then their most likely
-  continuation, never within :data:`TRAIL_GAP` behind them, at up to the robot's speed;
+  segment reaches (when none does, say the person came out of a door or round a corner
+  past the robot, it goes through the roadmap to the nearest point: without that the robot
+  had no trail just as the person passed it, went round a loop ahead of its guess of where
+  they would go, and fell behind), walks the track to where the person is now and then
+  their most likely continuation, never within :data:`TRAIL_GAP` behind them, at up to the
+  robot's speed;
 - against each of the person's continuations the factors score it as trailing *that* one
   (:func:`trail_column`): the plan is "keep following", re-planned every second from what
   the person really does. The robot drives it up to :data:`TRAIL_GAP` behind where the
@@ -48,30 +52,51 @@ TRAIL_PREFIX = "trail@"
 _TRACK_SECONDS = 30.0  # how far back along the person's track the robot may join it
 
 
-def _join(robot: np.ndarray, track: np.ndarray, segment_is_free: Any):
-    """Where the robot joins the track: (segment index, point) of the nearest point on it
-    that a free straight segment reaches, or None. A point on a segment, not a vertex, so
-    the robot never drives back to a footstep it has already passed."""
+def _join(robot: np.ndarray, track: np.ndarray, segment_is_free: Any, route: Any = None):
+    """Where and how the robot joins the track: (segment index, the way there (W, 2) from
+    the robot to the point), or None. The point is the nearest on the track that a free
+    straight segment reaches; a point on a segment, not a vertex, so the robot never drives
+    back to a footstep it has already passed. When no straight segment is free (the person
+    came round a corner or out of a door past the robot) and ``route`` is given, the way
+    is ``route(robot, point)`` through the roadmap to the nearest point on the track."""
     start, end = track[:-1], track[1:]
     along = end - start
     length2 = np.maximum(np.einsum("ij,ij->i", along, along), 1e-12)
     t = np.clip(np.einsum("ij,ij->i", robot - start, along) / length2, 0.0, 1.0)
     feet = start + t[:, None] * along
     distance = np.linalg.norm(feet - robot, axis=-1)
-    for index in np.argsort(distance, kind="stable")[:12].tolist():
+    order = np.argsort(distance, kind="stable")
+    for index in order[:12].tolist():
         if distance[index] < 1e-6 or segment_is_free(robot, feet[index]):
-            return int(index), feet[index]
-    return None
+            return int(index), np.vstack([robot, feet[index]])
+    if route is None:
+        return None
+    from factorgraph_nl.errors import FgnlError
+
+    index = int(order[0])
+    try:
+        way = np.asarray(route(robot, feet[index]), dtype=float).reshape(-1, 2)
+    except FgnlError:  # the point is off the roadmap (a room behind a narrow door)
+        return None
+    return index, np.vstack([robot, way[1:-1], feet[index]])
 
 
 def trail_walk(
-    here: np.ndarray, person_track: np.ndarray, *, dt: float, segment_is_free: Any
+    here: np.ndarray,
+    person_track: np.ndarray,
+    *,
+    dt: float,
+    segment_is_free: Any,
+    route: Any = None,
 ) -> np.ndarray | None:
     """The robot's walk (P, 2) to the person along their footsteps, or None.
 
     From ``here`` a straight free segment to the nearest point on the person's track (the
     last :data:`_TRACK_SECONDS` of it, at ``dt``), then the track to where they are now.
-    None when the person has not moved (nothing to follow) or no free segment joins.
+    When no straight segment is free and ``route(a, b)`` (a roadmap's ``route``) is given,
+    the way to the nearest point on the track goes through the roadmap instead: a person
+    who walks out of a side corridor past the robot is followed back round the corner.
+    None when the person has not moved (nothing to follow), or no way joins.
 
     Examples
     --------
@@ -79,6 +104,11 @@ def trail_walk(
     >>> trail_walk(np.array([0.4, 0.5]), track, dt=1.0, segment_is_free=lambda a, b: True
     ...            ).tolist()
     [[0.4, 0.5], [0.4, 0.0], [1.0, 0.0], [2.0, 0.0]]
+    >>> blocked = lambda a, b: False  # a wall between: round it through the "roadmap"
+    >>> round_it = lambda a, b: np.array([a, [0.4, 1.0], [1.5, 1.0], b])
+    >>> trail_walk(np.array([0.4, 0.5]), track, dt=1.0, segment_is_free=blocked,
+    ...            route=round_it).tolist()
+    [[0.4, 0.5], [0.4, 1.0], [1.5, 1.0], [0.4, 0.0], [1.0, 0.0], [2.0, 0.0]]
     """
     here = np.asarray(here, dtype=float).reshape(2)
     track = np.asarray(person_track, dtype=float).reshape(-1, 2)
@@ -87,11 +117,11 @@ def trail_walk(
     if not moving.any():
         return None
     track = np.vstack([track[:1], track[1:][moving]])  # no repeated points
-    joined = _join(here, track, segment_is_free)
+    joined = _join(here, track, segment_is_free, route)
     if joined is None:
         return None
-    index, foot = joined
-    return np.vstack([here, foot, track[index + 1 :]])
+    index, way = joined
+    return np.vstack([way, track[index + 1 :]])
 
 
 def follow_states(
@@ -134,6 +164,7 @@ def trail_candidate(
     depth: int,
     segment_points: int,
     segment_is_free: Any,
+    route: Any = None,
 ) -> PathSet | None:
     """One robot candidate that follows the person's footsteps, or None when it cannot.
 
@@ -159,7 +190,7 @@ def trail_candidate(
     """
     robot = np.asarray(robot_history, dtype=float).reshape(-1, 2)
     here = robot[-1]
-    walk = trail_walk(here, person_track, dt=dt, segment_is_free=segment_is_free)
+    walk = trail_walk(here, person_track, dt=dt, segment_is_free=segment_is_free, route=route)
     if walk is None:
         return None
     ahead = np.asarray(continuation, dtype=float).reshape(1, -1, 2)[:, :future_steps]
@@ -224,8 +255,13 @@ def trail_column(graph: Any, variable: str | None) -> tuple[int, np.ndarray] | N
 
     history = robot.states[0, : robot.history_steps]
     track = _align(graph.evidence.people[names[0]].observed, len(history))
+    roadmap = graph.world.roadmap
     walk = trail_walk(
-        history[-1], track, dt=robot.dt, segment_is_free=graph.world.roadmap.segment_is_free
+        history[-1],
+        track,
+        dt=robot.dt,
+        segment_is_free=roadmap.segment_is_free,
+        route=getattr(roadmap, "route", None),
     )
     person = graph.paths(variable)
     if walk is None:

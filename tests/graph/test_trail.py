@@ -1,9 +1,12 @@
 """The robot's "trail" candidate: a follower goes where the person went (factorgraph_nl.trail)."""
 
+import itertools
+
 import numpy as np
 import pytest
 
 from factorgraph_nl.candidates import CandidateConfig
+from factorgraph_nl.errors import MapError
 from factorgraph_nl.graph import GroundingGraph
 from factorgraph_nl.models.verbs.follow import follow
 from factorgraph_nl.testing import corridor_world, sdc
@@ -34,6 +37,60 @@ def test_the_walk_joins_the_nearest_point_of_the_track_it_can_reach():
     np.testing.assert_allclose(blocked, [[5.2, 2.0], [6.0, 1.0], [7.0, 1.0]])
     standing = _line([4.0, 4.0, 4.0])
     assert trail_walk(np.zeros(2), standing, dt=1.0, segment_is_free=lambda a, b: True) is None
+
+
+def test_with_no_straight_join_the_walk_goes_through_the_route_to_the_nearest_point():
+    track = _line([4.0, 5.0, 6.0, 7.0])
+    calls = []
+
+    def round_the_wall(a, b):
+        calls.append((np.asarray(a).tolist(), np.asarray(b).tolist()))
+        return np.array([a, [5.2, 3.0], [4.8, 3.0], [4.8, 1.5], b])
+
+    walk = trail_walk(
+        np.array([5.2, 2.0]),
+        track,
+        dt=1.0,
+        segment_is_free=lambda a, b: False,
+        route=round_the_wall,
+    )
+    # the nearest point on the track is straight below the robot, (5.2, 1.0): the route
+    # goes there, then the walk carries on along the track from the next footstep
+    assert calls == [([5.2, 2.0], [5.2, 1.0])]
+    np.testing.assert_allclose(
+        walk,
+        [[5.2, 2.0], [5.2, 3.0], [4.8, 3.0], [4.8, 1.5], [5.2, 1.0], [6.0, 1.0], [7.0, 1.0]],
+    )
+    # without a route, or when the point is off the roadmap, there is no walk
+    blocked = {"dt": 1.0, "segment_is_free": lambda a, b: False}
+    assert trail_walk(np.array([5.2, 2.0]), track, **blocked) is None
+
+    def off_the_roadmap(a, b):
+        raise MapError("route goal is outside the map", fix="-")
+
+    assert trail_walk(np.array([5.2, 2.0]), track, **blocked, route=off_the_roadmap) is None
+
+
+def test_a_person_coming_round_a_corner_is_joined_through_the_roadmap():
+    from factorgraph_nl.paths import arc_lengths
+    from factorgraph_nl.world.roadmap import _example_roadmap
+
+    roadmap = _example_roadmap()  # a plus of 1 m corridors crossing at (2.5, 2.5)
+    robot = np.array([4.2, 2.5])  # in the east arm
+    track = np.stack([np.full(4, 2.5), [4.5, 4.0, 3.5, 3.0]], axis=-1)  # down the north arm
+    free = roadmap.segment_is_free
+    assert not any(free(robot, point) for point in track)  # the corner hides every footstep
+    assert trail_walk(robot, track, dt=1.0, segment_is_free=free) is None
+    walk = trail_walk(robot, track, dt=1.0, segment_is_free=free, route=roadmap.route)
+    np.testing.assert_allclose(walk[0], robot)
+    np.testing.assert_allclose(walk[-1], track[-1])  # to where the person is now
+    assert all(free(a, b) for a, b in itertools.pairwise(walk))
+    # no longer than the L by hand through the crossing's skeleton node, (2.45, 2.45) (the
+    # skeleton runs through cell centres), to (2.5, 3.0); no shorter than the straight
+    # line through the wall
+    corner = np.hypot(4.2 - 2.45, 2.5 - 2.45) + np.hypot(2.5 - 2.45, 3.0 - 2.45)
+    length = arc_lengths(walk[None])[0, -1]
+    assert np.hypot(1.7, 0.5) <= length <= corner + 1e-6
 
 
 def test_the_follower_keeps_the_gap_and_its_speed_and_never_backs_up():
