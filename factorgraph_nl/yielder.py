@@ -2,9 +2,11 @@
 
 :class:`Yielder` finds "avoid X | to L" in the active clauses' graph, works out the reference
 route once per phase, and adds the oncoming future and the yield candidates at every
-re-plan; when the soonest safe wait ends beyond the horizon it asks for a longer one, which
-the controller builds with :func:`stretched` (and keeps for the rest of the phase, as it
-keeps a horizon stretched for a far landmark).
+re-plan (for a person who is not oncoming, the ways round and waits are timed against their
+own most likely walk, so that a robot whose way is now clear is not left with only a way
+round that meets them); when the soonest safe wait ends beyond the horizon it asks for a
+longer one, which the controller builds with :func:`stretched` (and keeps for the rest of
+the phase, as it keeps a horizon stretched for a far landmark).
 """
 
 from __future__ import annotations
@@ -49,6 +51,29 @@ def _task(graph: Any) -> tuple[str, Any] | None:
         return None
     goal = next((g for g in graph.goals if g.label == destination), None)
     return None if goal is None else (person, goal)
+
+
+def _own_walk(graph: Any, variable: str, steps: int) -> np.ndarray | None:
+    """The person's most likely continuation of their own (F, 2), standing at its end
+    up to ``steps`` states; None when they have none (only robot-dependent futures)."""
+    from factorgraph_nl.comes_along import ROBOT_DEPENDENT
+
+    paths = graph.paths(variable)
+    for factor in graph.factors:
+        if factor.kind == "prior" and factor.variables[0] == variable:
+            scores = np.asarray(graph.log_table(factor), dtype=float).copy()
+            break
+    else:
+        return None
+    for k, label in enumerate(paths.labels):
+        if label in ROBOT_DEPENDENT or label == ONCOMING:
+            scores[k] = -np.inf
+    if not np.isfinite(scores.max()):
+        return None
+    future = paths.states[int(np.argmax(scores)), paths.history_steps :]
+    if len(future) < steps:
+        future = np.vstack([future, np.repeat(future[-1:], steps - len(future), axis=0)])
+    return future[:steps]
 
 
 class Yielder:
@@ -105,16 +130,27 @@ class Yielder:
             future_steps=longest,
             route=world.roadmap.route,
         )
-        if future is None or ONCOMING in paths.labels:
+        if ONCOMING in paths.labels or any(
+            label.startswith(YIELD_PREFIX) for label in graph.evidence.robot.labels
+        ):
+            return graph  # augmented already
+        people = None
+        if future is not None:
+            oncoming = PathSet.from_states(
+                track,
+                future[None, :steps],
+                dt=config.dt,
+                labels=(ONCOMING,),
+                depth=paths.depth,
+                segment_points=config.segment_points,
+            )
+            people = {name: paths.concat(oncoming)}
+        else:
+            # Not coming down our way: the ways round are timed against their own most
+            # likely walk (someone who turned off may be walking the other way round).
+            future = _own_walk(graph, variable, longest)
+        if future is None:
             return graph
-        oncoming = PathSet.from_states(
-            track,
-            future[None, :steps],
-            dt=config.dt,
-            labels=(ONCOMING,),
-            depth=paths.depth,
-            segment_points=config.segment_points,
-        )
         robot = graph.evidence.robot
         keep = tuple(
             int(p[len(YIELD_PREFIX) :])
@@ -137,7 +173,9 @@ class Yielder:
             self.wanted = min((found.arrival + 2) * config.dt, self.max_horizon)
         if found.paths is not None:
             robot = robot.concat(found.paths)
-        return graph.with_candidates(robot=robot, people={name: paths.concat(oncoming)})
+        elif people is None:
+            return graph
+        return graph.with_candidates(robot=robot, people=people)
 
 
 def stretched(graph: Any, seconds: float) -> Any:

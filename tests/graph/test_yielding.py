@@ -255,3 +255,24 @@ def test_the_oncoming_future_replaces_the_pursuers():
     labels = augmented.variables["person_path[person]"].labels
     kept, _ = future_weights(augmented, margin=10.0)["person_path[person]"]
     assert [labels[i] for i in kept] == [ONCOMING]
+
+
+def test_someone_not_coming_down_our_way_gets_ways_round_timed_against_their_own_walk():
+    # Walking north up the side room (x = 12 m) at 0.8 m/s: off the robot's way to the
+    # kitchen, so not oncoming; the ways round are timed against their most likely walk.
+    north = np.stack([np.full(4, 12.1), [2.5, 3.3, 4.1, 4.9]], axis=-1)
+    graph = _graph(north)
+    augmented = Yielder().augment(graph, key=(0, 1), driving=())
+    before = graph.variables["person_path[person]"].labels
+    assert augmented.variables["person_path[person]"].labels == before  # no oncoming future
+    robot = augmented.paths("robot_path")
+    rows = [i for i, label in enumerate(robot.labels) if label.startswith(YIELD_PREFIX)]
+    assert rows
+    prior = next(
+        f for f in graph.factors if f.kind == "prior" and f.variables[0] == "person_path[person]"
+    )
+    scores = np.asarray(graph.log_table(prior), dtype=float)
+    own = [i for i, label in enumerate(before) if label not in (PURSUES, "comes_along")]
+    walk = graph.paths("person_path[person]").future[max(own, key=lambda i: scores[i])]
+    for row in rows:
+        assert np.linalg.norm(robot.future[row] - walk, axis=-1).min() >= SAFE_DISTANCE
