@@ -13,30 +13,23 @@ TINY = Path(__file__).resolve().parent / "tiny_corpus"
 
 
 @pytest.fixture(scope="module")
-def tiny_run(tmp_path_factory):
+def tiny_run(tmp_path_factory, run_evaluate):
     out = tmp_path_factory.mktemp("evaluate")
-    capture = pytest.MonkeyPatch()
-    lines = []
-    capture.setattr("click.echo", lambda message="", **kw: lines.append(str(message)))
-    try:
-        status = main(
-            [
-                "evaluate",
-                "--corpus",
-                str(TINY),
-                "--jobs",
-                "1",
-                "--out",
-                str(out / "results.csv"),
-                "--runs",
-                str(out),
-                "--figures",
-                str(out),
-            ]
-        )
-    finally:
-        capture.undo()
-    return status, "\n".join(lines), out
+    status, text = run_evaluate(
+        [
+            "--corpus",
+            str(TINY),
+            "--jobs",
+            "1",
+            "--out",
+            str(out / "results.csv"),
+            "--runs",
+            str(out),
+            "--figures",
+            str(out),
+        ]
+    )
+    return status, text, out
 
 
 def test_writes_the_csv_with_the_expected_columns(tiny_run):

@@ -167,32 +167,25 @@ def test_negative_seed_or_index_is_a_one_line_error():
 
 
 @pytest.fixture(scope="module")
-def tiny_perturbed(tmp_path_factory):
+def tiny_perturbed(tmp_path_factory, run_evaluate):
     out = tmp_path_factory.mktemp("perturbed")
-    capture = pytest.MonkeyPatch()
-    lines = []
-    capture.setattr("click.echo", lambda message="", **kw: lines.append(str(message)))
-    try:
-        status = main(
-            [
-                "evaluate",
-                "--corpus",
-                str(TINY),
-                "--jobs",
-                "1",
-                "--perturb",
-                "1",
-                "--perturb-seed",
-                "7",
-                "--out",
-                str(out / "perturbed.csv"),
-                "--runs",
-                str(out),
-            ]
-        )
-    finally:
-        capture.undo()
-    return status, "\n".join(lines), out
+    status, text = run_evaluate(
+        [
+            "--corpus",
+            str(TINY),
+            "--jobs",
+            "1",
+            "--perturb",
+            "1",
+            "--perturb-seed",
+            "7",
+            "--out",
+            str(out / "perturbed.csv"),
+            "--runs",
+            str(out),
+        ]
+    )
+    return status, text, out
 
 
 def test_cli_perturb_runs_every_scenario_once_and_reports(tiny_perturbed):
