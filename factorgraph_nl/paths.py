@@ -297,3 +297,32 @@ def build_path_set(
     ).reshape(n, depth, segment_points, 2)
     segments[:, depth] = whole_pieces(states, segment_points)
     return PathSet(tuple(labels), states, ids, segments, valid, len(history), dt)
+
+
+def with_future(paths: PathSet, future: np.ndarray) -> PathSet:
+    """``paths`` with other future states (N, F, 2): the pieces stay, "whole" is retimed.
+
+    For candidates whose pieces come from the route they drive but whose states are timed
+    otherwise (a trail behind a person, a wait before going on).
+
+    Examples
+    --------
+    >>> ps = build_path_set(["a"], [np.array([[0.0, 0], [4, 0]])], [[4.0]], [[7]],
+    ...                     history=np.zeros((1, 2)), dt=1.0, speed=1.0, future_steps=2,
+    ...                     depth=1, segment_points=3)
+    >>> waited = with_future(ps, np.array([[[0.0, 0.0], [1.0, 0.0]]]))
+    >>> waited.states[0, :, 0].tolist(), waited.segments[0, -1, :, 0].tolist()
+    ([0.0, 0.0, 1.0], [0.0, 0.5, 1.0])
+    """
+    states = np.concatenate([paths.states[:, : paths.history_steps], future], axis=1)
+    segments = paths.segments.copy()
+    segments[:, -1] = whole_pieces(states, segments.shape[2])
+    return PathSet(
+        paths.labels,
+        states,
+        paths.pathlets,
+        segments,
+        paths.segment_valid,
+        paths.history_steps,
+        paths.dt,
+    )

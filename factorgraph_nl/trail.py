@@ -31,7 +31,7 @@ from factorgraph_nl.paths import (
     arc_lengths,
     build_path_set,
     resample_polylines,
-    whole_pieces,
+    with_future,
 )
 
 __all__ = [
@@ -220,12 +220,7 @@ def trail_candidate(
         depth=depth,
         segment_points=segment_points,
     )
-    states = np.concatenate([built.states[:, : len(robot)], future], axis=1)
-    segments = built.segments.copy()
-    segments[:, -1] = whole_pieces(states, segment_points)  # "whole" is the timed path
-    return PathSet(
-        built.labels, states, built.pathlets, segments, built.segment_valid, len(robot), dt
-    )
+    return with_future(built, future)  # "whole" is the timed path
 
 
 def trail_column(graph: Any, variable: str | None) -> tuple[int, np.ndarray] | None:

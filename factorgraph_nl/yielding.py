@@ -45,7 +45,7 @@ from factorgraph_nl.paths import (
     arc_lengths,
     build_path_set,
     resample_polylines,
-    whole_pieces,
+    with_future,
 )
 
 __all__ = [
@@ -350,11 +350,5 @@ def yield_candidates(
         depth=depth,
         segment_points=segment_points,
     )
-    future = np.stack(states)
-    full = np.concatenate([built.states[:, : len(history)], future], axis=1)
-    segments = built.segments.copy()
-    segments[:, -1] = whole_pieces(full, segment_points)  # "whole" is the timed path
-    paths = PathSet(
-        built.labels, full, built.pathlets, segments, built.segment_valid, len(history), dt
-    )
+    paths = with_future(built, np.stack(states))  # "whole" is the timed path
     return Yields(paths, arrives if arrives <= steps else None)
