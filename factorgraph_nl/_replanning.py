@@ -118,9 +118,11 @@ def _route(here: np.ndarray, plan: Any) -> np.ndarray:
     return np.vstack([here, *pieces])
 
 
-#: How close the robot must come to the person it is to meet (the geometric meet verb's
-#: end distance, a little inside the judge's 1.5 m: people who meet stand close).
-MEET_RADIUS = 1.2
+#: How close the robot must come to the person it is to meet for the meeting to have
+#: happened: a little inside the judge's 1.5 m. The controller checks it every simulation
+#: step and ends the clause on that step, so the distance at the clause's end is this one.
+#: (The meet verb itself asks for 1.2 m: the plan aims closer than the rule needs.)
+MEET_RADIUS = 1.4
 
 
 def met_in_history(robot: np.ndarray, person: np.ndarray, places: Sequence[Any] = ()) -> bool:

@@ -35,9 +35,12 @@ status ``completed``), when
   living room" once the speaker has walked on), so the run moves on rather than circling.
 
 * **met**: a ``meet`` clause is over once the robot has come within ``MEET_RADIUS``
-  (1.2 m) of its person, inside the meeting place when the command names one ("meet me |
+  (1.4 m) of its person, inside the meeting place when the command names one ("meet me |
   in the living room"), even though the person walks on: a meeting is an event, and
-  waiting for them to stop would turn it into following them.
+  waiting for them to stop would turn it into following them. It is checked every
+  simulation step, so the clause ends as they meet. Until then no other rule but
+  **stalled** ends a meet clause: a robot that waits at the meeting place for someone
+  still on their way has not met them, however settled its plan looks.
 
 The first two rules also ask that the history has converged: the cost of *staying put from now
 on* (the clause scored on what the robot has already done) changed by at most
@@ -312,7 +315,8 @@ class Controller:
     def tick(self) -> None:
         """One simulation step, re-planning first when a re-plan is due."""
         sim = self.sim
-        if sim.step_count % self._replan_steps == 0 or self.route is None:
+        due = sim.step_count % self._replan_steps == 0 or self.route is None
+        if due or self._meeting_now():
             self._replan()
             if self.outcome is not None:
                 return
@@ -560,29 +564,49 @@ class Controller:
                     "cannot be reached from the robot"
                 ) from None
 
-    def _met(self) -> bool:
-        # A meeting is an event: once the robot has stood next to its person (inside the
-        # meeting place, when the command names one) it has happened, though the person
-        # walks on. Waiting for them to stop would turn "meet me" into "follow me".
+    def _meeting(self) -> tuple[str, list[Any]] | None:
+        # The person and the meeting places of the active clause when it is a ``meet``
+        # the met rule can check; None when the other rules decide.
         start = self._group_start(self.active)
         if not in_families("verb", _verb_name(self.sdcs[start]), {"meet"}):
-            return False
+            return None
         person = self.groundings.get(start)
         if not person or person["kind"] != "person" or person["name"] not in self.sim.people:
-            return False
+            return None
         places = []
         for k in range(start + 1, self.active + 1):
             where = self.groundings.get(k)
             relation = self.sdcs[k].relation_name or ""
             if relation not in MEETING_PLACE_RELATIONS or not where or where["kind"] != "place":
-                return False  # a condition this rule cannot check: the other rules decide
+                return None  # a condition this rule cannot check: the other rules decide
             places.append(self.world.places.place(where["name"]))
-        since = self._started[start]
+        return person["name"], places
+
+    def _met(self) -> bool | None:
+        # A meeting is an event: once the robot has stood next to its person (inside the
+        # meeting place, when the command names one) it has happened, though the person
+        # walks on. Waiting for them to stop would turn "meet me" into "follow me".
+        # None: not a meeting this rule can check.
+        meeting = self._meeting()
+        if meeting is None:
+            return None
+        name, places = meeting
+        since = self._started[self._group_start(self.active)]
         return met_in_history(
-            self.sim.robot_history()[since:],
-            self.sim.person_history(person["name"])[since:],
-            places,
+            self.sim.robot_history()[since:], self.sim.person_history(name)[since:], places
         )
+
+    def _meeting_now(self) -> bool:
+        # Checked every step, so the clause ends as they meet, not up to a re-plan later
+        # when the person may have walked on out of reach.
+        meeting = self._meeting()
+        if meeting is None:
+            return False
+        name, places = meeting
+        person = self.sim.people[name]
+        if not person.present:
+            return False
+        return met_in_history(self.sim.robot.xy[None], person.xy[None], places)
 
     def _still(self, plan: Any, graph: GroundingGraph) -> bool:
         # Every clause in the graph counts: "follow the person | to the lounge" is one task,
@@ -639,6 +663,8 @@ class Controller:
         flat = flat and gap <= config.settle_margin
         stalled = self._stalled()
         met = self._met()
+        if met is False and not stalled:
+            return  # a meeting that has not happened is not done, however still it looks
         if not ((converged and (rising or flat)) or arrived or stalled or met):
             return
         if not met and not self._still(plan, graph):

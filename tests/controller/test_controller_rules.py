@@ -4,6 +4,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from factorgraph_nl._replanning import MEET_RADIUS
 from factorgraph_nl.candidates import CandidateConfig
 from factorgraph_nl.controller import Controller, ControllerConfig
 from factorgraph_nl.sim.people import BehaviorSpec, Navigator, Person
@@ -170,9 +171,27 @@ def test_a_meeting_is_done_when_it_happens_though_the_person_walks_on():
     step = int(np.argmin(np.abs(sim.times() - switch.t)))
     track = sim.person_history("person")
     gap = np.linalg.norm(track[: step + 1] - sim.robot_history()[: step + 1], axis=1)
-    assert gap.min() <= 1.2  # they did stand together before the switch
+    assert gap.min() <= MEET_RADIUS  # they did stand together before the switch
     # and the person was still walking (0.8 m/s; the run ends at the switch, its last clause)
     assert np.linalg.norm(track[step] - track[step - 2]) > 0.5
+
+
+def test_waiting_at_the_meeting_place_is_not_a_meeting():
+    # "Meet the person in the office": the robot starts there and the person sets off from
+    # the kitchen only after 10 s. Staying put is the best plan from the start, but the
+    # clause is over only once they stand together, and it ends on that step.
+    world = _world()
+    person = _walker((1.0, 1.0), delay=10.0, start=(18.0, 1.0))
+    sim = _sim(max_time=60.0, people=[person], start=(2.0, 1.0))
+    controller = Controller(
+        [sdc("meet", None, "the person"), sdc(None, "in", "office")], world, sim, CONFIG
+    )
+    outcome = controller.run()
+    assert outcome.status == "completed"
+    (switch,) = controller.switches
+    assert switch.reason == "met" and switch.t > 10.0
+    gap = np.linalg.norm(sim.person_history("person") - sim.robot_history(), axis=1)
+    assert gap[-1] <= MEET_RADIUS < gap[:-1].min()  # the run ends on the step they meet
 
 
 def test_a_follower_goes_where_the_person_went():
