@@ -181,7 +181,11 @@ class PriorFactor(Factor):
         prior = robot_path_log_prior if self.family == "robot" else person_path_log_prior
         speed = config.robot_speed if self.family == "robot" else config.person_speed
         spacing = world.map.resolution if world is not None else 0.1
-        score = prior(paths.states, history_steps=paths.history_steps, dt=paths.dt, speed=speed)
+        steps = {"history_steps": paths.history_steps, "dt": paths.dt, "speed": speed}
+        if self.family == "robot":  # its turns between pathlets, too (models/prior.py)
+            score = prior(paths.states, pieces=(paths.segments, paths.segment_valid, paths.pathlets), **steps)
+        else:
+            score = prior(paths.states, **steps)
         if is_free is None:
             return score
         # The prior adds the occupancy term last; it is computed here once per distinct step.

@@ -3,7 +3,10 @@
 - Robot: no abrupt reversals (each turn sharper than 150° between consecutive motion
   steps costs :data:`REVERSAL_COST` nats, including a reversal of the motion the history
   ends with), no faster than its top speed, and ``-inf`` for any planned state, or any
-  point between consecutive states, in occupied or unknown space.
+  point between consecutive states, in occupied or unknown space. Given the path's pieces
+  (its pathlets, resampled), an out-and-back along one pathlet counts too: down a short
+  dead end and back can fit between two states and leave no trace in them
+  (:func:`joint_reversals`).
 - People: a person moves at a person's speed (faster steps are penalised), and keeps
   the velocity they were last observed with (a Gaussian on the velocity change).
 - Objects and places are stationary: they have no state variable at all.
@@ -20,6 +23,7 @@ import numpy as np
 __all__ = [
     "REVERSAL_COST",
     "densify",
+    "joint_reversals",
     "occupancy_log_prior",
     "person_path_log_prior",
     "reversal_count",
@@ -90,6 +94,43 @@ def reversal_count(states: np.ndarray, min_step: float = 1e-3) -> np.ndarray:
     return np.count_nonzero(moving & (cos < _REVERSAL_COS), axis=1)
 
 
+def joint_reversals(
+    segments: np.ndarray, valid: np.ndarray, pathlets: np.ndarray, min_step: float = 1e-3
+) -> np.ndarray:
+    """Number of out-and-backs along one pathlet: (N,).
+
+    A piece of a path followed by the same pathlet back the other way (a turn sharper
+    than 150° where the two meet) is a reversal. Only these are counted: where different
+    pathlets meet, or a path joins the roadmap, the pieces' end points need not be where
+    the robot turns. These are the turns the max_product chain charges at dead ends
+    (``inference/_chain.py``), so the backends price such a path alike.
+
+    ``segments`` (N, D + 1, K, 2) are the pieces resampled to K points, the last one the
+    whole path, ``valid`` (N, D + 1) says which exist and ``pathlets`` (N, D) are their
+    pathlet ids (``PathSet``).
+
+    Examples
+    --------
+    >>> out = np.array([[0.0, 0.0], [0.5, 0.0]])
+    >>> back, on = out[::-1], np.array([[0.5, 0.0], [0.5, 1.0]])
+    >>> segments = np.array([[out, back, out], [out, on, out]])   # last piece: the whole
+    >>> joint_reversals(segments, np.ones((2, 3), dtype=bool), np.array([[7, 7], [7, 8]])).tolist()
+    [1, 0]
+    """
+    segments = np.asarray(segments, dtype=float)
+    pieces, exists = segments[:, :-1], np.asarray(valid, dtype=bool)[:, :-1]
+    pathlets = np.asarray(pathlets)
+    if pieces.shape[1] < 2:
+        return np.zeros(len(segments), dtype=int)
+    ending = pieces[:, :-1, -1] - pieces[:, :-1, -2]
+    starting = pieces[:, 1:, 1] - pieces[:, 1:, 0]
+    la, lb = np.linalg.norm(ending, axis=-1), np.linalg.norm(starting, axis=-1)
+    cos = np.einsum("ntd,ntd->nt", ending, starting) / np.maximum(la * lb, 1e-12)
+    same = (pathlets[:, :-1] == pathlets[:, 1:]) & (pathlets[:, :-1] >= 0)
+    turn = same & exists[:, :-1] & exists[:, 1:] & (la > min_step) & (lb > min_step)
+    return np.count_nonzero(turn & (cos < _REVERSAL_COS), axis=1)
+
+
 def _from_current(states: np.ndarray, history_steps: int, dt: float, speed: float) -> np.ndarray:
     # The last history step that moved counts, so a reversal of the current motion costs too.
     start = history_steps - 1
@@ -115,8 +156,14 @@ def robot_path_log_prior(
     speed: float,
     is_free: Callable[[np.ndarray], np.ndarray] | None = None,
     spacing: float = 0.1,
+    pieces: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None,
 ) -> np.ndarray:
     """log p(robot path): reversals, over-speed, and ``-inf`` through occupied space.
+
+    ``pieces`` (``(segments, segment_valid, pathlets)`` of a ``PathSet``) lets an
+    out-and-back along one pathlet count when the states step over it
+    (:func:`joint_reversals`); a turn the states see as well counts once (the larger of
+    the two counts).
 
     Examples
     --------
@@ -128,11 +175,10 @@ def robot_path_log_prior(
     """
     states = np.asarray(states, dtype=float)
     future = _from_current(states, history_steps, dt, speed)
-    score = (
-        0.0
-        - REVERSAL_COST * reversal_count(future)
-        + _overspeed(states, history_steps, 1.05 * speed * dt)
-    )
+    reversals = reversal_count(future)
+    if pieces is not None:
+        reversals = np.maximum(reversals, joint_reversals(*pieces))
+    score = 0.0 - REVERSAL_COST * reversals + _overspeed(states, history_steps, 1.05 * speed * dt)
     if is_free is not None:
         score = score + occupancy_log_prior(states[:, history_steps - 1 :], is_free, spacing)
     return score

@@ -220,6 +220,33 @@ def test_reversals_are_counted_and_charged() -> None:
     assert prior.tolist() == [0.0, -REVERSAL_COST]
 
 
+def test_an_out_and_back_between_two_states_costs_a_reversal() -> None:
+    # 0.5 m down a dead end and back within one 1 s step: the states show a 1 s wait, the
+    # pieces (out, back, on) the reversal. Without the pieces it would be free.
+    states = np.array([[[0.0, 0.0], [0.0, 0.0], [0.0, 1.0], [0.0, 2.0]]])
+    out = np.linspace([0.0, 0.0], [0.5, 0.0], 4)
+    back, on = out[::-1], np.linspace([0.0, 0.0], [0.0, 2.0], 4)
+    pathlets = np.array([[4, 4, 9]])
+    pieces = np.stack([out, back, on, on])[None], np.ones((1, 4), dtype=bool), pathlets
+    kwargs = {"history_steps": 1, "dt": 1.0, "speed": 1.2}
+    assert robot_path_log_prior(states, **kwargs).tolist() == [0.0]
+    assert robot_path_log_prior(states, pieces=pieces, **kwargs).tolist() == [-REVERSAL_COST]
+    # a piece that does not exist (beyond the horizon) has no joint
+    unreached = pieces[0], np.array([[True, False, False, True]]), pathlets
+    assert robot_path_log_prior(states, pieces=unreached, **kwargs).tolist() == [0.0]
+    # nor a turn where two different pathlets meet (a join, not a known turning point)
+    other = pieces[0], pieces[1], np.array([[4, 5, 9]])
+    assert robot_path_log_prior(states, pieces=other, **kwargs).tolist() == [0.0]
+
+
+def test_a_reversal_the_states_and_pieces_both_see_counts_once() -> None:
+    u_turn = line([0, 1, 2, 1, 0])
+    out, back = line(np.linspace(0, 2, 5)), line(np.linspace(2, 0, 5))
+    pieces = np.stack([out, back, u_turn])[None], np.ones((1, 3), dtype=bool), np.array([[2, 2]])
+    prior = robot_path_log_prior(u_turn[None], history_steps=1, dt=1.0, speed=1.2, pieces=pieces)
+    assert prior.tolist() == [-REVERSAL_COST]
+
+
 def test_reversing_the_current_motion_costs() -> None:
     history_then_back = line([0, 1, 2, 1, 0])  # history 0,1,2 then back
     history_then_on = line([0, 1, 2, 3, 4])

@@ -130,6 +130,7 @@ def test_prior_tested_per_distinct_step_equals_the_prior_on_every_path(graph):
         speed=graph.config.robot_speed,
         is_free=_not_occupied(world.map),
         spacing=world.map.resolution,
+        pieces=(paths.segments, paths.segment_valid, paths.pathlets),
     )
     np.testing.assert_array_equal(_fresh(graph).log_table(factor), expected)
 
