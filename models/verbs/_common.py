@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["gap", "log_sigmoid", "soft_at_least", "soft_at_most"]
+__all__ = ["closest_gap", "gap", "log_sigmoid", "soft_at_least", "soft_at_most"]
 
 
 def log_sigmoid(x: np.ndarray) -> np.ndarray:
@@ -50,3 +50,25 @@ def gap(figure: np.ndarray, landmark: np.ndarray) -> np.ndarray:
     [[5.0, 1.0]]
     """
     return np.linalg.norm(np.asarray(figure) - np.asarray(landmark), axis=-1)
+
+
+def closest_gap(figure: np.ndarray, landmark: np.ndarray) -> np.ndarray:
+    """Closest distance between figure and landmark during each step: (N, T - 1).
+
+    Both move in a straight line at constant speed between consecutive states, so two
+    movers who cross between samples (1 s apart in planning: 2 m at walking speeds) get the
+    distance at which they pass, not the larger one at either end of the step.
+
+    Examples
+    --------
+    >>> walker = np.array([[[-1.0, 0.0], [1.0, 0.0]]])   # passes the origin mid-step
+    >>> standing = np.array([[[0.0, 0.5], [0.0, 0.5]]])
+    >>> gap(walker, standing).round(2).tolist(), closest_gap(walker, standing).tolist()
+    ([[1.12, 1.12]], [[0.5]])
+    """
+    relative = np.asarray(figure, dtype=float) - np.asarray(landmark, dtype=float)
+    start, change = relative[:, :-1], np.diff(relative, axis=1)
+    moved = np.einsum("ntd,ntd->nt", change, change)
+    along = -np.einsum("ntd,ntd->nt", start, change) / np.where(moved > 0, moved, 1.0)
+    along = np.clip(np.where(moved > 0, along, 0.0), 0.0, 1.0)
+    return np.linalg.norm(start + along[..., None] * change, axis=-1)

@@ -89,6 +89,25 @@ def test_avoid_keeps_the_distance() -> None:
     assert scores[1] < -4
 
 
+def test_avoid_sees_a_head_on_pass_between_states() -> None:
+    # Robot and walker close at 2 m/s and pass 1 m apart half-way through a step: at the
+    # states they are 2.2 m and more apart, but they did come within 1 m.
+    avoid = lookup("verb", "avoid")
+    walker = line([-1.0, 0.0, 1.0])
+    passing = line([2.0, 0.0, -2.0], y=1.0)[[0, 2, 2]]  # 4 m in the first step, then stays
+    wide = passing + np.array([0, 2.0])  # the same pass 3 m to the side
+    assert np.linalg.norm(passing - walker, axis=1).min() > 2.2
+    scores = avoid(np.stack([passing, wide]), np.stack([walker, walker]), history_steps=1)
+    states_only = np.linalg.norm(passing - walker, axis=1)
+    at_states = log_sigmoid((states_only.min() - 2.5) / 0.3)
+    passing_at_1m = log_sigmoid((1.0 - 2.5) / 0.3)
+    assert scores[0] < at_states - 3  # charged at the pass, not at the states
+    assert scores[0] == pytest.approx(
+        passing_at_1m + np.mean([log_sigmoid((d - 2.5) / 0.5) for d in states_only])
+    )
+    assert scores[1] > -1.0  # 3 m at the pass: clear
+
+
 def test_bring_collects_then_stays_close() -> None:
     bring = lookup("verb", "bring")
     person = line([0, 0, 1, 2])
