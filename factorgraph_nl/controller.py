@@ -47,10 +47,13 @@ on* (the clause scored on what the robot has already done) changed by at most
 ``tolerance`` between those plans. While it still falls the robot is closing in; while it
 rises the robot is in the middle of something the plan will make good later. Without it
 the rules fire on the noise of the best plan. All the rules but **met** wait for the people the
-clause is about to stand still (a followed person who is walking has not arrived), and a
-``follow`` or ``bring`` clause (:data:`LEADING_VERBS`) waits until its person has moved at
-least ``lead_distance`` since the clause began (following or bringing someone who has not
-moved yet is not done: it has not started).
+clause is about to stand still (a followed person who is walking has not arrived), a
+``follow`` clause (:data:`LEADING_VERBS`) waits until its person has moved at least
+``lead_distance`` since the clause began (following someone who has not moved yet is not
+done: it has not started), and a ``bring`` clause (a verb that collects its landmark)
+until the robot has collected its person (come within ``CATCH_RADIUS`` since the clause
+began), however far they have walked since: a person collected a step from the
+destination has walked little, and has been brought.
 
 People's futures are the graph's candidate continuations over the roadmap, scored by the
 person prior; only those within ``prediction_margin`` nats of the most likely one are
@@ -614,7 +617,12 @@ class Controller:
         steps = max(2, round(self.config.still_seconds / self.sim.dt) + 1)
         first = self._first()
         for k, sdc in enumerate(graph.sdcs):
-            leads = (sdc.verb_name or "") in LEADING_VERBS
+            collects = collects_landmark(_verb_name(sdc))
+            if collects and not self._collected(first + k):
+                return False  # nobody has been brought yet
+            # A brought person may have been collected a step from the destination: having
+            # been reached is what counts for them, not how far they have walked since.
+            leads = (sdc.verb_name or "") in LEADING_VERBS and not collects
             for role in ("landmark", "figure"):
                 label = plan.assignment.get(f"{role}[{k}]")
                 if label is None or graph.entities[label].kind != "person":

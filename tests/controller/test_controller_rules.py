@@ -207,3 +207,25 @@ def test_a_follower_goes_where_the_person_went():
     assert max(off_track) <= 1.0  # never more than a metre from where the person walked
     assert robot[-1][1] > 3.0  # up the branch, behind them
     assert np.linalg.norm(robot[-1] - track[-1]) <= 3.0
+
+
+def test_a_person_collected_next_to_the_destination_has_been_brought():
+    # "Bring the person to the kitchen": they already stand in it, and follow the robot
+    # once reached, so they hardly walk. Having been collected is what counts, not how
+    # far they walked: the clause ends once both stand in the kitchen.
+    world = _world()
+    person = Person(
+        "person",
+        (18.0, 1.0),
+        BehaviorSpec("stay", when_reached="follow_robot"),
+        Navigator.from_roadmap(world.roadmap),
+    )
+    sim = _sim(max_time=90.0, people=[person], start=(8.0, 1.0))
+    sdcs = [sdc("bring", None, "the person"), sdc(None, "to", "kitchen")]
+    controller = Controller(sdcs, world, sim, CONFIG)
+    outcome = controller.run()
+    assert outcome.status == "completed"
+    assert controller.switches[-1].reason != "stalled"
+    walked = np.linalg.norm(np.diff(sim.person_history("person"), axis=0), axis=1).sum()
+    assert walked < CONFIG.lead_distance  # the old rule would have waited for 2 m
+    assert _inside("kitchen", sim.robot.xy) and _inside("kitchen", person.xy)
