@@ -94,10 +94,12 @@ def follows_robot(
 ) -> bool:
     """Whether the person has been walking the robot's track over the last ``seconds``.
 
-    At every one of those steps the person moved (faster than 0.3 m/s) and stood within
-    :data:`FOLLOW_GAP` of where the robot had been 1-10 s earlier, while the robot was no
-    longer there (it leads). Someone the robot follows fails this: the robot walks *their*
-    track, they do not walk the robot's. ``robot`` and ``person`` are aligned (T, 2)
+    At every one of those steps the person moved (faster than 0.3 m/s) towards the robot's
+    side (it is ahead of them) and stood within :data:`FOLLOW_GAP` of where the robot had
+    been 1-10 s earlier, while the robot was no longer there (it leads). Someone the robot
+    follows fails this: the robot walks *their* track, they do not walk the robot's. So
+    does someone walking on along where the robot went and came back from: the robot is
+    behind them. ``robot`` and ``person`` are aligned (T, 2)
     tracks at ``dt``. Such a person gets a :data:`COMES_ALONG` future too: they will keep
     following (a person already brought, or one who tags along).
 
@@ -107,6 +109,14 @@ def follows_robot(
     >>> robot = np.hstack([t + 2.0, np.zeros((8, 1))])   # 1 m/s east, 2 m ahead
     >>> person = np.hstack([t, np.zeros((8, 1))])
     >>> follows_robot(robot, person, dt=1.0), follows_robot(person, robot, dt=1.0)
+    (True, False)
+
+    The robot went 9 m east and is coming back; a person walks east along its way out:
+
+    >>> east = np.r_[np.arange(10.0), 9.0 - 2 * np.arange(1, 4)]   # 0, 1, ..., 9, 7, 5, 3
+    >>> back = np.stack([east, np.zeros(13)], axis=1)
+    >>> walker = np.stack([0.6 * np.arange(13.0), np.zeros(13)], axis=1)
+    >>> follows_robot(back[:9], walker[:9], dt=1.0), follows_robot(back, walker, dt=1.0)
     (True, False)
     """
     robot = np.asarray(robot, dtype=float).reshape(-1, 2)
@@ -118,8 +128,11 @@ def follows_robot(
     if n < window + earliest + 1:
         return False
     for t in range(n - window, n):
-        if np.linalg.norm(person[t] - person[t - 1]) <= 0.3 * dt:
+        step = person[t] - person[t - 1]
+        if np.linalg.norm(step) <= 0.3 * dt:
             return False
+        if np.dot(robot[t] - person[t], step) <= 0.0:
+            return False  # the robot is behind them: they walk its old track, not after it
         trail = robot[max(0, t - latest) : t - earliest + 1]
         if np.min(np.linalg.norm(trail - person[t], axis=-1)) > FOLLOW_GAP:
             return False

@@ -10,6 +10,7 @@ from factorgraph_nl.comes_along import (
     FOLLOW_GAP,
     comes_along_column,
     comes_along_states,
+    follows_robot,
 )
 from factorgraph_nl.graph import GroundingGraph
 from factorgraph_nl.testing import corridor_world, exact_argmin, sdc
@@ -130,3 +131,20 @@ def test_destination_of_bring_is_scored_on_the_brought_person_too(bring_graph):
         whole_pieces(stay, robot.segments.shape[2]), kitchen.region, **g.family_context
     )
     np.testing.assert_allclose(table[0, 0, whole, visitor, rows, 0], robot_to + person_stays)
+
+
+def _track(xs, y=1.0):
+    xs = np.asarray(xs, dtype=float)
+    return np.stack([xs, np.broadcast_to(y, xs.shape)], axis=1)
+
+
+def test_someone_walking_where_the_robot_went_is_following_only_while_it_is_ahead():
+    # Every 0.5 s: the robot drives 1.2 m/s east for 7 s, then comes back west 0.8 m to the
+    # side; a person 2 m behind walks east at 1 m/s on its track, on past it after the turn.
+    out, back = _track(2.0 + 0.6 * np.arange(15)), _track(10.4 - 0.6 * np.arange(1, 7), y=1.8)
+    robot = np.vstack([out, back])
+    person = _track(0.5 * np.arange(len(robot)))
+    assert follows_robot(robot[:14], person[:14], dt=0.5)  # leading: they walk after it
+    assert not follows_robot(robot, person, dt=0.5)  # it came back: it is behind them now
+    # and the robot walking after someone is not being followed by them
+    assert not follows_robot(person[:14], robot[:14], dt=0.5)
