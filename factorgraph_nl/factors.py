@@ -183,7 +183,8 @@ class PriorFactor(Factor):
         spacing = world.map.resolution if world is not None else 0.1
         steps = {"history_steps": paths.history_steps, "dt": paths.dt, "speed": speed}
         if self.family == "robot":  # its turns between pathlets, too (models/prior.py)
-            score = prior(paths.states, pieces=(paths.segments, paths.segment_valid, paths.pathlets), **steps)
+            pieces = (paths.segments, paths.segment_valid, paths.pathlets)
+            score = prior(paths.states, pieces=pieces, **steps)
         else:
             score = prior(paths.states, **steps)
         if is_free is None:
