@@ -112,8 +112,9 @@ from factorgraph_nl.sdc import SDC
 from factorgraph_nl.yielder import Yielder, stretched
 
 #: Verbs whose event is the person's own motion: their clause is not done until the person
-#: has moved ``lead_distance`` since it began (nobody has been followed, or brought, yet).
-LEADING_VERBS = frozenset({"follow", "bring"})
+#: has moved ``lead_distance`` since it began (nobody has been followed yet). A verb that
+#: collects its landmark (bring) waits for the collecting instead (``Controller._still``).
+LEADING_VERBS = frozenset({"follow"})
 
 #: How people's futures enter a plan: averaged out of the tables (expected cost,
 #: :mod:`factorgraph_nl.expected_futures`) or searched jointly with the robot's path.
@@ -622,7 +623,7 @@ class Controller:
                 return False  # nobody has been brought yet
             # A brought person may have been collected a step from the destination: having
             # been reached is what counts for them, not how far they have walked since.
-            leads = (sdc.verb_name or "") in LEADING_VERBS and not collects
+            leads = (sdc.verb_name or "") in LEADING_VERBS
             for role in ("landmark", "figure"):
                 label = plan.assignment.get(f"{role}[{k}]")
                 if label is None or graph.entities[label].kind != "person":

@@ -84,14 +84,17 @@ def reversal_count(states: np.ndarray, min_step: float = 1e-3) -> np.ndarray:
     >>> reversal_count(back).tolist()
     [1, 0]
     """
-    step, length = _steps(np.asarray(states, dtype=float))
+    step = np.diff(np.asarray(states, dtype=float), axis=1)
     if step.shape[1] < 2:
         return np.zeros(len(states), dtype=int)
-    a, b = step[:, :-1], step[:, 1:]
-    la, lb = length[:, :-1], length[:, 1:]
-    moving = (la > min_step) & (lb > min_step)
-    cos = np.einsum("ntd,ntd->nt", a, b) / np.maximum(la * lb, 1e-12)
-    return np.count_nonzero(moving & (cos < _REVERSAL_COS), axis=1)
+    return np.count_nonzero(_sharp(step[:, :-1], step[:, 1:], min_step), axis=1)
+
+
+def _sharp(before: np.ndarray, after: np.ndarray, min_step: float) -> np.ndarray:
+    """Whether each pair of moves (..., 2) turns sharper than 150°, both longer than min_step."""
+    la, lb = np.linalg.norm(before, axis=-1), np.linalg.norm(after, axis=-1)
+    cos = np.einsum("...d,...d->...", before, after) / np.maximum(la * lb, 1e-12)
+    return (la > min_step) & (lb > min_step) & (cos < _REVERSAL_COS)
 
 
 def joint_reversals(
@@ -124,11 +127,9 @@ def joint_reversals(
         return np.zeros(len(segments), dtype=int)
     ending = pieces[:, :-1, -1] - pieces[:, :-1, -2]
     starting = pieces[:, 1:, 1] - pieces[:, 1:, 0]
-    la, lb = np.linalg.norm(ending, axis=-1), np.linalg.norm(starting, axis=-1)
-    cos = np.einsum("ntd,ntd->nt", ending, starting) / np.maximum(la * lb, 1e-12)
     same = (pathlets[:, :-1] == pathlets[:, 1:]) & (pathlets[:, :-1] >= 0)
-    turn = same & exists[:, :-1] & exists[:, 1:] & (la > min_step) & (lb > min_step)
-    return np.count_nonzero(turn & (cos < _REVERSAL_COS), axis=1)
+    turn = same & exists[:, :-1] & exists[:, 1:] & _sharp(ending, starting, min_step)
+    return np.count_nonzero(turn, axis=1)
 
 
 def _from_current(states: np.ndarray, history_steps: int, dt: float, speed: float) -> np.ndarray:

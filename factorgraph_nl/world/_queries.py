@@ -144,9 +144,10 @@ class RoadmapQueries:
         """
         tree, xy_samples, owners, positions = self._samples()
         point = np.asarray(xy, dtype=np.float64)
-        closest, index = tree.query(point)
-        if self.segment_is_free(point, xy_samples[index]) or not self.is_free(point[None])[0]:
-            return int(owners[index]), float(closest), float(positions[index])
+        closest, nearest = tree.query(point)
+        fallback = int(owners[nearest]), float(closest), float(positions[nearest])
+        if self.segment_is_free(point, xy_samples[nearest]) or not self.is_free(point[None])[0]:
+            return fallback
         near = np.asarray(tree.query_ball_point(point, closest + within), dtype=int)
         distances = np.linalg.norm(xy_samples[near] - point, axis=1)
         order = near[np.argsort(distances, kind="stable")]
@@ -154,8 +155,7 @@ class RoadmapQueries:
             if self.segment_is_free(point, xy_samples[index]):
                 distance = float(np.linalg.norm(xy_samples[index] - point))
                 return int(owners[index]), distance, float(positions[index])
-        _, index = tree.query(point)
-        return int(owners[index]), float(closest), float(positions[index])
+        return fallback
 
     # --- free space ---------------------------------------------------------------------
     def _mask_at(self, mask: np.ndarray, xy: np.ndarray) -> np.ndarray:
