@@ -150,6 +150,44 @@ class PathSet:
         """
         return self.pathlets.shape[1]
 
+    def with_depth(self, depth: int) -> PathSet:
+        """The same candidates with ``depth`` pathlet slots (so sets of two depths concat).
+
+        Slots are added (or dropped) before the last piece, the whole sequence; added
+        slots are padding (pathlet -1, not valid). Only padding can be dropped.
+
+        Examples
+        --------
+        >>> ps = PathSet.from_states(np.zeros((1, 2)), np.ones((2, 3, 2)), dt=1.0, depth=1)
+        >>> deeper = ps.with_depth(3)
+        >>> deeper.depth, deeper.segment_valid.tolist()
+        (3, [[False, False, False, True], [False, False, False, True]])
+        >>> deeper.with_depth(1).segment_valid.tolist()
+        [[False, True], [False, True]]
+        """
+        have = self.depth
+        if depth == have:
+            return self
+        if depth < have and self.segment_valid[:, depth:have].any():
+            raise GraphError(
+                "cannot drop pathlet slots that are in use",
+                value=depth,
+                fix=f"use a depth of at least {have} or fewer pathlets",
+            )
+        n, _, points, _ = self.segments.shape
+        keep = min(depth, have)
+        pathlets = np.full((n, depth), -1, dtype=self.pathlets.dtype)
+        pathlets[:, :keep] = self.pathlets[:, :keep]
+        segments = np.zeros((n, depth + 1, points, 2))
+        segments[:, :keep] = self.segments[:, :keep]
+        segments[:, depth] = self.segments[:, have]
+        valid = np.zeros((n, depth + 1), dtype=bool)
+        valid[:, :keep] = self.segment_valid[:, :keep]
+        valid[:, depth] = self.segment_valid[:, have]
+        return PathSet(
+            self.labels, self.states, pathlets, segments, valid, self.history_steps, self.dt
+        )
+
     def select(self, index: np.ndarray | list[int]) -> PathSet:
         """The candidates at ``index``, in that order.
 

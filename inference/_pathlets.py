@@ -15,12 +15,27 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from factorgraph_nl import candidates as _candidates
+from factorgraph_nl.trail import TRAIL_PREFIX
+from factorgraph_nl.yielding import YIELD_PREFIX
 
 if TYPE_CHECKING:
     from factorgraph_nl.graph import GroundingGraph
     from factorgraph_nl.paths import PathSet
 
-__all__ = ["extend", "path_length", "reach", "roots", "to_path_set", "with_robot_paths"]
+__all__ = [
+    "CONSTRUCTED_PREFIXES",
+    "constructed",
+    "extend",
+    "path_length",
+    "reach",
+    "roots",
+    "to_path_set",
+    "with_robot_paths",
+]
+
+#: Label prefixes of the robot candidates that are built, not grown pathlet by pathlet: a
+#: follow clause's trail behind its person, and the controller's "wait here, then go on".
+CONSTRUCTED_PREFIXES = (TRAIL_PREFIX, YIELD_PREFIX)
 
 
 def roots(graph: GroundingGraph) -> list[Any]:
@@ -127,6 +142,33 @@ def to_path_set(
         route=graph.world.roadmap.route if goals else None,
         groups=groups,
     )
+
+
+def constructed(graph: GroundingGraph, depth: int) -> PathSet | None:
+    """The graph's robot candidates that growing pathlets never produces, with ``depth`` slots.
+
+    These (:data:`CONSTRUCTED_PREFIXES`) carry timing a pathlet sequence has not: a
+    trail keeps behind its person, a yield waits for one to pass. A search that grows its
+    own paths scores them too, so it never lacks a plan enumeration would find.
+    ``None`` when the graph has none.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.graph import GroundingGraph
+    >>> from factorgraph_nl.testing import corridor_world, example_graph, sdc
+    >>> walked = np.c_[np.linspace(3.0, 7.8, 7), np.ones(7)]  # a person walking east
+    >>> g = GroundingGraph.build([sdc("follow", None, "the person")], corridor_world(),
+    ...     history=np.c_[np.full(7, 1.5), np.ones(7)], people={"person": walked})
+    >>> constructed(g, depth=8).labels, constructed(g, depth=8).depth
+    (('trail@person',), 8)
+    >>> constructed(example_graph(), depth=8) is None  # its person has barely moved
+    True
+    """
+    labels = graph.evidence.robot.labels
+    index = [i for i, label in enumerate(labels) if label.startswith(CONSTRUCTED_PREFIXES)]
+    if not index:
+        return None
+    return graph.evidence.robot.select(index).with_depth(depth)
 
 
 def with_robot_paths(graph: GroundingGraph, robot: PathSet) -> GroundingGraph:

@@ -5,7 +5,10 @@ from the current position (its own candidates, beyond the graph's breadth-first 
 each level extends every path in the beam by every next pathlet, scores all of them
 exactly as :class:`~factorgraph_nl.inference.enumerate.Enumerate` does (every person
 path, Φ minimised per SDC, the robot stopping where the path ends) and keeps the
-``width`` best. Paths that already reach the horizon are not extended. ``width`` and
+``width`` best. Paths that already reach the horizon are not extended. The graph's
+built candidates (:func:`~factorgraph_nl.inference._pathlets.constructed`: a follow
+clause's trail, a yield's wait), which no pathlet sequence reproduces, are scored once
+with the first level, so the beam never lacks a plan enumeration would find. ``width`` and
 ``depth`` are parameters; ``width x branching x depth`` paths are scored, where
 breadth-first enumeration of the same number stops a few pathlets out. Under a
 candidate budget the beam narrows so that all ``depth`` levels fit in it. The plan it
@@ -115,12 +118,15 @@ class BeamSearch:
         # A level kept whole need not be ranked yet (see batch_levels).
         batch = self.batch_levels and clock.budget.max_candidates is None
         pending: list[list] = []
+        # The graph's built candidates (a trail, a yield's wait) compete once, with the
+        # first levels scored: growing pathlets never produces their timing.
+        extras = _pathlets.constructed(graph, slots)
         while True:
             pending.append(level_paths)
             final = levels >= self.depth or clock.exhausted()
             if final or not batch or len(level_paths) > width:
-                best, order = self._score(graph, pending, slots, best, clock, pairs)
-                pending = []
+                best, order = self._score(graph, pending, slots, best, clock, pairs, extras)
+                pending, extras = [], None
                 if clock.exhausted() or levels >= self.depth:
                     break
                 keep = [level_paths[i] for i in order[:width]]
@@ -140,7 +146,7 @@ class BeamSearch:
                 children = children[: max(0, left // pairs - 1 - len(graph.goals))]
             if not children:
                 if pending:
-                    best, _ = self._score(graph, pending, slots, best, clock, pairs)
+                    best, _ = self._score(graph, pending, slots, best, clock, pairs, extras)
                 break
             level_paths, frontier = children, children
             levels += 1
@@ -157,14 +163,19 @@ class BeamSearch:
         scored = state_costs(view)
         return view.plan(scored.argmin(), backend=self.name)
 
-    def _score(self, graph, levels, slots, best, clock, pairs):
-        # Each level's paths also get their goal-directed variants (graph.goals), scored
-        # with them: the beam never ranks or grows those, they only compete for the best.
-        # The order returned ranks the last level's paths.
+    def _score(self, graph, levels, slots, best, clock, pairs, extras=None):
+        # Each level's paths also get their goal-directed variants (graph.goals), and
+        # ``extras`` (built candidates) come last: the beam never ranks or grows those,
+        # they only compete for the best. The order returned ranks the last level's paths.
         paths = [p for level in levels for p in level]
         candidates = _pathlets.to_path_set(
             graph, paths, slots, with_goals=True, groups=[len(level) for level in levels]
         )
+        if extras is not None:
+            extras = extras.select(
+                [i for i, x in enumerate(extras.labels) if x not in candidates.labels]
+            )
+            candidates = candidates.concat(extras)
         view = _pathlets.with_robot_paths(graph, candidates)
         scored = state_costs(view)
         clock.charge(len(candidates) * pairs)

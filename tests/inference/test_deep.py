@@ -52,6 +52,41 @@ def test_beam_finds_at_least_enumerations_optimum(follow_graph) -> None:
     assert deep.cost <= Enumerate().plan(follow_graph).cost + 1e-9
 
 
+def _line(xs) -> np.ndarray:
+    return np.c_[xs, np.ones(len(xs))]
+
+
+@pytest.mark.parametrize("width", [1, 2, 32])
+def test_beam_scores_the_graphs_trail_candidate(width) -> None:
+    # A walker followed from behind: the trail (built, not grown) is the best plan, and
+    # even the narrowest beam, which never grows a path that keeps behind them, finds it.
+    graph = GroundingGraph.build(
+        [sdc("follow", None, "the person")],
+        corridor_world(),
+        history=_line(np.full(7, 1.5)),
+        people={"person": _line(np.linspace(3.0, 7.8, 7))},
+        candidates=CONFIG,
+    )
+    best = Enumerate().plan(graph)
+    assert best.assignment["robot_path"] == "trail@person"
+    plan = BeamSearch(width=width, depth=4).plan(graph)
+    assert plan.assignment["robot_path"] == "trail@person"
+    assert plan.cost == pytest.approx(best.cost, abs=1e-9)
+
+
+def test_constructed_candidates_keep_their_states_at_any_depth(follow_graph) -> None:
+    # A hand-built "wait, then go" candidate, as the controller's yielder adds them.
+    robot = follow_graph.evidence.robot
+    waiting = robot.select([0])  # "stay": its states are a wait in place
+    extra = robot.concat(waiting, labels=("yield@7",))
+    graph = follow_graph.with_candidates(robot=extra)
+    found = _pathlets.constructed(graph, depth=12)
+    assert found.labels == ("yield@7",) and found.depth == 12
+    np.testing.assert_array_equal(found.states, waiting.states)
+    assert not found.segment_valid[:, :12].any() and found.segment_valid[:, 12].all()
+    assert _pathlets.constructed(follow_graph, depth=12) is None
+
+
 @pytest.mark.parametrize("width", [2, 3, 400])
 def test_batching_levels_changes_nothing_but_the_number_of_scoring_calls(
     go_graph, follow_graph, width
