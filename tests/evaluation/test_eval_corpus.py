@@ -1,4 +1,5 @@
-"""The shipped evaluation corpus: valid index, enough scenarios, nothing shared with training."""
+"""The shipped evaluation corpora (the paper-style one and the held-out building's): valid
+index, enough scenarios, nothing shared with training or with another corpus."""
 
 import glob
 import re
@@ -13,6 +14,11 @@ from factorgraph_nl.sim.scenario import load_scenario
 
 DATA = Path(__file__).resolve().parents[2] / "factorgraph_nl" / "data"
 JUDGED = {"go", "follow", "meet", "avoid", "bring"}
+#: corpus folder under data/: (scenarios per category at least, maps every category uses)
+CORPORA = {
+    "evaluation": (10, {"willow", "aws-small-house"}),
+    "evaluation_tuw": (3, {"tuw-freihaus-eg"}),  # a building no other corpus uses
+}
 
 
 def _normalise(text: str) -> str:
@@ -21,9 +27,14 @@ def _normalise(text: str) -> str:
     return " ".join(text.split())
 
 
+@pytest.fixture(scope="module", params=sorted(CORPORA))
+def folder(request):
+    return request.param
+
+
 @pytest.fixture(scope="module")
-def corpus():
-    return load_corpus()
+def corpus(folder):
+    return load_corpus(DATA / folder)
 
 
 @pytest.fixture(scope="module")
@@ -37,11 +48,14 @@ def test_every_scenario_loads_with_a_command(corpus, scenarios):
     assert len({s.seed for s in scenarios.values()}) == len(scenarios)  # own seed each
 
 
-def test_counts_per_category_and_maps(corpus):
+def test_counts_per_category_and_maps(folder, corpus):
+    at_least, maps = CORPORA[folder]
     for category in CATEGORIES:
         entries = [e for e in corpus if e.category == category]
-        assert len(entries) >= 10, category
-        assert {e.map for e in entries} >= {"willow", "aws-small-house"}, category
+        assert len(entries) >= at_least, category
+        assert {e.map for e in entries} >= maps, category
+        scenario_maps = {load_scenario(e.path, check_world=False).map for e in entries}
+        assert scenario_maps == {e.map for e in entries}, category  # the index says the truth
         commands = {load_scenario(e.path, check_world=False).command for e in entries}
         assert len(commands) == len(entries)  # a new wording per scenario
 
@@ -71,6 +85,17 @@ def test_no_command_shared_with_the_training_corpora_or_the_developer_scenarios(
         command = load_scenario(entry.path, check_world=False).command
         assert _normalise(command) not in seen, command
 
+    # Nor with any other shipped corpus (evaluation, evaluation_beyond, evaluation_tuw, ...).
+    ours = {entry.path.resolve() for entry in corpus}
+    others = {
+        _normalise(yaml.safe_load(Path(p).read_text(encoding="utf-8")).get("command") or "")
+        for p in glob.glob(str(DATA / "evaluation*" / "*" / "*.yaml"))
+        if Path(p).resolve() not in ours
+    }
+    assert len(others) >= 18  # the other corpora were found
+    for entry in corpus:
+        assert _normalise(load_scenario(entry.path, check_world=False).command) not in others
+
     # No scenario set-up (map, robot start, people) is a developer scenario's either.
     def setup(data):
         return yaml.safe_dump({k: data.get(k) for k in ("map", "robot", "people")})
@@ -85,10 +110,10 @@ def test_no_command_shared_with_the_training_corpora_or_the_developer_scenarios(
     ["go_aws_bedroom", "follow_aws_guest_study", "meet_aws_ann_dining", "avoid_aws_man",
      "bring_aws_guest_study", "compound_aws_follow_guest_bathroom"],
 )  # fmt: skip
-def test_demonstrators_obey_small_house_scenarios(corpus, scenarios, scenario_id):
+def test_demonstrators_obey_small_house_scenarios(scenario_id):
     """Fairness: the scripted demonstrators obey (the judge's conditions are achievable)."""
-    entry = next(e for e in corpus if e.id == scenario_id)
-    scenario = scenarios[scenario_id]
+    entry = next(e for e in load_corpus() if e.id == scenario_id)
+    scenario = load_scenario(entry.path)
     for style in "AB":
         demo = demonstrate(scenario, scenario.load_world(), entry.expected, style)
         assert demo.verdict.ok, (style, demo.verdict.summary)
