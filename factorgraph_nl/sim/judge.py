@@ -364,9 +364,10 @@ def judge(
                 start,
             )
         elif final:
+            # ``first`` counts from the segment's start; the verdict reports steps of the run
             ok, at, reason, next_start = (
                 bool(check.holds[-1]),
-                first,
+                None if first is None else start + first,
                 check.explain(seg.size - 1),
                 None,
             )
@@ -374,7 +375,6 @@ def judge(
             ok = first is not None
             reason = check.explain(first if first is not None else seg.size - 1)
             at = next_start = None if first is None else start + first
-        satisfied = at
         results.append(
             ClauseResult(
                 number,
@@ -385,7 +385,7 @@ def judge(
                 ok,
                 reason,
                 start,
-                satisfied if (ok or not final) else None,
+                at if ok else None,
                 destination,
             )
         )
