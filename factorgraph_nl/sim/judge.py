@@ -2,7 +2,9 @@
 
 The judge needs only what a trace file holds: the SDCs as ``fgnl parse --json`` prints them,
 the robot's and people's positions per step, and the landmark groundings. Places come from
-the places file of the trace's map (or are passed in).
+the places file of the trace's map, or are passed in: the trace records the map but not the
+places file, so a run whose scenario has its own ``places:`` file must be judged with it
+(``judge(trace, places=path)``).
 
 How clauses are read:
 
@@ -34,8 +36,10 @@ clause at its own start and must hold to the end.
 from __future__ import annotations
 
 import functools
+import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -239,7 +243,10 @@ def _clauses(sdcs: Sequence[Mapping[str, Any]], landmarks: Landmarks) -> list[_C
     return clauses
 
 
-def _check(clause: _Clause, verb: str, seg: Segment, lm: Landmarks, motion: Motion) -> Check:
+def _check(
+    clause: _Clause, verb: str, seg: Segment, lm: Landmarks, motion: Motion, unknown: str = ""
+) -> Check:
+    """``unknown`` is added to the reason when a landmark names nothing (where it looked)."""
     th = seg.thresholds
     k = clause.sdcs[0]
 
@@ -254,7 +261,7 @@ def _check(clause: _Clause, verb: str, seg: Segment, lm: Landmarks, motion: Moti
         region = lm.region(k, clause.landmark, th) if clause.landmark else None
         region = None if region is None else region.from_step(seg.start)
         if clause.landmark and region is None:
-            return fail(f"landmark {clause.landmark!r} names no place, object or person")
+            return fail(f"landmark {clause.landmark!r} names no place, object or person{unknown}")
         return relation_check(clause.relation, region, seg)
     person = lm.person(k, clause.landmark) or lm.sole_person()
     if person is None or person not in motion.people:
@@ -270,7 +277,7 @@ def _check(clause: _Clause, verb: str, seg: Segment, lm: Landmarks, motion: Moti
     if target is not None:
         destination = lm.region(target[0], target[2], th)
         if destination is None:
-            return fail(f"destination {target[2]!r} names no place, object or person")
+            return fail(f"destination {target[2]!r} names no place, object or person{unknown}")
         destination = destination.from_step(seg.start)  # "bring him to me": a moving disc
     track = motion.people[person][seg.start :]
     rule = {"follow": follow_check, "meet": meet_check, "avoid": avoid_check}.get(verb)
@@ -294,8 +301,12 @@ def judge(
         The run. A :class:`Motion` (plain arrays) needs ``sdcs`` (and ``groundings``).
     sdcs : sequence of dict, optional
         SDCs as ``fgnl parse --json`` prints them; default the trace's.
-    places : Places, World or mapping name -> Place, optional
-        Where landmark names resolve; default the built-in places of the trace's map.
+    places : Places, World, mapping name -> Place, or path of a places file, optional
+        Where landmark names resolve. Default (for a trace): the places file of the trace's
+        map (the built-in map's, or ``NAME.places.yaml`` beside a map ``NAME.yaml``). The
+        trace records the map but not the places file, so a trace recorded with a scenario's
+        own places file (its ``places:`` field) must be judged with that places file; a
+        landmark the map's places do not know then fails with a reason that says so.
     groundings : sequence of Grounding, optional
         Default the trace's.
     thresholds : Thresholds, optional
@@ -303,6 +314,11 @@ def judge(
     speaker : str, optional
         The person "me" refers to (the scenario's ``speaker: true``), for landmarks without
         a grounding.
+
+    Raises
+    ------
+    PlacesError
+        ``places`` is a path to a missing or malformed places file.
 
     Examples
     --------
@@ -316,14 +332,36 @@ def judge(
     (True, 8)
     >>> verdict.summary
     "obeyed: clause 0 go to 'the kitchen' held from step 8 (t=8.0 s)"
+
+    A saved run on willow whose scenario renamed the kitchen "galley" in its own places file:
+
+    >>> import shutil, tempfile
+    >>> from factorgraph_nl.sim.trace import Trace, TraceStep
+    >>> folder = Path(tempfile.mkdtemp())
+    >>> galley = folder / "galley.places.yaml"
+    >>> _ = galley.write_text("{schema: factorgraph_nl/places@1, places: "
+    ...                       "[{name: galley, center: [38.6, 13.0], radius: 2.0}]}")
+    >>> to_galley = ({"figure": "you", "verb": "go", "relation": "to", "landmark": "the galley"},)
+    >>> steps = tuple(TraceStep(0.1 * k, (30.0 + k, 13.0)) for k in range(10))
+    >>> run = Trace("Go to the galley.", to_galley, "willow", 0.1, "completed", steps)
+    >>> judge(run, places=galley).summary
+    "obeyed: clause 0 go to 'the galley' held from step 7 (t=0.7 s)"
+    >>> judge(run).summary  # doctest: +ELLIPSIS
+    "not obeyed: ... names no place, object or person in the places of map 'willow' (...); fix: ..."
+    >>> shutil.rmtree(folder)
     """
     th = thresholds or Thresholds()
+    unknown = ""  # said when a landmark names nothing: only if the places were not chosen
+    if isinstance(places, str | os.PathLike):
+        from factorgraph_nl.world.places import load_places
+
+        places = load_places(places)  # PlacesError (exit 2) for a missing or bad file
     if isinstance(trace, Trace):
         motion = Motion.from_trace(trace)
         sdcs = trace.sdcs if sdcs is None else sdcs
         groundings = trace.groundings if groundings is None else groundings
         if places is None:
-            places = _default_places(trace.map)
+            places, unknown = _map_places(trace.map)
     else:
         motion = trace
     landmarks = Landmarks(motion, places, groundings or (), speaker)
@@ -354,7 +392,7 @@ def judge(
             )
             continue
         seg = Segment(start, motion.t[start:], motion.robot[start:], th)
-        check = _check(clause, verb, seg, landmarks, motion)
+        check = _check(clause, verb, seg, landmarks, motion, unknown)
         first = check.first()
         if verb == "avoid" and clause.destination is None and not final:
             ok, at, reason, next_start = (
@@ -394,13 +432,30 @@ def judge(
     return _verdict(tuple(results), motion)
 
 
-def _default_places(map_name: str) -> Any:
-    try:
-        from factorgraph_nl.world import load_world
+_FIX = (
+    "fix: a trace recorded with a scenario's own places file must be judged with it: "
+    "judge(trace, places=that file)"
+)
 
-        return load_world(map_name).places
+
+def _map_places(map_name: str) -> tuple[Any, str]:
+    """The places file of a map (built-in name or YAML path), and what to add to the reason
+    of a landmark they do not know. Only the places file is read: no roadmap is needed."""
+    from factorgraph_nl.world.places import builtin_places_path, load_places
+
+    text = str(map_name)
+    if "/" in text or "\\" in text or text.endswith((".yaml", ".yml")) or Path(text).exists():
+        yaml_path = Path(text).expanduser()
+        path = yaml_path.with_name(f"{yaml_path.stem}.places.yaml")
+    else:
+        path = builtin_places_path(text)
+    try:
+        places = load_places(path)
     except Exception:  # no places: place landmarks fail with a reason instead of a crash
-        return None
+        return None, f" (map {text!r} has no places file the judge could read); {_FIX}"
+    names = places.names()
+    shown = ", ".join(names[:6]) + (f", ... {len(names)} places" if len(names) > 6 else "")
+    return places, f" in the places of map {text!r} ({shown}); {_FIX}"
 
 
 def _verdict(results: tuple[ClauseResult, ...], motion: Motion) -> Verdict:
