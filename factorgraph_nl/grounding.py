@@ -16,7 +16,7 @@ import numpy as np
 from factorgraph_nl.candidates import CandidateConfig
 from factorgraph_nl.comes_along import collects_landmark
 from factorgraph_nl.entities import NEARBY_PREFIX, Entity, PersonObservation, Region
-from factorgraph_nl.errors import GraphError, UnknownNameError
+from factorgraph_nl.errors import GraphError, LanguageError, UnknownNameError
 from factorgraph_nl.factors import (
     Factor,
     FigureFactor,
@@ -189,10 +189,13 @@ def _unmodelled_verb(sdc: SDC) -> str | None:
 
 
 def check_something_to_ground(sdcs: Sequence[SDC]) -> None:
-    """Raise UnknownNameError when the command is nothing but verbs no family models.
+    """Raise when the command cannot be planned: a negated clause, or nothing but unknown verbs.
 
-    Lenient when some clause still grounds (its verb factor is then neutral, with a
-    warning); strict for "Dance." or "Spin.", where nothing would be left to plan.
+    A negated clause ("don't follow the nurse") raises LanguageError: no factor models
+    negation, and planning its positive reading would do the opposite of the command.
+    Unknown verbs are lenient when some clause still grounds (its verb factor is then
+    neutral, with a warning), and raise UnknownNameError for "Dance." or "Spin.", where
+    nothing would be left to plan.
 
     Examples
     --------
@@ -204,7 +207,22 @@ def check_something_to_ground(sdcs: Sequence[SDC]) -> None:
     factorgraph_nl.errors.UnknownNameError: unknown verb 'dance'...
     >>> go = SDC(verb=Phrase("Go", 0, 2), verb_lemma="go", verb_name="go")
     >>> check_something_to_ground([go])
+    >>> from dataclasses import replace
+    >>> check_something_to_ground([replace(go, negated=True)])  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    factorgraph_nl.errors.LanguageError: a negated clause cannot be planned 'NOT Go'...
     """
+    for sdc in sdcs:
+        if sdc.negated:
+            words = [p.text for p in (sdc.verb, sdc.relation, sdc.landmark) if p is not None]
+            said = " ".join(words)
+            raise LanguageError(
+                "a negated clause cannot be planned",
+                value=said if said.lower().startswith(("not ", "never ")) else "NOT " + said,
+                fix="say what the robot should do instead (e.g. 'avoid the nurse', "
+                "'stay here', 'go to the lounge')",
+            )
     empty = [
         s for s in sdcs if _unmodelled_verb(s) and s.landmark is None and _relation_name(s) is None
     ]

@@ -81,6 +81,32 @@ def _verb_lemma(words: list[str]) -> tuple[str, str | None]:
 
 _NEGATORS = frozenset({"don't", "dont", "don’t", "not", "never", "no"})
 _SKIPPABLE = frozenset({"please", "ever", "you", "just", "do", "to", "kindly"})
+# Negators that negate the clause after them even where the tagger left its verb out
+# ("and don't go through the lobby", "but not through the lobby"). "no" is left out: "No,
+# go to the kitchen" does not negate the going. "without" negates only a clause with a
+# place in it ("without going past the lab"), not "without stopping" or "without delay".
+_CLAUSE_NEGATORS = _NEGATORS - {"no"}
+
+
+def _negated_before(tokens: list[Token], start: int, end: int, *, placed: bool = False) -> bool:
+    """Whether a clause negator lies in ``tokens[start:end]`` (the words before a clause).
+
+    ``placed``: the clause has a relation or landmark, so a "without" just before it
+    negates it too.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.language.tokens import tokenise
+    >>> toks = tokenise("go to the kitchen but not through the lobby")
+    >>> _negated_before(toks, 4, 6), _negated_before(toks, 0, 0)
+    (True, False)
+    >>> toks = tokenise("go to the kitchen without going past the lab")
+    >>> _negated_before(toks, 4, 5), _negated_before(toks, 4, 5, placed=True)
+    (False, True)
+    """
+    if placed and start < end and tokens[end - 1].lower == "without":
+        return True  # (only right before the clause: "without delay, then go" is no negation)
+    return any(t.lower in _CLAUSE_NEGATORS for t in tokens[start:end])
 
 
 def _is_negated(tokens: list[Token], verb_start: int) -> bool:
@@ -152,8 +178,13 @@ def build_sdcs(text: str, tokens: list[Token], tags: list[str]) -> tuple[SDC, ..
         groups[-1][field] = (start, end)
     sdcs: list[SDC] = []
     last_person: Phrase | None = None
+    previous_end = 0  # the token after the previous clause
     for group in groups:
         fields = {_ATTR[f]: _phrase(text, tokens, a, b) for f, (a, b) in group.items()}
+        first = min(a for a, _ in group.values())
+        placed = "R" in group or "L" in group
+        negated_clause = _negated_before(tokens, previous_end, first, placed=placed)
+        previous_end = max(b for _, b in group.values())
         notes: list[str] = []
         verb_lemma = verb_name = relation_name = refers_to = None
         landmark = fields.get("landmark")
@@ -174,7 +205,8 @@ def build_sdcs(text: str, tokens: list[Token], tags: list[str]) -> tuple[SDC, ..
             verb_lemma, note = _verb_lemma([t.text for t in tokens[a:b]])
             if note:
                 notes.append(note)
-            negated = _is_negated(tokens, a)
+            # (A negator tagged as the verb, "follow the nurse, not the doctor", negates too.)
+            negated = _is_negated(tokens, a) or negated_clause or _negated_before(tokens, a, b)
             if negated:
                 notes.append(f"the verb {verb_lemma!r} is negated; negation is not modelled")
             with_person = (
@@ -195,6 +227,9 @@ def build_sdcs(text: str, tokens: list[Token], tags: list[str]) -> tuple[SDC, ..
                 verb_name = "turn"  # "take a left", "make the second right": a turn, not bring
             if verb_name not in VERB_NAMES.values():
                 notes.append(f"verb {verb_lemma!r} is not one of the five modelled verbs")
+        elif negated_clause:
+            negated = True
+            notes.append("the clause is negated; negation is not modelled")
         person = landmark is not None and (is_person(landmark) or refers_to is not None)
         if "R" in group:
             relation_name = normalise_relation(fields["relation"].text)
