@@ -18,7 +18,7 @@ __all__ = ["COLUMNS", "PERTURBED_COLUMNS", "evaluate_corpus", "evaluate_entry"]
 COLUMNS: tuple[str, ...] = (
     "scenario", "command", "category", "verbs", "map", "condition", "backend", "success",
     "status", "reason", "verdict", "parse_matches", "sim_time", "wall_seconds", "cpu_seconds",
-    "replans",
+    "replans", "fallback_replans",
     "replan_mean_seconds", "demo_a_obeyed", "demo_b_obeyed", "edit_robot_a", "edit_robot_b",
     "edit_a_b", "objects", "detected_objects",
 )  # fmt: skip
@@ -134,6 +134,8 @@ def evaluate_entry(
         "parse_matches": _parse_matches(sdcs, entry.expected),
         "sim_time": float(sim.time),
         "replans": len(replans),
+        # Re-plans the chosen backend refused, planned by the fallback (Replan.note).
+        "fallback_replans": sum(1 for r in replans if r.note),
         "replan_mean_seconds": float(np.mean([r.seconds for r in replans])) if replans else 0.0,
         "objects": len(world.places.objects),
         "detected_objects": len(run_world.places.objects),

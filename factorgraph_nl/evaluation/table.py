@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-__all__ = ["PAPER_TABLE3", "VERB_COLUMNS", "format_table3", "table3"]
+__all__ = ["PAPER_TABLE3", "VERB_COLUMNS", "fallback_note", "format_table3", "table3"]
 
 VERB_COLUMNS: tuple[str, ...] = ("go", "follow", "avoid", "meet", "bring")
 
@@ -84,4 +84,37 @@ def format_table3(frame: Any, backend: str = "") -> str:
     if counts is not None:
         detail = ", ".join(f"{c} {int(r['sum'])}/{int(r['count'])}" for c, r in counts.iterrows())
         lines.append(f"scenarios obeyed: {detail}")
+    note = fallback_note(frame)
+    if note:
+        lines.append(note)
     return "\n".join(lines)
+
+
+def fallback_note(frame: Any) -> str:
+    """One line on how many re-plans the chosen backend refused (the fallback planned them).
+
+    Empty when it refused none, or the frame has no ``fallback_replans`` column.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> frame = pd.DataFrame({"backend": "max_product", "replans": [10, 30],
+    ...                       "fallback_replans": [10, 5]})
+    >>> fallback_note(frame)
+    'max_product refused 15 of 40 re-plans (38%) in 2 of 2 runs; enumerate planned those'
+    """
+    from factorgraph_nl.planning import FALLBACK_BACKEND
+
+    if "fallback_replans" not in frame or not len(frame) or not frame["fallback_replans"].sum():
+        return ""
+    refused, total = int(frame["fallback_replans"].sum()), int(frame["replans"].sum())
+    runs = int((frame["fallback_replans"] > 0).sum())
+    backend = (
+        ", ".join(str(b) for b in dict.fromkeys(frame["backend"]))
+        if "backend" in frame
+        else "the backend"
+    )
+    return (
+        f"{backend} refused {refused} of {total} re-plans ({100 * refused / max(total, 1):.0f}%) "
+        f"in {runs} of {len(frame)} runs; {FALLBACK_BACKEND} planned those"
+    )
