@@ -308,6 +308,10 @@ def _load_builtins() -> None:
         _loaded = True
         for module in _BUILTIN_MODULES:
             importlib.import_module(module)
+        # User plugins (FGNL_PLUGINS, entry points) may register backends as well as families.
+        from factorgraph_nl.models.registry import load_plugins
+
+        load_plugins()
 
 
 def backend_names() -> list[str]:

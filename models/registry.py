@@ -45,7 +45,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from factorgraph_nl.errors import GraphError, UnknownNameError
+from factorgraph_nl.errors import FgnlError, GraphError, UnknownNameError
 
 __all__ = [
     "CONTEXT_NAMES",
@@ -56,6 +56,7 @@ __all__ = [
     "in_families",
     "landmark",
     "load_plugin",
+    "load_plugins",
     "lookup",
     "names",
     "register",
@@ -282,7 +283,12 @@ def load_plugin(spec: str) -> None:
         module_spec = importlib.util.spec_from_file_location(name, path)
         module = importlib.util.module_from_spec(module_spec)
         sys.modules[name] = module
-        module_spec.loader.exec_module(module)
+        try:
+            module_spec.loader.exec_module(module)
+        except FgnlError:
+            raise
+        except Exception as err:  # the user's code: say which plugin and what it raised
+            raise _broken(spec, err) from None
         return
     try:
         importlib.import_module(spec)
@@ -290,6 +296,36 @@ def load_plugin(spec: str) -> None:
         raise GraphError(
             "plugin module cannot be imported", value=spec, fix=f"check {PLUGINS_VARIABLE}: {err}"
         ) from None
+    except FgnlError:
+        raise
+    except Exception as err:
+        raise _broken(spec, err) from None
+
+
+def _broken(spec: str, err: Exception) -> GraphError:
+    where = f" (line {err.lineno})" if isinstance(err, SyntaxError) and err.lineno else ""
+    detail = str(err).replace("\n", " ")
+    return GraphError(
+        "plugin failed while loading",
+        value=spec,
+        fix=f"fix the plugin, or remove it from {PLUGINS_VARIABLE}: "
+        f"{type(err).__name__}{where}: {detail}",
+    )
+
+
+def load_plugins() -> None:
+    """Load the built-in families, entry-point plugins and ``FGNL_PLUGINS`` (once).
+
+    Everything that looks names up calls this; the backend registry calls it too, so a
+    plugin that registers a backend is seen by ``fgnl compare --backends`` and ``run``.
+
+    Examples
+    --------
+    >>> load_plugins()
+    >>> "follow" in names("verb")
+    True
+    """
+    _load_builtins()
 
 
 def _load_builtins() -> None:
