@@ -160,6 +160,9 @@ def parse_command(text: str, *, model_dir: str | Path | None = None) -> ParseRes
     if not words:
         raise LanguageError("command has no words", value=text, fix=_FIX)
     vocabulary = load_tagger(model_dir).vocabulary
+    sdcs = build_sdcs(text, tokens, tags)
+    # Words of a verb phrase read as a modelled verb ("keep your distance from") are understood.
+    phrases = [(s.verb.start, s.verb.end) for s in sdcs if s.verb is not None and s.verb_modelled]
     unknown = tuple(
         dict.fromkeys(
             t.lower
@@ -167,9 +170,9 @@ def parse_command(text: str, *, model_dir: str | Path | None = None) -> ParseRes
             if _is_word(t)
             and not _understood(t.text, vocabulary)
             and (tag == "O" or tag.endswith("-V"))
+            and not any(a <= t.start < b for a, b in phrases)
         )
     )
-    sdcs = build_sdcs(text, tokens, tags)
     verbs = [s for s in sdcs if s.verb is not None]
     if not verbs:
         raise LanguageError("no verb found in command", value=text, fix=_FIX)
