@@ -24,7 +24,11 @@ __all__ = [
 
 def _quote(value: object) -> str:
     text = repr(value) if isinstance(value, str) else str(value)
-    return text if len(text) <= 80 else text[:77] + "..."
+    if len(text) <= 80:
+        return text
+    if isinstance(value, str) and "/" in value:
+        return text[:30] + "..." + text[-47:]  # a long path keeps its file name
+    return text[:77] + "..."
 
 
 class FgnlError(Exception):
