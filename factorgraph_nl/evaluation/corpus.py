@@ -108,25 +108,53 @@ def load_corpus(directory: str | Path | None = None) -> list[CorpusEntry]:
     try:
         data = yaml.safe_load(index.read_text(encoding="utf-8"))
     except yaml.YAMLError as err:
-        raise _fail("corpus.yaml is not valid YAML", source, value=str(err)[:80]) from None
+        mark = getattr(err, "problem_mark", None)
+        where = f" at line {mark.line + 1}" if mark is not None else ""
+        problem = " ".join(str(getattr(err, "problem", None) or err).split())
+        raise _fail(
+            f"corpus.yaml is not valid YAML{where}",
+            source,
+            value=problem,
+            fix="fix the YAML syntax",
+        ) from None
     if not isinstance(data, dict) or data.get("schema") != CORPUS_SCHEMA:
         found = data.get("schema") if isinstance(data, dict) else None
-        raise _fail("unknown corpus schema", source, value=found, choices=[CORPUS_SCHEMA])
+        raise _fail(
+            "unknown corpus schema",
+            source,
+            value=found,
+            choices=[CORPUS_SCHEMA],
+            fix=f"start corpus.yaml with schema: {CORPUS_SCHEMA}",
+        )
     entries: list[CorpusEntry] = []
     seen: set[str] = set()
     for row in data.get("scenarios") or []:
         if not isinstance(row, dict) or not {"id", "file", "category", "expected"} <= set(row):
             raise _fail(
-                "corpus entry needs id, file, category and expected", source, value=str(row)[:60]
+                "corpus entry needs id, file, category and expected",
+                source,
+                value=str(row)[:60],
+                fix="give every entry under scenarios: the keys id, file, category and expected",
             )
         if row["category"] not in CATEGORIES:
-            raise _fail("unknown category", source, value=row["category"], choices=list(CATEGORIES))
+            raise _fail(
+                "unknown category",
+                source,
+                value=row["category"],
+                choices=list(CATEGORIES),
+                fix=f"give scenario {row['id']!r} one of the valid categories",
+            )
         if row["id"] in seen:
             raise _fail("duplicate scenario id", source, value=row["id"], fix="rename one")
         seen.add(row["id"])
         path = folder / row["file"]
         if not path.is_file():
-            raise _fail("scenario file not found", source, value=row["file"])
+            raise _fail(
+                "scenario file not found",
+                source,
+                value=row["file"],
+                fix=f"give scenario {row['id']!r} a file: path relative to {folder}",
+            )
         expected = tuple(dict(e) for e in row["expected"])
         verbs = tuple(row.get("verbs") or [e["verb"] for e in expected if e.get("verb")])
         entries.append(

@@ -5,6 +5,8 @@ Used by :mod:`factorgraph_nl.sim.scenario`; see there for the format.
 
 from __future__ import annotations
 
+import numbers
+import re
 from dataclasses import fields
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -39,6 +41,7 @@ def parse_scenario(data: Any, base: Path, source: str) -> Scenario:
     def number(
         value: Any, what: str, *, positive: bool = True, upper: float | None = None
     ) -> float:
+        value = _yaml11_float(value)
         ok = isinstance(value, int | float) and not isinstance(value, bool) and np.isfinite(value)
         if not ok or (positive and value <= 0) or (not positive and value < 0):
             sign = "a positive" if positive else "a non-negative"
@@ -49,7 +52,11 @@ def parse_scenario(data: Any, base: Path, source: str) -> Scenario:
 
     def keys(mapping: Any, allowed: tuple[str, ...], what: str) -> dict[str, Any]:
         if not isinstance(mapping, dict):
-            fail(f"{what} must be a mapping", mapping)
+            fail(
+                f"{what} must be a mapping",
+                mapping,
+                fix=f"write {what} as key: value pairs, e.g. {_mapping_example(what)}",
+            )
         for key in mapping:
             if key not in allowed:
                 fail(f"unknown {what} key", key, allowed, fix=f"use only the {what} keys listed")
@@ -58,21 +65,35 @@ def parse_scenario(data: Any, base: Path, source: str) -> Scenario:
     def location(mapping: dict[str, Any], what: str) -> Location:
         at, xy = mapping.get("at"), mapping.get("xy")
         if (at is None) == (xy is None):
-            fail(f"{what} needs exactly one of 'at' (a place) or 'xy' ([x, y])", mapping)
+            fail(
+                f"{what} needs exactly one of 'at' (a place) or 'xy' ([x, y])",
+                mapping,
+                fix="give at: PLACE or xy: [x, y], not both",
+            )
         return point(at if xy is None else xy, what)
 
     def point(value: Any, what: str) -> Location:
         if isinstance(value, str) and value.strip():
             return value.strip().lower()
         is_pair = isinstance(value, list | tuple) and len(value) == 2
+        if is_pair:
+            value = [_yaml11_float(v) for v in value]
         if not is_pair or not all(
             isinstance(v, int | float) and not isinstance(v, bool) for v in value
         ):
-            fail(f"{what} must be a place name or [x, y]", value)
+            fail(
+                f"{what} must be a place name or [x, y]",
+                value,
+                fix="give a place name of the map, or two numbers [x, y] in metres",
+            )
         return (float(value[0]), float(value[1]))
 
     if not isinstance(data, dict):
-        fail("scenario must be a YAML mapping", type(data).__name__)
+        fail(
+            "scenario must be a YAML mapping",
+            type(data).__name__,
+            fix=f"write key: value lines, starting with schema: {SCHEMA}",
+        )
     if data.get("schema") != SCHEMA:
         fail(
             "unknown scenario schema",
@@ -89,17 +110,17 @@ def parse_scenario(data: Any, base: Path, source: str) -> Scenario:
         places = str((base / places).resolve())
     command = data.get("command")
     if command is not None and not isinstance(command, str):
-        fail("command must be a string", command)
+        fail("command must be a string", command, fix='quote it: command: "Go to the kitchen."')
     robot = location(keys(data.get("robot"), ("at", "xy"), "robot"), "robot start")
     people = data.get("people") or []
     if not isinstance(people, list):
-        fail("people must be a list", people)
+        fail("people must be a list", people, fix="write each person as a '- name: ...' entry")
     specs: list[PersonSpec] = []
     for entry in people:
         entry = keys(entry, _PERSON_KEYS, "person")
         name = entry.get("name")
         if not isinstance(name, str) or not name.strip():
-            fail("every person needs a name", entry)
+            fail("every person needs a name", entry, fix="add name: NAME to the person")
         name = name.strip().lower()
         if name in [s.name for s in specs]:
             fail("duplicate person name", name, fix="give every person a different name")
@@ -112,9 +133,18 @@ def parse_scenario(data: Any, base: Path, source: str) -> Scenario:
             fail(f"{what} walk_to needs a goal", raw, fix="add goal: PLACE or [x, y]")
         via = raw.get("via") or []
         if kind == "waypoints" and (not isinstance(via, list) or not via):
-            fail(f"{what} waypoints needs a non-empty via list", via)
+            fail(
+                f"{what} waypoints needs a non-empty via list",
+                via,
+                fix="give via: [PLACE or [x, y], ...]",
+            )
         if raw.get("when_reached") not in (None, "follow_robot"):
-            fail("unknown when_reached", raw.get("when_reached"), ["follow_robot"])
+            fail(
+                "unknown when_reached",
+                raw.get("when_reached"),
+                ["follow_robot"],
+                fix="give when_reached: follow_robot, or leave it out",
+            )
         speed = raw.get("speed")
         behavior = BehaviorSpec(
             kind=kind,
@@ -146,9 +176,7 @@ def parse_scenario(data: Any, base: Path, source: str) -> Scenario:
     )
     judge_raw = keys(data.get("judge") or {}, tuple(f.name for f in fields(Thresholds)), "judge")
     judge = Thresholds(**{k: number(v, f"judge.{k}") for k, v in judge_raw.items()})
-    seed = data.get("seed", 0)
-    if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
-        fail("seed must be a non-negative integer", seed)
+    seed = check_seed(data.get("seed", 0), source=src)
     return Scenario(
         map=map_ref,
         robot_at=robot,
@@ -162,12 +190,69 @@ def parse_scenario(data: Any, base: Path, source: str) -> Scenario:
     )
 
 
+_MAPPING_EXAMPLES = {
+    "robot": "robot: {at: lounge} or robot: {xy: [x, y]}",
+    "person": "- {name: bob, at: lounge}",
+    "limits": "limits: {max_time: 240, dt: 0.1}",
+    "judge": "judge: {avoid_distance: 3.0}",
+}
+
+
+def _mapping_example(what: str) -> str:
+    if what.endswith("behaviour"):
+        return "behavior: {kind: walk_to, goal: kitchen}"
+    return _MAPPING_EXAMPLES.get(what, "{key: value}")
+
+
+# YAML 1.1 (PyYAML) reads 1e9 and 1E3 as strings: its floats need a dot ("1.0e9").
+_EXPONENT_NUMBER = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)[eE][-+]?\d+")
+
+
+def _yaml11_float(value: Any) -> Any:
+    """A number written the YAML 1.2 way (``1e9``) that PyYAML left as a string, as a float.
+
+    Examples
+    --------
+    >>> _yaml11_float("1e9"), _yaml11_float("1E3"), _yaml11_float("soon")
+    (1000000000.0, 1000.0, 'soon')
+    """
+    if isinstance(value, str) and _EXPONENT_NUMBER.fullmatch(value.strip()):
+        return float(value)
+    return value
+
+
+def check_seed(
+    seed: Any, *, source: str | None = None, fix: str = "give seed: as a whole number, 0 or more"
+) -> int:
+    """A valid seed (a whole number, 0 or more) as an int; ScenarioError otherwise.
+
+    Examples
+    --------
+    >>> check_seed(3)
+    3
+    >>> check_seed(-3)
+    Traceback (most recent call last):
+    ...
+    factorgraph_nl.errors.ScenarioError: seed must be a non-negative integer -3; fix: give seed: ...
+    """
+    if not isinstance(seed, numbers.Integral) or isinstance(seed, bool) or seed < 0:
+        raise ScenarioError(
+            "seed must be a non-negative integer", value=seed, fix=fix, source=source
+        )
+    return int(seed)
+
+
 def _map_ref(value: Any, base: Path, fail: Any) -> str:
     from factorgraph_nl.world.maps import builtin_map_names
 
     names = builtin_map_names()
     if not isinstance(value, str) or not value:
-        fail("map must be a built-in name or a YAML path", value, names)
+        fail(
+            "map must be a built-in name or a YAML path",
+            value,
+            names,
+            fix="give a built-in name or a path relative to the scenario",
+        )
     if value in names:
         return value
     path = base / value

@@ -33,7 +33,7 @@ import numpy as np
 import yaml
 
 from factorgraph_nl.errors import FgnlError, ScenarioError
-from factorgraph_nl.sim._scenario_parse import SCHEMA, Location, parse_scenario
+from factorgraph_nl.sim._scenario_parse import SCHEMA, Location, check_seed, parse_scenario
 from factorgraph_nl.sim.people import BehaviorSpec
 from factorgraph_nl.sim.rules import Thresholds
 from factorgraph_nl.sim.simulation import DEFAULT_DT
@@ -46,6 +46,7 @@ __all__ = [
     "Scenario",
     "builtin_scenario_names",
     "builtin_scenario_path",
+    "check_seed",
     "default_scenario",
     "load_scenario",
 ]
@@ -168,8 +169,14 @@ class Scenario:
         try:
             return load_world(self.map, places=self.places)
         except FgnlError as err:
+            # One line: the world's own problem (naming the map or image file), then
+            # which scenario it came from.
             raise ScenarioError(
-                "cannot load the scenario's world", value=str(err), source=self.source or None
+                f"the scenario's world cannot be loaded: {err.what}",
+                value=err.value,
+                choices=err.choices,
+                fix=err.fix,
+                source=", from ".join(filter(None, (err.source, self.source))) or None,
             ) from None
 
     def resolve(self, location: Location, world: Any) -> np.ndarray:
