@@ -8,7 +8,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
-__all__ = ["MARKERS", "format_report", "plot", "update_markdown"]
+__all__ = ["MARKERS", "check_markdown", "format_report", "plot", "update_markdown"]
 
 
 def _num(value: Any, digits: int = 1) -> str:
@@ -279,7 +279,7 @@ def plot(result: dict[str, Any], out_path: str) -> None:
         ax.legend(fontsize=7, ncol=columns, loc="upper center", bbox_to_anchor=(0.5, -0.16))
     fig.suptitle("fgnl bench: Willow, verb models, one core")
     fig.tight_layout()
-    with atomic_output(out_path) as tmp:
+    with atomic_output(out_path, option="--plot") as tmp:
         fig.savefig(tmp, dpi=110, format="png")
     plt.close(fig)
 
@@ -288,10 +288,48 @@ def plot(result: dict[str, Any], out_path: str) -> None:
 MARKERS = ("<!-- fgnl bench: generated, do not edit -->", "<!-- fgnl bench: end -->")
 
 
-def update_markdown(path: str, result: dict[str, Any], plot_name: str | None = None) -> None:
+def check_markdown(path: str) -> str:
+    r"""The text of a Markdown file with a generated section; one-line FgnlError otherwise.
+
+    Examples
+    --------
+    >>> check_markdown("no/such/file.md")
+    Traceback (most recent call last):
+    ...
+    factorgraph_nl.errors.FgnlError: Markdown file not found 'no/such/file.md'; fix: ...
+    """
+    from pathlib import Path
+
+    from factorgraph_nl.errors import FgnlError
+
+    fix = f"give --markdown an existing file with the lines {MARKERS[0]} and {MARKERS[1]}"
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise FgnlError("Markdown file not found", value=path, fix=fix) from None
+    except (OSError, UnicodeDecodeError) as err:
+        reason = getattr(err, "strerror", None) or type(err).__name__
+        raise FgnlError(f"cannot read the Markdown file ({reason})", value=path, fix=fix) from None
+    if MARKERS[0] not in text or MARKERS[1] not in text:
+        raise FgnlError(
+            "no generated section in the Markdown file",
+            value=path,
+            fix=f"add the lines {MARKERS[0]} and {MARKERS[1]} where the tables go",
+        )
+    return text
+
+
+def update_markdown(
+    path: str,
+    result: dict[str, Any],
+    plot_name: str | None = None,
+    *,
+    out_path: str | None = None,
+) -> None:
     r"""Replace the generated section of a Markdown file with the benchmark's tables.
 
-    The section lies between the two :data:`MARKERS` lines; everything else is kept.
+    The section lies between the two :data:`MARKERS` lines; everything else is kept. The
+    result goes to ``out_path`` when given (default: back to ``path``).
 
     Examples
     --------
@@ -303,18 +341,9 @@ def update_markdown(path: str, result: dict[str, Any], plot_name: str | None = N
     >>> text = doc.read_text(); "old" in text, text.startswith("intro"), text.endswith("end\n")
     (False, True, True)
     """
-    from pathlib import Path
-
     from factorgraph_nl._io import atomic_output
-    from factorgraph_nl.errors import FgnlError
 
-    text = Path(path).read_text()
-    if MARKERS[0] not in text or MARKERS[1] not in text:
-        raise FgnlError(
-            "no generated section in the Markdown file",
-            value=path,
-            fix=f"add the lines {MARKERS[0]} and {MARKERS[1]} where the tables go",
-        )
+    text = check_markdown(path)
     head, rest = text.split(MARKERS[0], 1)
     _, tail = rest.split(MARKERS[1], 1)
     env = result.get("environment", {})
@@ -332,5 +361,5 @@ def update_markdown(path: str, result: dict[str, Any], plot_name: str | None = N
         body += [f"![scaling of the backends]({plot_name})", ""]
     else:
         body += ["The scaling plot is drawn by `fgnl bench --plot FILE.png`.", ""]
-    with atomic_output(path) as tmp:
+    with atomic_output(out_path or path, option="--markdown") as tmp:
         tmp.write_text(head + MARKERS[0] + "\n".join(body) + MARKERS[1] + tail)

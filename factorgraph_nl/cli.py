@@ -60,6 +60,43 @@ class _LazyGroup(click.Group):
 @click.version_option(package_name="factorgraph_nl")
 def cli() -> None:
     """Follow natural-language commands about motion, grounded in a factor graph."""
+    preload_plugins()
+
+
+def preload_plugins() -> None:
+    """Import the modules named in ``FGNL_PLUGINS`` now, before any work.
+
+    The model registry would import them lazily, in the middle of a run, and a plugin
+    with a syntax error or one that raises at import would surface as an internal error.
+    Loaded here, the failure is bad input (exit 2) naming the plugin.
+
+    Examples
+    --------
+    >>> import os
+    >>> os.environ["FGNL_PLUGINS"] = "factorgraph_nl.no_such_plugin"
+    >>> try:
+    ...     preload_plugins()
+    ... except FgnlError as err:
+    ...     print(str(err)[:32])
+    ... finally:
+    ...     del os.environ["FGNL_PLUGINS"]
+    plugin module cannot be imported
+    """
+    from factorgraph_nl.models.registry import PLUGINS_VARIABLE, load_plugin
+
+    specs = [s.strip() for s in os.environ.get(PLUGINS_VARIABLE, "").split(os.pathsep)]
+    for spec in filter(None, specs):
+        try:
+            load_plugin(spec)
+        except FgnlError:
+            raise
+        except Exception as err:  # whatever the plugin's own code raised
+            where = f" at line {err.lineno}" if isinstance(err, SyntaxError) else ""
+            reason = err.msg if isinstance(err, SyntaxError) else str(err)
+            raise FgnlError(
+                f"plugin {spec!r} failed to import ({type(err).__name__}{where}: {reason})",
+                fix=f"fix the plugin, or remove it from {PLUGINS_VARIABLE}",
+            ) from None
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -78,6 +115,12 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     except click.exceptions.Exit as done:
         return int(done.exit_code)
+    except _NoArgsIsHelp as bare:  # plain `fgnl`: the help, as click's groups do
+        click.echo(bare.ctx.get_help() if bare.ctx is not None else bare.format_message())
+        return 0
+    except click.UsageError as err:
+        click.echo(f"fgnl: error: {_usage_message(err)}", err=True)
+        return 2
     except click.ClickException as err:
         click.echo(f"fgnl: error: {err.format_message()}", err=True)
         return 2
@@ -100,6 +143,23 @@ def main(argv: list[str] | None = None) -> int:
 
 
 _exit_status = 0
+# click >= 8.2 raises this for a group run without a sub-command; older click exits itself.
+_NoArgsIsHelp = getattr(click.exceptions, "NoArgsIsHelpError", ())
+
+
+def _usage_message(err: click.UsageError) -> str:
+    """Click's usage error as one line that says how to get help.
+
+    Examples
+    --------
+    >>> _usage_message(click.UsageError("Missing argument 'COMMAND'."))
+    "Missing argument 'COMMAND'; fix: run 'fgnl --help'"
+    """
+    message = " ".join(err.format_message().split()).rstrip(".")
+    if "fix:" in message:
+        return message
+    where = err.ctx.command_path if err.ctx is not None else "fgnl"
+    return f"{message}; fix: run '{where} --help'"
 
 
 def set_exit_status(status: int) -> None:

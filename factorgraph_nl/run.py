@@ -17,7 +17,7 @@ from typing import Any
 from factorgraph_nl.controller import Controller, ControllerConfig, Outcome, Replan, Switch
 from factorgraph_nl.errors import LanguageError
 
-__all__ = ["RunResult", "run_scenario"]
+__all__ = ["RunResult", "parse_run_command", "run_scenario"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -77,6 +77,39 @@ class RunResult:
         return round(sum(seconds) / len(seconds), 9), max(seconds)
 
 
+def parse_run_command(scenario: Any, command: str | None = None, seed: int | None = None) -> Any:
+    """The parsed command of a run, after the checks that make it bad input (exit 2).
+
+    The command (the scenario's unless given) must be non-empty and have something to
+    ground; a seed that overrides the scenario's must be valid as the YAML ``seed:`` is.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.sim.scenario import default_scenario
+    >>> len(parse_run_command(default_scenario(), "Go to the kitchen.").sdcs)
+    1
+    >>> parse_run_command(default_scenario(), "Go to the kitchen.", seed=-1)
+    Traceback (most recent call last):
+    ...
+    factorgraph_nl.errors.ScenarioError: seed must be a non-negative integer -1; fix: ...
+    """
+    from factorgraph_nl.grounding import check_something_to_ground
+    from factorgraph_nl.language.parser import parse_command
+    from factorgraph_nl.sim.scenario import check_seed
+
+    text = command if command is not None else scenario.command
+    if not text or not str(text).strip():
+        raise LanguageError(
+            "no command to follow", fix="give a COMMAND, or a scenario with a command: field"
+        )
+    parsed = parse_command(str(text))
+    # A command of nothing but unmodelled verbs is bad input (exit 2), not a failed run.
+    check_something_to_ground(parsed.sdcs)
+    if seed is not None:
+        check_seed(seed, fix="pass --seed 0 or more (a whole number)")
+    return parsed
+
+
 def run_scenario(
     scenario: Any,
     command: str | None = None,
@@ -99,21 +132,12 @@ def run_scenario(
     ...
     factorgraph_nl.errors.LanguageError: no command to follow...
     """
-    from factorgraph_nl.grounding import check_something_to_ground
-    from factorgraph_nl.language.parser import parse_command
     from factorgraph_nl.sim.judge import judge
     from factorgraph_nl.sim.scenario import Limits
     from factorgraph_nl.sim.simulation import Simulation
     from factorgraph_nl.sim.trace import Grounding
 
-    text = command if command is not None else scenario.command
-    if not text or not str(text).strip():
-        raise LanguageError(
-            "no command to follow", fix="give a COMMAND, or a scenario with a command: field"
-        )
-    parsed = parse_command(str(text))
-    # A command of nothing but unmodelled verbs is bad input (exit 2), not a failed run.
-    check_something_to_ground(parsed.sdcs)
+    parsed = parse_run_command(scenario, command, seed)
     if seed is not None:
         scenario = replace(scenario, seed=int(seed))
     if max_time is not None:

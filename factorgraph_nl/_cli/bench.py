@@ -33,18 +33,16 @@ def command(
     saved_path: str | None,
 ) -> None:
     """Median re-plan latency per backend, ratios to Alg. 1's loop and pgmpy, scaling."""
-    from factorgraph_nl._io import atomic_output
-    from factorgraph_nl.bench import (
-        format_report,
-        load_result,
-        plot,
-        run_benchmark,
-        update_markdown,
-    )
+    from factorgraph_nl.bench import format_report, load_result, run_benchmark
     from factorgraph_nl.errors import FgnlError
 
-    if plot_path is not None and not plot_path.lower().endswith(".png"):
-        raise FgnlError("the plot is a PNG", value=plot_path, fix="name it FILE.png")
+    if repeats is not None and repeats < 1:
+        raise FgnlError(
+            "--repeats must be at least 1",
+            value=repeats,
+            fix="give --repeats 1 or more, or leave it out (5 repeats; --quick 3)",
+        )
+    _check_outputs(json_path, plot_path, markdown_path)
     if saved_path is not None:
         if quick or repeats is not None:
             raise FgnlError(
@@ -66,18 +64,45 @@ def command(
             fix="pass a file that fgnl bench --json wrote, unedited",
         ) from None
     click.echo(report)
-    if json_path is not None:
-        with atomic_output(json_path) as tmp:
-            tmp.write_text(json.dumps(result, indent=2, default=float) + "\n")
-        click.echo(f"wrote {json_path}")
-    if plot_path is not None:
-        plot(result, plot_path)
-        click.echo(f"wrote {plot_path}")
-    if markdown_path is not None:
-        import os
+    _write_outputs(result, json_path, plot_path, markdown_path)
 
-        name = None
-        if plot_path is not None:
-            name = os.path.relpath(plot_path, os.path.dirname(os.path.abspath(markdown_path)))
-        update_markdown(markdown_path, result, name)
-        click.echo(f"updated {markdown_path}")
+
+def _check_outputs(json_path: str | None, plot_path: str | None, markdown_path: str | None) -> None:
+    """Every destination, before measuring (the full benchmark takes minutes)."""
+    from factorgraph_nl._io import check_distinct, check_output_path
+    from factorgraph_nl.bench_report import check_markdown
+
+    if json_path is not None:
+        check_output_path(json_path, option="--json", suffixes=[".json"])
+    if plot_path is not None:
+        check_output_path(plot_path, option="--plot", suffixes=[".png"])
+    if markdown_path is not None:
+        check_markdown(markdown_path)
+        check_output_path(markdown_path, option="--markdown")
+    check_distinct({"--json": json_path, "--plot": plot_path, "--markdown": markdown_path})
+
+
+def _write_outputs(
+    result: dict, json_path: str | None, plot_path: str | None, markdown_path: str | None
+) -> None:
+    """All the files asked for, or none of them."""
+    import os
+
+    from factorgraph_nl._io import atomic_outputs
+    from factorgraph_nl.bench import plot, update_markdown
+
+    wanted = {"--json": json_path, "--plot": plot_path, "--markdown": markdown_path}
+    with atomic_outputs(wanted) as tmp:
+        if "--json" in tmp:
+            tmp["--json"].write_text(json.dumps(result, indent=2, default=float) + "\n")
+        if "--plot" in tmp:
+            plot(result, str(tmp["--plot"]))
+        if "--markdown" in tmp:
+            name = None
+            if plot_path is not None:
+                folder = os.path.dirname(os.path.abspath(markdown_path))
+                name = os.path.relpath(plot_path, folder)
+            update_markdown(markdown_path, result, name, out_path=str(tmp["--markdown"]))
+    for option, path in wanted.items():
+        if path is not None:
+            click.echo(f"{'updated' if option == '--markdown' else 'wrote'} {path}")

@@ -112,6 +112,26 @@ def format_table(rows: list[dict[str, Any]]) -> str:
     return "\n".join(lines)
 
 
+def _check_positive(option: str, value: float | None, example: str) -> None:
+    """A budget option must be positive; the error shows the value as it was given.
+
+    Examples
+    --------
+    >>> _check_positive("--max-ms", -5.0, "a number")
+    Traceback (most recent call last):
+    ...
+    factorgraph_nl.errors.BackendError: --max-ms must be positive '-5'; fix: give --max-ms a number
+    """
+    from factorgraph_nl.errors import BackendError
+
+    if value is not None and not value > 0:
+        raise BackendError(
+            f"{option} must be positive",
+            value=format(value, "g"),
+            fix=f"give {option} {example}",
+        )
+
+
 @click.command("compare")
 @click.argument("command_text", metavar="COMMAND")
 @click.option(
@@ -135,6 +155,8 @@ def command(
     from factorgraph_nl._cli.graph import first_step_graph
     from factorgraph_nl.inference.registry import Budget, backend_names, get_backend
 
+    _check_positive("--max-ms", max_ms, "a number of milliseconds, e.g. --max-ms 200")
+    _check_positive("--max-candidates", max_candidates, "a count, e.g. --max-candidates 1000")
     names = backend_names() if not backends else [n.strip() for n in backends.split(",")]
     for name in names:
         get_backend(name)  # unknown names fail before the world loads (exit 2)

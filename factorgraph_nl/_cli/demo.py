@@ -29,11 +29,10 @@ import click
 )
 def command(out_path: str, trace_path: str) -> None:
     """Follow a compound command with a moving person on the built-in map."""
-    from factorgraph_nl._cli.run import run_and_report
-    from factorgraph_nl.draw_run import check_run_format
+    from factorgraph_nl._cli.run import check_run_outputs, run_and_report
     from factorgraph_nl.sim.scenario import builtin_scenario_path, load_scenario
 
-    check_run_format(out_path)
+    check_run_outputs(trace_path, out_path)  # both, before the run: neither is left alone
     scenario = load_scenario(builtin_scenario_path("willow_demo"))
     run_and_report(
         scenario, None, backend=None, seed=None, trace_path=trace_path, out_path=out_path

@@ -13,7 +13,6 @@ Exit status 0 when it ran (whatever the success rate), 2 for bad input.
 from __future__ import annotations
 
 import time
-from pathlib import Path
 
 import click
 
@@ -66,21 +65,37 @@ def command(
     perturb_seed,
 ):
     """Run the evaluation corpus and print Table 3."""
-    from factorgraph_nl.errors import FgnlError
+    from factorgraph_nl._io import (
+        atomic_outputs,
+        check_distinct,
+        check_output_folder,
+        check_output_path,
+    )
     from factorgraph_nl.evaluation.corpus import load_corpus
     from factorgraph_nl.evaluation.runner import evaluate_corpus
     from factorgraph_nl.evaluation.table import format_table3
     from factorgraph_nl.planning import DEFAULT_BACKEND, check_backend
 
+    seed_given = click.get_current_context().get_parameter_source("perturb_seed")
+    if perturb is None and seed_given is not click.core.ParameterSource.DEFAULT:
+        raise click.UsageError(
+            f"--perturb-seed {perturb_seed} only applies to perturbed copies; "
+            "fix: add --perturb N, or drop --perturb-seed"
+        )
     _check_perturb_options(perturb, perturb_seed, figures_dir)
-    entries = load_corpus(corpus_dir)
-    backend_name = check_backend(backend) if backend is not None else DEFAULT_BACKEND
     if figures_dir is not None and no_demonstrators:
         raise click.UsageError("--figures needs the demonstrators; fix: drop --no-demonstrators")
-    if figures_dir is not None and not Path(figures_dir).is_dir():
-        raise FgnlError("figures folder does not exist", value=figures_dir, fix="create it first")
-    if runs_dir is not None and not Path(runs_dir).is_dir():
-        raise FgnlError("runs folder does not exist", value=runs_dir, fix="create it first")
+    # Every destination is checked before the (long) runs.
+    fig7_path = None
+    if figures_dir is not None:
+        fig7_path = check_output_folder(figures_dir, option="--figures") / "fig7.png"
+    if runs_dir is not None:
+        check_output_folder(runs_dir, option="--runs")
+    if out_path is not None:
+        check_output_path(out_path, option="--out", suffixes=[".csv"])
+    check_distinct({"--out": out_path, "--figures": fig7_path})
+    entries = load_corpus(corpus_dir)
+    backend_name = check_backend(backend) if backend is not None else DEFAULT_BACKEND
     started = time.perf_counter()
     frame = evaluate_corpus(
         entries,
@@ -99,16 +114,17 @@ def command(
         click.echo(f"{len(frame)} runs in {elapsed:.0f} s wall on {jobs} process(es)")
     else:
         click.echo(f"{len(frame)} scenarios in {elapsed:.0f} s wall on {jobs} process(es)")
-    if out_path is not None:
-        from factorgraph_nl._io import atomic_output
+    # The CSV and the figure both, or neither.
+    with atomic_outputs({"--out": out_path, "--figures": fig7_path}) as tmp:
+        if "--out" in tmp:
+            frame.to_csv(tmp["--out"], index=False)
+        if "--figures" in tmp:
+            from factorgraph_nl.evaluation.figures import draw_fig7
 
-        with atomic_output(out_path) as tmp:
-            frame.to_csv(tmp, index=False)
-        click.echo(f"wrote {out_path}")
-    if figures_dir is not None:
-        from factorgraph_nl.evaluation.figures import draw_fig7
-
-        click.echo(f"wrote {draw_fig7(frame, Path(figures_dir) / 'fig7.png')}")
+            draw_fig7(frame, tmp["--figures"])
+    for written in (out_path, fig7_path):
+        if written is not None:
+            click.echo(f"wrote {written}")
 
 
 def _check_perturb_options(perturb, perturb_seed, figures_dir) -> None:

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import re
 import warnings
-from pathlib import Path
 from typing import Any
 
 import click
@@ -22,27 +21,71 @@ _UNMATCHED = re.compile(r"no place, object or person matches '(?P<phrase>.*?)'")
 
 def _check_out_path(out_path: str, engine: str) -> None:
     # Fail before the (slow) world is loaded; render() checks again when writing.
+    from factorgraph_nl._io import check_output_path
     from factorgraph_nl.render import SUFFIXES, graphviz_available
 
-    target = Path(out_path)
-    if target.suffix.lower() not in SUFFIXES:
-        raise FgnlError(
-            "unsupported output suffix",
-            value=target.suffix or target.name,
-            choices=SUFFIXES,
-            fix="name the output FILE.svg, FILE.png or FILE.dot",
-        )
-    if not target.parent.is_dir():
-        raise FgnlError(
-            "output folder does not exist",
-            value=str(target.parent),
-            fix="create the folder first or choose another --out path",
-        )
+    target = check_output_path(out_path, option="--out", suffixes=SUFFIXES)
     if engine == "graphviz" and target.suffix.lower() != ".dot" and not graphviz_available():
         raise FgnlError(
             "the graphviz engine needs graphviz's 'dot' program on PATH",
             fix="install graphviz, or use --engine auto or --engine matplotlib",
         )
+
+
+def scenario_graph(parsed: Any, scenario: Any, world: Any = None) -> Any:
+    """The first-step grounding graph of a parsed command in a loaded scenario.
+
+    Raises UnknownNameError (one line) when a landmark phrase matches no place, object or
+    person of the scenario: the same test the controller fails a run on, made up front.
+    ``fgnl run`` calls it before simulating, ``fgnl graph`` and ``fgnl compare`` to build
+    the graph they show.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.language import parse_command
+    >>> from factorgraph_nl.sim.scenario import default_scenario
+    >>> scenario_graph(parse_command("Follow Bob."), default_scenario())
+    Traceback (most recent call last):
+    ...
+    factorgraph_nl.errors.UnknownNameError: nothing in the world matches 'bob'; ...
+    """
+    from factorgraph_nl.entities import PersonObservation
+    from factorgraph_nl.graph import GroundingGraph
+    from factorgraph_nl.grounding import GroundingWarning
+
+    world = scenario.load_world() if world is None else world
+    robot = scenario.resolve(scenario.robot_at, world)
+    people = {
+        person.name: PersonObservation(
+            person.name, scenario.resolve(person.at, world), person.speaker
+        )
+        for person in scenario.people
+    }
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", GroundingWarning)
+        graph = GroundingGraph.build(parsed, world, history=robot, people=people)
+    for warning in caught:
+        if issubclass(warning.category, GroundingWarning):
+            match = _UNMATCHED.search(str(warning.message))
+            if match is None:
+                continue  # an unmodelled verb or relation: neutral, shown as a note
+            raise _unknown_landmark(match.group("phrase"), scenario, world)
+    return graph
+
+
+def _unknown_landmark(phrase: str, scenario: Any, world: Any) -> UnknownNameError:
+    people = [person.name for person in scenario.people]
+    if phrase.strip().lower() == "me":
+        fix = "mark the person who speaks with speaker: true in the scenario (--scenario FILE)"
+    else:
+        who = f"a person of the scenario ({', '.join(people)})" if people else "a person"
+        fix = f"name {who} or a place of the map, or give a --scenario FILE with them"
+    return UnknownNameError(
+        "nothing in the world matches",
+        value=phrase,
+        choices=list(world.places.names()) + people,
+        fix=fix,
+    )
 
 
 def first_step_graph(command_text: str, scenario_path: str | None = None) -> Any:
@@ -60,36 +103,11 @@ def first_step_graph(command_text: str, scenario_path: str | None = None) -> Any
     factorgraph_nl.errors.LanguageError: empty command; ...
     """
     from factorgraph_nl.language import parse_command
-
-    parsed = parse_command(command_text)
-    from factorgraph_nl.entities import PersonObservation
-    from factorgraph_nl.graph import GroundingGraph
-    from factorgraph_nl.grounding import GroundingWarning
     from factorgraph_nl.sim.scenario import default_scenario, load_scenario
 
+    parsed = parse_command(command_text)
     scenario = load_scenario(scenario_path) if scenario_path else default_scenario(command_text)
-    world = scenario.load_world()
-    robot = scenario.resolve(scenario.robot_at, world)
-    people = {
-        person.name: PersonObservation(
-            person.name, scenario.resolve(person.at, world), person.speaker
-        )
-        for person in scenario.people
-    }
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always", GroundingWarning)
-        graph = GroundingGraph.build(parsed, world, history=robot, people=people)
-    for warning in caught:
-        if issubclass(warning.category, GroundingWarning):
-            match = _UNMATCHED.search(str(warning.message))
-            names = list(world.places.names()) + [person.name for person in scenario.people]
-            raise UnknownNameError(
-                "nothing in the world matches",
-                value=match.group("phrase") if match else str(warning.message),
-                choices=names,
-                fix="name a place of the map or a person of the scenario (--scenario FILE)",
-            )
-    return graph
+    return scenario_graph(parsed, scenario)
 
 
 @click.command("graph")

@@ -60,7 +60,7 @@ def draw_roc(scores: dict[str, dict], out_path: str | Path) -> None:
     figure.suptitle("ROC on the held-out map (solid: logistic, dashed: naive Bayes)", fontsize=11)
     figure.tight_layout()
     target = Path(out_path)
-    with atomic_output(target) as tmp:
+    with atomic_output(target, option="--out") as tmp:
         figure.savefig(tmp, dpi=110, format=target.suffix.lstrip(".") or "png")
     plt.close(figure)
 
@@ -70,17 +70,12 @@ def draw_roc(scores: dict[str, dict], out_path: str | Path) -> None:
 @click.option("--params", "params", default=None, help="Read parameter files from this folder.")
 def command(out: str, params: str | None) -> None:
     """Draw ROC curves of the verb and relation models on the held-out map; print AUCs."""
-    from factorgraph_nl.errors import FgnlError
+    from factorgraph_nl._io import check_output_path
     from factorgraph_nl.models.classifiers import roc_auc
     from factorgraph_nl.models.training import held_out_scores
 
-    if Path(out).suffix.lower() not in (".png", ".svg", ".pdf"):
-        raise FgnlError(
-            "unsupported figure type",
-            value=out,
-            choices=[".png", ".svg", ".pdf"],
-            fix="pass --out FILE.png",
-        )
+    # Before the (20 s) scoring, so a bad --out fails at once.
+    check_output_path(out, option="--out", suffixes=[".png", ".svg", ".pdf"])
     scores = held_out_scores(params)
     for name, entry in scores.items():
         click.echo(f"AUC {name} {roc_auc(entry[entry['shipped']], entry['labels']):.3f}")

@@ -15,6 +15,50 @@ from typing import Any
 import click
 
 
+def check_run_outputs(trace_path: str | None, out_path: str | None) -> None:
+    """Check ``--trace`` and ``--out`` before the run (one-line FgnlError naming the option).
+
+    Examples
+    --------
+    >>> check_run_outputs("nowhere/t.json", None)
+    Traceback (most recent call last):
+    ...
+    factorgraph_nl.errors.FgnlError: output folder does not exist 'nowhere'; fix: create the \
+folder first or choose another --trace path
+    """
+    from factorgraph_nl._io import check_distinct, check_output_path
+    from factorgraph_nl.draw_run import check_run_format
+
+    if trace_path:
+        check_output_path(trace_path, option="--trace", suffixes=[".json"])
+    if out_path:
+        check_output_path(out_path, option="--out")
+        check_run_format(out_path)
+    check_distinct({"--trace": trace_path or None, "--out": out_path or None})
+
+
+def check_run_input(scenario: Any, command: str | None, seed: int | None) -> None:
+    """Everything about a run that is bad input, checked before simulating (exit 2).
+
+    The command must parse into something to ground, the seed be valid, and every landmark
+    phrase match a place, object or person of the scenario (the test the controller would
+    fail the run on, :func:`factorgraph_nl._cli.graph.scenario_graph`).
+
+    Examples
+    --------
+    >>> from factorgraph_nl.sim.scenario import default_scenario
+    >>> check_run_input(default_scenario(), "Go to the zoo.", None)
+    Traceback (most recent call last):
+    ...
+    factorgraph_nl.errors.UnknownNameError: nothing in the world matches 'the zoo'; ...
+    """
+    from factorgraph_nl._cli.graph import scenario_graph
+    from factorgraph_nl.run import parse_run_command
+
+    parsed = parse_run_command(scenario, command, seed)
+    scenario_graph(parsed, scenario)
+
+
 def run_and_report(
     scenario: Any,
     command: str | None,
@@ -27,31 +71,36 @@ def run_and_report(
     """Run, show progress on stderr, write the trace and picture, print the summary."""
     from tqdm import tqdm
 
+    from factorgraph_nl._io import atomic_outputs
     from factorgraph_nl.cli import set_exit_status
     from factorgraph_nl.draw_run import draw_run
-    from factorgraph_nl.grounding import check_something_to_ground
-    from factorgraph_nl.language import parse_command
     from factorgraph_nl.run import run_scenario
     from factorgraph_nl.sim.trace import write_trace
 
     # Bad input is reported before the progress bar starts.
-    text = command if command is not None else scenario.command
-    if text and str(text).strip():
-        check_something_to_ground(parse_command(str(text)).sdcs)
+    check_run_outputs(trace_path, out_path)
+    check_run_input(scenario, command, seed)
     limit = scenario.limits.max_time
-    with tqdm(
+    bar = tqdm(
         total=limit,
         unit="s",
         desc="simulating",
         file=sys.stderr,
         leave=False,
         bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.0f}/{total:.0f} s [{elapsed}]",
-    ) as bar:
+    )
 
-        def progress(t: float) -> None:
-            bar.update(min(t, limit) - bar.n)
+    def progress(t: float) -> None:
+        bar.update(min(t, limit) - bar.n)
 
+    try:
         result = run_scenario(scenario, command, backend=backend, seed=seed, progress=progress)
+    except BaseException:
+        bar.close()
+        sys.stderr.write("\n")  # the error message gets a line of its own, not the bar's
+        sys.stderr.flush()
+        raise
+    bar.close()
     trace = result.trace
     where = Path(scenario.source).name if scenario.source else "default scenario"
     click.echo(f"scenario: {where} on map {scenario.map}")
@@ -74,12 +123,17 @@ def run_and_report(
         f"{1000 * mean:.0f} ms mean, {1000 * worst:.0f} ms max"
     )
     click.echo(f"verdict: {result.verdict.summary}")
-    if trace_path:
-        write_trace(trace_path, trace)
-        click.echo(f"wrote {trace_path}")
-    if out_path:
-        draw_run(trace, result.world, out_path, switches=result.switches, verdict=result.verdict)
-        click.echo(f"wrote {out_path}")
+    # Both files or neither: a picture that fails to draw takes the trace with it.
+    with atomic_outputs({"--trace": trace_path or None, "--out": out_path or None}) as tmp:
+        if "--trace" in tmp:
+            write_trace(tmp["--trace"], trace)
+        if "--out" in tmp:
+            draw_run(
+                trace, result.world, tmp["--out"], switches=result.switches, verdict=result.verdict
+            )
+    for written in (trace_path, out_path):
+        if written:
+            click.echo(f"wrote {written}")
     set_exit_status(0 if result.obeyed else 1)
     return result
 
@@ -105,12 +159,10 @@ def command(
     seed: int | None,
 ) -> None:
     """Follow COMMAND in simulation and judge the result."""
-    from factorgraph_nl.draw_run import check_run_format
     from factorgraph_nl.planning import check_backend
     from factorgraph_nl.sim.scenario import default_scenario, load_scenario
 
-    if out_path:
-        check_run_format(out_path)  # fail before the slow part
+    check_run_outputs(trace_path, out_path)  # fail before the slow part
     if backend is not None:
         check_backend(backend)
     scenario = load_scenario(scenario_path) if scenario_path else default_scenario(command_text)
