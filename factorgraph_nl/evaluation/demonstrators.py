@@ -315,6 +315,13 @@ def _run_clause(driver: _Driver, clause: _Clause, last: bool = True) -> None:
                 driver._goals[place] = driver.deeper_point(place, person.xy)
             driver.drive_to(goal)
         elif verb == "avoid":
+            if (
+                not last
+                and clause.destination is None
+                and _still(track, 30)
+                and driver.distance_to(person) > 3.0
+            ):
+                return  # "avoid X, then ...": X has stopped, well clear: on to the next clause
             if clause.destination is not None and sim.time - started > 5.0:
                 goal = driver.goal_in(clause.destination)
                 if driver.distance_to(person) > 3.0 or driver.inside(clause.destination):

@@ -70,7 +70,9 @@ def test_every_gold_place_is_a_labelled_place(corpus, world):
     "scenario_id",
     ["go_tuw_printer_room", "follow_tuw_student_library", "meet_tuw_anna_lecture_hall",
      "avoid_tuw_courier_lobby", "bring_tuw_visitor_lecture_hall",
-     "compound_tuw_meet_paul_bring_cafe"],
+     "compound_tuw_meet_paul_bring_cafe",
+     # "avoid X, then go": the demonstrators move on once X has stopped, well clear
+     "compound_tuw_avoid_cleaner_lab"],
 )  # fmt: skip
 def test_demonstrators_obey(corpus, world, scenario_id):
     """Fairness, one scenario per category: the judge's conditions are achievable here."""
