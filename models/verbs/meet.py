@@ -1,4 +1,4 @@
-"""The verb "meet": start apart, end together."""
+"""The verb "meet": start apart, end together, and get together sooner rather than later."""
 
 from __future__ import annotations
 
@@ -7,24 +7,40 @@ import numpy as np
 from factorgraph_nl.models.registry import verb
 from factorgraph_nl.models.verbs._common import gap, soft_at_least, soft_at_most
 
+#: Closer than this (m) is not a better meeting: people who meet stand about a metre apart
+#: (the goal-directed candidates stop this far from a person, ``goals.PERSON_STANDOFF``).
+TOGETHER = 0.8
+#: Weight of the mean closeness over the planned states: of two plans that end together,
+#: the one that gets there sooner (not the one that wanders first) is the meeting.
+SOONER = 0.1
+
 
 @verb("meet")
-def meet(figure: np.ndarray, landmark: np.ndarray | None) -> np.ndarray:
+def meet(figure: np.ndarray, landmark: np.ndarray | None, *, history_steps: int = 1) -> np.ndarray:
     """The figure starts more than 3 m from the landmark and ends within about 1.2 m of it.
 
-    ``log sigmoid((d_1 - 3 m) / 0.5 m) + 2 log sigmoid((1.2 m - d_T) / 0.5 m)``, where d_1 is
-    the distance at the first state seen (history included: "meet" needs the history). The
-    end is asked a little inside the judge's 1.5 m: people who meet stand close.
+    ``log sigmoid((d_1 - 3 m) / 0.5 m) + 2 log sigmoid((1.2 m - max(d_T, 0.8 m)) / 0.5 m)
+    + 0.1 mean_t log sigmoid((1.2 m - d_t) / 0.5 m)``, where d_1 is the distance at the first
+    state seen (history included: "meet" needs the history), d_T at the last, and the mean
+    runs over the current state onwards. The end is asked a little inside the judge's 1.5 m:
+    people who meet stand close; but no closer than :data:`TOGETHER` counts, and the mean
+    prefers meeting sooner. Without the last two, a search deep enough to find a long loop
+    that ends right beside the person (beam) preferred it to walking up to them, re-planned
+    the same loop every second and never met.
 
     Examples
     --------
-    >>> person = np.array([[[0.0, 0], [0, 0], [0, 0]]])
-    >>> arrive = np.array([[[6.0, 0], [3, 0], [1, 0]]])
-    >>> stay = np.array([[[6.0, 0], [6, 0], [6, 0]]])
-    >>> meet(np.concatenate([arrive, stay]), np.repeat(person, 2, 0)).round(2).tolist()
-    [-1.03, -19.2]
+    >>> person = np.zeros((1, 4, 2))
+    >>> arrive = np.array([[[6.0, 0], [3, 0], [1, 0], [1, 0]]])
+    >>> late = np.array([[[6.0, 0], [6, 0], [6, 0], [1, 0]]])
+    >>> stay = np.array([[[6.0, 0], [6, 0], [6, 0], [6, 0]]])
+    >>> scores = meet(np.concatenate([arrive, late, stay]), np.repeat(person, 3, 0))
+    >>> bool(scores[0] > scores[1] > scores[2])
+    True
     """
     if landmark is None:
         return np.zeros(len(figure))
     d = gap(figure, landmark)
-    return soft_at_least(d[:, 0], 3.0, 0.5) + 2.0 * soft_at_most(d[:, -1], 1.2, 0.5)
+    end = np.maximum(d[:, -1], TOGETHER)
+    sooner = soft_at_most(d[:, history_steps - 1 :], 1.2, 0.5).mean(axis=1)
+    return soft_at_least(d[:, 0], 3.0, 0.5) + 2.0 * soft_at_most(end, 1.2, 0.5) + SOONER * sooner

@@ -45,3 +45,24 @@ def test_a_copy_that_failed_before_its_fix_is_obeyed(entries, scenario, seed, co
         entries[scenario], demonstrators=False, perturbation=copy, perturb_seed=seed
     )
     assert row["success"], f"{FIXED[scenario, seed, copy]}: {row['verdict']}"
+
+
+#: The same for the beam backend, which grows its own paths.
+FIXED_BEAM = {
+    # the beam never scored the graph's trail candidate: it led Maria instead of following
+    ("follow_maria_copy_room", 4, 0): "beam scores the built candidates",
+    # a 13-pathlet loop ending 0.3 m from the doctor beat walking up to him, every second
+    ("meet_doctor", 4, 0): "meet: no closer than together counts, sooner is better",
+}
+
+
+@pytest.mark.parametrize(("scenario", "seed", "copy"), sorted(FIXED_BEAM), ids=lambda v: str(v))
+def test_a_beam_copy_that_failed_before_its_fix_is_obeyed(entries, scenario, seed, copy):
+    row = evaluate_entry(
+        entries[scenario],
+        backend="beam",
+        demonstrators=False,
+        perturbation=copy,
+        perturb_seed=seed,
+    )
+    assert row["success"], f"{FIXED_BEAM[scenario, seed, copy]}: {row['verdict']}"

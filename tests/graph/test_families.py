@@ -75,8 +75,26 @@ def test_meet_needs_apart_then_together() -> None:
     approach = line([6, 3, 1])
     together_all_along = line([0.5, 0.5, 0.5])
     scores = meet(np.stack([approach, together_all_along]), np.stack([person, person]))
-    assert scores[0] == pytest.approx(log_sigmoid(6.0) + 2 * log_sigmoid(0.4))  # (1.2 - 1) / 0.5
+    # start (6 - 3) / 0.5; end 2 x (1.2 - 1) / 0.5; 0.1 x the mean closeness over d = 6, 3, 1
+    sooner = (log_sigmoid(-9.6) + log_sigmoid(-3.6) + log_sigmoid(0.4)) / 3
+    assert scores[0] == pytest.approx(log_sigmoid(6.0) + 2 * log_sigmoid(0.4) + 0.1 * sooner)
     assert scores[0] > scores[1]
+
+
+def test_meet_ends_no_better_closer_than_together_and_prefers_sooner() -> None:
+    meet = lookup("verb", "meet")
+    person = line([0, 0, 0, 0])
+    at_arms_length = line([6, 3, 0.8, 0.8])
+    bumping = line([6, 3, 0.8, 0.2])
+    late = line([6, 6, 6, 0.8])
+    scores = meet(np.stack([at_arms_length, bumping, late]), np.stack([person] * 3))
+    # Ending at 0.2 m rather than 0.8 m is no better: the end term stops at 0.8 m, and the
+    # mean closeness differs by 0.1 x (ls(2) - ls(0.8)) / 4 only.
+    difference = 0.1 * (log_sigmoid(2.0) - log_sigmoid(0.8)) / 4
+    assert scores[1] - scores[0] == pytest.approx(difference)
+    # Staying at 6 m for steps 1 and 2 instead of closing in to 3 m and 0.8 m costs more.
+    later = (log_sigmoid(-3.6) - log_sigmoid(-9.6)) + (log_sigmoid(0.8) - log_sigmoid(-9.6))
+    assert scores[0] - scores[2] == pytest.approx(0.1 * later / 4)
 
 
 def test_avoid_keeps_the_distance() -> None:
