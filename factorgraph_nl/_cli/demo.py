@@ -25,7 +25,7 @@ import click
     "trace_path",
     default="demo.json",
     show_default=True,
-    help="Where to write the trace.",
+    help="Where to write the trace (FILE.json).",
 )
 def command(out_path: str, trace_path: str) -> None:
     """Follow a compound command with a moving person on the built-in map."""

@@ -147,7 +147,7 @@ def run_and_report(
     help="Scenario YAML (default: willow with a walking person).",
 )
 @click.option("--backend", default=None, help="Inference backend (default: enumerate).")
-@click.option("--trace", "trace_path", default=None, help="Write the trace JSON here.")
+@click.option("--trace", "trace_path", default=None, help="Write the trace here (FILE.json).")
 @click.option("--out", "out_path", default=None, help="Draw the run: .png/.svg/.pdf or .gif.")
 @click.option("--seed", type=int, default=None, help="Override the scenario's seed.")
 def command(
