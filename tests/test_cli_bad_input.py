@@ -364,3 +364,13 @@ def test_valid_run_still_writes_both_files(here, capsys) -> None:
     assert json.loads((here / "t.json").read_text())["schema"] == "factorgraph_nl/trace@1"
     assert (here / "run.svg").read_bytes().startswith(b"<?xml")
     assert [p.name for p in here.iterdir() if p.name.startswith(".")] == []
+
+
+@pytest.mark.parametrize(
+    ("out_dir", "message"),
+    [("afile", "--out-dir folder is a file"), ("afile/params", "--out-dir lies inside a file")],
+)
+def test_train_out_dir_is_checked_before_training(out_dir, message, here, monkeypatch, capsys):
+    monkeypatch.setattr("factorgraph_nl._cli.train.load_trainer", lambda name: _never)
+    assert main(["train", "--out-dir", out_dir]) == 2
+    assert message in _one_line_error(capsys)

@@ -45,6 +45,36 @@ def load_trainer(name: str):  # type: ignore[no-untyped-def]
     return getattr(importlib.import_module(module_name), function)
 
 
+def check_out_dir(out_dir: str) -> None:
+    """``--out-dir`` must be a folder, or a new one inside a folder that can be written to.
+
+    The trainers create it (with its parents) when they write.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> check_out_dir(tempfile.mkdtemp() + "/new/params")
+    >>> check_out_dir(__file__)
+    Traceback (most recent call last):
+    ...
+    factorgraph_nl.errors.FgnlError: --out-dir folder is a file, not a folder ...
+    """
+    from pathlib import Path
+
+    from factorgraph_nl._io import check_output_folder
+
+    existing = Path(out_dir).absolute()
+    while not existing.exists() and existing != existing.parent:
+        existing = existing.parent  # the trainers create the missing folders below it
+    if existing != Path(out_dir).absolute() and existing.is_file():
+        raise FgnlError(
+            "--out-dir lies inside a file",
+            value=out_dir,
+            fix=f"{existing} is a file: give --out-dir a folder path",
+        )
+    check_output_folder(existing, option="--out-dir")
+
+
 @click.command("train")
 @click.option(
     "--only",
@@ -65,6 +95,8 @@ def command(only: tuple[str, ...], out_dir: str | None, rebuild_corpus: bool) ->
     """Regenerate the trained parameter files, deterministically."""
     names = list(only) or list(TRAINERS)
     trainers = [(name, load_trainer(name)) for name in names]
+    if out_dir is not None:
+        check_out_dir(out_dir)  # before training, which takes minutes
     for name, trainer in trainers:
         accepted = inspect.signature(trainer).parameters
         kwargs: dict[str, object] = {}
