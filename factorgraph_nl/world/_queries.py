@@ -32,10 +32,49 @@ def segment_in_mask(occupancy_map: Any, mask: np.ndarray, a: np.ndarray, b: np.n
     """
     ends = occupancy_map.world_to_local(np.array([a, b], dtype=np.float64))
     resolution = occupancy_map.resolution
-    cells = cells_crossed(ends[0] / resolution, ends[1] / resolution, unique=False)
+    start, end = ends[0] / resolution, ends[1] / resolution
     rows, cols = mask.shape
+    # Most segments asked about run well clear of every False cell. Points under a cell
+    # apart, each in a cell more than 2 cells (centre to centre) from any False cell, prove
+    # it: every cell the segment touches has its centre within 0.71 + 0.5 + 0.71 = 1.92
+    # cells of one such point's cell centre.
+    count = 2 + int(np.linalg.norm(end - start))
+    samples = np.floor(start + np.linspace(0.0, 1.0, count)[:, None] * (end - start))
+    sample_rows, sample_cols = samples[:, 1].astype(np.int64), samples[:, 0].astype(np.int64)
+    if (
+        not mask.flags.writeable  # (a mask that may still change is not cached)
+        and (sample_rows >= 0).all()
+        and (sample_rows < rows).all()
+        and (sample_cols >= 0).all()
+        and (sample_cols < cols).all()
+        and (_clearance_cells(mask)[sample_rows, sample_cols] > 2.0).all()
+    ):
+        return True
+    cells = cells_crossed(start, end, unique=False)
     inside = (cells[:, 0] >= 0) & (cells[:, 0] < rows) & (cells[:, 1] >= 0) & (cells[:, 1] < cols)
     return bool(inside.all() and mask[cells[:, 0], cells[:, 1]].all())
+
+
+_CLEARANCE: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+
+
+def _clearance_cells(mask: np.ndarray) -> np.ndarray:
+    """Distance (cells, centre to centre) from each cell to the nearest False cell.
+
+    Cached per mask object; only read-only masks are asked (a roadmap's are), so a cached
+    transform cannot go stale.
+    """
+    known = _CLEARANCE.get(id(mask))
+    if known is None or known[0] is not mask:
+        from scipy.ndimage import distance_transform_edt
+
+        if len(_CLEARANCE) > 16:
+            _CLEARANCE.clear()
+        # (Cells beyond the mask's edge count as False: pad before the transform.)
+        padded = np.pad(np.asarray(mask, dtype=bool), 1, constant_values=False)
+        known = (mask, distance_transform_edt(padded)[1:-1, 1:-1])
+        _CLEARANCE[id(mask)] = known
+    return known[1]
 
 
 class RoadmapQueries:
