@@ -91,10 +91,12 @@ def test_missing_scenario_is_bad_input(tmp_path, capsys):
     assert "scenario file not found" in capsys.readouterr().err
 
 
-def test_unknown_person_fails_with_status_one(scenario, tmp_path):
+def test_unknown_person_is_bad_input_before_the_run(scenario, tmp_path, capsys):
     trace = tmp_path / "t.json"
-    assert main(["run", "Follow Bob.", "--scenario", str(scenario), "--trace", str(trace)]) == 1
-    assert json.loads(trace.read_text())["status"] == "failed"
+    assert main(["run", "Follow Bob.", "--scenario", str(scenario), "--trace", str(trace)]) == 2
+    (line,) = capsys.readouterr().err.strip().splitlines()
+    assert "nothing in the world matches 'bob'" in line and "fix:" in line
+    assert not trace.exists()
 
 
 def test_gif_animation(scenario, tmp_path):
