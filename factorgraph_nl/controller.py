@@ -330,7 +330,7 @@ class Controller:
             self.outcome = (
                 Outcome("completed", "the standing order held until max_time")
                 if standing
-                else Outcome("timeout", f"clause {self.active + 1} not done at max_time")
+                else Outcome("timeout", f"clause {self.active} not done at max_time")
             )
             return
         if sim.last_move is not None and sim.last_move.blocked and self.route is not None:
@@ -692,7 +692,7 @@ class Controller:
         xy = (float(self.sim.robot.xy[0]), float(self.sim.robot.xy[1]))
         self.switches.append(Switch(self.sim.time, self.active, reason, xy))
         if self.active == len(self.sdcs) - 1:
-            self.outcome = Outcome("completed", f"clause {self.active + 1} {reason}")
+            self.outcome = Outcome("completed", f"clause {self.active} {reason}")
             return
         start = self.active + 1
         self.active = self._group_end(start)

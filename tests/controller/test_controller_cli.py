@@ -111,3 +111,15 @@ def test_a_command_of_only_unmodelled_verbs_is_bad_input(scenario, tmp_path, cap
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "unknown verb 'dance'" in err[0] and "follow" in err[0]
     assert not trace.exists()
+
+
+def test_run_numbers_clauses_from_zero_throughout(scenario, capsys):
+    # As the trace (active_sdc, groundings) and the judge do: "SDC 0", "clause 0 done",
+    # and the status's reason names clause 0 too (it said "clause 1 arrived").
+    main(["run", "--scenario", str(scenario)])
+    lines = capsys.readouterr().out.splitlines()
+    assert any(line.strip().startswith("SDC 0:") for line in lines)
+    status = next(line for line in lines if line.startswith("status:"))
+    assert "(clause 0 " in status and "clause 1" not in status
+    verdict = next(line for line in lines if line.startswith("verdict:"))
+    assert "clause 0 " in verdict
