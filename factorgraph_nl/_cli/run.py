@@ -122,6 +122,10 @@ def run_and_report(
         f" s simulated, {result.wall_seconds:.1f} s wall; re-plans {len(result.replans)}, "
         f"{1000 * mean:.0f} ms mean, {1000 * worst:.0f} ms max"
     )
+    refused = [r.note for r in result.replans if r.note]
+    if refused:
+        # A backend that refuses a graph (can_run) is replaced, re-plan by re-plan: say so.
+        click.echo(f"note: {len(refused)} of {len(result.replans)} re-plans: {refused[0]}")
     click.echo(f"verdict: {result.verdict.summary}")
     # Both files or neither: a picture that fails to draw takes the trace with it.
     with atomic_outputs({"--trace": trace_path or None, "--out": out_path or None}) as tmp:

@@ -123,3 +123,16 @@ def test_run_numbers_clauses_from_zero_throughout(scenario, capsys):
     assert "(clause 0 " in status and "clause 1" not in status
     verdict = next(line for line in lines if line.startswith("verdict:"))
     assert "clause 0 " in verdict
+
+
+def test_run_says_when_the_chosen_backend_was_replaced(scenario, capsys):
+    # A person-path verb: max_product refuses every re-plan, enumerate plans them.
+    main(["run", "Go to the person.", "--scenario", str(scenario), "--backend", "max_product"])
+    out = capsys.readouterr().out
+    main(["run", "Go to the copy room.", "--scenario", str(scenario), "--backend", "max_product"])
+    plain = capsys.readouterr().out
+    note = next((line for line in out.splitlines() if line.startswith("note:")), "")
+    replans = int(out.split("re-plans ")[1].split(",")[0])
+    assert note.startswith(f"note: {replans} of {replans} re-plans: max_product refused")
+    assert "planned with enumerate" in note
+    assert "note:" not in plain  # "go to the copy room" decomposes: max_product planned it
