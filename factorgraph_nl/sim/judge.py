@@ -35,7 +35,6 @@ clause at its own start and must hold to the end.
 
 from __future__ import annotations
 
-import functools
 import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -44,6 +43,14 @@ from typing import Any
 
 import numpy as np
 
+from factorgraph_nl.sim.clauses import (
+    DESTINATION_RELATIONS,
+    JUDGED_VERBS,
+    VERB_SYNONYMS,
+    Clause,
+    group_clauses,
+    normalise_verb,
+)
 from factorgraph_nl.sim.landmarks import Landmarks
 from factorgraph_nl.sim.rules import RELATION_RULES, Check, Segment, Thresholds, relation_check
 from factorgraph_nl.sim.trace import Grounding, Trace
@@ -59,61 +66,6 @@ __all__ = [
     "judge",
     "normalise_verb",
 ]
-
-#: The five verbs the judge has rules for.
-JUDGED_VERBS: tuple[str, ...] = ("go", "follow", "meet", "avoid", "bring")
-_PERSON_VERBS = frozenset({"follow", "meet", "avoid", "bring"})
-_DESTINATIONS = frozenset({"to", "into", "in", "at", "inside", "onto", "on", "within", "until"})
-#: Fallback lemma -> verb table, used when the language package's table is not importable.
-VERB_SYNONYMS: dict[str, str] = {
-    **dict.fromkeys(["go", "walk", "head", "move", "drive", "come", "run", "travel"], "go"),
-    **dict.fromkeys(["proceed", "navigate", "return", "reach", "hurry"], "go"),
-    **dict.fromkeys(["follow", "trail", "tail", "chase", "shadow", "pursue"], "follow"),
-    **dict.fromkeys(["bring", "escort", "take", "lead", "guide", "accompany", "usher"], "bring"),
-    **dict.fromkeys(["avoid", "evade", "dodge", "elude", "stay away from", "flee"], "avoid"),
-    **dict.fromkeys(["meet", "find", "join", "greet", "intercept", "approach"], "meet"),
-}
-_BRING_WITH_PERSON = frozenset({"walk", "drive", "take", "get", "move"})
-_GO_WITH_RELATION = frozenset({"get"})
-
-
-@functools.cache
-def _verb_table() -> dict[str, str]:
-    try:
-        from factorgraph_nl.language.lexicon import VERB_NAMES, VERB_RELATIONS
-
-        implied = {lemma: verb for lemma, (verb, _) in VERB_RELATIONS.items()}
-        return {**VERB_SYNONYMS, **VERB_NAMES, **implied}
-    except Exception:  # the language package is optional for judging
-        return VERB_SYNONYMS
-
-
-def normalise_verb(
-    lemma: str | None, *, person_object: bool = False, relation: str | None = None
-) -> str:
-    """The judged verb for a lemma: :data:`VERB_SYNONYMS`, extended by the language
-    package's tables (``factorgraph_nl.language.lexicon.VERB_NAMES``, and the verbs of
-    ``VERB_RELATIONS``: "leave" is go) when it is importable.
-
-    ``person_object``: the landmark is a person, so "take"/"walk the visitor" is bring.
-    ``relation``: the clause's relation; "get" with one and no person is go ("get out of
-    the kitchen").
-
-    Examples
-    --------
-    >>> normalise_verb("escort"), normalise_verb(None), normalise_verb("take", person_object=True)
-    ('bring', 'go', 'bring')
-    >>> normalise_verb("get", relation="out of"), normalise_verb("get", person_object=True)
-    ('go', 'bring')
-    """
-    if lemma is None:
-        return "go"
-    key = " ".join(lemma.lower().split())
-    if person_object and key in _BRING_WITH_PERSON:
-        return "bring"
-    if relation is not None and key in _GO_WITH_RELATION:
-        return "go"
-    return _verb_table().get(key, key)
 
 
 @dataclass(frozen=True)
@@ -214,37 +166,8 @@ class Verdict:
     summary: str
 
 
-@dataclass
-class _Clause:
-    sdcs: list[int]
-    lemma: str | None
-    relation: str | None
-    landmark: str | None
-    destination: tuple[int, str | None, str] | None = None  # (sdc index, relation, landmark)
-
-
-def _clauses(sdcs: Sequence[Mapping[str, Any]], landmarks: Landmarks) -> list[_Clause]:
-    clauses: list[_Clause] = []
-    for k, sdc in enumerate(sdcs):
-        lemma, relation, landmark = sdc.get("verb"), sdc.get("relation"), sdc.get("landmark")
-        previous = clauses[-1] if clauses else None
-        if (
-            lemma is None
-            and previous is not None
-            and previous.destination is None
-            and relation in _DESTINATIONS
-            and landmark is not None
-            and normalise_verb(previous.lemma, person_object=True) in _PERSON_VERBS
-        ):
-            previous.destination = (k, relation, landmark)
-            previous.sdcs.append(k)
-            continue
-        clauses.append(_Clause([k], lemma, relation, landmark))
-    return clauses
-
-
 def _check(
-    clause: _Clause, verb: str, seg: Segment, lm: Landmarks, motion: Motion, unknown: str = ""
+    clause: Clause, verb: str, seg: Segment, lm: Landmarks, motion: Motion, unknown: str = ""
 ) -> Check:
     """``unknown`` is added to the reason when a landmark names nothing (where it looked)."""
     th = seg.thresholds
@@ -270,7 +193,7 @@ def _check(
     target = clause.destination
     if (
         target is None
-        and clause.relation in _DESTINATIONS
+        and clause.relation in DESTINATION_RELATIONS
         and lm.person(k, clause.landmark) is None
     ):
         target = (k, clause.relation, clause.landmark)
@@ -365,7 +288,7 @@ def judge(
     else:
         motion = trace
     landmarks = Landmarks(motion, places, groundings or (), speaker)
-    clauses = _clauses(sdcs or (), landmarks)
+    clauses = group_clauses(sdcs or ())
     results: list[ClauseResult] = []
     start: int | None = 0
     for number, clause in enumerate(clauses):
