@@ -242,6 +242,9 @@ class Scenario:
 def load_scenario(path: str | Path, *, world: Any = None, check_world: bool = True) -> Scenario:
     """Read and validate a scenario file (paths inside it are relative to it).
 
+    ``path`` may also be the name of a shipped scenario (:func:`builtin_scenario_names`, e.g.
+    ``"aws_go"``) when no such file exists: installed users have no clone to point into.
+
     Examples
     --------
     >>> import tempfile, pathlib
@@ -255,10 +258,18 @@ def load_scenario(path: str | Path, *, world: Any = None, check_world: bool = Tr
     unknown behaviour kind 'dance' (in .../bad.yaml); valid choices: approach_robot, ...
     """
     source = str(path)
+    shipped = _SCENARIO_DIR / f"{Path(source).stem}.yaml"
+    if not Path(path).exists() and source in (shipped.stem, shipped.name) and shipped.is_file():
+        path = source = str(shipped)  # a shipped scenario by name: "aws_go"
     try:
         text = Path(path).read_text(encoding="utf-8")
     except FileNotFoundError:
-        raise ScenarioError("scenario file not found", value=source, fix="check the path") from None
+        raise ScenarioError(
+            "scenario file not found",
+            value=source,
+            choices=builtin_scenario_names(),
+            fix="check the path, or name a shipped scenario",
+        ) from None
     except (OSError, UnicodeDecodeError) as err:
         raise ScenarioError(
             "cannot read the scenario file", value=str(err), source=source

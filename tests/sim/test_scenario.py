@@ -183,3 +183,25 @@ def test_malformed_yaml_and_missing_file(tmp_path: Path) -> None:
         load_scenario(tmp_path / "missing.yaml")
     with pytest.raises(ScenarioError, match="must be a YAML mapping"):
         load_scenario(write(tmp_path, "- just a list\n"))
+
+
+def test_a_shipped_scenario_loads_by_name_from_anywhere(tmp_path, monkeypatch) -> None:
+    from factorgraph_nl.sim.scenario import builtin_scenario_path, load_scenario
+
+    monkeypatch.chdir(tmp_path)  # no clone around: the installed data is found by name
+    by_name = load_scenario("aws_go", check_world=False)
+    assert by_name.source == str(builtin_scenario_path("aws_go"))
+    assert load_scenario("aws_go.yaml", check_world=False).command == by_name.command
+
+
+def test_a_missing_scenario_lists_the_shipped_ones(tmp_path) -> None:
+    from factorgraph_nl.errors import ScenarioError
+    from factorgraph_nl.sim.scenario import load_scenario
+
+    with pytest.raises(ScenarioError, match=r"not found .*valid choices: aws_avoid, .*willow_go"):
+        load_scenario(tmp_path / "nope.yaml")
+    (tmp_path / "aws_go.yaml").write_text(
+        "schema: factorgraph_nl/scenario@1\nrobot: {xy: [1, 1]}\n"
+    )
+    mine = load_scenario(tmp_path / "aws_go.yaml", check_world=False)  # a real file wins
+    assert mine.source == str(tmp_path / "aws_go.yaml")
