@@ -87,32 +87,90 @@ class FgnlError(Exception):
 
 
 class MapError(FgnlError):
-    """A map YAML or image that cannot be read or makes no sense."""
+    """A map YAML or image that cannot be read or makes no sense.
+
+    Examples
+    --------
+    >>> print(MapError("map resolution must be positive", value=-0.05, fix="set resolution > 0",
+    ...                source="hall.yaml"))
+    map resolution must be positive -0.05 (in hall.yaml); fix: set resolution > 0
+    """
 
 
 class PlacesError(FgnlError):
-    """A places (semantic map) file that breaks the places@1 schema or the map."""
+    """A places (semantic map) file that breaks the places@1 schema or the map.
+
+    Examples
+    --------
+    >>> print(PlacesError("duplicate place name", value="kitchen", choices=["lounge", "kitchen"],
+    ...                   fix="rename one", source="a.yaml"))
+    duplicate place name 'kitchen' (in a.yaml); valid choices: kitchen, lounge; fix: rename one
+    """
 
 
 class ScenarioError(FgnlError):
-    """A scenario file that breaks the scenario@1 schema or names unknown things."""
+    """A scenario file that breaks the scenario@1 schema or names unknown things.
+
+    Examples
+    --------
+    >>> print(ScenarioError("unknown scenario key", value="robots", choices=["robot", "people"],
+    ...                     fix="remove or rename the key"))
+    unknown scenario key 'robots'; valid choices: people, robot; fix: remove or rename the key
+    """
 
 
 class LanguageError(FgnlError):
-    """A command the language front end cannot turn into SDCs."""
+    """A command the language front end cannot turn into SDCs.
+
+    Examples
+    --------
+    >>> print(LanguageError("the command has no words", value="", fix="type a command"))
+    the command has no words ''; fix: type a command
+    """
 
 
 class ModelFileError(FgnlError):
-    """A trained parameter file that is missing, corrupt or of the wrong schema."""
+    """A trained parameter file that is missing, corrupt or of the wrong schema.
+
+    Examples
+    --------
+    >>> print(ModelFileError("wrong schema", value="params@0", choices=["params@1"],
+    ...                      fix="retrain with fgnl train", source="verbs.json"))
+    wrong schema 'params@0' (in verbs.json); valid choices: params@1; fix: retrain with fgnl train
+    """
 
 
 class GraphError(FgnlError):
-    """A grounding graph that cannot be built (for example, nothing to ground a phrase)."""
+    """A grounding graph that cannot be built (for example, nothing to ground a phrase).
+
+    Examples
+    --------
+    >>> print(GraphError("nothing grounds", value="the moon", choices=["kitchen", "office"],
+    ...                  fix="name a place on the map"))
+    nothing grounds 'the moon'; valid choices: kitchen, office; fix: name a place on the map
+    """
 
 
 class BackendError(FgnlError):
-    """An unknown inference backend, or one that cannot run on the given graph."""
+    """An unknown inference backend, or one that cannot run on the given graph.
+
+    Examples
+    --------
+    >>> print(BackendError("unknown backend", value="bfs", choices=["enumerate", "beam"],
+    ...                    fix="pass a valid --backend"))
+    unknown backend 'bfs'; valid choices: beam, enumerate; fix: pass a valid --backend
+    """
 
 
 class UnknownNameError(FgnlError):
-    """A name (place, person, object, verb, relation, ...) that is not known."""
+    """A name (place, person, object, verb, relation, ...) that is not known.
+
+    Examples
+    --------
+    >>> err = UnknownNameError("unknown relation", value="beneath", choices=["to", "past", "near"],
+    ...                        fix="use a known relation")
+    >>> print(err)
+    unknown relation 'beneath'; valid choices: near, past, to; fix: use a known relation
+    >>> isinstance(err, FgnlError), err.value
+    (True, 'beneath')
+    """
