@@ -6,13 +6,13 @@ Used by :mod:`factorgraph_nl.sim.scenario`; see there for the format.
 from __future__ import annotations
 
 import numbers
-import re
 from dataclasses import fields
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from factorgraph_nl._yaml import yaml11_float
 from factorgraph_nl.errors import ScenarioError
 from factorgraph_nl.sim.people import BEHAVIOR_KINDS, BehaviorSpec
 from factorgraph_nl.sim.rules import Thresholds
@@ -41,7 +41,7 @@ def parse_scenario(data: Any, base: Path, source: str) -> Scenario:
     def number(
         value: Any, what: str, *, positive: bool = True, upper: float | None = None
     ) -> float:
-        value = _yaml11_float(value)
+        value = yaml11_float(value)
         ok = isinstance(value, int | float) and not isinstance(value, bool) and np.isfinite(value)
         if not ok or (positive and value <= 0) or (not positive and value < 0):
             sign = "a positive" if positive else "a non-negative"
@@ -77,7 +77,7 @@ def parse_scenario(data: Any, base: Path, source: str) -> Scenario:
             return value.strip().lower()
         is_pair = isinstance(value, list | tuple) and len(value) == 2
         if is_pair:
-            value = [_yaml11_float(v) for v in value]
+            value = [yaml11_float(v) for v in value]
         if not is_pair or not all(
             isinstance(v, int | float) and not isinstance(v, bool) for v in value
         ):
@@ -202,23 +202,6 @@ def _mapping_example(what: str) -> str:
     if what.endswith("behaviour"):
         return "behavior: {kind: walk_to, goal: kitchen}"
     return _MAPPING_EXAMPLES.get(what, "{key: value}")
-
-
-# YAML 1.1 (PyYAML) reads 1e9 and 1E3 as strings: its floats need a dot ("1.0e9").
-_EXPONENT_NUMBER = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)[eE][-+]?\d+")
-
-
-def _yaml11_float(value: Any) -> Any:
-    """A number written the YAML 1.2 way (``1e9``) that PyYAML left as a string, as a float.
-
-    Examples
-    --------
-    >>> _yaml11_float("1e9"), _yaml11_float("1E3"), _yaml11_float("soon")
-    (1000000000.0, 1000.0, 'soon')
-    """
-    if isinstance(value, str) and _EXPONENT_NUMBER.fullmatch(value.strip()):
-        return float(value)
-    return value
 
 
 def check_seed(

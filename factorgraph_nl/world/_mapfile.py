@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from factorgraph_nl._yaml import yaml11_float
 from factorgraph_nl.errors import MapError
 from factorgraph_nl.world._mapimage import MODES, interpret_pixels, read_image
 
@@ -17,7 +18,7 @@ _REQUIRED_KEYS = ("image", "resolution", "origin", "negate", "occupied_thresh", 
 
 
 def _number(meta: dict, key: str, source: str) -> float:
-    value = meta[key]
+    value = yaml11_float(meta[key])  # ("5e-2", which map_server reads as a number)
     if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
         raise MapError(
             f"map YAML key '{key}' must be a number",
@@ -119,6 +120,8 @@ def read_map_yaml(path: Path) -> tuple[np.ndarray, float, tuple[float, float, fl
             fix="set mode to trinary (the default), scale or raw",
         )
     origin = meta["origin"]
+    if isinstance(origin, list | tuple):
+        origin = [yaml11_float(v) for v in origin]
     if (
         not isinstance(origin, list | tuple)
         or len(origin) != 3

@@ -177,8 +177,10 @@ def free_space(
     padded = np.pad(free, 1, constant_values=False)  # outside the map is an obstacle
     clearance = ndimage.distance_transform_edt(padded)[1:-1, 1:-1] * resolution
     inflated = _close_diagonal_pinches(clearance >= robot_radius - 1e-9, clearance)
-    radius_px = round(smoothing / resolution)
-    if radius_px >= 1:
+    # (No wider than the grid: at a nonsensical resolution the disc would take gigabytes;
+    # with no free cell left there is nothing to smooth, and the caller reports that.)
+    radius_px = min(round(smoothing / resolution), max(inflated.shape))
+    if radius_px >= 1 and inflated.any():
         opened = ndimage.binary_opening(inflated, structure=disk(radius_px).astype(bool))
         smoothed = opened | _bridges(inflated, opened)
     else:

@@ -337,3 +337,25 @@ def test_cad_plan_has_no_unknown_and_thin_walls() -> None:
 def test_stage_willow_matches_builtin() -> None:
     stage = load_map(SHARED / "data" / "willow-full-stage" / "willow-full.DERIVED.yaml")
     assert np.array_equal(stage.grid, load_map("willow").grid)
+
+
+def test_exponent_numbers_read_as_map_server_reads_them(tmp_path) -> None:
+    # YAML 1.1 (PyYAML) leaves 5e-2 a string; map_server's YAML 1.2 reads a number.
+    _write_pgm(tmp_path / "img.pgm", [[255, 0]])
+    path = _write_yaml(
+        tmp_path / "m.yaml", "img.pgm", resolution="5e-2", origin="[1e1, -2E0, 0]",
+        occupied_thresh="65e-2",
+    )  # fmt: skip
+    occupancy_map = load_map(path)
+    assert occupancy_map.resolution == 0.05
+    assert tuple(occupancy_map.origin)[:2] == (10.0, -2.0)
+
+
+def test_a_nonsensical_resolution_is_a_map_error_not_a_memory_blow_up(tmp_path) -> None:
+    # 0.1 mm per pixel: the robot's 0.3 m disc covers the map thousands of times over.
+    from factorgraph_nl.world.roadmap import build_roadmap
+
+    _write_pgm(tmp_path / "img.pgm", [[255] * 40] * 40)
+    occupancy_map = load_map(_write_yaml(tmp_path / "m.yaml", "img.pgm", resolution=0.0001))
+    with pytest.raises(MapError, match="no free space is left after inflating"):
+        build_roadmap(occupancy_map)
