@@ -307,6 +307,26 @@ class Controller:
         """Re-plan and step until every clause is done, ``max_time``, or a failure.
 
         ``progress`` is called with the simulated time after every step.
+
+        Examples
+        --------
+        A 2 s limit stops the robot well short of the kitchen; a command without clauses
+        fails at once.
+
+        >>> from factorgraph_nl.testing import corridor_world, sdc
+        >>> from factorgraph_nl.sim.simulation import Simulation
+        >>> from factorgraph_nl.sim.robot import Robot
+        >>> world = corridor_world()
+        >>> sim = Simulation(Robot((2.0, 1.0), world.roadmap.is_free), dt=0.5, max_time=2)
+        >>> config = ControllerConfig(candidates=CandidateConfig(depth=2, max_paths=20,
+        ...                           horizon_seconds=8))
+        >>> times = []
+        >>> Controller([sdc("go", "to", "kitchen")], world, sim, config).run(times.append)
+        Outcome(status='timeout', reason='clause 0 not done at max_time')
+        >>> times, bool(sim.robot.xy[0] > 2.0)
+        ([0.5, 1.0, 1.5, 2.0, 2.0], True)
+        >>> Controller([], world, sim, config).run()
+        Outcome(status='failed', reason='the command has no clauses')
         """
         if not self.sdcs:
             self.outcome = Outcome("failed", "the command has no clauses")
@@ -317,7 +337,27 @@ class Controller:
         return self.outcome
 
     def tick(self) -> None:
-        """One simulation step, re-planning first when a re-plan is due."""
+        """One simulation step, re-planning first when a re-plan is due.
+
+        Examples
+        --------
+        The first tick plans (there is no route yet) and steps; the next one only steps.
+
+        >>> from factorgraph_nl.testing import corridor_world, sdc
+        >>> from factorgraph_nl.sim.simulation import Simulation
+        >>> from factorgraph_nl.sim.robot import Robot
+        >>> world = corridor_world()
+        >>> sim = Simulation(Robot((2.0, 1.0), world.roadmap.is_free), dt=0.5, max_time=40)
+        >>> config = ControllerConfig(candidates=CandidateConfig(depth=2, max_paths=20,
+        ...                           horizon_seconds=8))
+        >>> controller = Controller([sdc("go", "to", "kitchen")], world, sim, config)
+        >>> controller.tick()
+        >>> sim.time, len(controller.replans), controller.route is not None
+        (0.5, 1, True)
+        >>> controller.tick()
+        >>> sim.time, len(controller.replans), controller.outcome
+        (1.0, 1, None)
+        """
         sim = self.sim
         due = sim.step_count % self._replan_steps == 0 or self.route is None
         if due or self._meeting_now():
