@@ -121,7 +121,17 @@ _DIRECTION_WORDS = {
 
 @dataclass(frozen=True)
 class Frame:
-    """One HuRIC frame: name, lexical-unit token indices, elements (type, indices, head)."""
+    """One HuRIC frame: name, lexical-unit token indices, elements (type, indices, head).
+
+    Examples
+    --------
+    "go to the kitchen": the Motion frame's lexical unit is token 0 and its Goal spans
+    tokens 1-3 with head token 3.
+
+    >>> frame = Frame("Motion", (0,), (("Goal", (1, 2, 3), 3),))
+    >>> frame.name, MAPPED_FRAMES[frame.name][0]
+    ('Motion', 'go')
+    """
 
     name: str
     lexical_unit: tuple[int, ...]
@@ -130,7 +140,19 @@ class Frame:
 
 @dataclass(frozen=True)
 class HuricCommand:
-    """One English HuRIC command with its tokens (character spans) and frames."""
+    """One English HuRIC command with its tokens (character spans) and frames.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.language.tokens import tokenise
+    >>> sentence = "go to the kitchen"
+    >>> cmd = HuricCommand("demo", "Robocup", sentence, tuple(tokenise(sentence)),
+    ...     (Frame("Motion", (0,), (("Goal", (1, 2, 3), 3),)),))
+    >>> [t.text for t in cmd.tokens], cmd.subset in HELD_OUT_SUBSETS
+    (['go', 'to', 'the', 'kitchen'], True)
+    >>> to_annotated(cmd)
+    '[V go] [R to] [L the kitchen]'
+    """
 
     example_id: str
     subset: str

@@ -36,7 +36,13 @@ class Token:
 
     @property
     def lower(self) -> str:
-        """The token in lower case."""
+        """The token in lower case.
+
+        Examples
+        --------
+        >>> Token("Kitchen", 7, 14).lower
+        'kitchen'
+        """
         return self.text.lower()
 
 
