@@ -76,7 +76,17 @@ class Tagger:
     _crf: Any
 
     def tag(self, features: list[list[str]]) -> list[str]:
-        """The most likely BIO tag of every token."""
+        """The most likely BIO tag of every token.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.language.features import command_features
+        >>> from factorgraph_nl.language.tokens import tokenise
+        >>> load_tagger().tag(command_features(tokenise("walk past the lounge")))
+        ['B-V', 'B-R', 'B-L', 'I-L']
+        >>> load_tagger().tag([])
+        []
+        """
         if not features:
             return []
         with _LOCK:  # a pycrfsuite Tagger is not safe to share between threads
@@ -84,7 +94,14 @@ class Tagger:
 
     @property
     def vocabulary(self) -> frozenset[str]:
-        """Lower-case words seen in training (used to say which words were not understood)."""
+        """Lower-case words seen in training (used to say which words were not understood).
+
+        Examples
+        --------
+        >>> words = load_tagger().vocabulary
+        >>> "kitchen" in words, "Kitchen" in words, "xyzzy" in words
+        (True, False, False)
+        """
         return frozenset(self.metadata.get("vocabulary", ()))
 
 

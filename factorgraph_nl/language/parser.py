@@ -68,7 +68,15 @@ class ParseResult:
     unknown_words: tuple[str, ...] = ()
 
     def to_json(self) -> dict[str, Any]:
-        """The DESIGN.md §4 form: ``{"command": str, "sdcs": [sdc.to_json(), ...]}``."""
+        """The DESIGN.md §4 form: ``{"command": str, "sdcs": [sdc.to_json(), ...]}``.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import sdc
+        >>> ParseResult("go to the kitchen", (sdc("go", "to", "the kitchen"),)).to_json()
+        {'command': 'go to the kitchen',
+         'sdcs': [{'figure': 'you', 'verb': 'go', 'relation': 'to', 'landmark': 'the kitchen'}]}
+        """
         return {"command": self.command, "sdcs": [sdc.to_json() for sdc in self.sdcs]}
 
 
