@@ -34,7 +34,13 @@ class Phrase:
 
     @property
     def lower(self) -> str:
-        """The text in lower case, as the parse JSON shows it."""
+        """The text in lower case, as the parse JSON shows it.
+
+        Examples
+        --------
+        >>> Phrase("The Kitchen", 6, 17).lower
+        'the kitchen'
+        """
         return self.text.lower()
 
 
@@ -88,16 +94,45 @@ class SDC:
 
     @property
     def verb_modelled(self) -> bool:
-        """Whether the verb is one of the five modelled verbs (or absent)."""
+        """Whether the verb is one of the five modelled verbs (or absent).
+
+        Examples
+        --------
+        >>> SDC(verb=Phrase("escort", 0, 6), verb_lemma="escort", verb_name="bring").verb_modelled
+        True
+        >>> SDC(verb=Phrase("dance", 0, 5), verb_lemma="dance", verb_name="dance").verb_modelled
+        False
+        >>> SDC(relation=Phrase("to", 0, 2), relation_name="to").verb_modelled  # verbless
+        True
+        """
         return self.verb_name is None or self.verb_name in MODELLED_VERBS
 
     @property
     def landmark_text(self) -> str | None:
-        """The landmark phrase in lower case, or ``None``."""
+        """The landmark phrase in lower case, or ``None``.
+
+        Examples
+        --------
+        >>> SDC(landmark=Phrase("The Kitchen", 6, 17)).landmark_text
+        'the kitchen'
+        >>> SDC(verb=Phrase("stop", 0, 4)).landmark_text is None
+        True
+        """
         return self.landmark.lower if self.landmark is not None else None
 
     def to_json(self) -> dict[str, Any]:
-        """The DESIGN.md §4 form: figure ("you" when implicit), verb lemma, relation, landmark."""
+        """The DESIGN.md §4 form: figure ("you" when implicit), verb lemma, relation, landmark.
+
+        The verb is the lemma as written ("escort"), not the normalised ``verb_name``.
+
+        Examples
+        --------
+        >>> clause = SDC(figure=Phrase("Tom", 0, 3), verb=Phrase("escorts", 4, 11),
+        ...              landmark=Phrase("the Nurse", 12, 21), verb_lemma="escort",
+        ...              verb_name="bring")
+        >>> clause.to_json()
+        {'figure': 'tom', 'verb': 'escort', 'relation': None, 'landmark': 'the nurse'}
+        """
         return {
             "figure": self.figure.lower if self.figure is not None else "you",
             "verb": self.verb_lemma,
