@@ -47,7 +47,19 @@ _SDC_KEYS = ("figure", "verb", "relation", "landmark")
 
 
 class TraceError(FgnlError):
-    """A trace file that breaks the ``factorgraph_nl/trace@1`` schema."""
+    """A trace file that breaks the ``factorgraph_nl/trace@1`` schema.
+
+    Examples
+    --------
+    >>> print(TraceError("unknown schema", value="trace@0", choices=[SCHEMA],
+    ...                  fix="rewrite it", source="run.json"))
+    unknown schema 'trace@0' (in run.json); valid choices: factorgraph_nl/trace@1; fix: rewrite it
+    >>> try:
+    ...     read_trace("/nonexistent/run.json")
+    ... except TraceError as err:
+    ...     print(err)
+    trace file not found '/nonexistent/run.json'; fix: check the path
+    """
 
 
 @dataclass(frozen=True)
@@ -68,7 +80,18 @@ class TraceStep:
     plan_cost: float | None = None
 
     def to_json(self) -> dict[str, Any]:
-        """The step as the JSON object of DESIGN.md §5."""
+        """The step as the JSON object of DESIGN.md §5.
+
+        A non-finite plan cost (no plan) is written as ``None``, since JSON has no infinity.
+
+        Examples
+        --------
+        >>> TraceStep(1.0, (2, 3), {"bob": (1, 1)}, active_sdc=1, plan_cost=-3.25).to_json()
+        {'t': 1.0, 'robot': [2.0, 3.0], 'people': {'bob': [1.0, 1.0]}, 'active_sdc': 1,
+         'plan_cost': -3.25}
+        >>> TraceStep(1.0, (2.0, 3.0), plan_cost=float("inf")).to_json()["plan_cost"] is None
+        True
+        """
         cost = self.plan_cost
         return {
             "t": float(self.t),
@@ -94,7 +117,13 @@ class Grounding:
     name: str
 
     def to_json(self) -> dict[str, Any]:
-        """The grounding as the JSON object of DESIGN.md §5."""
+        """The grounding as the JSON object of DESIGN.md §5.
+
+        Examples
+        --------
+        >>> Grounding(1, "person", "bob").to_json()
+        {'sdc': 1, 'landmark': {'kind': 'person', 'name': 'bob'}}
+        """
         return {"sdc": int(self.sdc), "landmark": {"kind": self.kind, "name": self.name}}
 
 
