@@ -232,11 +232,43 @@ class Scenario:
                 )
 
         check_free("robot start", self.robot_at, world.roadmap.is_free)
+        place_names = {
+            name.lower(): place.name
+            for place in world.places.places
+            for name in (place.name, *place.aliases)
+        }
         for person in self.people:
+            if person.name.lower() in place_names:
+                # "Go to the kitchen" would then ground to the person as well as the place.
+                raise ScenarioError(
+                    "a person has the name of a place",
+                    value=person.name,
+                    fix=f"rename the person (place {place_names[person.name.lower()]!r} "
+                    "is called that)",
+                    source=self.source or None,
+                )
             check_free(f"start of person {person.name!r}", person.at, world.map.is_free)
             goals = (person.behavior.goal,) if person.behavior.goal is not None else ()
             for goal in goals + person.behavior.via:
                 check_free(f"goal of person {person.name!r}", goal, world.map.is_free)
+            self._check_walk(person, goals + person.behavior.via, world)
+
+    def _check_walk(self, person: PersonSpec, goals: tuple, world: Any) -> None:
+        # People walk the roadmap's routes: a goal it cannot route to would leave them
+        # standing at their start for the whole run, silently.
+        here = self.resolve(person.at, world)
+        for goal in goals:
+            there = self.resolve(goal, world)
+            try:
+                world.roadmap.route(here, there)
+            except FgnlError as err:
+                raise ScenarioError(
+                    f"person {person.name!r} cannot walk to their goal",
+                    value=goal if isinstance(goal, str) else list(goal),
+                    fix=f"choose a goal reachable from their start ({err.what})",
+                    source=self.source or None,
+                ) from None
+            here = there
 
 
 def load_scenario(path: str | Path, *, world: Any = None, check_world: bool = True) -> Scenario:

@@ -205,3 +205,54 @@ def test_a_missing_scenario_lists_the_shipped_ones(tmp_path) -> None:
     )
     mine = load_scenario(tmp_path / "aws_go.yaml", check_world=False)  # a real file wins
     assert mine.source == str(tmp_path / "aws_go.yaml")
+
+
+def _two_rooms(tmp_path):
+    # Two 4 m x 4 m rooms side by side at 0.1 m per pixel, a wall between them, no door;
+    # the robot's roadmap is in the west one (places must be reachable: only it has one).
+    import numpy as np
+
+    pixels = np.full((40, 81), 254, dtype=np.uint8)
+    pixels[:, 40] = 0
+    pixels[[0, -1], :] = 0
+    pixels[:, [0, -1]] = 0
+    header = f"P5\n{pixels.shape[1]} {pixels.shape[0]}\n255\n".encode()
+    (tmp_path / "rooms.pgm").write_bytes(header + pixels.tobytes())
+    (tmp_path / "rooms.yaml").write_text(
+        "image: rooms.pgm\nresolution: 0.1\norigin: [0.0, 0.0, 0.0]\nnegate: 0\n"
+        "occupied_thresh: 0.65\nfree_thresh: 0.196\n"
+    )
+    (tmp_path / "rooms.places.yaml").write_text(
+        "schema: factorgraph_nl/places@1\nplaces:\n"
+        "  - {name: west room, aliases: [lab], center: [2.0, 2.0], radius: 1.0}\n"
+    )
+
+
+def _scenario_with(tmp_path, person: str) -> str:
+    path = tmp_path / "s.yaml"
+    path.write_text(
+        "schema: factorgraph_nl/scenario@1\nmap: rooms.yaml\ncommand: Go to the west room.\n"
+        f"robot: {{xy: [1.5, 1.5]}}\npeople:\n  - {person}\n"
+    )
+    return str(path)
+
+
+def test_a_person_named_like_a_place_is_refused(tmp_path) -> None:
+    from factorgraph_nl.errors import ScenarioError
+    from factorgraph_nl.sim.scenario import load_scenario
+
+    _two_rooms(tmp_path)
+    person = "{name: Lab, xy: [2.5, 2.5], behavior: {kind: stay}}"
+    with pytest.raises(ScenarioError, match=r"has the name of a place 'lab'.*'west room'"):
+        load_scenario(_scenario_with(tmp_path, person))
+
+
+def test_a_goal_the_person_cannot_walk_to_is_refused(tmp_path) -> None:
+    from factorgraph_nl.errors import ScenarioError
+    from factorgraph_nl.sim.scenario import load_scenario
+
+    _two_rooms(tmp_path)
+    walks = "{name: bob, xy: [2.5, 2.5], behavior: {kind: walk_to, goal: [%s]}}"
+    assert load_scenario(_scenario_with(tmp_path, walks % "1.0, 3.0")).people[0].name == "bob"
+    with pytest.raises(ScenarioError, match=r"'bob' cannot walk to their goal \[6.0, 2.0\]"):
+        load_scenario(_scenario_with(tmp_path, walks % "6.0, 2.0"))  # free, behind the wall
