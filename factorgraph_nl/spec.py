@@ -89,12 +89,28 @@ class SpecNode:
 
     @property
     def is_factor(self) -> bool:
-        """Whether this node is a factor."""
+        """Whether this node is a factor.
+
+        Examples
+        --------
+        >>> SpecNode("verb[0]", "factor", "verb", "go").is_factor
+        True
+        >>> SpecNode("robot_path", "variable", "state", "r_{1:T}").is_factor
+        False
+        """
         return self.role == "factor"
 
     @property
     def is_variable(self) -> bool:
-        """Whether this node is a variable."""
+        """Whether this node is a variable.
+
+        Examples
+        --------
+        >>> SpecNode("robot_path", "variable", "state", "r_{1:T}").is_variable
+        True
+        >>> SpecNode("verb[0]", "factor", "verb", "go").is_variable
+        False
+        """
         return self.role == "variable"
 
     def to_dict(self) -> dict[str, Any]:

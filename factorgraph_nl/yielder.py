@@ -102,6 +102,29 @@ class Yielder:
         ``key`` names the controller's phase (the reference route is worked out once per
         phase, from where the robot was); ``driving`` is the label pieces of the plan being
         driven (its spot is kept while still safe). Sets :attr:`wanted`.
+
+        Examples
+        --------
+        Someone walks west down the corridor towards a robot told to avoid them on its way
+        east to the kitchen: their oncoming walk joins the person's candidate futures.
+
+        >>> from factorgraph_nl.testing import corridor_world, sdc
+        >>> from factorgraph_nl.graph import GroundingGraph
+        >>> from factorgraph_nl.candidates import CandidateConfig
+        >>> from factorgraph_nl.yielding import ONCOMING
+        >>> g = GroundingGraph.build(
+        ...     [sdc("avoid", None, "the person"), sdc(None, "to", "kitchen")], corridor_world(),
+        ...     history=[[5.0, 1.0], [6.0, 1.0], [7.0, 1.0], [8.0, 1.0]],
+        ...     people={"person": [[18.0, 1.0], [17.2, 1.0], [16.4, 1.0], [15.6, 1.0]]},
+        ...     candidates=CandidateConfig(depth=3, max_paths=20, horizon_seconds=20))
+        >>> yielder = Yielder()
+        >>> augmented = yielder.augment(g, key=(0, 1), driving=())
+        >>> ONCOMING in g.variables["person_path[person]"].labels
+        False
+        >>> augmented.variables["person_path[person]"].labels[-1] == ONCOMING
+        True
+        >>> yielder.augment(augmented, key=(0, 1), driving=()) is augmented  # done already
+        True
         """
         self.wanted = None
         task = _task(graph)
