@@ -78,7 +78,20 @@ def _clearance_cells(mask: np.ndarray) -> np.ndarray:
 
 
 class RoadmapQueries:
-    """Query methods; expects the attributes of ``Roadmap``."""
+    """Query methods; expects the attributes of ``Roadmap``.
+
+    A mixin: :class:`~factorgraph_nl.world.roadmap.Roadmap` inherits these methods, and
+    each method's own example runs on a small plus-shaped ``Roadmap``.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.world.roadmap import _example_roadmap
+    >>> roadmap = _example_roadmap()
+    >>> isinstance(roadmap, RoadmapQueries)
+    True
+    >>> bool(roadmap.is_free(np.array([2.5, 2.5]))), bool(roadmap.is_free(np.array([0.5, 0.5])))
+    (True, False)
+    """
 
     graph: Any
     pathlets: tuple

@@ -24,7 +24,20 @@ MAX_SNAP = 1.0  # metres: how far a point in a wall may be moved onto reachable 
 
 
 class RouteQueries:
-    """Route methods; expects the attributes of ``Roadmap`` and the ``RoadmapQueries`` mixin."""
+    """Route methods; expects the attributes of ``Roadmap`` and the ``RoadmapQueries`` mixin.
+
+    A mixin: :class:`~factorgraph_nl.world.roadmap.Roadmap` inherits these methods, and
+    each method's own example runs on a small plus-shaped ``Roadmap``.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.world.roadmap import _example_roadmap
+    >>> roadmap = _example_roadmap()
+    >>> isinstance(roadmap, RouteQueries)
+    True
+    >>> roadmap.route(np.array([0.5, 2.5]), np.array([2.5, 4.5])).tolist()
+    [[0.5, 2.5], [2.45, 2.45], [2.5, 4.5]]
+    """
 
     graph: Any
     pathlets: tuple

@@ -45,6 +45,18 @@ class Topology:
         self._next_key = max(self.edges, default=-1) + 1
 
     def add_edge(self, u: int, v: int, rc: np.ndarray) -> int:
+        """Add an edge from ``u`` to ``v`` along pixel chain ``rc``; return its new key.
+
+        Examples
+        --------
+        >>> topo = Topology({0: (0, 0), 1: (0, 3)}, {})
+        >>> topo.add_edge(0, 1, np.array([[0, 0], [0, 1], [0, 2], [0, 3]]))
+        0
+        >>> topo.add_edge(1, 1, np.array([[0, 3], [1, 3], [0, 3]]))  # a self-loop
+        1
+        >>> topo.incident
+        {0: {0}, 1: {0, 1}}
+        """
         key = self._next_key
         self._next_key += 1
         self.edges[key] = (u, v, rc)
@@ -54,29 +66,92 @@ class Topology:
         return key
 
     def remove_edge(self, key: int) -> None:
+        """Remove edge ``key``; its end nodes stay.
+
+        Examples
+        --------
+        >>> topo = Topology({0: (0, 0), 1: (0, 3), 2: (2, 3)}, {})
+        >>> a = topo.add_edge(0, 1, np.array([[0, 0], [0, 1], [0, 2], [0, 3]]))
+        >>> b = topo.add_edge(1, 2, np.array([[0, 3], [1, 3], [2, 3]]))
+        >>> topo.remove_edge(a)
+        >>> list(topo.edges), topo.degree(0), topo.degree(1)
+        ([1], 0, 1)
+        """
         u, v, _ = self.edges.pop(key)
         del self._lengths[key]
         self.incident[u].discard(key)
         self.incident[v].discard(key)
 
     def remove_node(self, node: int) -> None:
+        """Remove ``node`` and every edge at it.
+
+        Examples
+        --------
+        >>> topo = Topology({0: (0, 0), 1: (0, 3), 2: (2, 3)}, {})
+        >>> a = topo.add_edge(0, 1, np.array([[0, 0], [0, 1], [0, 2], [0, 3]]))
+        >>> b = topo.add_edge(1, 2, np.array([[0, 3], [1, 3], [2, 3]]))
+        >>> topo.remove_node(1)
+        >>> sorted(topo.nodes), topo.edges
+        ([0, 2], {})
+        """
         for key in list(self.incident[node]):
             self.remove_edge(key)
         del self.incident[node]
         del self.nodes[node]
 
     def degree(self, node: int) -> int:
+        """How many edge ends meet at ``node`` (a self-loop counts twice).
+
+        Examples
+        --------
+        >>> topo = Topology({0: (0, 0), 1: (0, 3), 2: (2, 3)}, {})
+        >>> a = topo.add_edge(0, 1, np.array([[0, 0], [0, 1], [0, 2], [0, 3]]))
+        >>> b = topo.add_edge(1, 2, np.array([[0, 3], [1, 3], [2, 3]]))
+        >>> topo.degree(0), topo.degree(1)
+        (1, 2)
+        >>> loop = topo.add_edge(2, 2, np.array([[2, 3], [3, 3], [2, 3]]))
+        >>> topo.degree(2)
+        3
+        """
         return sum(2 if self.edges[k][0] == self.edges[k][1] else 1 for k in self.incident[node])
 
     def length(self, key: int) -> float:
+        """The length of edge ``key`` along its pixel chain, in pixels.
+
+        Examples
+        --------
+        >>> topo = Topology({0: (0, 0), 1: (1, 1)}, {})
+        >>> key = topo.add_edge(0, 1, np.array([[0, 0], [0, 1], [1, 1]]))
+        >>> topo.length(key)
+        2.0
+        """
         return self._lengths[key]
 
     def chain_from(self, key: int, node: int) -> np.ndarray:
-        """The edge's pixels oriented to start at ``node``."""
+        """The edge's pixels oriented to start at ``node``.
+
+        Examples
+        --------
+        >>> topo = Topology({0: (0, 0), 1: (0, 3), 2: (2, 3)}, {})
+        >>> a = topo.add_edge(0, 1, np.array([[0, 0], [0, 1], [0, 2], [0, 3]]))
+        >>> b = topo.add_edge(1, 2, np.array([[0, 3], [1, 3], [2, 3]]))
+        >>> topo.chain_from(b, 1).tolist(), topo.chain_from(b, 2).tolist()
+        ([[0, 3], [1, 3], [2, 3]], [[2, 3], [1, 3], [0, 3]])
+        """
         u, _, rc = self.edges[key]
         return rc if u == node else rc[::-1]
 
     def other(self, key: int, node: int) -> int:
+        """The node at the far end of edge ``key`` from ``node``.
+
+        Examples
+        --------
+        >>> topo = Topology({0: (0, 0), 1: (0, 3), 2: (2, 3)}, {})
+        >>> a = topo.add_edge(0, 1, np.array([[0, 0], [0, 1], [0, 2], [0, 3]]))
+        >>> b = topo.add_edge(1, 2, np.array([[0, 3], [1, 3], [2, 3]]))
+        >>> topo.other(b, 1), topo.other(b, 2)
+        (2, 1)
+        """
         u, v, _ = self.edges[key]
         return v if u == node else u
 
