@@ -45,6 +45,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from factorgraph_nl.errors import FgnlError, GraphError, UnknownNameError
 
 __all__ = [
@@ -108,10 +110,36 @@ class Family:
     module: str
 
     def __call__(self, *args: Any, **context: Any) -> Any:
-        """Call the function with the context names it accepts (``"*"``: all of them)."""
+        """Call the function with the context names it accepts (``"*"``: all of them).
+
+        A user's family (not a built-in) that raises, or (verbs and relations) returns
+        other than one score per row of its first argument, is a GraphError naming it.
+        """
         if "*" not in self.context:
             context = {k: v for k, v in context.items() if k in self.context}
-        return self.function(*args, **context)
+        if self.module.startswith(_BUILTIN_MODULES):
+            return self.function(*args, **context)
+        try:
+            result = self.function(*args, **context)
+        except FgnlError:
+            raise
+        except Exception as err:  # the user's code: say whose
+            raise GraphError(
+                f"the {self.kind} family {self.name!r} (module {self.module}) raised",
+                value=f"{type(err).__name__}: {err}",
+                fix="fix the family's function",
+            ) from None
+        if self.kind in ("verb", "relation") and args and hasattr(args[0], "__len__"):
+            rows = len(args[0])
+            shape = np.shape(result)
+            if np.size(result) != rows or (len(shape) > 1 and max(shape) != np.size(result)):
+                raise GraphError(
+                    f"the {self.kind} family {self.name!r} must return one log-score per "
+                    f"path ({rows})",
+                    value=f"shape {shape}",
+                    fix="return an array of shape (N,) for the N paths it was given",
+                )
+        return result
 
     @property
     def description(self) -> str:
@@ -131,6 +159,22 @@ def _accepted_context(function: Callable[..., Any]) -> frozenset[str]:
     if any(p.kind is inspect.Parameter.VAR_KEYWORD for p in params):
         return frozenset({"*"})
     return frozenset(p.name for p in params if p.name in CONTEXT_NAMES)
+
+
+def _check_context(kind: str, name: str, function: Callable[..., Any]) -> None:
+    # A keyword-only argument the graph never passes would fail only at the first graph.
+    for p in inspect.signature(function).parameters.values():
+        if (
+            p.kind is inspect.Parameter.KEYWORD_ONLY
+            and p.name not in CONTEXT_NAMES
+            and p.default is inspect.Parameter.empty
+        ):
+            raise GraphError(
+                f"the {kind} family {name!r} asks for an unknown keyword argument",
+                value=p.name,
+                choices=CONTEXT_NAMES,
+                fix="ask only for these, or give the argument a default",
+            )
 
 
 def _same_function(a: Callable[..., Any], b: Callable[..., Any]) -> bool:
@@ -173,6 +217,10 @@ def register(
         raise UnknownNameError("unknown family kind", value=kind, choices=KINDS)
     if not callable(function):
         raise GraphError(f"a {kind} family must be callable", value=repr(function))
+    for key in (name, *aliases):
+        if not _normal(key):
+            raise GraphError(f"a {kind} family needs a name", value=key, fix="give a word")
+    _check_context(kind, name, function)
     if not function.__module__.startswith(_BUILTIN_MODULES):
         # Built-ins first, so a user's family meets the built-in names (and may shadow a
         # built-in alias) whatever the import order.
