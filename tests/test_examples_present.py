@@ -1,0 +1,183 @@
+"""Every public class, function, method and property has an Examples block (house style).
+
+The modules are those tests/test_doctests.py runs (private ``_name`` modules too: their
+public classes reach users through re-exports and subclasses such as ``Roadmap``). Only
+objects defined in a module count there, not ones it imports.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import enum
+import functools
+import importlib
+import inspect
+
+from tests.test_doctests import MODULES
+
+# Public objects known to lack an Examples block, in files owned by other helpers when
+# this checker was written (so they could not be edited with it). TODO: give each an
+# Examples block that runs as a doctest, then delete its entry here (the second test below
+# fails on an entry that is no longer missing, so the set only shrinks).
+_DEMONSTRATIONS = "factorgraph_nl.models.demonstrations"
+ALLOWED_MISSING: set[str] = {
+    # factorgraph_nl/cli.py, factorgraph_nl/_cli/run.py
+    "factorgraph_nl.cli.entry_point",
+    "factorgraph_nl.cli.set_exit_status",
+    "factorgraph_nl._cli.run.run_and_report",
+    # factorgraph_nl/sim/_scenario_parse.py
+    "factorgraph_nl.sim._scenario_parse.parse_scenario",
+    # inference/_chain.py, inference/registry.py (Backend is a Protocol)
+    "factorgraph_nl.inference._chain.ChainResult",
+    "factorgraph_nl.inference.registry.Backend.plan",
+    # models/classifiers.py
+    *(
+        f"factorgraph_nl.models.classifiers.{name}"
+        for name in (
+            "Logistic.decision",
+            "Logistic.fit",
+            "Logistic.from_dict",
+            "Logistic.predict_log_proba",
+            "NaiveBayes.fit",
+            "NaiveBayes.from_dict",
+            "NaiveBayes.predict_log_proba",
+        )
+    ),
+    # models/features.py, models/polygon.py, models/relations/_measure.py
+    "factorgraph_nl.models.features.Visibility",
+    "factorgraph_nl.models.features.Visibility.is_visible",
+    "factorgraph_nl.models.polygon.RegionShape",
+    *(
+        f"factorgraph_nl.models.relations._measure.PathMeasure{member}"
+        for member in (
+            "",
+            ".centre",
+            ".closest",
+            ".distance",
+            ".end",
+            ".end_depth",
+            ".inside",
+            ".length",
+            ".start",
+        )
+    ),
+    # models/demonstrations/{corpus,motion,relation_candidates}.py
+    f"{_DEMONSTRATIONS}.corpus.Corpus",
+    f"{_DEMONSTRATIONS}.corpus.RelationExample",
+    f"{_DEMONSTRATIONS}.corpus.VerbExample",
+    f"{_DEMONSTRATIONS}.motion.Router.distance",
+    f"{_DEMONSTRATIONS}.motion.Router.reachable",
+    f"{_DEMONSTRATIONS}.motion.Router.route",
+    f"{_DEMONSTRATIONS}.motion.Router.xy",
+    f"{_DEMONSTRATIONS}.relation_candidates.PieceGeometry",
+    # models/demonstrations/relations.py: the demonstration path generators
+    *(
+        f"{_DEMONSTRATIONS}.relations.{name}"
+        for name in (
+            "across",
+            "along",
+            "around",
+            "away_from",
+            "by",
+            "down",
+            "from_",
+            "in_",
+            "into",
+            "near",
+            "out_of",
+            "past",
+            "random_path",
+            "still_far",
+            "still_inside",
+            "still_near",
+            "through",
+            "to",
+            "towards",
+        )
+    ),
+    # models/demonstrations/verbs.py: the demonstration episode generators
+    *(
+        f"{_DEMONSTRATIONS}.verbs.{name}"
+        for name in (
+            "Episode.pick_route",
+            "Episode.steps",
+            "approached",
+            "avoid",
+            "bring",
+            "follow",
+            "go",
+            "meet",
+            "random_motion",
+            "stay",
+            "walk_away",
+        )
+    ),
+}
+
+
+def _doc_of(obj: object) -> str:
+    if inspect.isclass(obj):
+        return obj.__doc__ or ""  # a class's own docstring: a subclass must show itself
+    # inspect.getdoc inherits for methods: an override without a docstring of its own (a
+    # Factor's compute) is documented, with its examples, on the method it overrides.
+    if isinstance(obj, property):
+        obj = obj.fget if obj.fget is not None else obj
+    return inspect.getdoc(obj) or ""
+
+
+def _members(cls: type) -> list[tuple[str, object]]:
+    dataclass_generated = set()
+    if dataclasses.is_dataclass(cls):
+        # Dunders the dataclass decorator writes (__init__, __repr__, __eq__, ...) are skipped
+        # with every other dunder below; fields are attributes, not functions.
+        dataclass_generated = {field.name for field in dataclasses.fields(cls)}
+    found = []
+    for name, raw in vars(cls).items():
+        if name.startswith("_") or name in dataclass_generated:
+            continue
+        if isinstance(cls, enum.EnumMeta) and isinstance(raw, cls):
+            continue  # an enum member
+        if isinstance(raw, (staticmethod, classmethod)):
+            raw = raw.__func__
+        if isinstance(raw, functools.cached_property):
+            raw = raw.func
+        if isinstance(raw, property) or inspect.isfunction(raw) or inspect.isclass(raw):
+            found.append((name, raw))
+    return found
+
+
+def _defined_here(obj: object, module_name: str) -> bool:
+    return getattr(obj, "__module__", None) == module_name
+
+
+def _missing_examples() -> list[str]:
+    missing = []
+    for module_name in MODULES:
+        module = importlib.import_module(module_name)
+        for name, raw in vars(module).items():
+            obj = inspect.unwrap(raw) if callable(raw) else raw  # an lru_cache'd function
+            if name.startswith("_") or not (inspect.isclass(obj) or inspect.isfunction(obj)):
+                continue
+            if not _defined_here(obj, module_name):
+                continue  # imported (or re-exported) from elsewhere
+            qualified = f"{module_name}.{name}"
+            if "Examples" not in _doc_of(obj):
+                missing.append(qualified)
+            if inspect.isclass(obj):
+                for member_name, member in _members(obj):
+                    if "Examples" not in _doc_of(member):
+                        missing.append(f"{qualified}.{member_name}")
+    return sorted(missing)
+
+
+def test_every_public_object_has_examples() -> None:
+    missing = [name for name in _missing_examples() if name not in ALLOWED_MISSING]
+    assert not missing, f"{len(missing)} public object(s) lack an Examples block:\n" + "\n".join(
+        missing
+    )
+
+
+def test_allowed_missing_is_not_stale() -> None:
+    # Once an allowed object gains its examples, it must leave the set so it stays covered.
+    stale = ALLOWED_MISSING - set(_missing_examples())
+    assert not stale, f"remove from ALLOWED_MISSING (now documented): {sorted(stale)}"
