@@ -170,7 +170,11 @@ def check_backend(backend: Any, *, n_graphs: int = 20, seed: int = 0) -> Conform
     >>> check_backend(get_backend("enumerate"), n_graphs=4).ran
     4
     """
-    from factorgraph_nl.inference.registry import Budget, can_run
+    from factorgraph_nl.errors import BackendError
+    from factorgraph_nl.inference.registry import Budget, can_run, run_backend
+
+    if n_graphs < 1:
+        raise BackendError("check_backend needs graphs", value=n_graphs, fix="pass n_graphs >= 1")
 
     name = getattr(backend, "name", type(backend).__name__)
     report = ConformanceReport(name)
@@ -180,7 +184,10 @@ def check_backend(backend: Any, *, n_graphs: int = 20, seed: int = 0) -> Conform
         if not ok:
             report.skipped.append(f"graph {i}: {reason}")
             continue
-        plan = backend.plan(graph, budget=Budget())
+        try:
+            plan = run_backend(backend, graph, Budget())
+        except Exception as err:  # say on which graph, whatever went wrong
+            raise AssertionError(f"{where}: {type(err).__name__}: {err}") from err
         _invariants(graph, plan, where)
         best = graph.best_plan_exhaustive().cost
         error = 0.0 if math.isinf(best) and math.isinf(plan.cost) else abs(plan.cost - best)

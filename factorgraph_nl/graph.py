@@ -155,11 +155,23 @@ def _history_array(history: Any, world: Any, keep: int | None) -> np.ndarray:
     for attribute in ("xy", "states", "positions"):
         if hasattr(history, attribute) and not isinstance(history, np.ndarray):
             history = getattr(history, attribute)
-    array = np.asarray(history, dtype=float)
+    try:
+        array = np.asarray(history, dtype=float)
+    except (TypeError, ValueError):
+        raise GraphError(
+            "history must be (T, 2) finite positions", value=history, fix="pass (x, y) rows"
+        ) from None
     array = array.reshape(1, 2) if array.shape == (2,) else array
     if array.ndim != 2 or array.shape[1] != 2 or not len(array) or not np.isfinite(array).all():
         raise GraphError(
             "history must be (T, 2) finite positions", value=array.shape, fix="pass (x, y) rows"
+        )
+    if world is not None and not world.map.in_bounds(array[-1]):
+        xmin, xmax, ymin, ymax = world.map.extent()
+        raise GraphError(
+            "the robot's position is off the map",
+            value=array[-1].round(2).tolist(),
+            fix=f"use x in [{xmin:.1f}, {xmax:.1f}] and y in [{ymin:.1f}, {ymax:.1f}]",
         )
     return array if keep is None else array[-keep:]
 
@@ -260,6 +272,12 @@ class GroundingGraph:
         >>> [f.name for f in g.factors if f.sdc == 1]
         ['sdc1.figure', 'sdc1.verb', 'sdc1.relation', 'sdc1.landmark']
         """
+        if isinstance(sdcs, str):
+            raise GraphError(
+                "build takes SDCs, not the command's text",
+                value=sdcs,
+                fix="pass parse_command(text) (factorgraph_nl.language) or a list of SDC",
+            )
         if hasattr(sdcs, "sdcs"):
             command = command or getattr(sdcs, "command", "")
             sdcs = sdcs.sdcs

@@ -99,10 +99,7 @@ def solve(graph: GroundingGraph, backend: str = DEFAULT_BACKEND, budget: Any = N
     registry = _registry()
     if registry is None:  # pragma: no cover
         raise BackendError("no inference backends installed", value=backend, choices=["exact"])
-    found = registry.get_backend(backend)
-    if budget is None:
-        return found.plan(graph)
-    return found.plan(graph, budget=budget)
+    return registry.run_backend(registry.get_backend(backend), graph, budget)
 
 
 def solve_or_fallback(

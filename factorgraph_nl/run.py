@@ -15,7 +15,7 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from factorgraph_nl.controller import Controller, ControllerConfig, Outcome, Replan, Switch
-from factorgraph_nl.errors import LanguageError
+from factorgraph_nl.errors import LanguageError, ScenarioError
 
 __all__ = ["RunResult", "parse_run_command", "run_scenario"]
 
@@ -132,6 +132,7 @@ def run_scenario(
     ...
     factorgraph_nl.errors.LanguageError: no command to follow...
     """
+    from factorgraph_nl.planning import check_backend
     from factorgraph_nl.sim.judge import judge
     from factorgraph_nl.sim.scenario import Limits
     from factorgraph_nl.sim.simulation import Simulation
@@ -141,10 +142,16 @@ def run_scenario(
     if seed is not None:
         scenario = replace(scenario, seed=int(seed))
     if max_time is not None:
+        if not (isinstance(max_time, int | float) and 0 < float(max_time) < float("inf")):
+            raise ScenarioError(
+                "max_time must be a positive number of seconds",
+                value=max_time,
+                fix="pass max_time > 0 (as the scenario's limits: max_time:)",
+            )
         scenario = replace(scenario, limits=Limits(float(max_time), scenario.limits.dt))
     config = config or ControllerConfig()
     if backend is not None:
-        config = replace(config, backend=backend)
+        config = replace(config, backend=check_backend(backend))
     started = time.perf_counter()
     world = scenario.load_world()
     sim = Simulation.from_scenario(scenario, world)

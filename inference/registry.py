@@ -51,6 +51,7 @@ __all__ = [
     "collect_stats",
     "get_backend",
     "report",
+    "run_backend",
     "unregister",
 ]
 
@@ -347,6 +348,52 @@ def get_backend(name: str) -> Backend:
             value=name,
             choices=names,
             fix="use one of the listed names (fgnl compare --backends a,b)",
+        )
+    return found
+
+
+def run_backend(backend_: Any, graph: GroundingGraph, budget: Budget | None = None) -> Plan:
+    """``backend_.plan(graph, budget=...)``, with a user backend's failures named.
+
+    A backend outside this package that raises, or returns something that is not a
+    :class:`~factorgraph_nl.plan.Plan`, is a one-line BackendError naming it (a bug in the
+    user's backend, not in fgnl); built-in backends' errors pass through unchanged.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import example_graph
+    >>> run_backend(get_backend("enumerate"), example_graph()).backend
+    'enumerate'
+    >>> class Broken:
+    ...     name = "broken"
+    ...     def plan(self, graph, *, budget=UNLIMITED):
+    ...         return None
+    >>> run_backend(Broken(), example_graph())  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    factorgraph_nl.errors.BackendError: backend 'broken' returned None, not a Plan; fix: ...
+    """
+    from factorgraph_nl.errors import FgnlError
+    from factorgraph_nl.plan import Plan
+
+    name = getattr(backend_, "name", type(backend_).__name__)
+    if type(backend_).__module__ in _BUILTIN_MODULES:
+        return backend_.plan(graph) if budget is None else backend_.plan(graph, budget=budget)
+    try:
+        found = backend_.plan(graph) if budget is None else backend_.plan(graph, budget=budget)
+    except FgnlError:
+        raise
+    except Exception as err:  # the user's backend: say whose
+        raise BackendError(
+            f"backend {name!r} raised",
+            value=f"{type(err).__name__}: {err}",
+            fix="fix the backend's plan(), or choose another with --backend",
+        ) from None
+    if not isinstance(found, Plan):
+        raise BackendError(
+            f"backend {name!r} returned {type(found).__name__ if found is not None else None},"
+            " not a Plan",
+            fix="return graph.plan(assignment) (a factorgraph_nl.plan.Plan) from plan()",
         )
     return found
 

@@ -45,7 +45,7 @@ def compare_rows(graph: Any, names: list[str], budget: Any) -> list[dict[str, An
     >>> rows[0]["backend"], rows[0]["groundings"].startswith("0:person 1:kitchen/")
     ('enumerate', True)
     """
-    from factorgraph_nl.inference.registry import can_run, collect_stats, get_backend
+    from factorgraph_nl.inference.registry import can_run, collect_stats, get_backend, run_backend
 
     rows = []
     for name in names:
@@ -59,7 +59,7 @@ def compare_rows(graph: Any, names: list[str], budget: Any) -> list[dict[str, An
         fresh = graph.with_candidates(robot=graph.paths("robot_path"))
         with collect_stats() as stats:
             started = time.perf_counter()
-            plan = chosen.plan(fresh, budget=budget)
+            plan = run_backend(chosen, fresh, budget)
             seconds = time.perf_counter() - started
         rows.append(
             {
