@@ -163,13 +163,40 @@ def _usage_message(err: click.UsageError) -> str:
 
 
 def set_exit_status(status: int) -> None:
-    """Let a sub-command ask for a non-zero exit (1: ran, but did not obey)."""
+    """Let a sub-command ask for a non-zero exit (1: ran, but did not obey).
+
+    :func:`main` resets the status to 0 before each run and returns it at the end.
+
+    Examples
+    --------
+    >>> import factorgraph_nl.cli as fgnl_cli
+    >>> set_exit_status(1)  # a run that ended without obeying its command
+    >>> fgnl_cli._exit_status
+    1
+    >>> set_exit_status(0)
+    """
     global _exit_status
     _exit_status = status
 
 
 def entry_point() -> None:
-    """Console-script entry point: ``fgnl``."""
+    """Console-script entry point: ``fgnl``.
+
+    Runs :func:`main` on ``sys.argv`` and exits with its status.
+
+    Examples
+    --------
+    >>> import sys
+    >>> saved = sys.argv
+    >>> sys.argv = ["fgnl", "no-such-command"]
+    >>> try:
+    ...     entry_point()
+    ... except SystemExit as done:
+    ...     print(done.code)  # bad input: exit status 2 (the message went to stderr)
+    ... finally:
+    ...     sys.argv = saved
+    2
+    """
     sys.exit(main())
 
 

@@ -103,6 +103,15 @@ class ChainResult:
 
     ``cost[t]`` is (roots + moves, masks); ``paths(...)`` rebuilds prefixes as partial
     paths the graph's candidate construction understands.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import example_graph
+    >>> r = solve_chain(example_graph(), [1], horizon=4)
+    >>> type(r).__name__, r.full_mask  # one decomposable SDC: mask bit 0
+    ('ChainResult', 1)
+    >>> r.cost[0].shape[1]  # masks: SDC 1 not yet grounded, grounded
+    2
     """
 
     cost: list[np.ndarray]

@@ -187,7 +187,17 @@ class Backend(Protocol):
 
     name: str
 
-    def plan(self, graph: GroundingGraph, *, budget: Budget = UNLIMITED) -> Plan: ...
+    def plan(self, graph: GroundingGraph, *, budget: Budget = UNLIMITED) -> Plan:
+        """The best plan for ``graph`` found within ``budget``.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import example_graph
+        >>> plan = get_backend("enumerate").plan(example_graph())
+        >>> plan.backend, plan.assignment["landmark[1]"]
+        ('enumerate', 'kitchen')
+        """
+        ...
 
 
 @dataclass

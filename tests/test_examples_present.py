@@ -21,15 +21,6 @@ from tests.test_doctests import MODULES
 # fails on an entry that is no longer missing, so the set only shrinks).
 _DEMONSTRATIONS = "factorgraph_nl.models.demonstrations"
 ALLOWED_MISSING: set[str] = {
-    # factorgraph_nl/cli.py, factorgraph_nl/_cli/run.py
-    "factorgraph_nl.cli.entry_point",
-    "factorgraph_nl.cli.set_exit_status",
-    "factorgraph_nl._cli.run.run_and_report",
-    # factorgraph_nl/sim/_scenario_parse.py
-    "factorgraph_nl.sim._scenario_parse.parse_scenario",
-    # inference/_chain.py, inference/registry.py (Backend is a Protocol)
-    "factorgraph_nl.inference._chain.ChainResult",
-    "factorgraph_nl.inference.registry.Backend.plan",
     # models/classifiers.py
     *(
         f"factorgraph_nl.models.classifiers.{name}"

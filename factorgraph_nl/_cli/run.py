@@ -68,7 +68,21 @@ def run_and_report(
     trace_path: str | None,
     out_path: str | None,
 ) -> Any:
-    """Run, show progress on stderr, write the trace and picture, print the summary."""
+    """Run, show progress on stderr, write the trace and picture, print the summary.
+
+    Bad input (an output path, the command, the seed) is refused before simulating.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.sim.scenario import default_scenario
+    >>> run_and_report(
+    ...     default_scenario(), "Go to the zoo.", backend=None, seed=None, trace_path=None,
+    ...     out_path=None,
+    ... )
+    Traceback (most recent call last):
+    ...
+    factorgraph_nl.errors.UnknownNameError: nothing in the world matches 'the zoo'; ...
+    """
     from tqdm import tqdm
 
     from factorgraph_nl._io import atomic_outputs

@@ -30,7 +30,19 @@ _MAX_SPEED = 3.0  # m/s: faster than any walker; catches unit mistakes
 
 
 def parse_scenario(data: Any, base: Path, source: str) -> Scenario:
-    """Check a decoded scenario mapping and build the Scenario (no world needed)."""
+    """Check a decoded scenario mapping and build the Scenario (no world needed).
+
+    Examples
+    --------
+    >>> data = {"schema": SCHEMA, "robot": {"at": "lounge"}, "limits": {"max_time": 60}}
+    >>> scenario = parse_scenario(data, Path("."), "")
+    >>> scenario.map, scenario.robot_at, scenario.people, scenario.limits.max_time
+    ('willow', 'lounge', (), 60.0)
+    >>> parse_scenario({**data, "robot": {}}, Path("."), "")  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    factorgraph_nl.errors.ScenarioError: robot start needs exactly one of 'at' (a place) or ...
+    """
     from factorgraph_nl.sim.scenario import Limits, PersonSpec, Scenario  # (circular at import)
 
     src = source or None
