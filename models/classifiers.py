@@ -74,7 +74,15 @@ class NaiveBayes:
 
     @classmethod
     def fit(cls, x: np.ndarray, y: np.ndarray, feature_names, var_smoothing: float = 1e-3):
-        """Fit with :class:`sklearn.naive_bayes.GaussianNB` and keep its parameters."""
+        """Fit with :class:`sklearn.naive_bayes.GaussianNB` and keep its parameters.
+
+        Examples
+        --------
+        >>> x = np.array([[0.0], [0.2], [0.9], [1.0]]); y = np.array([0, 0, 1, 1])
+        >>> model = NaiveBayes.fit(x, y, ("f",))
+        >>> model.means.round(3).tolist(), np.exp(model.class_log_prior).tolist()
+        ([[0.1], [0.95]], [0.5, 0.5])
+        """
         from sklearn.naive_bayes import GaussianNB
 
         model = GaussianNB(var_smoothing=var_smoothing).fit(x, y)
@@ -86,7 +94,14 @@ class NaiveBayes:
         )
 
     def predict_log_proba(self, x: np.ndarray) -> np.ndarray:
-        """log p(class | x), (N, 2)."""
+        """log p(class | x), (N, 2).
+
+        Examples
+        --------
+        >>> m = NaiveBayes(("f",), np.log([0.5, 0.5]), np.array([[0.0], [1.0]]), np.ones((2, 1)))
+        >>> np.exp(m.predict_log_proba(np.array([[0.5], [3.0]]))).round(3).tolist()
+        [[0.5, 0.5], [0.076, 0.924]]
+        """
         x = np.asarray(x, dtype=np.float64)
         inverse = 1.0 / self.variances
         # sum_f (x - m)^2 / v  = x^2 . (1/v) - 2 x . (m/v) + sum(m^2/v), one matmul each.
@@ -114,7 +129,16 @@ class NaiveBayes:
 
     @classmethod
     def from_dict(cls, payload: dict) -> NaiveBayes:
-        """Rebuild from :meth:`to_dict` output (ModelFileError when fields are missing)."""
+        """Rebuild from :meth:`to_dict` output (ModelFileError when fields are missing).
+
+        Examples
+        --------
+        >>> NaiveBayes.from_dict({"feature_names": ["f"], "means": [[0.0], [1.0]]})
+        Traceback (most recent call last):
+        ...
+        factorgraph_nl.errors.ModelFileError: classifier parameters lack a field 'variances'; \
+fix: run fgnl train
+        """
         names = tuple(payload.get("feature_names", ()))
         f = len(names)
         variances = _array(payload, "variances", (2, f))
@@ -149,7 +173,15 @@ class Logistic:
 
     @classmethod
     def fit(cls, x: np.ndarray, y: np.ndarray, feature_names, c: float = 1.0):
-        """Fit StandardScaler + LogisticRegression (lbfgs) and keep the numbers."""
+        """Fit StandardScaler + LogisticRegression (lbfgs) and keep the numbers.
+
+        Examples
+        --------
+        >>> x = np.array([[0.0], [0.2], [0.9], [1.0]]); y = np.array([0, 0, 1, 1])
+        >>> model = Logistic.fit(x, y, ("f",))
+        >>> model.mean.round(3).tolist(), bool(model.coef[0] > 0)  # larger f: class 1
+        ([0.525], True)
+        """
         from sklearn.linear_model import LogisticRegression
         from sklearn.preprocessing import StandardScaler
 
@@ -164,12 +196,26 @@ class Logistic:
         )
 
     def decision(self, x: np.ndarray) -> np.ndarray:
-        """The log-odds z of class 1, (N,)."""
+        """The log-odds z of class 1, (N,).
+
+        Examples
+        --------
+        >>> m = Logistic(("f",), np.zeros(1), np.ones(1), np.array([2.0]), -1.0)
+        >>> m.decision(np.array([[0.0], [0.5], [1.0]])).tolist()  # z = 2 f - 1
+        [-1.0, 0.0, 1.0]
+        """
         x = np.asarray(x, dtype=np.float64)
         return ((x - self.mean) / self.scale) @ self.coef + self.intercept
 
     def predict_log_proba(self, x: np.ndarray) -> np.ndarray:
-        """log p(class | x), (N, 2): ``(-log(1 + e^z), -log(1 + e^-z))``."""
+        """log p(class | x), (N, 2): ``(-log(1 + e^z), -log(1 + e^-z))``.
+
+        Examples
+        --------
+        >>> m = Logistic(("f",), np.zeros(1), np.ones(1), np.array([2.0]), -1.0)
+        >>> np.exp(m.predict_log_proba(np.array([[0.5], [1.0]]))).round(3).tolist()
+        [[0.5, 0.5], [0.269, 0.731]]
+        """
         z = self.decision(x)
         return np.stack([-np.logaddexp(0.0, z), -np.logaddexp(0.0, -z)], axis=1)
 
@@ -193,7 +239,19 @@ class Logistic:
 
     @classmethod
     def from_dict(cls, payload: dict) -> Logistic:
-        """Rebuild from :meth:`to_dict` output (ModelFileError when fields are missing)."""
+        """Rebuild from :meth:`to_dict` output (ModelFileError when fields are missing).
+
+        Examples
+        --------
+        >>> payload = {"feature_names": ["f"], "mean": [0.0], "scale": [1.0], "coef": [2.0]}
+        >>> Logistic.from_dict({**payload, "intercept": -1.0}).coef.tolist()
+        [2.0]
+        >>> Logistic.from_dict(payload)
+        Traceback (most recent call last):
+        ...
+        factorgraph_nl.errors.ModelFileError: classifier parameters lack a field 'intercept'; \
+fix: run fgnl train
+        """
         names = tuple(payload.get("feature_names", ()))
         f = len(names)
         return cls(

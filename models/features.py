@@ -90,7 +90,22 @@ _PAIR_COLS = np.array([j for _, j in _PAIRS])
 
 
 class Visibility(Protocol):
-    """What the extractor needs from :class:`factorgraph_nl.world.visibility.Visibility`."""
+    """What the extractor needs from :class:`factorgraph_nl.world.visibility.Visibility`.
+
+    Anything with an ``is_visible`` method of this signature works (a structural type).
+
+    Examples
+    --------
+    >>> class WallEverywhere:  # nothing is ever in sight
+    ...     def is_visible(self, a_xy, b_xy):
+    ...         return np.zeros(len(a_xy), dtype=bool)
+    >>> figure = np.array([[[0.0, 0.0], [0.5, 0.0], [1.0, 0.0]]])
+    >>> booleans, _ = verb_booleans(
+    ...     figure, np.array([[2.9, 0.0]] * 3), dt=0.5, visibility=WallEverywhere()
+    ... )
+    >>> BOOLEAN_NAMES[2], booleans[0, :, 2].tolist()
+    ('visible', [False, False, False])
+    """
 
     def is_visible(self, a_xy: np.ndarray, b_xy: np.ndarray) -> np.ndarray:
         """Vectorised line of sight: ``(M, 2), (M, 2) or (2,) -> (M,)`` bool.
@@ -98,6 +113,16 @@ class Visibility(Protocol):
         The extractor passes a single ``(2,)`` point when the landmark never moves (a place,
         an object, a person standing still): the world's implementation then reads one
         cached visibility map instead of walking M rays (~3 ms instead of ~0.8 s for 10^5).
+
+        Examples
+        --------
+        >>> from factorgraph_nl.world.maps import OccupancyMap
+        >>> from factorgraph_nl.world.visibility import Visibility as GridVisibility
+        >>> grid = np.zeros((3, 5), dtype=np.int8)
+        >>> grid[:, 2] = 100  # a wall across the map
+        >>> vis: Visibility = GridVisibility(OccupancyMap.from_array(grid, resolution=1.0))
+        >>> vis.is_visible(np.array([[0.5, 1.5], [3.5, 1.5]]), np.array([4.5, 1.5])).tolist()
+        [False, True]
         """
         ...
 

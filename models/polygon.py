@@ -202,6 +202,12 @@ class RegionShape:
         ``(2,)`` unit vector along the region's long axis (arbitrary but fixed for a disc).
     elongation : float
         ``sqrt(largest / smallest second moment)``: 1 for a disc or square, ~4 for a 4:1 corridor.
+
+    Examples
+    --------
+    >>> shape = region_shape([[0, 0], [2, 0], [2, 2], [0, 2]])  # a 2 m square
+    >>> shape.area, round(shape.radius, 4), shape.centroid.tolist(), round(shape.elongation, 6)
+    (4.0, 1.1284, [1.0, 1.0], 1.0)
     """
 
     area: float

@@ -21,37 +21,6 @@ from tests.test_doctests import MODULES
 # fails on an entry that is no longer missing, so the set only shrinks).
 _DEMONSTRATIONS = "factorgraph_nl.models.demonstrations"
 ALLOWED_MISSING: set[str] = {
-    # models/classifiers.py
-    *(
-        f"factorgraph_nl.models.classifiers.{name}"
-        for name in (
-            "Logistic.decision",
-            "Logistic.fit",
-            "Logistic.from_dict",
-            "Logistic.predict_log_proba",
-            "NaiveBayes.fit",
-            "NaiveBayes.from_dict",
-            "NaiveBayes.predict_log_proba",
-        )
-    ),
-    # models/features.py, models/polygon.py, models/relations/_measure.py
-    "factorgraph_nl.models.features.Visibility",
-    "factorgraph_nl.models.features.Visibility.is_visible",
-    "factorgraph_nl.models.polygon.RegionShape",
-    *(
-        f"factorgraph_nl.models.relations._measure.PathMeasure{member}"
-        for member in (
-            "",
-            ".centre",
-            ".closest",
-            ".distance",
-            ".end",
-            ".end_depth",
-            ".inside",
-            ".length",
-            ".start",
-        )
-    ),
     # models/demonstrations/{corpus,motion,relation_candidates}.py
     f"{_DEMONSTRATIONS}.corpus.Corpus",
     f"{_DEMONSTRATIONS}.corpus.RelationExample",
