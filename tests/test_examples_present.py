@@ -21,15 +21,6 @@ from tests.test_doctests import MODULES
 # fails on an entry that is no longer missing, so the set only shrinks).
 _DEMONSTRATIONS = "factorgraph_nl.models.demonstrations"
 ALLOWED_MISSING: set[str] = {
-    # models/demonstrations/{corpus,motion,relation_candidates}.py
-    f"{_DEMONSTRATIONS}.corpus.Corpus",
-    f"{_DEMONSTRATIONS}.corpus.RelationExample",
-    f"{_DEMONSTRATIONS}.corpus.VerbExample",
-    f"{_DEMONSTRATIONS}.motion.Router.distance",
-    f"{_DEMONSTRATIONS}.motion.Router.reachable",
-    f"{_DEMONSTRATIONS}.motion.Router.route",
-    f"{_DEMONSTRATIONS}.motion.Router.xy",
-    f"{_DEMONSTRATIONS}.relation_candidates.PieceGeometry",
     # models/demonstrations/relations.py: the demonstration path generators
     *(
         f"{_DEMONSTRATIONS}.relations.{name}"

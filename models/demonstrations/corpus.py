@@ -150,6 +150,13 @@ class VerbExample:
 
     ``dt`` is None for demonstrations (the corpus's ``dt``), :data:`.candidates.CANDIDATE_DT`
     for planner candidates.
+
+    Examples
+    --------
+    >>> walk = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]])
+    >>> example = VerbExample("go", walk, np.array([[2.0, 0.0]] * 3), "willow-2010")
+    >>> example.figure.shape, example.dt  # dt None: the corpus's time step
+    ((3, 2), None)
     """
 
     kind: str
@@ -161,7 +168,15 @@ class VerbExample:
 
 @dataclass(frozen=True, eq=False)
 class RelationExample:
-    """One relation demonstration: a path (T, 2) against a landmark region."""
+    """One relation demonstration: a path (T, 2) against a landmark region.
+
+    Examples
+    --------
+    >>> region = Region.disc((2.0, 0.0), 0.5)
+    >>> example = RelationExample("to", np.array([[0.0, 0.0], [2.0, 0.0]]), region, "willow-2010")
+    >>> example.kind, example.path.shape
+    ('to', (2, 2))
+    """
 
     kind: str
     path: np.ndarray
@@ -171,7 +186,16 @@ class RelationExample:
 
 @dataclass(frozen=True, eq=False)
 class Corpus:
-    """Every example, with the config and the derived landmark regions per map."""
+    """Every example, with the config and the derived landmark regions per map.
+
+    Examples
+    --------
+    >>> walk = np.array([[0.0, 0.0], [1.0, 0.0]])
+    >>> verbs = (VerbExample("go", walk, walk[-1:].repeat(2, axis=0), "willow-2010"),)
+    >>> relations = (RelationExample("to", walk, Region.disc((1.0, 0.0), 0.5), "willow-2010"),)
+    >>> Corpus(CorpusConfig(), verbs, relations).counts()
+    {'go': {'willow-2010': 1}, 'to': {'willow-2010': 1}}
+    """
 
     config: CorpusConfig
     verbs: tuple[VerbExample, ...]

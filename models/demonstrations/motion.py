@@ -176,11 +176,27 @@ class Router:
         self._lengths: dict[int, dict[int, float]] = {}
 
     def xy(self, node: int) -> np.ndarray:
-        """The position of a node."""
+        """The position of a node.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import corridor_world
+        >>> router = Router(corridor_world().roadmap)  # node 0: the junction at x = 10 m
+        >>> router.xy(1).round(2).tolist(), router.xy(2).round(2).tolist()  # the two ends
+        ([1.15, 1.15], [19.15, 1.15])
+        """
         return np.asarray(self.roadmap.node_xy(node), dtype=float)
 
     def distance(self, a: int, b: int) -> float:
-        """Route length (m) from ``a`` to ``b`` (inf when unreachable)."""
+        """Route length (m) from ``a`` to ``b`` (inf when unreachable).
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import corridor_world
+        >>> router = Router(corridor_world().roadmap)  # node 0: the junction at x = 10 m
+        >>> round(router.distance(1, 2), 3)  # west end to east end, through the junction
+        18.001
+        """
         self._paths_from(a)
         return self._lengths[a].get(b, np.inf)
 
@@ -191,11 +207,29 @@ class Router:
         return self._cache[a]
 
     def reachable(self, a: int) -> list[int]:
-        """Nodes reachable from ``a``, sorted."""
+        """Nodes reachable from ``a``, sorted.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import corridor_world
+        >>> router = Router(corridor_world().roadmap)  # node 0: the junction at x = 10 m
+        >>> router.reachable(3)  # the corridor is connected
+        [0, 1, 2, 3]
+        """
         return sorted(self._paths_from(a))
 
     def route(self, a: int, b: int) -> np.ndarray:
-        """The polyline (K, 2) of the shortest route from node ``a`` to node ``b``."""
+        """The polyline (K, 2) of the shortest route from node ``a`` to node ``b``.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import corridor_world
+        >>> router = Router(corridor_world().roadmap)  # node 0: the junction at x = 10 m
+        >>> router.route(1, 2).round(2).tolist()  # via the junction
+        [[1.15, 1.15], [10.05, 1.05], [19.15, 1.15]]
+        >>> router.route(1, 1).shape  # a route to itself: the one node
+        (1, 2)
+        """
         nodes = self._paths_from(a)[b]
         if len(nodes) == 1:
             return self.xy(a)[None].copy()

@@ -77,6 +77,16 @@ class PieceGeometry:
     ``centre`` (M, K) the distance to the region's centroid, ``side_start`` / ``side_end``
     (M,) the judge's "beyond" products ``(p - centroid) . (end - start)``, ``hops``
     (M, K - 1) the step lengths.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.entities import Region
+    >>> square = Region(np.array([[4.0, -1], [6, -1], [6, 1], [4, 1]]))  # centroid (5, 0)
+    >>> g = piece_geometry(np.array([[[0.0, 0.0], [3.0, 0.0], [5.0, 0.0]]]), square)
+    >>> g.depth.tolist(), g.hops.tolist()  # ends 1 m inside
+    ([[-4.0, -1.0, 1.0]], [[3.0, 2.0]])
+    >>> g.side_start.tolist(), g.side_end.tolist()  # (-5, 0) . (5, 0), (0, 0) . (5, 0)
+    ([-25.0], [0.0])
     """
 
     depth: np.ndarray
