@@ -21,31 +21,6 @@ from tests.test_doctests import MODULES
 # fails on an entry that is no longer missing, so the set only shrinks).
 _DEMONSTRATIONS = "factorgraph_nl.models.demonstrations"
 ALLOWED_MISSING: set[str] = {
-    # models/demonstrations/relations.py: the demonstration path generators
-    *(
-        f"{_DEMONSTRATIONS}.relations.{name}"
-        for name in (
-            "across",
-            "along",
-            "around",
-            "away_from",
-            "by",
-            "down",
-            "from_",
-            "in_",
-            "into",
-            "near",
-            "out_of",
-            "past",
-            "random_path",
-            "still_far",
-            "still_inside",
-            "still_near",
-            "through",
-            "to",
-            "towards",
-        )
-    ),
     # models/demonstrations/verbs.py: the demonstration episode generators
     *(
         f"{_DEMONSTRATIONS}.verbs.{name}"

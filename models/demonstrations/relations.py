@@ -76,7 +76,20 @@ def _well_inside(landmark: LandmarkRegion, xy: np.ndarray) -> np.ndarray:
 
 
 def to(rng, episode, landmark):
-    """Start outside (at least 1 m), end inside (at least 0.35 m)."""
+    """Start outside (at least 1 m), end inside (at least 0.35 m).
+
+    Examples
+    --------
+    >>> from factorgraph_nl.models.demonstrations.motion import Router
+    >>> from factorgraph_nl.models.demonstrations.regions import derive_regions
+    >>> from factorgraph_nl.world import load_world
+    >>> world = load_world("willow-2010"); router = Router(world.roadmap)
+    >>> regions = derive_regions(world, router, np.random.default_rng(0), 5)  # 5 of each kind
+    >>> path = to(np.random.default_rng(0), Episode(router, 0.1), regions[0])  # a room
+    >>> distance = regions[0].region.distance(path)  # m to the region, 0 inside
+    >>> path.shape[1], bool(distance[0] >= 1 and distance[-1] == 0)
+    (2, True)
+    """
     line = _approach(rng, episode, landmark)
     if line is None:
         return None
@@ -86,7 +99,20 @@ def to(rng, episode, landmark):
 
 
 def towards(rng, episode, landmark):
-    """Head for the region and stop outside it, having closed 58-75% of the distance."""
+    """Head for the region and stop outside it, having closed 58-75% of the distance.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.models.demonstrations.motion import Router
+    >>> from factorgraph_nl.models.demonstrations.regions import derive_regions
+    >>> from factorgraph_nl.world import load_world
+    >>> world = load_world("willow-2010"); router = Router(world.roadmap)
+    >>> regions = derive_regions(world, router, np.random.default_rng(0), 5)  # 5 of each kind
+    >>> path = towards(np.random.default_rng(1), Episode(router, 0.1), regions[0])  # a room
+    >>> distance = regions[0].region.distance(path)  # m to the region, 0 inside
+    >>> path.shape[1], bool(0 < distance[-1] < distance[0])
+    (2, True)
+    """
     line = _approach(rng, episode, landmark, 8.0, 35.0)
     if line is None:
         return None
@@ -97,7 +123,20 @@ def towards(rng, episode, landmark):
 
 
 def near(rng, episode, landmark):
-    """End 0.3-2 m outside the region (coming from afar, or pottering nearby)."""
+    """End 0.3-2 m outside the region (coming from afar, or pottering nearby).
+
+    Examples
+    --------
+    >>> from factorgraph_nl.models.demonstrations.motion import Router
+    >>> from factorgraph_nl.models.demonstrations.regions import derive_regions
+    >>> from factorgraph_nl.world import load_world
+    >>> world = load_world("willow-2010"); router = Router(world.roadmap)
+    >>> regions = derive_regions(world, router, np.random.default_rng(0), 5)  # 5 of each kind
+    >>> path = near(np.random.default_rng(0), Episode(router, 0.1), regions[0])  # a room
+    >>> distance = regions[0].region.distance(path)  # m to the region, 0 inside
+    >>> path.shape[1], bool(0.3 <= distance[-1] <= 2)
+    (2, True)
+    """
     line = _approach(rng, episode, landmark, 3.0, 30.0)
     if line is None:
         return None
@@ -119,7 +158,20 @@ def _inside_points(rng, landmark, count):
 
 
 def in_(rng, episode, landmark):
-    """Move about inside the region and end there (sometimes entering from just outside)."""
+    """Move about inside the region and end there (sometimes entering from just outside).
+
+    Examples
+    --------
+    >>> from factorgraph_nl.models.demonstrations.motion import Router
+    >>> from factorgraph_nl.models.demonstrations.regions import derive_regions
+    >>> from factorgraph_nl.world import load_world
+    >>> world = load_world("willow-2010"); router = Router(world.roadmap)
+    >>> regions = derive_regions(world, router, np.random.default_rng(0), 5)  # 5 of each kind
+    >>> path = in_(np.random.default_rng(0), Episode(router, 0.1), regions[0])  # a room
+    >>> distance = regions[0].region.distance(path)  # m to the region, 0 inside
+    >>> path.shape[1], bool(distance[-1] == 0)
+    (2, True)
+    """
     points = _inside_points(rng, landmark, int(rng.integers(2, 5)))
     if points is None:
         return None
@@ -133,7 +185,20 @@ def in_(rng, episode, landmark):
 
 
 def into(rng, episode, landmark):
-    """Like "to", entering a little further."""
+    """Like "to", entering a little further.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.models.demonstrations.motion import Router
+    >>> from factorgraph_nl.models.demonstrations.regions import derive_regions
+    >>> from factorgraph_nl.world import load_world
+    >>> world = load_world("willow-2010"); router = Router(world.roadmap)
+    >>> regions = derive_regions(world, router, np.random.default_rng(0), 5)  # 5 of each kind
+    >>> path = into(np.random.default_rng(0), Episode(router, 0.1), regions[0])  # a room
+    >>> distance = regions[0].region.distance(path)  # m to the region, 0 inside
+    >>> path.shape[1], bool(distance[0] > 1 and distance[-1] == 0)
+    (2, True)
+    """
     line = to(rng, episode, landmark)
     if line is None:
         return None
@@ -142,7 +207,20 @@ def into(rng, episode, landmark):
 
 
 def through(rng, episode, landmark):
-    """Enter the region and leave it on the far side: a route through its node."""
+    """Enter the region and leave it on the far side: a route through its node.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.models.demonstrations.motion import Router
+    >>> from factorgraph_nl.models.demonstrations.regions import derive_regions
+    >>> from factorgraph_nl.world import load_world
+    >>> world = load_world("willow-2010"); router = Router(world.roadmap)
+    >>> regions = derive_regions(world, router, np.random.default_rng(0), 5)  # 5 of each kind
+    >>> path = through(np.random.default_rng(0), Episode(router, 0.1), regions[0])  # a room
+    >>> distance = regions[0].region.distance(path)  # m to the region, 0 inside
+    >>> path.shape[1], bool(distance[0] > 0 and distance.min() == 0 and distance[-1] > 0)
+    (2, True)
+    """
     line = _approach(rng, episode, landmark, 4.0, 25.0)
     onward = _leave(rng, episode, landmark, 4.0, 25.0)
     if line is None or onward is None:
@@ -163,7 +241,20 @@ def _chord_across(rng, landmark, axis):
 
 
 def across(rng, episode, landmark):
-    """Cross the region from one side to the opposite side, roughly straight."""
+    """Cross the region from one side to the opposite side, roughly straight.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.models.demonstrations.motion import Router
+    >>> from factorgraph_nl.models.demonstrations.regions import derive_regions
+    >>> from factorgraph_nl.world import load_world
+    >>> world = load_world("willow-2010"); router = Router(world.roadmap)
+    >>> regions = derive_regions(world, router, np.random.default_rng(0), 5)  # 5 of each kind
+    >>> path = across(np.random.default_rng(0), Episode(router, 0.1), regions[0])  # a room
+    >>> distance = regions[0].region.distance(path)  # m to the region, 0 inside
+    >>> path.shape[1], bool(distance.min() == 0)  # it crosses the room
+    (2, True)
+    """
     if landmark.kind == "corridor":
         axis = np.array([-landmark.axis[1], landmark.axis[0]])
     else:
@@ -183,14 +274,40 @@ def _corridor_run(rng, landmark, offset: float):
 
 
 def down(rng, episode, landmark):
-    """Walk the length of a corridor, inside it."""
+    """Walk the length of a corridor, inside it.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.models.demonstrations.motion import Router
+    >>> from factorgraph_nl.models.demonstrations.regions import derive_regions
+    >>> from factorgraph_nl.world import load_world
+    >>> world = load_world("willow-2010"); router = Router(world.roadmap)
+    >>> regions = derive_regions(world, router, np.random.default_rng(0), 5)  # 5 of each kind
+    >>> path = down(np.random.default_rng(0), Episode(router, 0.1), regions[5])  # a corridor
+    >>> distance = regions[5].region.distance(path)  # m to the region, 0 inside
+    >>> path.shape[1], bool(distance.max() == 0)
+    (2, True)
+    """
     if landmark.kind != "corridor":
         return None
     return _finish(rng, _corridor_run(rng, landmark, rng.normal(0, 0.2)), 0.08)
 
 
 def along(rng, episode, landmark):
-    """Walk beside or in an elongated region, parallel to it, most of its length."""
+    """Walk beside or in an elongated region, parallel to it, most of its length.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.models.demonstrations.motion import Router
+    >>> from factorgraph_nl.models.demonstrations.regions import derive_regions
+    >>> from factorgraph_nl.world import load_world
+    >>> world = load_world("willow-2010"); router = Router(world.roadmap)
+    >>> regions = derive_regions(world, router, np.random.default_rng(0), 5)  # 5 of each kind
+    >>> path = along(np.random.default_rng(0), Episode(router, 0.1), regions[5])  # a corridor
+    >>> distance = regions[5].region.distance(path)  # m to the region, 0 inside
+    >>> path.shape[1], bool(distance.max() == 0)  # in the corridor all the way
+    (2, True)
+    """
     if landmark.kind != "corridor":
         return None
     width = np.abs(
@@ -202,7 +319,20 @@ def along(rng, episode, landmark):
 
 
 def around(rng, episode, landmark):
-    """Circle the region at 0.5-2 m from its edge, sweeping 200-360 degrees."""
+    """Circle the region at 0.5-2 m from its edge, sweeping 200-360 degrees.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.models.demonstrations.motion import Router
+    >>> from factorgraph_nl.models.demonstrations.regions import derive_regions
+    >>> from factorgraph_nl.world import load_world
+    >>> world = load_world("willow-2010"); router = Router(world.roadmap)
+    >>> regions = derive_regions(world, router, np.random.default_rng(0), 5)  # 5 of each kind
+    >>> path = around(np.random.default_rng(0), Episode(router, 0.1), regions[0])  # a room
+    >>> distance = regions[0].region.distance(path)  # m to the region, 0 inside
+    >>> path.shape[1], bool(distance.min() > 0)  # never enters
+    (2, True)
+    """
     centre = landmark.region.centroid
     reach = np.linalg.norm(landmark.region.polygon - centre, axis=1).max()
     radius = reach + rng.uniform(0.5, 2.0)
@@ -226,13 +356,39 @@ def _roadside_pass(rng, episode, landmark, ends_beyond=3.0):
 
 
 def past(rng, episode, landmark):
-    """Go by the region (within 3 m) and end at least 3 m beyond it."""
+    """Go by the region (within 3 m) and end at least 3 m beyond it.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.models.demonstrations.motion import Router
+    >>> from factorgraph_nl.models.demonstrations.regions import derive_regions
+    >>> from factorgraph_nl.world import load_world
+    >>> world = load_world("willow-2010"); router = Router(world.roadmap)
+    >>> regions = derive_regions(world, router, np.random.default_rng(0), 5)  # 5 of each kind
+    >>> path = past(np.random.default_rng(0), Episode(router, 0.1), regions[10])  # roadside
+    >>> distance = regions[10].region.distance(path)  # m to the region, 0 inside
+    >>> path.shape[1], bool(distance.min() < 3 and distance[-1] > 3)
+    (2, True)
+    """
     line = _roadside_pass(rng, episode, landmark)
     return None if line is None else _finish(rng, line)
 
 
 def by(rng, episode, landmark):
-    """Pass close by the region (within about 1.5 m) without entering it."""
+    """Pass close by the region (within about 1.5 m) without entering it.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.models.demonstrations.motion import Router
+    >>> from factorgraph_nl.models.demonstrations.regions import derive_regions
+    >>> from factorgraph_nl.world import load_world
+    >>> world = load_world("willow-2010"); router = Router(world.roadmap)
+    >>> regions = derive_regions(world, router, np.random.default_rng(0), 5)  # 5 of each kind
+    >>> path = by(np.random.default_rng(0), Episode(router, 0.1), regions[10])  # roadside
+    >>> distance = regions[10].region.distance(path)  # m to the region, 0 inside
+    >>> path.shape[1], bool(0 < distance.min() < 1.5)
+    (2, True)
+    """
     if landmark.kind != "roadside" or _distance(landmark, landmark.anchor[None])[0] > 1.6:
         return None
     line = _roadside_pass(rng, episode, landmark, ends_beyond=1.0)
@@ -240,7 +396,20 @@ def by(rng, episode, landmark):
 
 
 def from_(rng, episode, landmark):
-    """Start in or next to the region, end well away from it."""
+    """Start in or next to the region, end well away from it.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.models.demonstrations.motion import Router
+    >>> from factorgraph_nl.models.demonstrations.regions import derive_regions
+    >>> from factorgraph_nl.world import load_world
+    >>> world = load_world("willow-2010"); router = Router(world.roadmap)
+    >>> regions = derive_regions(world, router, np.random.default_rng(0), 5)  # 5 of each kind
+    >>> path = from_(np.random.default_rng(0), Episode(router, 0.1), regions[0])  # a room
+    >>> distance = regions[0].region.distance(path)  # m to the region, 0 inside
+    >>> path.shape[1], bool(distance[0] == 0 and distance[-1] > 5)
+    (2, True)
+    """
     line = _leave(rng, episode, landmark, 5.0, 30.0)
     if line is None or _distance(landmark, line[:1])[0] > 1.0:
         return None
@@ -252,7 +421,20 @@ def from_(rng, episode, landmark):
 
 
 def away_from(rng, episode, landmark):
-    """Start within 4 m of the region; end at least 5 m further from its centre."""
+    """Start within 4 m of the region; end at least 5 m further from its centre.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.models.demonstrations.motion import Router
+    >>> from factorgraph_nl.models.demonstrations.regions import derive_regions
+    >>> from factorgraph_nl.world import load_world
+    >>> world = load_world("willow-2010"); router = Router(world.roadmap)
+    >>> regions = derive_regions(world, router, np.random.default_rng(0), 5)  # 5 of each kind
+    >>> path = away_from(np.random.default_rng(0), Episode(router, 0.1), regions[0])  # a room
+    >>> distance = regions[0].region.distance(path)  # m to the region, 0 inside
+    >>> path.shape[1], bool(distance[0] < 4 and distance[-1] > 5)
+    (2, True)
+    """
     line = _leave(rng, episode, landmark, 8.0, 35.0)
     if line is None:
         return None
@@ -265,7 +447,20 @@ def away_from(rng, episode, landmark):
 
 
 def out_of(rng, episode, landmark):
-    """Start inside, end 1-5 m outside."""
+    """Start inside, end 1-5 m outside.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.models.demonstrations.motion import Router
+    >>> from factorgraph_nl.models.demonstrations.regions import derive_regions
+    >>> from factorgraph_nl.world import load_world
+    >>> world = load_world("willow-2010"); router = Router(world.roadmap)
+    >>> regions = derive_regions(world, router, np.random.default_rng(0), 5)  # 5 of each kind
+    >>> path = out_of(np.random.default_rng(0), Episode(router, 0.1), regions[0])  # a room
+    >>> distance = regions[0].region.distance(path)  # m to the region, 0 inside
+    >>> path.shape[1], bool(distance[0] == 0 and 1 <= distance[-1] <= 5)
+    (2, True)
+    """
     line = _leave(rng, episode, landmark, 5.0, 30.0)
     if line is None:
         return None
@@ -303,17 +498,56 @@ def _still(rng, landmark: LandmarkRegion, where: str):
 
 
 def still_inside(rng, episode, landmark):
-    """Stay inside the region ("in" it; left out of "to", "into", "near")."""
+    """Stay inside the region ("in" it; left out of "to", "into", "near").
+
+    Examples
+    --------
+    >>> from factorgraph_nl.models.demonstrations.motion import Router
+    >>> from factorgraph_nl.models.demonstrations.regions import derive_regions
+    >>> from factorgraph_nl.world import load_world
+    >>> world = load_world("willow-2010"); router = Router(world.roadmap)
+    >>> regions = derive_regions(world, router, np.random.default_rng(0), 5)  # 5 of each kind
+    >>> path = still_inside(np.random.default_rng(0), Episode(router, 0.1), regions[0])  # a room
+    >>> distance = regions[0].region.distance(path)  # m to the region, 0 inside
+    >>> path.shape[1], bool((distance == 0).all())
+    (2, True)
+    """
     return _still(rng, landmark, "inside")
 
 
 def still_near(rng, episode, landmark):
-    """Stay 0.3-1.8 m outside it (left out of "near" and "by"; negative elsewhere)."""
+    """Stay 0.3-1.8 m outside it (left out of "near" and "by"; negative elsewhere).
+
+    Examples
+    --------
+    >>> from factorgraph_nl.models.demonstrations.motion import Router
+    >>> from factorgraph_nl.models.demonstrations.regions import derive_regions
+    >>> from factorgraph_nl.world import load_world
+    >>> world = load_world("willow-2010"); router = Router(world.roadmap)
+    >>> regions = derive_regions(world, router, np.random.default_rng(0), 5)  # 5 of each kind
+    >>> path = still_near(np.random.default_rng(0), Episode(router, 0.1), regions[0])  # a room
+    >>> distance = regions[0].region.distance(path)  # m to the region, 0 inside
+    >>> path.shape[1], bool(((distance >= 0.3) & (distance <= 1.8)).all())
+    (2, True)
+    """
     return _still(rng, landmark, "near")
 
 
 def still_far(rng, episode, landmark):
-    """Stay 3-25 m away: negative for every relation."""
+    """Stay 3-25 m away: negative for every relation.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.models.demonstrations.motion import Router
+    >>> from factorgraph_nl.models.demonstrations.regions import derive_regions
+    >>> from factorgraph_nl.world import load_world
+    >>> world = load_world("willow-2010"); router = Router(world.roadmap)
+    >>> regions = derive_regions(world, router, np.random.default_rng(0), 5)  # 5 of each kind
+    >>> path = still_far(np.random.default_rng(0), Episode(router, 0.1), regions[0])  # a room
+    >>> distance = regions[0].region.distance(path)  # m to the region, 0 inside
+    >>> path.shape[1], bool((distance >= 3).all())
+    (2, True)
+    """
     return _still(rng, landmark, "far")
 
 
@@ -326,7 +560,20 @@ STILL_DEMONSTRATORS: dict[str, Callable] = {
 
 
 def random_path(rng, episode: Episode, landmark: LandmarkRegion):
-    """Negative for every relation: a route between random nodes somewhere on the map."""
+    """Negative for every relation: a route between random nodes somewhere on the map.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.models.demonstrations.motion import Router
+    >>> from factorgraph_nl.models.demonstrations.regions import derive_regions
+    >>> from factorgraph_nl.world import load_world
+    >>> world = load_world("willow-2010"); router = Router(world.roadmap)
+    >>> regions = derive_regions(world, router, np.random.default_rng(0), 5)  # 5 of each kind
+    >>> path = random_path(np.random.default_rng(0), Episode(router, 0.1), regions[0])  # a room
+    >>> distance = regions[0].region.distance(path)  # m to the region, 0 inside
+    >>> path.shape[1], len(path) > 1
+    (2, True)
+    """
     picked = episode.pick_route(rng, 2.0, 40.0)
     return None if picked is None else _finish(rng, picked[2])
 
