@@ -15,30 +15,10 @@ import inspect
 
 from tests.test_doctests import MODULES
 
-# Public objects known to lack an Examples block, in files owned by other helpers when
-# this checker was written (so they could not be edited with it). TODO: give each an
-# Examples block that runs as a doctest, then delete its entry here (the second test below
-# fails on an entry that is no longer missing, so the set only shrinks).
-_DEMONSTRATIONS = "factorgraph_nl.models.demonstrations"
-ALLOWED_MISSING: set[str] = {
-    # models/demonstrations/verbs.py: the demonstration episode generators
-    *(
-        f"{_DEMONSTRATIONS}.verbs.{name}"
-        for name in (
-            "Episode.pick_route",
-            "Episode.steps",
-            "approached",
-            "avoid",
-            "bring",
-            "follow",
-            "go",
-            "meet",
-            "random_motion",
-            "stay",
-            "walk_away",
-        )
-    ),
-}
+# Public objects allowed to lack an Examples block: none now (the gaps listed here when this
+# checker was written all have their examples). An entry added here must name an object that
+# really lacks one: the second test below fails on an entry that is no longer missing.
+ALLOWED_MISSING: set[str] = set()
 
 
 def _doc_of(obj: object) -> str:

@@ -49,7 +49,16 @@ class Episode:
     dt: float
 
     def pick_route(self, rng, low: float, high: float, start: int | None = None):
-        """A random node pair whose route length is in [low, high] m, with the route."""
+        """A random node pair whose route length is in [low, high] m, with the route.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.world import load_world
+        >>> episode = Episode(Router(load_world("willow-2010").roadmap), 0.1)
+        >>> a, b, route = episode.pick_route(np.random.default_rng(0), 5.0, 20.0)
+        >>> bool(5.0 <= episode.router.distance(a, b) <= 20.0), route.shape[1]
+        (True, 2)
+        """
         router = self.router
         for _ in range(20):
             a = int(rng.choice(router.nodes)) if start is None else start
@@ -62,7 +71,15 @@ class Episode:
         return None
 
     def steps(self, seconds: float) -> int:
-        """Number of steps in ``seconds``."""
+        """Number of steps in ``seconds``.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.world import load_world
+        >>> episode = Episode(Router(load_world("willow-2010").roadmap), 0.1)
+        >>> episode.steps(3.0), episode.steps(0.05)  # at least 2
+        (30, 2)
+        """
         return max(2, round(seconds / self.dt))
 
 
@@ -105,7 +122,18 @@ def _lag_follower(rng, episode, route, leader_arc, gap, band, ahead=False, start
 
 
 def go(rng, episode: Episode, elsewhere: bool = False):
-    """Go to a goal: the landmark is the (still) goal point; ``elsewhere`` goes to another."""
+    """Go to a goal: the landmark is the (still) goal point; ``elsewhere`` goes to another.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.world import load_world
+    >>> episode = Episode(Router(load_world("willow-2010").roadmap), 0.1)
+    >>> figure, landmark = go(np.random.default_rng(0), episode)
+    >>> gap = np.linalg.norm(figure - landmark, axis=1)  # m between figure and landmark
+    >>> still = bool((landmark == landmark[0]).all())  # the goal does not move
+    >>> figure.shape == landmark.shape, figure.shape[1], still and bool(gap[-1] < 1)
+    (True, 2, True)
+    """
     picked = episode.pick_route(rng, 6.0, 40.0)
     if picked is None:
         return None
@@ -122,7 +150,18 @@ def go(rng, episode: Episode, elsewhere: bool = False):
 
 
 def stay(rng, episode: Episode):
-    """Near miss for go: the figure stays (fidgeting), the landmark is a goal elsewhere."""
+    """Near miss for go: the figure stays (fidgeting), the landmark is a goal elsewhere.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.world import load_world
+    >>> episode = Episode(Router(load_world("willow-2010").roadmap), 0.1)
+    >>> figure, landmark = stay(np.random.default_rng(0), episode)
+    >>> gap = np.linalg.norm(figure - landmark, axis=1)  # m between figure and landmark
+    >>> moved = np.linalg.norm(figure[-1] - figure[0])  # m: it fidgets in place
+    >>> figure.shape == landmark.shape, figure.shape[1], bool(moved < 1)
+    (True, 2, True)
+    """
     picked = episode.pick_route(rng, 5.0, 40.0)
     if picked is None:
         return None
@@ -162,6 +201,15 @@ def follow(rng, episode: Episode, mode: str = "behind"):
     Followers either track the gap smoothly or go in bursts (drive, wait for the gap to
     open, drive again), from 1-5 m behind. Near misses: ``"ahead"`` walks 1-3 m in front
     of the person on the same route, ``"far"`` trails 5.5-14 m behind throughout.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.world import load_world
+    >>> episode = Episode(Router(load_world("willow-2010").roadmap), 0.1)
+    >>> figure, landmark = follow(np.random.default_rng(0), episode)
+    >>> gap = np.linalg.norm(figure - landmark, axis=1)  # m between figure and landmark
+    >>> figure.shape == landmark.shape, figure.shape[1], bool(gap[-1] < 2.5)
+    (True, 2, True)
     """
     picked = episode.pick_route(rng, 15.0, 50.0)
     if picked is None:
@@ -189,7 +237,17 @@ def follow(rng, episode: Episode, mode: str = "behind"):
 
 
 def walk_away(rng, episode: Episode):
-    """Near miss for follow and meet: start near the person, then walk somewhere else."""
+    """Near miss for follow and meet: start near the person, then walk somewhere else.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.world import load_world
+    >>> episode = Episode(Router(load_world("willow-2010").roadmap), 0.1)
+    >>> figure, landmark = walk_away(np.random.default_rng(0), episode)
+    >>> gap = np.linalg.norm(figure - landmark, axis=1)  # m between figure and landmark
+    >>> figure.shape == landmark.shape, figure.shape[1], bool(gap[0] < 2 and gap[-1] > 10)
+    (True, 2, True)
+    """
     walked = _person_walk(rng, episode)
     if walked is None:
         return None
@@ -213,6 +271,15 @@ def meet(rng, episode: Episode, mode: str = "meet"):
 
     Near misses: ``"short"`` stops 4-8 m before the person, ``"pass"`` walks past them and
     on, ``"close"`` starts next to them and lingers.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.world import load_world
+    >>> episode = Episode(Router(load_world("willow-2010").roadmap), 0.1)
+    >>> figure, landmark = meet(np.random.default_rng(0), episode)
+    >>> gap = np.linalg.norm(figure - landmark, axis=1)  # m between figure and landmark
+    >>> figure.shape == landmark.shape, figure.shape[1], bool(gap[0] >= 5 and gap[-1] < 1.3)
+    (True, 2, True)
     """
     picked = episode.pick_route(rng, 5.0, 30.0)
     if picked is None:
@@ -265,6 +332,15 @@ def avoid(rng, episode: Episode, min_gap: tuple[float, float] = (2.7, 99.0)):
     """A person walks towards the robot, which moves off so the gap stays over 2.5 m.
 
     With ``min_gap=(0.8, 1.8)`` it is the near miss: passing the person at about 1.5 m.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.world import load_world
+    >>> episode = Episode(Router(load_world("willow-2010").roadmap), 0.1)
+    >>> figure, landmark = avoid(np.random.default_rng(0), episode)
+    >>> gap = np.linalg.norm(figure - landmark, axis=1)  # m between figure and landmark
+    >>> figure.shape == landmark.shape, figure.shape[1], bool(gap.min() > 2.5)
+    (True, 2, True)
     """
     picked = episode.pick_route(rng, 7.0, 25.0)
     if picked is None:
@@ -300,7 +376,17 @@ def avoid(rng, episode: Episode, min_gap: tuple[float, float] = (2.7, 99.0)):
 
 
 def approached(rng, episode: Episode):
-    """Near miss for avoid: the robot stays put (or walks at the person) and is reached."""
+    """Near miss for avoid: the robot stays put (or walks at the person) and is reached.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.world import load_world
+    >>> episode = Episode(Router(load_world("willow-2010").roadmap), 0.1)
+    >>> figure, landmark = approached(np.random.default_rng(0), episode)
+    >>> gap = np.linalg.norm(figure - landmark, axis=1)  # m between figure and landmark
+    >>> figure.shape == landmark.shape, figure.shape[1], bool(gap[-1] < 1)  # reached
+    (True, 2, True)
+    """
     picked = episode.pick_route(rng, 6.0, 20.0)
     if picked is None:
         return None
@@ -326,6 +412,15 @@ def bring(rng, episode: Episode, mode: str = "bring"):
 
     Near misses: ``"alone"`` goes to the destination without going for the person,
     ``"abandon"`` reaches the person and leaves without them.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.world import load_world
+    >>> episode = Episode(Router(load_world("willow-2010").roadmap), 0.1)
+    >>> figure, landmark = bring(np.random.default_rng(0), episode)
+    >>> gap = np.linalg.norm(figure - landmark, axis=1)  # m between figure and landmark
+    >>> figure.shape == landmark.shape, figure.shape[1], bool(gap[0] > 5 and gap[-1] < 2)
+    (True, 2, True)
     """
     first = episode.pick_route(rng, 5.0, 25.0)
     if first is None:
@@ -377,7 +472,17 @@ def bring(rng, episode: Episode, mode: str = "bring"):
 
 
 def random_motion(rng, episode: Episode):
-    """Negative for every verb: robot and person on unrelated routes, with random pauses."""
+    """Negative for every verb: robot and person on unrelated routes, with random pauses.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.world import load_world
+    >>> episode = Episode(Router(load_world("willow-2010").roadmap), 0.1)
+    >>> figure, landmark = random_motion(np.random.default_rng(0), episode)
+    >>> gap = np.linalg.norm(figure - landmark, axis=1)  # m between figure and landmark
+    >>> figure.shape == landmark.shape, figure.shape[1], len(figure) > 1
+    (True, 2, True)
+    """
     one = episode.pick_route(rng, 3.0, 40.0)
     two = episode.pick_route(rng, 3.0, 40.0)
     if one is None or two is None:
