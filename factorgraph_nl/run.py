@@ -15,7 +15,7 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from factorgraph_nl.controller import Controller, ControllerConfig, Outcome, Replan, Switch
-from factorgraph_nl.errors import LanguageError, ScenarioError
+from factorgraph_nl.errors import LanguageError
 
 __all__ = ["RunResult", "parse_run_command", "run_scenario"]
 
@@ -141,14 +141,8 @@ def run_scenario(
     parsed = parse_run_command(scenario, command, seed)
     if seed is not None:
         scenario = replace(scenario, seed=int(seed))
-    if max_time is not None:
-        if not (isinstance(max_time, int | float) and 0 < float(max_time) < float("inf")):
-            raise ScenarioError(
-                "max_time must be a positive number of seconds",
-                value=max_time,
-                fix="pass max_time > 0 (as the scenario's limits: max_time:)",
-            )
-        scenario = replace(scenario, limits=Limits(float(max_time), scenario.limits.dt))
+    if max_time is not None:  # (Limits refuses a max_time that is not positive)
+        scenario = replace(scenario, limits=Limits(max_time, scenario.limits.dt))
     config = config or ControllerConfig()
     if backend is not None:
         config = replace(config, backend=check_backend(backend))

@@ -60,14 +60,33 @@ _SCENARIO_DIR = Path(__file__).resolve().parent.parent / "data" / "scenarios"
 class Limits:
     """Run limits: ``max_time`` (simulated s) and the fixed simulation step ``dt`` (s).
 
+    Both must be positive, finite numbers (a YAML file's ``limits:``, and ``run_scenario``'s
+    ``max_time=``, are checked here).
+
     Examples
     --------
     >>> Limits()
     Limits(max_time=240.0, dt=0.1)
+    >>> Limits(max_time=0)
+    Traceback (most recent call last):
+    ...
+    factorgraph_nl.errors.ScenarioError: max_time must be a positive number of seconds 0; ...
     """
 
     max_time: float = 240.0
     dt: float = DEFAULT_DT
+
+    def __post_init__(self) -> None:
+        for name in ("max_time", "dt"):
+            value = getattr(self, name)
+            ok = isinstance(value, int | float) and not isinstance(value, bool)
+            if not (ok and 0 < value < float("inf")):
+                raise ScenarioError(
+                    f"{name} must be a positive number of seconds",
+                    value=value,
+                    fix=f"give {name} > 0 (the scenario's limits: {name}:)",
+                )
+            object.__setattr__(self, name, float(value))  # (frozen: set once, as a float)
 
 
 @dataclass(frozen=True)
