@@ -38,6 +38,17 @@ def _unwritable(target: Path, option: str | None, err: OSError) -> FgnlError:
     )
 
 
+def _probe(folder: Path) -> OSError | None:
+    """Whether a file can be created in ``folder``: None, or the OSError that says why not."""
+    try:
+        fd, probe = tempfile.mkstemp(prefix=".fgnl-probe.", dir=folder)
+    except OSError as err:
+        return err
+    os.close(fd)
+    os.unlink(probe)
+    return None
+
+
 def _check_folder(target: Path, option: str | None) -> None:
     if target.is_dir():
         raise FgnlError(
@@ -114,12 +125,9 @@ first or choose another --out path
                 choices=allowed,
                 fix=f"end the {option} file name with {' or '.join(allowed)}",
             )
-    try:
-        fd, probe = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent)
-    except OSError as err:
-        raise _unwritable(target, option, err) from None
-    os.close(fd)
-    os.unlink(probe)
+    err = _probe(target.parent)
+    if err is not None:
+        raise _unwritable(target, option, err)
     return target
 
 
@@ -144,16 +152,13 @@ def check_output_folder(folder: str | os.PathLike[str], *, option: str) -> Path:
             value=str(target),
             fix=f"create the folder first or give {option} an existing folder",
         )
-    try:
-        fd, probe = tempfile.mkstemp(prefix=".fgnl-probe.", dir=target)
-    except OSError as err:
+    err = _probe(target)
+    if err is not None:
         raise FgnlError(
             f"cannot write into the {option} folder",
             value=str(target),
             fix=f"give {option} a writable folder ({err.strerror or type(err).__name__})",
-        ) from None
-    os.close(fd)
-    os.unlink(probe)
+        )
     return target
 
 
@@ -229,14 +234,8 @@ def atomic_output(path: str | os.PathLike[str], *, option: str | None = None) ->
     ...
     factorgraph_nl.errors.FgnlError: cannot write output file: the path is a folder ...
     """
-    target = Path(path)
-    tmp = _temp_beside(target, option)
-    try:
-        yield tmp
-        _move_into_place(tmp, target, option)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
+    with atomic_outputs({option: path}) as temps:
+        yield temps[option]
 
 
 @contextlib.contextmanager
