@@ -86,17 +86,7 @@ def preload_plugins() -> None:
 
     specs = [s.strip() for s in os.environ.get(PLUGINS_VARIABLE, "").split(os.pathsep)]
     for spec in filter(None, specs):
-        try:
-            load_plugin(spec)
-        except FgnlError:
-            raise
-        except Exception as err:  # whatever the plugin's own code raised
-            where = f" at line {err.lineno}" if isinstance(err, SyntaxError) else ""
-            reason = err.msg if isinstance(err, SyntaxError) else str(err)
-            raise FgnlError(
-                f"plugin {spec!r} failed to import ({type(err).__name__}{where}: {reason})",
-                fix=f"fix the plugin, or remove it from {PLUGINS_VARIABLE}",
-            ) from None
+        load_plugin(spec)  # (whatever the plugin raises comes back as a one-line GraphError)
 
 
 def main(argv: list[str] | None = None) -> int:
