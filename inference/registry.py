@@ -386,11 +386,14 @@ def run_backend(backend_: Any, graph: GroundingGraph, budget: Budget | None = No
     from factorgraph_nl.errors import FgnlError
     from factorgraph_nl.plan import Plan
 
+    def call() -> Plan:
+        return backend_.plan(graph) if budget is None else backend_.plan(graph, budget=budget)
+
     name = getattr(backend_, "name", type(backend_).__name__)
     if type(backend_).__module__ in _BUILTIN_MODULES:
-        return backend_.plan(graph) if budget is None else backend_.plan(graph, budget=budget)
+        return call()
     try:
-        found = backend_.plan(graph) if budget is None else backend_.plan(graph, budget=budget)
+        found = call()
     except FgnlError:
         raise
     except Exception as err:  # the user's backend: say whose
