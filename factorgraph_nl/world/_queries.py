@@ -38,21 +38,22 @@ def segment_in_mask(occupancy_map: Any, mask: np.ndarray, a: np.ndarray, b: np.n
     # apart, each in a cell more than 2 cells (centre to centre) from any False cell, prove
     # it: every cell the segment touches has its centre within 0.71 + 0.5 + 0.71 = 1.92
     # cells of one such point's cell centre.
-    count = 2 + int(np.linalg.norm(end - start))
-    samples = np.floor(start + np.linspace(0.0, 1.0, count)[:, None] * (end - start))
-    sample_rows, sample_cols = samples[:, 1].astype(np.int64), samples[:, 0].astype(np.int64)
-    if (
-        not mask.flags.writeable  # (a mask that may still change is not cached)
-        and (sample_rows >= 0).all()
-        and (sample_rows < rows).all()
-        and (sample_cols >= 0).all()
-        and (sample_cols < cols).all()
-        and (_clearance_cells(mask)[sample_rows, sample_cols] > 2.0).all()
-    ):
+    # (Only for read-only masks: a mask that may still change is not cached.)
+    if not mask.flags.writeable and _clear_of_false_cells(mask, start, end):
         return True
     cells = cells_crossed(start, end, unique=False)
     inside = (cells[:, 0] >= 0) & (cells[:, 0] < rows) & (cells[:, 1] >= 0) & (cells[:, 1] < cols)
     return bool(inside.all() and mask[cells[:, 0], cells[:, 1]].all())
+
+
+def _clear_of_false_cells(mask: np.ndarray, start: np.ndarray, end: np.ndarray) -> bool:
+    # Sample points under a cell apart; each must lie in the mask, in a cell more than 2
+    # cells from any False cell.
+    count = 2 + int(np.linalg.norm(end - start))
+    samples = np.floor(start + np.linspace(0.0, 1.0, count)[:, None] * (end - start))
+    rows, cols = samples[:, 1].astype(np.int64), samples[:, 0].astype(np.int64)
+    inside = (rows >= 0) & (rows < mask.shape[0]) & (cols >= 0) & (cols < mask.shape[1])
+    return bool(inside.all() and (_clearance_cells(mask)[rows, cols] > 2.0).all())
 
 
 _CLEARANCE: dict[int, tuple[np.ndarray, np.ndarray]] = {}
