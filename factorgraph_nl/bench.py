@@ -104,7 +104,7 @@ def _paired(ours: Callable[[], Any], theirs: Callable[[], Any], repeats: int) ->
 
 
 def _graphs(quick: bool) -> dict[int, Any]:
-    from factorgraph_nl._cli.graph import first_step_graph
+    from factorgraph_nl.first_step import first_step_graph
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
@@ -308,8 +308,8 @@ def _deep(graphs, repeats, progress) -> dict[str, Any]:
 
 def _horizon_30(repeats: int, progress: bool) -> dict[str, Any]:
     """Max-sum over 30 pathlets: a horizon long enough that 30 pathlets fit in it."""
-    from factorgraph_nl._cli.graph import first_step_graph
     from factorgraph_nl.candidates import CandidateConfig
+    from factorgraph_nl.first_step import first_step_graph
     from factorgraph_nl.graph import GroundingGraph
     from factorgraph_nl.inference._chain import decomposable_sdcs, solve_chain
     from factorgraph_nl.inference.max_product import MaxProduct

@@ -192,7 +192,7 @@ class FactorGraph(_Base):
         target = workdir / f"factor-graph-{key}.png"
         started = time.perf_counter()
         try:
-            from factorgraph_nl._cli.graph import first_step_graph
+            from factorgraph_nl.first_step import first_step_graph
             from factorgraph_nl.render import render
 
             with contextlib.chdir(workdir):

@@ -152,7 +152,7 @@ def command(
     paths: bool,
 ) -> None:
     """Plan COMMAND's first step with several backends and compare them in one table."""
-    from factorgraph_nl._cli.graph import first_step_graph
+    from factorgraph_nl.first_step import first_step_graph
     from factorgraph_nl.inference.registry import Budget, backend_names, get_backend
 
     _check_positive("--max-ms", max_ms, "a number of milliseconds, e.g. --max-ms 200")

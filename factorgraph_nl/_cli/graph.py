@@ -11,7 +11,7 @@ from __future__ import annotations
 import click
 
 from factorgraph_nl.errors import FgnlError
-from factorgraph_nl.first_step import first_step_graph, scenario_graph  # noqa: F401 (re-exported)
+from factorgraph_nl.first_step import first_step_graph
 
 
 def _check_out_path(out_path: str, engine: str) -> None:

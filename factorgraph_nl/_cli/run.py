@@ -42,7 +42,7 @@ def check_run_input(scenario: Any, command: str | None, seed: int | None) -> Non
 
     The command must parse into something to ground, the seed be valid, and every landmark
     phrase match a place, object or person of the scenario (the test the controller would
-    fail the run on, :func:`factorgraph_nl._cli.graph.scenario_graph`).
+    fail the run on, :func:`factorgraph_nl.first_step.scenario_graph`).
 
     Examples
     --------
@@ -52,7 +52,7 @@ def check_run_input(scenario: Any, command: str | None, seed: int | None) -> Non
     ...
     factorgraph_nl.errors.UnknownNameError: nothing in the world matches 'the zoo'; ...
     """
-    from factorgraph_nl._cli.graph import scenario_graph
+    from factorgraph_nl.first_step import scenario_graph
     from factorgraph_nl.run import parse_run_command
 
     parsed = parse_run_command(scenario, command, seed)

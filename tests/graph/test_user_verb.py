@@ -90,7 +90,7 @@ def test_fgnl_graph_with_the_plugin(tmp_path) -> None:
     assert done.returncode == 0, done.stderr
     text = out.read_text()
     assert "Approach" in text or "approach" in text
-    from factorgraph_nl._cli.graph import first_step_graph  # the same graph, in-process
+    from factorgraph_nl.first_step import first_step_graph  # the same graph, in-process
 
     load_plugin(str(EXAMPLE))
     try:
