@@ -38,7 +38,6 @@ from __future__ import annotations
 import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -259,6 +258,7 @@ def judge(
     A saved run on willow whose scenario renamed the kitchen "galley" in its own places file:
 
     >>> import shutil, tempfile
+    >>> from pathlib import Path
     >>> from factorgraph_nl.sim.trace import Trace, TraceStep
     >>> folder = Path(tempfile.mkdtemp())
     >>> galley = folder / "galley.places.yaml"
@@ -364,17 +364,16 @@ _FIX = (
 def _map_places(map_name: str) -> tuple[Any, str]:
     """The places file of a map (built-in name or YAML path), and what to add to the reason
     of a landmark they do not know. Only the places file is read: no roadmap is needed."""
-    from factorgraph_nl.world.places import builtin_places_path, load_places
+    from factorgraph_nl.world import default_places_path
+    from factorgraph_nl.world.places import load_places
 
     text = str(map_name)
-    if "/" in text or "\\" in text or text.endswith((".yaml", ".yml")) or Path(text).exists():
-        yaml_path = Path(text).expanduser()
-        path = yaml_path.with_name(f"{yaml_path.stem}.places.yaml")
-    else:
-        path = builtin_places_path(text)
+    path = default_places_path(text)
     try:
-        places = load_places(path)
-    except Exception:  # no places: place landmarks fail with a reason instead of a crash
+        places = load_places(path) if path is not None else None
+    except Exception:  # unreadable: place landmarks fail with a reason instead of a crash
+        places = None
+    if places is None:
         return None, f" (map {text!r} has no places file the judge could read); {_FIX}"
     names = places.names()
     shown = ", ".join(names[:6]) + (f", ... {len(names)} places" if len(names) > 6 else "")

@@ -22,7 +22,7 @@ if TYPE_CHECKING:  # importing the package must stay cheap: the roadmap pulls in
     from factorgraph_nl.world.roadmap import Roadmap
     from factorgraph_nl.world.visibility import Visibility
 
-__all__ = ["World", "load_world"]
+__all__ = ["World", "default_places_path", "load_world"]
 
 
 @dataclass(eq=False)
@@ -69,21 +69,38 @@ def _looks_like_path(text: str) -> bool:
     return "/" in text or "\\" in text or text.endswith((".yaml", ".yml")) or Path(text).exists()
 
 
-def _resolve(map_name: str | Path, places: str | Path | None) -> tuple[str, str, str]:
-    """(what to pass to load_map, resolved map YAML, places file or "")."""
-    from factorgraph_nl.world.maps import builtin_map_path
+def default_places_path(map_name: str | Path) -> Path | None:
+    """The places file a map comes with, or None: ``NAME.places.yaml`` beside a map YAML
+    path, or the built-in map's own.
+
+    Examples
+    --------
+    >>> default_places_path("willow").name
+    'willow.places.yaml'
+    >>> default_places_path("/no/such/map.yaml") is None
+    True
+    """
     from factorgraph_nl.world.places import builtin_places_path
 
     if isinstance(map_name, Path) or _looks_like_path(str(map_name)):
         yaml_path = Path(map_name).expanduser().resolve()
+        path = yaml_path.with_name(f"{yaml_path.stem}.places.yaml")
+    else:
+        path = builtin_places_path(str(map_name))
+    return path if path.is_file() else None
+
+
+def _resolve(map_name: str | Path, places: str | Path | None) -> tuple[str, str, str]:
+    """(what to pass to load_map, resolved map YAML, places file or "")."""
+    from factorgraph_nl.world.maps import builtin_map_path
+
+    if isinstance(map_name, Path) or _looks_like_path(str(map_name)):
+        yaml_path = Path(map_name).expanduser().resolve()
         map_arg = str(yaml_path)
-        beside = yaml_path.with_name(f"{yaml_path.stem}.places.yaml")
-        default_places = beside if beside.is_file() else None
     else:
         map_arg = str(map_name)
         yaml_path = builtin_map_path(map_arg).resolve()  # MapError listing the built-in names
-        default = builtin_places_path(map_arg)
-        default_places = default if default.is_file() else None
+    default_places = default_places_path(map_name)
     if places is not None:
         places_path = str(Path(places).expanduser().resolve())
     else:
