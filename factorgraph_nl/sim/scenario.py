@@ -32,7 +32,7 @@ from typing import Any
 import numpy as np
 import yaml
 
-from factorgraph_nl.errors import FgnlError, ScenarioError
+from factorgraph_nl.errors import FgnlError, ScenarioError, UnknownNameError
 from factorgraph_nl.sim._scenario_parse import SCHEMA, Location, check_seed, parse_scenario
 from factorgraph_nl.sim.people import BehaviorSpec
 from factorgraph_nl.sim.rules import Thresholds
@@ -251,19 +251,17 @@ class Scenario:
                 )
 
         check_free("robot start", self.robot_at, world.roadmap.is_free)
-        place_names = {
-            name.lower(): place.name
-            for place in world.places.places
-            for name in (place.name, *place.aliases)
-        }
         for person in self.people:
-            if person.name.lower() in place_names:
+            try:
+                clash = world.places.place(person.name)
+            except UnknownNameError:
+                clash = None
+            if clash is not None:
                 # "Go to the kitchen" would then ground to the person as well as the place.
                 raise ScenarioError(
                     "a person has the name of a place",
                     value=person.name,
-                    fix=f"rename the person (place {place_names[person.name.lower()]!r} "
-                    "is called that)",
+                    fix=f"rename the person (place {clash.name!r} is called that)",
                     source=self.source or None,
                 )
             check_free(f"start of person {person.name!r}", person.at, world.map.is_free)
