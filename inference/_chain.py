@@ -25,14 +25,14 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from factorgraph_nl.candidates import PathPrefix
+from factorgraph_nl.candidates.breadth_first import PathPrefix
 from factorgraph_nl.inference import _pathlets
 from factorgraph_nl.models.prior import REVERSAL_COST
 from factorgraph_nl.models.registry import lookup
-from factorgraph_nl.paths import arc_lengths, resample_polylines
+from factorgraph_nl.world.paths import arc_lengths, resample_polylines
 
 if TYPE_CHECKING:
-    from factorgraph_nl.graph import GroundingGraph
+    from factorgraph_nl.graph.grounding_graph import GroundingGraph
 
 __all__ = ["ChainResult", "decomposable_sdcs", "solve_chain"]
 
@@ -86,7 +86,7 @@ def _grounding_costs(graph: GroundingGraph, sdcs: list[int], pieces: np.ndarray)
             phrase = 0.0 - np.asarray(graph.log_table(factor), dtype=float)
             regions = [e.region for e in graph.domain_entities(landmark)]
         else:
-            from factorgraph_nl.entities import Region
+            from factorgraph_nl.world.entities import Region
 
             phrase, regions = np.zeros(1), [Region.disc(history[-1], 1.0)]
         costs = [

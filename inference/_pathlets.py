@@ -1,9 +1,9 @@
 """Robot paths beyond the graph's breadth-first candidates, built from the roadmap.
 
 Beam search and max-product grow their own pathlet sequences and need them as a
-:class:`~factorgraph_nl.paths.PathSet` the graph can score. Paths start exactly as the
+:class:`~factorgraph_nl.world.paths.PathSet` the graph can score. Paths start exactly as the
 graph's candidates do (join the nearest pathlet, travel part of it to a node, then
-whole pathlets), through the same construction in :mod:`factorgraph_nl.candidates`, so
+whole pathlets), through the same construction in :mod:`factorgraph_nl.candidates.breadth_first`, so
 a path found here and one of the graph's with the same pathlets have the same label and
 the same states.
 """
@@ -14,16 +14,13 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from factorgraph_nl import candidates as _candidates
-from factorgraph_nl.trail import TRAIL_PREFIX
-from factorgraph_nl.yielding import YIELD_PREFIX
+from factorgraph_nl.candidates import breadth_first as _candidates
 
 if TYPE_CHECKING:
-    from factorgraph_nl.graph import GroundingGraph
-    from factorgraph_nl.paths import PathSet
+    from factorgraph_nl.graph.grounding_graph import GroundingGraph
+    from factorgraph_nl.world.paths import PathSet
 
 __all__ = [
-    "CONSTRUCTED_PREFIXES",
     "constructed",
     "extend",
     "path_length",
@@ -32,10 +29,6 @@ __all__ = [
     "to_path_set",
     "with_robot_paths",
 ]
-
-#: Label prefixes of the robot candidates that are built, not grown pathlet by pathlet: a
-#: follow clause's trail behind its person, and the controller's "wait here, then go on".
-CONSTRUCTED_PREFIXES = (TRAIL_PREFIX, YIELD_PREFIX)
 
 
 def roots(graph: GroundingGraph) -> list[Any]:
@@ -147,26 +140,26 @@ def to_path_set(
 def constructed(graph: GroundingGraph, depth: int) -> PathSet | None:
     """The graph's robot candidates that growing pathlets never produces, with ``depth`` slots.
 
-    These (:data:`CONSTRUCTED_PREFIXES`) carry timing a pathlet sequence has not: a
+    These (flagged ``retimed`` in the path set) carry timing a pathlet sequence has not: a
     trail keeps behind its person, a yield waits for one to pass. A search that grows its
     own paths scores them too, so it never lacks a plan enumeration would find.
     ``None`` when the graph has none.
 
     Examples
     --------
-    >>> from factorgraph_nl.graph import GroundingGraph
+    >>> from factorgraph_nl.graph.grounding_graph import GroundingGraph
+    >>> from factorgraph_nl.control import build_graph
     >>> from factorgraph_nl.testing import corridor_world, example_graph, sdc
     >>> walked = np.c_[np.linspace(3.0, 7.8, 7), np.ones(7)]  # a person walking east
-    >>> g = GroundingGraph.build([sdc("follow", None, "the person")], corridor_world(),
+    >>> g = build_graph([sdc("follow", None, "the person")], corridor_world(),
     ...     history=np.c_[np.full(7, 1.5), np.ones(7)], people={"person": walked})
     >>> constructed(g, depth=8).labels, constructed(g, depth=8).depth
     (('trail@person',), 8)
     >>> constructed(example_graph(), depth=8) is None  # its person has barely moved
     True
     """
-    labels = graph.evidence.robot.labels
-    index = [i for i, label in enumerate(labels) if label.startswith(CONSTRUCTED_PREFIXES)]
-    if not index:
+    index = np.flatnonzero(graph.evidence.robot.retimed)
+    if not len(index):
         return None
     return graph.evidence.robot.select(index).with_depth(depth)
 

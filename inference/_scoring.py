@@ -18,7 +18,7 @@ import numpy as np
 from factorgraph_nl.errors import BackendError
 
 if TYPE_CHECKING:
-    from factorgraph_nl.graph import GroundingGraph
+    from factorgraph_nl.graph.grounding_graph import GroundingGraph
 
 __all__ = ["StateCosts", "correspondence_groups", "cost_on_axes", "state_costs"]
 

@@ -35,8 +35,8 @@ from factorgraph_nl.inference.enumerate import has_paths, person_pairs
 from factorgraph_nl.inference.registry import UNLIMITED, Budget, BudgetClock, backend, report
 
 if TYPE_CHECKING:
-    from factorgraph_nl.graph import GroundingGraph
-    from factorgraph_nl.plan import Plan
+    from factorgraph_nl.graph.grounding_graph import GroundingGraph
+    from factorgraph_nl.graph.plan import Plan
 
 __all__ = ["BeamSearch", "variable_beam"]
 

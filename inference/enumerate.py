@@ -31,8 +31,8 @@ from factorgraph_nl.inference._scoring import correspondence_groups, state_costs
 from factorgraph_nl.inference.registry import UNLIMITED, Budget, backend, report
 
 if TYPE_CHECKING:
-    from factorgraph_nl.graph import GroundingGraph
-    from factorgraph_nl.plan import Plan
+    from factorgraph_nl.graph.grounding_graph import GroundingGraph
+    from factorgraph_nl.graph.plan import Plan
 
 __all__ = ["Enumerate", "alg1_loop", "has_paths", "person_pairs"]
 

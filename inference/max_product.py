@@ -43,8 +43,8 @@ from factorgraph_nl.inference.enumerate import has_paths, person_pairs
 from factorgraph_nl.inference.registry import UNLIMITED, Budget, backend, report
 
 if TYPE_CHECKING:
-    from factorgraph_nl.graph import GroundingGraph
-    from factorgraph_nl.plan import Plan
+    from factorgraph_nl.graph.grounding_graph import GroundingGraph
+    from factorgraph_nl.graph.plan import Plan
 
 __all__ = ["MaxProduct", "eliminate"]
 
@@ -84,9 +84,10 @@ class MaxProduct:
         Examples
         --------
         >>> from factorgraph_nl.testing import corridor_world, sdc
-        >>> from factorgraph_nl.graph import GroundingGraph
-        >>> from factorgraph_nl.candidates import CandidateConfig
-        >>> g = GroundingGraph.build([sdc("follow", None, "the person")], corridor_world(),
+        >>> from factorgraph_nl.graph.grounding_graph import GroundingGraph
+        >>> from factorgraph_nl.control import build_graph
+        >>> from factorgraph_nl.candidates.breadth_first import CandidateConfig
+        >>> g = build_graph([sdc("follow", None, "the person")], corridor_world(),
         ...     history=[2.0, 1.0], people={"person": [[5.0, 1.0]]},
         ...     candidates=CandidateConfig(depth=2, max_paths=10, horizon_seconds=8))
         >>> MaxProduct().can_run(g)

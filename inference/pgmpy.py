@@ -1,6 +1,6 @@
 """The reference backend: pgmpy's MAP inference on the exported graph (DESIGN.md §3).
 
-The graph is exported with :func:`~factorgraph_nl.pgmpy_export.to_pgmpy` (a
+The graph is exported with :func:`~factorgraph_nl.graph.pgmpy_export.to_pgmpy` (a
 ``DiscreteMarkovNetwork``, each factor rescaled so its largest entry is 1; integer
 states, which halves the export) and each connected component is solved with one of
 pgmpy's two MAP routes (``method``):
@@ -36,8 +36,8 @@ from factorgraph_nl.errors import BackendError
 from factorgraph_nl.inference.registry import UNLIMITED, Budget, backend, report
 
 if TYPE_CHECKING:
-    from factorgraph_nl.graph import GroundingGraph
-    from factorgraph_nl.plan import Plan
+    from factorgraph_nl.graph.grounding_graph import GroundingGraph
+    from factorgraph_nl.graph.plan import Plan
 
 __all__ = ["METHODS", "TRUSTED_NATS", "PgmpyBP", "map_indices", "solve_network"]
 
@@ -123,7 +123,7 @@ class PgmpyBP:
         ok = self.can_run(graph)
         if ok is not True:
             raise BackendError("pgmpy cannot plan on this graph", value=ok, fix="use enumerate")
-        from factorgraph_nl.pgmpy_export import factor_offsets
+        from factorgraph_nl.graph.pgmpy_export import factor_offsets
 
         plan = graph.plan(map_indices(graph, self.method), backend=self.name)
         rescaled = plan.cost + math.fsum(factor_offsets(graph).values())
@@ -140,7 +140,7 @@ class PgmpyBP:
 def map_indices(graph: GroundingGraph, method: str = "belief_propagation") -> dict[str, int]:
     """pgmpy's MAP assignment of ``graph``, as indices: what a user of pgmpy does with its tables.
 
-    Export (integer states) with :func:`~factorgraph_nl.pgmpy_export.to_pgmpy`, then
+    Export (integer states) with :func:`~factorgraph_nl.graph.pgmpy_export.to_pgmpy`, then
     :func:`solve_network`. No trust checks (see :meth:`PgmpyBP.can_run`); a variable no
     factor reads takes its first value.
 
@@ -151,7 +151,7 @@ def map_indices(graph: GroundingGraph, method: str = "belief_propagation") -> di
     >>> g.cost(map_indices(g)) == g.best_plan_exhaustive().cost
     True
     """
-    from factorgraph_nl.pgmpy_export import to_pgmpy
+    from factorgraph_nl.graph.pgmpy_export import to_pgmpy
 
     _check_method(method)
     found = solve_network(to_pgmpy(graph, state_names=False), method)
@@ -164,7 +164,7 @@ def solve_network(model, method: str = "belief_propagation") -> dict[str, int]:
     Examples
     --------
     >>> from factorgraph_nl.testing import random_graph
-    >>> from factorgraph_nl.pgmpy_export import to_pgmpy
+    >>> from factorgraph_nl.graph.pgmpy_export import to_pgmpy
     >>> g = random_graph(np.random.default_rng(4), variables=3, factors=3, infeasible=0.0)
     >>> network = to_pgmpy(g, state_names=False)
     >>> solve_network(network) == solve_network(network, "variable_elimination")

@@ -1,7 +1,7 @@
 """One registry of inference backends, one Protocol, one budget type.
 
-A backend turns a :class:`~factorgraph_nl.graph.GroundingGraph` into a
-:class:`~factorgraph_nl.plan.Plan`. The built-in ones (``enumerate``, ``beam``,
+A backend turns a :class:`~factorgraph_nl.graph.grounding_graph.GroundingGraph` into a
+:class:`~factorgraph_nl.graph.plan.Plan`. The built-in ones (``enumerate``, ``beam``,
 ``max_product``, ``pgmpy``) register with the same decorator a third party uses::
 
     from factorgraph_nl.inference.registry import Budget, backend
@@ -35,8 +35,8 @@ from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 from factorgraph_nl.errors import BackendError
 
 if TYPE_CHECKING:
-    from factorgraph_nl.graph import GroundingGraph
-    from factorgraph_nl.plan import Plan
+    from factorgraph_nl.graph.grounding_graph import GroundingGraph
+    from factorgraph_nl.graph.plan import Plan
 
 __all__ = [
     "BACKENDS",
@@ -366,7 +366,7 @@ def run_backend(backend_: Any, graph: GroundingGraph, budget: Budget | None = No
     """``backend_.plan(graph, budget=...)``, with a user backend's failures named.
 
     A backend outside this package that raises, or returns something that is not a
-    :class:`~factorgraph_nl.plan.Plan`, is a one-line BackendError naming it (a bug in the
+    :class:`~factorgraph_nl.graph.plan.Plan`, is a one-line BackendError naming it (a bug in the
     user's backend, not in fgnl); built-in backends' errors pass through unchanged.
 
     Examples
@@ -384,7 +384,7 @@ def run_backend(backend_: Any, graph: GroundingGraph, budget: Budget | None = No
     factorgraph_nl.errors.BackendError: backend 'broken' returned None, not a Plan; fix: ...
     """
     from factorgraph_nl.errors import FgnlError
-    from factorgraph_nl.plan import Plan
+    from factorgraph_nl.graph.plan import Plan
 
     def call() -> Plan:
         return backend_.plan(graph) if budget is None else backend_.plan(graph, budget=budget)
@@ -406,7 +406,7 @@ def run_backend(backend_: Any, graph: GroundingGraph, budget: Budget | None = No
         raise BackendError(
             f"backend {name!r} returned {type(found).__name__ if found is not None else None},"
             " not a Plan",
-            fix="return graph.plan(assignment) (a factorgraph_nl.plan.Plan) from plan()",
+            fix="return graph.plan(assignment) (a factorgraph_nl.graph.plan.Plan) from plan()",
         )
     return found
 

@@ -1,4 +1,4 @@
-"""The feature extractors' benchmark, called through ``features.benchmark_features``.
+"""The feature extractors' benchmark (``fgnl bench``).
 
 Paths are seeded random walks; the visibility is a fake vectorised one (a wall along x = 0)
 so that the extractor's own cost is what is measured, not the world's ray casting. Set

@@ -57,7 +57,6 @@ __all__ = [
     "TEMPORAL_FEATURE_NAMES",
     "VerbFeatureConfig",
     "Visibility",
-    "benchmark_features",
     "verb_booleans",
     "verb_feature_names",
     "verb_features",
@@ -499,24 +498,3 @@ def _temporal_thirds(
     total = start + end
     share = np.divide(end, total, out=np.full_like(total, 0.5), where=total > 0)
     return [first_means, last_means, share[:, None]]
-
-
-def benchmark_features(
-    n_paths: int = 1000, n_steps: int = 100, seed: int = 0, repeats: int = 5
-) -> dict[str, float]:
-    """Median seconds of the feature extractors on random-walk paths (for ``fgnl bench``).
-
-    Keys: ``verb_features`` (no visibility), ``verb_features_visibility`` (a fake vectorised
-    visibility, so the extractor's own cost is measured), ``verb_features_thirds``
-    (``temporal_thirds=True``) and ``relation_features`` (against a 20-gon). See
-    :mod:`factorgraph_nl.models.feature_bench`.
-
-    Examples
-    --------
-    >>> timings = benchmark_features(n_paths=20, n_steps=10, repeats=1)
-    >>> sorted(timings)
-    ['relation_features', 'verb_features', 'verb_features_thirds', 'verb_features_visibility']
-    """
-    from factorgraph_nl.models.feature_bench import run_feature_benchmark
-
-    return run_feature_benchmark(n_paths=n_paths, n_steps=n_steps, seed=seed, repeats=repeats)

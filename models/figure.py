@@ -10,9 +10,9 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from factorgraph_nl.entities import Entity
 from factorgraph_nl.models.landmarks import EXACT, UNMATCHED, normalise, person_landmark
 from factorgraph_nl.models.registry import figure
+from factorgraph_nl.world.entities import Entity
 
 __all__ = ["person_figure", "robot_figure"]
 

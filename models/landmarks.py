@@ -50,9 +50,9 @@ from functools import lru_cache
 
 import numpy as np
 
-from factorgraph_nl.entities import Entity
 from factorgraph_nl.models import object_rooms
 from factorgraph_nl.models.registry import landmark, lookup
+from factorgraph_nl.world.entities import Entity
 
 __all__ = [
     "EXACT",
@@ -229,7 +229,7 @@ def place_landmark(phrase: str, entities: Sequence[Entity]) -> np.ndarray:
 
     Examples
     --------
-    >>> from factorgraph_nl.entities import Entity
+    >>> from factorgraph_nl.world.entities import Entity
     >>> places = [Entity("kitchen", "place", "kitchen"),
     ...           Entity("room 3", "place", "room 3", contents=("refrigerator",)),
     ...           Entity("room 4", "place", "room 4", contents=("couch",))]
@@ -264,7 +264,7 @@ def object_landmark(phrase: str, entities: Sequence[Entity]) -> np.ndarray:
 
     Examples
     --------
-    >>> from factorgraph_nl.entities import Entity
+    >>> from factorgraph_nl.world.entities import Entity
     >>> fridge = Entity("refrigerator 1", "object", "refrigerator 1", class_name="refrigerator")
     >>> np.exp(object_landmark("the fridge", [fridge])).round(2).tolist()
     [0.9]
@@ -285,7 +285,7 @@ def person_landmark(phrase: str, entities: Sequence[Entity]) -> np.ndarray:
 
     Examples
     --------
-    >>> from factorgraph_nl.entities import Entity
+    >>> from factorgraph_nl.world.entities import Entity
     >>> people = [Entity("bob", "person", "bob", aliases=("visitor",)),
     ...           Entity("ann", "person", "ann", speaker=True)]
     >>> np.exp(person_landmark("the visitor", people)).round(2).tolist()
@@ -313,7 +313,7 @@ def score_entities(kind: str, phrase: str, entities: Sequence[Entity], **context
 
     Examples
     --------
-    >>> from factorgraph_nl.entities import Entity
+    >>> from factorgraph_nl.world.entities import Entity
     >>> mixed = [Entity("you", "robot", "you"), Entity("kitchen", "place", "kitchen")]
     >>> np.exp(score_entities("landmark", "the kitchen", mixed[1:])).round(2).tolist()
     [0.9]
@@ -376,7 +376,7 @@ def names_entity(phrase: str | None, entity: Entity) -> bool:
 
     Examples
     --------
-    >>> from factorgraph_nl.entities import Entity
+    >>> from factorgraph_nl.world.entities import Entity
     >>> study = Entity("study", "place", "study", aliases=("guest room",))
     >>> names_entity("the guest room", study), names_entity("the guest", study)
     (True, False)
@@ -403,7 +403,7 @@ def named_entities(phrase: str | None, entities: Sequence[Entity]) -> np.ndarray
 
     Examples
     --------
-    >>> from factorgraph_nl.entities import Entity
+    >>> from factorgraph_nl.world.entities import Entity
     >>> rooms = [Entity("men's restroom", "place", "men's restroom"),
     ...          Entity("women's restroom", "place", "women's restroom")]
     >>> named_entities("the women's restroom", rooms).tolist()

@@ -14,8 +14,8 @@ import json
 from pathlib import Path
 from typing import Any
 
-from factorgraph_nl._io import atomic_output
 from factorgraph_nl.errors import ModelFileError
+from factorgraph_nl.fileio.outputs import atomic_output
 
 __all__ = ["SCHEMA", "checksum", "params_dir", "read_params", "write_params"]
 

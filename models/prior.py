@@ -20,10 +20,13 @@ from collections.abc import Callable
 
 import numpy as np
 
+from factorgraph_nl.world.paths import distinct_pieces
+
 __all__ = [
     "REVERSAL_COST",
     "densify",
     "joint_reversals",
+    "occupancy_by_step",
     "occupancy_log_prior",
     "person_path_log_prior",
     "reversal_count",
@@ -232,3 +235,19 @@ def person_path_log_prior(
     if is_free is not None:
         score = score + occupancy_log_prior(states[:, now:], is_free, spacing)
     return score
+
+
+def occupancy_by_step(states: np.ndarray, is_free, spacing: float) -> np.ndarray:
+    """``occupancy_log_prior(states, is_free, spacing)``, testing each distinct step once.
+
+    A path is free when every step between consecutive states is; candidates share most
+    steps (the history, common prefixes). ``densify`` cuts every step of a batch into as
+    many pieces as its longest step needs, and the distinct steps have the same longest
+    step, so each step is tested at exactly the same points as in the whole batch.
+    """
+    if states.shape[1] < 2:
+        return occupancy_log_prior(states, is_free, spacing)
+    steps = np.stack([states[:, :-1], states[:, 1:]], axis=2)  # (N, S, 2, 2)
+    distinct, where = distinct_pieces(steps, np.ones(steps.shape[:2], dtype=bool))
+    step_free = occupancy_log_prior(distinct, is_free, spacing) == 0.0
+    return np.where(step_free[where].all(axis=1), 0.0, -np.inf)

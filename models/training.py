@@ -148,7 +148,7 @@ def relation_matrix(examples) -> np.ndarray:
     >>> relation_matrix(generate_corpus(_tiny_config()).relations[:2]).shape
     (2, 40)
     """
-    from factorgraph_nl.paths import whole_pieces
+    from factorgraph_nl.world.paths import whole_pieces
 
     rows = np.zeros((len(examples), len(relation_feature_names())))
     # Rows are independent: batch the paths of one region and length together.
@@ -364,10 +364,11 @@ def _shared_data() -> Path | None:
     """The third-party data folder the object-room table is derived from, if present.
 
     ``FGNL_SHARED_DATA``, else ``../shared/data`` beside the source tree (see
-    :func:`factorgraph_nl._shared.shared_data_dir`); a user's install has neither and keeps
+    :func:`factorgraph_nl.fileio.shared_data.shared_data_dir`); a user's install has neither and
+    keeps
     the shipped table.
     """
-    from factorgraph_nl._shared import shared_data_dir
+    from factorgraph_nl.fileio.shared_data import shared_data_dir
 
     return shared_data_dir("housekeep-object-room")
 

@@ -33,9 +33,9 @@ def _never(*args, **kwargs):
 @pytest.fixture
 def no_work(monkeypatch):
     """Every slow entry point the CLI calls fails the test if it is reached."""
-    monkeypatch.setattr("factorgraph_nl.run.run_scenario", _never)
+    monkeypatch.setattr("factorgraph_nl.sim.run.run_scenario", _never)
     monkeypatch.setattr("factorgraph_nl.evaluation.runner.evaluate_corpus", _never)
-    monkeypatch.setattr("factorgraph_nl.bench.run_benchmark", _never)
+    monkeypatch.setattr("factorgraph_nl.evaluation.bench.run_benchmark", _never)
     monkeypatch.setattr("factorgraph_nl.models.training.held_out_scores", _never)
 
 
@@ -164,7 +164,7 @@ def test_bench_writes_all_its_files_or_none(here, capsys, monkeypatch) -> None:
         Path(out_path).write_bytes(b"half a picture")
         raise FgnlError("the plot failed half-way", fix="none needed")
 
-    monkeypatch.setattr("factorgraph_nl.bench.plot", broken_plot)
+    monkeypatch.setattr("factorgraph_nl.evaluation.bench.plot", broken_plot)
     args = ["bench", "--from-json", str(SAVED_BENCH), "--json", "b.json", "--plot", "b.png"]
     assert main(args) == 2
     assert "half-way" in _one_line_error(capsys)
@@ -290,7 +290,7 @@ def test_an_error_during_the_run_starts_its_own_line(monkeypatch, capsys) -> Non
         progress(5.0)
         raise FgnlError("something went wrong", fix="none needed")
 
-    monkeypatch.setattr("factorgraph_nl.run.run_scenario", fails_half_way)
+    monkeypatch.setattr("factorgraph_nl.sim.run.run_scenario", fails_half_way)
     assert main(["run", "Go to the kitchen."]) == 2
     err = capsys.readouterr().err
     assert err.split("\n")[-2].startswith("fgnl: error: something went wrong")

@@ -5,7 +5,7 @@ Three directives, usable from MyST markdown (```{name} ... ```) or reStructuredT
 ``factor-graph``
     The content is a command. It is parsed, grounded at the first planning step of the
     built-in default scenario (or ``:scenario: FILE``) and rendered by the project's own
-    renderer, :func:`factorgraph_nl.render.render`, into a PNG beside the build. No
+    renderer, :func:`factorgraph_nl.render.factor_graph.render`, into a PNG beside the build. No
     factor-graph picture is committed.
 
 ``fgnl-cli``
@@ -183,7 +183,7 @@ class FactorGraph(_Base):
         command = " ".join(self.content).strip()
         if not command:
             return self._warn("factor-graph needs a command as its content")
-        missing = self._missing(["factorgraph_nl._cli.graph", "factorgraph_nl.render"])
+        missing = self._missing(["factorgraph_nl._cli.graph", "factorgraph_nl.render.factor_graph"])
         if missing:
             return [not_built_note(missing, f"the factor graph of {command!r}")]
         scenario = self.options.get("scenario")
@@ -192,8 +192,8 @@ class FactorGraph(_Base):
         target = workdir / f"factor-graph-{key}.png"
         started = time.perf_counter()
         try:
-            from factorgraph_nl.first_step import first_step_graph
-            from factorgraph_nl.render import render
+            from factorgraph_nl.render.factor_graph import render
+            from factorgraph_nl.sim.first_step import first_step_graph
 
             with contextlib.chdir(workdir):
                 spec = first_step_graph(command, scenario).to_spec()
@@ -212,7 +212,8 @@ class FactorGraph(_Base):
         caption = (
             f"The factor graph of “{command}” at its first planning step, "
             f"{len(spec.sdc_indices)} SDC(s), {len(spec.variables)} variables and "
-            f"{len(spec.factors)} factors, drawn by factorgraph_nl.render when the docs were built."
+            f"{len(spec.factors)} factors, drawn by factorgraph_nl.render.factor_graph when "
+            "the docs were built."
         )
         figure += nodes.caption(text=caption)
         return [figure]

@@ -1,4 +1,4 @@
-"""``fgnl bench``: the inference benchmark (see :mod:`factorgraph_nl.bench`)."""
+"""``fgnl bench``: the inference benchmark (see :mod:`factorgraph_nl.evaluation.bench`)."""
 
 from __future__ import annotations
 
@@ -33,8 +33,8 @@ def command(
     saved_path: str | None,
 ) -> None:
     """Median re-plan latency per backend, ratios to Alg. 1's loop and pgmpy, scaling."""
-    from factorgraph_nl.bench import format_report, load_result, run_benchmark
     from factorgraph_nl.errors import FgnlError
+    from factorgraph_nl.evaluation.bench import format_report, load_result, run_benchmark
 
     if repeats is not None and repeats < 1:
         raise FgnlError(
@@ -69,8 +69,8 @@ def command(
 
 def _check_outputs(json_path: str | None, plot_path: str | None, markdown_path: str | None) -> None:
     """Every destination, before measuring (the full benchmark takes minutes)."""
-    from factorgraph_nl._io import check_distinct, check_output_path
-    from factorgraph_nl.bench_report import check_markdown
+    from factorgraph_nl.evaluation.bench_report import check_markdown
+    from factorgraph_nl.fileio.outputs import check_distinct, check_output_path
 
     if json_path is not None:
         check_output_path(json_path, option="--json", suffixes=[".json"])
@@ -88,8 +88,8 @@ def _write_outputs(
     """All the files asked for, or none of them."""
     import os
 
-    from factorgraph_nl._io import atomic_outputs
-    from factorgraph_nl.bench import plot, update_markdown
+    from factorgraph_nl.evaluation.bench import plot, update_markdown
+    from factorgraph_nl.fileio.outputs import atomic_outputs
 
     wanted = {"--json": json_path, "--plot": plot_path, "--markdown": markdown_path}
     with atomic_outputs(wanted) as tmp:

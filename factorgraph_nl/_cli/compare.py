@@ -152,8 +152,8 @@ def command(
     paths: bool,
 ) -> None:
     """Plan COMMAND's first step with several backends and compare them in one table."""
-    from factorgraph_nl.first_step import first_step_graph
     from factorgraph_nl.inference.registry import Budget, backend_names, get_backend
+    from factorgraph_nl.sim.first_step import first_step_graph
 
     _check_positive("--max-ms", max_ms, "a number of milliseconds, e.g. --max-ms 200")
     _check_positive("--max-candidates", max_candidates, "a count, e.g. --max-candidates 1000")

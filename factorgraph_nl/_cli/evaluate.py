@@ -65,16 +65,16 @@ def command(
     perturb_seed,
 ):
     """Run the evaluation corpus and print Table 3."""
-    from factorgraph_nl._io import (
+    from factorgraph_nl.control.planning import DEFAULT_BACKEND, check_backend
+    from factorgraph_nl.evaluation.corpus import load_corpus
+    from factorgraph_nl.evaluation.runner import evaluate_corpus
+    from factorgraph_nl.evaluation.table import format_table3
+    from factorgraph_nl.fileio.outputs import (
         atomic_outputs,
         check_distinct,
         check_output_folder,
         check_output_path,
     )
-    from factorgraph_nl.evaluation.corpus import load_corpus
-    from factorgraph_nl.evaluation.runner import evaluate_corpus
-    from factorgraph_nl.evaluation.table import format_table3
-    from factorgraph_nl.planning import DEFAULT_BACKEND, check_backend
 
     seed_given = click.get_current_context().get_parameter_source("perturb_seed")
     if perturb is None and seed_given is not click.core.ParameterSource.DEFAULT:

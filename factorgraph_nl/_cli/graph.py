@@ -2,8 +2,9 @@
 
 The command is parsed into SDCs, grounded in the scenario's world (the built-in default
 scenario without ``--scenario``: Willow, one person named "person"), turned into a
-:class:`~factorgraph_nl.graph.GroundingGraph` for the first planning step, and rendered
-from its plain spec by :func:`factorgraph_nl.render.render`.
+:class:`~factorgraph_nl.graph.grounding_graph.GroundingGraph` for the first planning step, and
+rendered
+from its plain spec by :func:`factorgraph_nl.render.factor_graph.render`.
 """
 
 from __future__ import annotations
@@ -11,13 +12,13 @@ from __future__ import annotations
 import click
 
 from factorgraph_nl.errors import FgnlError
-from factorgraph_nl.first_step import first_step_graph
+from factorgraph_nl.sim.first_step import first_step_graph
 
 
 def _check_out_path(out_path: str, engine: str) -> None:
     # Fail before the (slow) world is loaded; render() checks again when writing.
-    from factorgraph_nl._io import check_output_path
-    from factorgraph_nl.render import SUFFIXES, graphviz_available
+    from factorgraph_nl.fileio.outputs import check_output_path
+    from factorgraph_nl.render.factor_graph import SUFFIXES, graphviz_available
 
     target = check_output_path(out_path, option="--out", suffixes=SUFFIXES)
     if engine == "graphviz" and target.suffix.lower() != ".dot" and not graphviz_available():
@@ -51,7 +52,7 @@ def command(command_text: str, scenario_path: str | None, out_path: str, engine:
     graph = first_step_graph(command_text, scenario_path)
     for note in graph.warnings:  # unmodelled verbs and relations (their factors are neutral)
         click.echo(f"fgnl: warning: {note}", err=True)
-    from factorgraph_nl.render import render
+    from factorgraph_nl.render.factor_graph import render
 
     spec = graph.to_spec()
     if not spec.title:

@@ -22,9 +22,9 @@ import click
 @click.option("--out", "out_path", required=True, help="The picture to write (.png, .svg or .pdf).")
 def command(map_name: str, places_path: str | None, out_path: str) -> None:
     """Draw a map with its roadmap (junctions, ends, pathlets), places and objects."""
-    from factorgraph_nl._io import check_output_path
+    from factorgraph_nl.fileio.outputs import check_output_path
+    from factorgraph_nl.render.map_picture import check_format, draw_world
     from factorgraph_nl.world import load_world
-    from factorgraph_nl.world.draw import check_format, draw_world
 
     # Before the slow part, so a bad --out fails at once.
     check_output_path(out_path, option="--out")

@@ -30,7 +30,7 @@ def draw_roc(scores: dict[str, dict], out_path: str | Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from factorgraph_nl._io import atomic_output
+    from factorgraph_nl.fileio.outputs import atomic_output
     from factorgraph_nl.models.classifiers import roc_auc, roc_curve
 
     names = list(scores)
@@ -70,7 +70,7 @@ def draw_roc(scores: dict[str, dict], out_path: str | Path) -> None:
 @click.option("--params", "params", default=None, help="Read parameter files from this folder.")
 def command(out: str, params: str | None) -> None:
     """Draw ROC curves of the verb and relation models on the held-out map; print AUCs."""
-    from factorgraph_nl._io import check_output_path
+    from factorgraph_nl.fileio.outputs import check_output_path
     from factorgraph_nl.models.classifiers import roc_auc
     from factorgraph_nl.models.training import held_out_scores
 

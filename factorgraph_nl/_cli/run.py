@@ -26,8 +26,8 @@ def check_run_outputs(trace_path: str | None, out_path: str | None) -> None:
     factorgraph_nl.errors.FgnlError: output folder does not exist 'nowhere'; fix: create the \
 folder first or choose another --trace path
     """
-    from factorgraph_nl._io import check_distinct, check_output_path
-    from factorgraph_nl.draw_run import check_run_format
+    from factorgraph_nl.fileio.outputs import check_distinct, check_output_path
+    from factorgraph_nl.render.run_picture import check_run_format
 
     if trace_path:
         check_output_path(trace_path, option="--trace", suffixes=[".json"])
@@ -42,7 +42,7 @@ def check_run_input(scenario: Any, command: str | None, seed: int | None) -> Non
 
     The command must parse into something to ground, the seed be valid, and every landmark
     phrase match a place, object or person of the scenario (the test the controller would
-    fail the run on, :func:`factorgraph_nl.first_step.scenario_graph`).
+    fail the run on, :func:`factorgraph_nl.sim.first_step.scenario_graph`).
 
     Examples
     --------
@@ -52,8 +52,8 @@ def check_run_input(scenario: Any, command: str | None, seed: int | None) -> Non
     ...
     factorgraph_nl.errors.UnknownNameError: nothing in the world matches 'the zoo'; ...
     """
-    from factorgraph_nl.first_step import scenario_graph
-    from factorgraph_nl.run import parse_run_command
+    from factorgraph_nl.sim.first_step import scenario_graph
+    from factorgraph_nl.sim.run import parse_run_command
 
     parsed = parse_run_command(scenario, command, seed)
     scenario_graph(parsed, scenario)
@@ -85,10 +85,10 @@ def run_and_report(
     """
     from tqdm import tqdm
 
-    from factorgraph_nl._io import atomic_outputs
     from factorgraph_nl.cli import set_exit_status
-    from factorgraph_nl.draw_run import draw_run
-    from factorgraph_nl.run import run_scenario
+    from factorgraph_nl.fileio.outputs import atomic_outputs
+    from factorgraph_nl.render.run_picture import draw_run
+    from factorgraph_nl.sim.run import run_scenario
     from factorgraph_nl.sim.trace import write_trace
 
     # Bad input is reported before the progress bar starts.
@@ -177,7 +177,7 @@ def command(
     seed: int | None,
 ) -> None:
     """Follow COMMAND in simulation and judge the result."""
-    from factorgraph_nl.planning import check_backend
+    from factorgraph_nl.control.planning import check_backend
     from factorgraph_nl.sim.scenario import default_scenario, load_scenario
 
     check_run_outputs(trace_path, out_path)  # fail before the slow part

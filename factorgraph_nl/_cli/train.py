@@ -61,7 +61,7 @@ def check_out_dir(out_dir: str) -> None:
     """
     from pathlib import Path
 
-    from factorgraph_nl._io import check_output_folder
+    from factorgraph_nl.fileio.outputs import check_output_folder
 
     existing = Path(out_dir).absolute()
     while not existing.exists() and existing != existing.parent:

@@ -28,8 +28,8 @@ def draw_fig7(frame: Any, path: str | Path) -> Path:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from factorgraph_nl._io import atomic_output
     from factorgraph_nl.evaluation.corpus import CATEGORIES
+    from factorgraph_nl.fileio.outputs import atomic_output
 
     shown = [c for c in CATEGORIES if (frame["category"] == c).any()] or ["go"]
     columns = min(3, len(shown))

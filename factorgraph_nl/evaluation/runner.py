@@ -67,11 +67,12 @@ def evaluate_entry(
     """
     from dataclasses import replace
 
-    from factorgraph_nl.controller import Controller, ControllerConfig
+    from factorgraph_nl.control.controller import Controller, ControllerConfig
     from factorgraph_nl.evaluation.demonstrators import demonstrate
     from factorgraph_nl.evaluation.detector import auto_world
     from factorgraph_nl.evaluation.edit_distance import levenshtein, pathlet_sequence
     from factorgraph_nl.language.parser import parse_command
+    from factorgraph_nl.sim.closed_loop import run_closed_loop
     from factorgraph_nl.sim.judge import judge
     from factorgraph_nl.sim.simulation import Simulation
 
@@ -91,9 +92,14 @@ def evaluate_entry(
     controller = None
     try:
         controller = Controller(
-            parsed.sdcs, run_world, sim, config, command=parsed.command, speaker=scenario.speaker
+            parsed.sdcs,
+            run_world,
+            config,
+            dt=sim.dt,
+            command=parsed.command,
+            speaker=scenario.speaker,
         )
-        outcome = controller.run()
+        outcome = run_closed_loop(controller, sim)
         status, reason = outcome.status, getattr(outcome, "reason", "") or ""
     except Exception as err:
         reason = f"{type(err).__name__}: {err}"[:200]
@@ -174,7 +180,7 @@ def _write_run(runs_dir, name, sim, parsed, sdcs, status, scenario, controller, 
     trace = sim.to_trace(parsed.command, sdcs, status, map_name=scenario.map, groundings=groundings)
     write_trace(Path(runs_dir) / f"{name}.json", trace)
     if failed is not None:
-        from factorgraph_nl.draw_run import draw_run
+        from factorgraph_nl.render.run_picture import draw_run
 
         draw_run(trace, world, Path(runs_dir) / f"{name}.png", switches=switches, verdict=failed)
 

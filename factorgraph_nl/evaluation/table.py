@@ -103,7 +103,7 @@ def fallback_note(frame: Any) -> str:
     >>> fallback_note(frame)
     'max_product refused 15 of 40 re-plans (38%) in 2 of 2 runs; enumerate planned those'
     """
-    from factorgraph_nl.planning import FALLBACK_BACKEND
+    from factorgraph_nl.control.planning import FALLBACK_BACKEND
 
     if "fallback_replans" not in frame or not len(frame) or not frame["fallback_replans"].sum():
         return ""

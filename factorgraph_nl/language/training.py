@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from factorgraph_nl._io import atomic_output
+from factorgraph_nl.fileio.outputs import atomic_output
 from factorgraph_nl.language.corpus import AnnotatedCommand, read_corpus
 from factorgraph_nl.language.features import (
     FEATURE_VERSION,

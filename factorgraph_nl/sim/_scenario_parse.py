@@ -12,8 +12,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from factorgraph_nl._yaml import yaml11_float
 from factorgraph_nl.errors import ScenarioError
+from factorgraph_nl.fileio.yaml11 import yaml11_float
 from factorgraph_nl.sim.people import BEHAVIOR_KINDS, BehaviorSpec
 from factorgraph_nl.sim.rules import Thresholds
 from factorgraph_nl.sim.simulation import DEFAULT_DT

@@ -276,7 +276,7 @@ def judge(
     th = thresholds or Thresholds()
     unknown = ""  # said when a landmark names nothing: only if the places were not chosen
     if isinstance(places, str | os.PathLike):
-        from factorgraph_nl.world.places import load_places
+        from factorgraph_nl.world.places_file import load_places
 
         places = load_places(places)  # PlacesError (exit 2) for a missing or bad file
     if isinstance(trace, Trace):
@@ -365,7 +365,7 @@ def _map_places(map_name: str) -> tuple[Any, str]:
     """The places file of a map (built-in name or YAML path), and what to add to the reason
     of a landmark they do not know. Only the places file is read: no roadmap is needed."""
     from factorgraph_nl.world import default_places_path
-    from factorgraph_nl.world.places import load_places
+    from factorgraph_nl.world.places_file import load_places
 
     text = str(map_name)
     path = default_places_path(text)

@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from factorgraph_nl.control.observations import Observation
 from factorgraph_nl.sim.people import Navigator, Person
 from factorgraph_nl.sim.robot import Move, Robot
 from factorgraph_nl.sim.trace import Grounding, Trace, TraceStep
@@ -188,6 +189,31 @@ class Simulation:
         self._costs.append(plan_cost)
         self.last_move = move
         return move
+
+    def observe(self) -> Observation:
+        """What the robot observes now: the time, its position, the people present.
+
+        A person who is not present (vanished) is known but not seen (None).
+
+        Examples
+        --------
+        >>> from factorgraph_nl.sim.people import BehaviorSpec
+        >>> bob = Person("bob", (2.0, 0.0), BehaviorSpec("stay"), Navigator.open_floor(),
+        ...              vanish_at=0.5)
+        >>> sim = Simulation(Robot((0.0, 0.0), lambda p: np.ones(len(p), bool)), [bob], dt=0.5)
+        >>> sim.observe().people
+        {'bob': (2.0, 0.0)}
+        >>> _ = sim.step(robot_route=(3.0, 0.0))
+        >>> sim.observe().t, sim.observe().robot, sim.observe().people
+        (0.5, (0.6, 0.0), {'bob': None})
+        """
+        people = {}
+        for name in self.people:
+            xy = self._people[name][-1]
+            people[name] = None if np.isnan(xy[0]) else (float(xy[0]), float(xy[1]))
+        robot = self._robot[-1]
+        blocked = self.last_move is not None and bool(self.last_move.blocked)
+        return Observation(self.time, (float(robot[0]), float(robot[1])), people, blocked)
 
     def times(self) -> np.ndarray:
         """Times of the recorded states, shape (T,).

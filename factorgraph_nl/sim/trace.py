@@ -21,8 +21,8 @@ from typing import Any
 
 import numpy as np
 
-from factorgraph_nl._io import atomic_output
 from factorgraph_nl.errors import FgnlError
+from factorgraph_nl.fileio.outputs import atomic_output
 
 __all__ = [
     "GROUNDING_KINDS",

@@ -146,7 +146,8 @@ def load_world(
 @functools.lru_cache(maxsize=8)
 def _load_world(map_arg: str, yaml_path: str, places_path: str, robot_radius: float) -> World:
     from factorgraph_nl.world.maps import load_map
-    from factorgraph_nl.world.places import Places, load_places
+    from factorgraph_nl.world.places import Places
+    from factorgraph_nl.world.places_file import load_places
     from factorgraph_nl.world.roadmap import build_roadmap
     from factorgraph_nl.world.visibility import Visibility
 

@@ -8,8 +8,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from factorgraph_nl._yaml import yaml11_float
 from factorgraph_nl.errors import MapError
+from factorgraph_nl.fileio.yaml11 import yaml11_float
 from factorgraph_nl.world._mapimage import MODES, interpret_pixels, read_image
 
 __all__ = ["read_map_yaml"]

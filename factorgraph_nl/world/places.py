@@ -34,9 +34,7 @@ __all__ = [
     "Places",
     "SceneObject",
     "builtin_places_path",
-    "load_places",
     "normalise_name",
-    "parse_places",
 ]
 
 SCHEMA = "factorgraph_nl/places@1"
@@ -323,41 +321,3 @@ def builtin_places_path(map_name: str) -> Path:
     'willow.places.yaml'
     """
     return _BUILTIN_ROOT / map_name / f"{map_name}.places.yaml"
-
-
-def parse_places(data: object, *, source: str = "", occupancy_map: object = None) -> Places:
-    """Validate already-read YAML data of a places@1 file (see :func:`load_places`).
-
-    Examples
-    --------
-    >>> data = {"schema": SCHEMA, "places": [{"name": "hall", "center": [1, 1], "radius": 2}]}
-    >>> parse_places(data).names()
-    ['hall']
-    >>> parse_places({"schema": "places@2", "places": []})
-    Traceback (most recent call last):
-    ...
-    factorgraph_nl.errors.PlacesError: unknown places schema 'places@2'; ...
-    """
-    from factorgraph_nl.world import _placesfile
-
-    return _placesfile.parse_places(data, source=source, occupancy_map=occupancy_map)
-
-
-def load_places(path: str | Path, occupancy_map: object = None) -> Places:
-    """Read and validate a places@1 YAML file (checked against the map when given).
-
-    Raises PlacesError (one line) for bad YAML, an unknown schema, missing keys, polygons with
-    fewer than 3 points, outside the map or crossing themselves, discs with a non-positive
-    radius, duplicate names or aliases (case-insensitive), and objects off the map or in
-    obstacles.
-
-    Examples
-    --------
-    >>> from factorgraph_nl.world.maps import load_map
-    >>> places = load_places(builtin_places_path("willow"), load_map("willow"))
-    >>> places.place("the kitchen").name
-    'kitchen'
-    """
-    from factorgraph_nl.world import _placesfile
-
-    return _placesfile.load_places(path, occupancy_map)

@@ -3,7 +3,8 @@
 The scripted demonstrators (:mod:`factorgraph_nl.models.demonstrations.verbs`) move like
 people: smooth speed changes, wobble, pauses, whole episodes. The planner scores something
 else: a history of up to 30 s, then one of its candidates
-(:func:`factorgraph_nl.candidates.robot_candidates`), which drive at the robot's constant top
+(:func:`factorgraph_nl.candidates.breadth_first.robot_candidates`), which drive at the robot's
+constant top
 speed along roadmap pathlets and stop at a node, at a goal point or not at all ("stay").
 Classifiers fitted on demonstrations alone rank such candidates badly where the demonstrations
 teach nothing (an avoid path passing at 2 m, a bring path that never reaches the person), which
@@ -13,7 +14,8 @@ is what the closed loop showed.
 mid-pathlet, a person who stands, approaches or walks ahead), generates the robot's
 candidates exactly as the grounding graph does (with a goal-directed candidate to the
 person), pairs each with the person's path (a "bring" person comes along once reached,
-:func:`factorgraph_nl.comes_along.comes_along_states`), and labels every pair with the rule
+:func:`factorgraph_nl.candidates.comes_along.comes_along_states`), and labels every pair with the
+rule
 of DESIGN.md §6 for the verb (:data:`OBEYS`). A balanced sample of each situation's
 candidates is kept. Everything is drawn from the given seeded generator.
 """
@@ -214,9 +216,9 @@ def candidate_examples(
     >>> len(rows) > 0, rows[0][0].shape == rows[0][1].shape, {r[2] for r in rows} <= {0, 1}
     (True, True, True)
     """
-    from factorgraph_nl.candidates import CandidateConfig, robot_candidates
-    from factorgraph_nl.comes_along import comes_along_states
-    from factorgraph_nl.goals import PERSON_STANDOFF, Goal
+    from factorgraph_nl.candidates.breadth_first import CandidateConfig, robot_candidates
+    from factorgraph_nl.candidates.comes_along import comes_along_states
+    from factorgraph_nl.candidates.goals import PERSON_STANDOFF, Goal
 
     config = CandidateConfig()
     kept = config.history_steps_kept or 31

@@ -26,7 +26,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from factorgraph_nl.entities import Region
 from factorgraph_nl.models.demonstrations.candidates import (
     CANDIDATE_DT,
     CANDIDATE_VERBS,
@@ -46,6 +45,7 @@ from factorgraph_nl.models.demonstrations.verbs import (
     Episode,
     random_motion,
 )
+from factorgraph_nl.world.entities import Region
 
 __all__ = [
     "RELATION_AMBIGUOUS",

@@ -14,8 +14,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from factorgraph_nl.entities import Region
 from factorgraph_nl.models.demonstrations.motion import Router, arc_positions, at_arc
+from factorgraph_nl.world.entities import Region
 
 __all__ = ["LandmarkRegion", "derive_regions"]
 

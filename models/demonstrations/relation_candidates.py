@@ -3,7 +3,7 @@
 The relation demonstrators (:mod:`factorgraph_nl.models.demonstrations.relations`) draw paths
 a person would describe with a relation. The grounding graph scores something else: every
 piece of every robot candidate (each pathlet it travels, resampled, and the whole history
-plus future; :class:`factorgraph_nl.paths.PathSet`), most of which start mid-corridor and end
+plus future; :class:`factorgraph_nl.world.paths.PathSet`), most of which start mid-corridor and end
 anywhere, many a step inside or outside a room's door. A classifier fitted on demonstrations
 alone cannot tell "ends 0.2 m inside the copy room" from "ends at its door", or "closed half
 the distance" from "closed a fifth of it": nothing it saw differed that way.
@@ -80,7 +80,7 @@ class PieceGeometry:
 
     Examples
     --------
-    >>> from factorgraph_nl.entities import Region
+    >>> from factorgraph_nl.world.entities import Region
     >>> square = Region(np.array([[4.0, -1], [6, -1], [6, 1], [4, 1]]))  # centroid (5, 0)
     >>> g = piece_geometry(np.array([[[0.0, 0.0], [3.0, 0.0], [5.0, 0.0]]]), square)
     >>> g.depth.tolist(), g.hops.tolist()  # ends 1 m inside
@@ -114,7 +114,7 @@ def piece_geometry(pieces: np.ndarray, region) -> PieceGeometry:
 
     Examples
     --------
-    >>> from factorgraph_nl.entities import Region
+    >>> from factorgraph_nl.world.entities import Region
     >>> square = Region(np.array([[0.0, 0], [2, 0], [2, 2], [0, 2]]))
     >>> g = piece_geometry(np.array([[[-3.0, 1.0], [1.0, 1.0]]]), square)
     >>> g.depth.tolist(), g.centre.tolist(), float(g.side_start[0]) < 0 < float(g.side_end[0])
@@ -250,8 +250,8 @@ def _history(rng, router: Router, landmark: LandmarkRegion, steps: int):
 def _goals(world, landmark: LandmarkRegion, here: np.ndarray) -> list:
     """The goal candidates a place gets (goals.landmark_goals): its free point, and the
     reachable grid point at least INSIDE_DEPTH inside it that is nearest to the robot."""
+    from factorgraph_nl.candidates.goals import INSIDE_DEPTH, Goal
     from factorgraph_nl.errors import FgnlError
-    from factorgraph_nl.goals import INSIDE_DEPTH, Goal
 
     roadmap, region = world.roadmap, landmark.region
     goals = []
@@ -303,7 +303,7 @@ def relation_candidate_examples(
     >>> rows[0][1].shape
     (16, 2)
     """
-    from factorgraph_nl.candidates import CandidateConfig, robot_candidates
+    from factorgraph_nl.candidates.breadth_first import CandidateConfig, robot_candidates
 
     config = CandidateConfig()
     kept = config.history_steps_kept or 31

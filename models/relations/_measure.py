@@ -10,7 +10,7 @@ from functools import cached_property
 
 import numpy as np
 
-from factorgraph_nl.entities import Region
+from factorgraph_nl.world.entities import Region
 
 __all__ = ["PathMeasure", "measure"]
 

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from factorgraph_nl.entities import Region
 from factorgraph_nl.models.registry import relation
 from factorgraph_nl.models.relations._measure import measure
 from factorgraph_nl.models.verbs._common import soft_at_least, soft_at_most
+from factorgraph_nl.world.entities import Region
 
 _SQUARE = Region(np.array([[4.0, -1], [6, -1], [6, 1], [4, 1]]))
 _STRAIGHT = np.array([[[0.0, 0], [3, 0], [5, 0], [7, 0], [10, 0]]])

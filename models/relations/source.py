@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from factorgraph_nl.entities import Region
 from factorgraph_nl.models.registry import relation
 from factorgraph_nl.models.relations._measure import measure
 from factorgraph_nl.models.verbs._common import soft_at_least, soft_at_most
+from factorgraph_nl.world.entities import Region
 
 _SQUARE = Region(np.array([[-1.0, -1], [1, -1], [1, 1], [-1, 1]]))
 

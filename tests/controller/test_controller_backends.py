@@ -7,10 +7,11 @@ from functools import lru_cache
 import numpy as np
 import pytest
 
-from factorgraph_nl.candidates import CandidateConfig
-from factorgraph_nl.controller import Controller, ControllerConfig
-from factorgraph_nl.graph import GroundingGraph
+from factorgraph_nl.candidates.breadth_first import CandidateConfig
+from factorgraph_nl.control import build_graph
+from factorgraph_nl.control.controller import Controller, ControllerConfig
 from factorgraph_nl.inference import registry
+from factorgraph_nl.sim.closed_loop import run_closed_loop
 from factorgraph_nl.sim.people import BehaviorSpec, Navigator, Person
 from factorgraph_nl.sim.robot import Robot
 from factorgraph_nl.sim.simulation import Simulation
@@ -45,16 +46,18 @@ def test_every_builtin_backend_is_covered():
 def test_go_to_the_kitchen_runs_to_an_end_with_every_backend(backend):
     commands = [sdc("go", "to", "kitchen")]
     if backend == "pgmpy":
-        first = GroundingGraph.build(commands, _world(), history=[START], candidates=CANDIDATES)
+        first = build_graph(commands, _world(), history=[START], candidates=CANDIDATES)
         ok, why = registry.can_run(registry.get_backend("pgmpy"), first)
         if not ok:
             assert isinstance(why, str) and why  # a refusal says why
             pytest.skip(f"pgmpy refuses the controller's graph: {why}")
     sim = _sim()
     controller = Controller(
-        commands, _world(), sim, ControllerConfig(backend=backend, candidates=CANDIDATES)
+        commands, _world(), ControllerConfig(backend=backend, candidates=CANDIDATES), dt=sim.dt
     )
-    outcome = controller.run()  # no exception (the IndexError of issue: beam/max_product)
+    outcome = run_closed_loop(
+        controller, sim
+    )  # no exception (the IndexError of issue: beam/max_product)
     assert outcome.status in {"completed", "timeout", "failed"}
     assert controller.replans
     travelled = float(np.linalg.norm(sim.robot.xy - np.asarray(START)))
@@ -75,8 +78,8 @@ def test_a_graph_max_product_refuses_is_planned_by_enumerate_and_noted():
     # max_product's can_run refuses every graph of this command.
     sim = _sim([_walker()], max_time=30.0)
     config = ControllerConfig(backend="max_product", candidates=CANDIDATES)
-    controller = Controller([sdc("follow", None, "the person")], _world(), sim, config)
-    outcome = controller.run()
+    controller = Controller([sdc("follow", None, "the person")], _world(), config, dt=sim.dt)
+    outcome = run_closed_loop(controller, sim)
     assert outcome.status in {"completed", "timeout"}  # not "failed": the run went on
     notes = [r.note for r in controller.replans]
     assert notes and all("max_product refused" in n and "enumerate" in n for n in notes)
@@ -85,6 +88,7 @@ def test_a_graph_max_product_refuses_is_planned_by_enumerate_and_noted():
 
 def test_a_graph_the_backend_can_plan_has_no_note():
     config = ControllerConfig(backend="max_product", candidates=CANDIDATES)
-    controller = Controller([sdc("go", "to", "kitchen")], _world(), _sim(), config)
-    controller.run()
+    sim = _sim()
+    controller = Controller([sdc("go", "to", "kitchen")], _world(), config, dt=sim.dt)
+    run_closed_loop(controller, sim)
     assert controller.replans and all(r.note == "" for r in controller.replans)

@@ -4,9 +4,10 @@ from functools import lru_cache
 
 import numpy as np
 
-from factorgraph_nl._replanning import MEET_RADIUS
-from factorgraph_nl.candidates import CandidateConfig
-from factorgraph_nl.controller import Controller, ControllerConfig
+from factorgraph_nl.candidates.breadth_first import CandidateConfig
+from factorgraph_nl.control.controller import Controller, ControllerConfig
+from factorgraph_nl.control.replanning import MEET_RADIUS
+from factorgraph_nl.sim.closed_loop import run_closed_loop
 from factorgraph_nl.sim.people import BehaviorSpec, Navigator, Person
 from factorgraph_nl.sim.robot import Robot
 from factorgraph_nl.sim.simulation import Simulation
@@ -47,8 +48,8 @@ def _inside(name, xy):
 def test_two_clause_command_switches_after_the_first_landmark_is_reached():
     sim = _sim()
     sdcs = [sdc("go", "to", "kitchen"), sdc("go", "to", "lounge")]
-    controller = Controller(sdcs, _world(), sim, CONFIG)
-    outcome = controller.run()
+    controller = Controller(sdcs, _world(), CONFIG, dt=sim.dt)
+    outcome = run_closed_loop(controller, sim)
     assert outcome.status == "completed"
     first, last = controller.switches
     robot = sim.robot_history()
@@ -66,8 +67,8 @@ def test_two_clause_command_switches_after_the_first_landmark_is_reached():
 def test_a_clause_about_a_walking_person_is_not_done_while_they_walk():
     person = _walker(goal=(19.0, 1.0), delay=0.0, start=(5.0, 1.0))
     sim = _sim(max_time=60.0, people=[person])
-    controller = Controller([sdc("follow", None, "the person")], _world(), sim, CONFIG)
-    outcome = controller.run()
+    controller = Controller([sdc("follow", None, "the person")], _world(), CONFIG, dt=sim.dt)
+    outcome = run_closed_loop(controller, sim)
     track = sim.person_history("person")
     stopped = np.flatnonzero(np.linalg.norm(np.diff(track, axis=0), axis=1) > 1e-9)[-1]
     assert outcome.status in {"completed", "timeout"}
@@ -77,7 +78,9 @@ def test_a_clause_about_a_walking_person_is_not_done_while_they_walk():
 
 def test_an_unknown_person_fails_with_a_reason():
     sim = _sim()
-    outcome = Controller([sdc("follow", None, "bob")], _world(), sim, CONFIG).run()
+    outcome = run_closed_loop(
+        Controller([sdc("follow", None, "bob")], _world(), CONFIG, dt=sim.dt), sim
+    )
     assert outcome.status == "failed"
     assert "'bob'" in outcome.reason
     assert sim.time == 0.0  # failed before moving
@@ -86,22 +89,26 @@ def test_an_unknown_person_fails_with_a_reason():
 def test_a_person_who_vanishes_ends_with_a_status():
     person = _walker(goal=(10.0, 5.0), vanish_at=4.0)
     sim = _sim(max_time=40.0, people=[person])
-    outcome = Controller([sdc("meet", None, "the person")], _world(), sim, CONFIG).run()
+    outcome = run_closed_loop(
+        Controller([sdc("meet", None, "the person")], _world(), CONFIG, dt=sim.dt), sim
+    )
     assert outcome.status in {"completed", "timeout", "failed"}
     assert sim.time <= 40.0
 
 
 def test_max_time_gives_timeout():
     sim = _sim(max_time=3.0)
-    outcome = Controller([sdc("go", "to", "kitchen")], _world(), sim, CONFIG).run()
+    outcome = run_closed_loop(
+        Controller([sdc("go", "to", "kitchen")], _world(), CONFIG, dt=sim.dt), sim
+    )
     assert outcome.status == "timeout"
     assert sim.time == 3.0
 
 
 def test_replans_happen_every_period():
     sim = _sim(max_time=5.0)
-    controller = Controller([sdc("go", "to", "kitchen")], _world(), sim, CONFIG)
-    controller.run()
+    controller = Controller([sdc("go", "to", "kitchen")], _world(), CONFIG, dt=sim.dt)
+    run_closed_loop(controller, sim)
     assert [r.t for r in controller.replans] == [0.0, 1.0, 2.0, 3.0, 4.0, 5.0]
 
 
@@ -109,7 +116,9 @@ def test_runs_are_deterministic():
     def once():
         person = _walker(goal=(10.0, 5.0), delay=1.0)
         sim = _sim(max_time=20.0, people=[person])
-        Controller([sdc("follow", None, "the person")], _world(), sim, CONFIG).run()
+        run_closed_loop(
+            Controller([sdc("follow", None, "the person")], _world(), CONFIG, dt=sim.dt), sim
+        )
         return sim.robot_history(), sim.person_history("person")
 
     (robot_a, person_a), (robot_b, person_b) = once(), once()
@@ -117,8 +126,6 @@ def test_runs_are_deterministic():
 
 
 def test_a_clause_that_stops_improving_is_stalled():
-    from factorgraph_nl.controller import Controller, ControllerConfig
-
     controller = Controller.__new__(Controller)  # only the cost bookkeeping is exercised
     controller.config = ControllerConfig(stall_replans=3)
     # (best plan, stay) per re-plan: the best so far is (2.0, 6.0), reached before the window.
@@ -142,8 +149,8 @@ def test_a_person_standing_in_the_corridor_ends_with_a_status():
         Navigator.from_roadmap(world.roadmap),
     )
     sim = _sim(max_time=30.0, people=[person])
-    controller = Controller([sdc("go", "to", "kitchen")], world, sim, CONFIG)
-    outcome = controller.run()
+    controller = Controller([sdc("go", "to", "kitchen")], world, CONFIG, dt=sim.dt)
+    outcome = run_closed_loop(controller, sim)
     assert outcome.status in {"completed", "timeout", "failed"}
     assert sim.time <= 30.0
     assert np.allclose(sim.person_history("person")[-1], (10.0, 1.1))  # nobody moved them
@@ -163,8 +170,8 @@ def test_a_meeting_is_done_when_it_happens_though_the_person_walks_on():
     )
     sim = _sim(max_time=60.0, people=[person], start=(2.0, 1.0))
     sdcs = [sdc("meet", None, "the person"), sdc(None, "in", "office")]
-    controller = Controller(sdcs, world, sim, CONFIG)
-    outcome = controller.run()
+    controller = Controller(sdcs, world, CONFIG, dt=sim.dt)
+    outcome = run_closed_loop(controller, sim)
     assert outcome.status == "completed"
     (switch,) = controller.switches
     assert switch.reason == "met" and _inside("office", switch.xy)
@@ -184,9 +191,9 @@ def test_waiting_at_the_meeting_place_is_not_a_meeting():
     person = _walker((1.0, 1.0), delay=10.0, start=(18.0, 1.0))
     sim = _sim(max_time=60.0, people=[person], start=(2.0, 1.0))
     controller = Controller(
-        [sdc("meet", None, "the person"), sdc(None, "in", "office")], world, sim, CONFIG
+        [sdc("meet", None, "the person"), sdc(None, "in", "office")], world, CONFIG, dt=sim.dt
     )
-    outcome = controller.run()
+    outcome = run_closed_loop(controller, sim)
     assert outcome.status == "completed"
     (switch,) = controller.switches
     assert switch.reason == "met" and switch.t > 10.0
@@ -199,8 +206,8 @@ def test_a_follower_goes_where_the_person_went():
     # the robot, behind, must take the same turn and keep to their footsteps.
     person = _walker(goal=(10.0, 5.5), start=(4.0, 1.0))
     sim = _sim(max_time=60.0, people=[person], start=(1.5, 1.0))
-    controller = Controller([sdc("follow", None, "the person")], _world(), sim, CONFIG)
-    controller.run()
+    controller = Controller([sdc("follow", None, "the person")], _world(), CONFIG, dt=sim.dt)
+    run_closed_loop(controller, sim)
     robot, track = sim.robot_history(), sim.person_history("person")
     on_way = robot[:, 0] >= track[0, 0]  # from where the person started
     off_track = [np.linalg.norm(track - p, axis=1).min() for p in robot[on_way]]
@@ -222,8 +229,8 @@ def test_a_person_collected_next_to_the_destination_has_been_brought():
     )
     sim = _sim(max_time=90.0, people=[person], start=(8.0, 1.0))
     sdcs = [sdc("bring", None, "the person"), sdc(None, "to", "kitchen")]
-    controller = Controller(sdcs, world, sim, CONFIG)
-    outcome = controller.run()
+    controller = Controller(sdcs, world, CONFIG, dt=sim.dt)
+    outcome = run_closed_loop(controller, sim)
     assert outcome.status == "completed"
     assert controller.switches[-1].reason != "stalled"
     walked = np.linalg.norm(np.diff(sim.person_history("person"), axis=0), axis=1).sum()

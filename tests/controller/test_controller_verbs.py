@@ -9,7 +9,7 @@ from functools import cache
 import numpy as np
 import pytest
 
-from factorgraph_nl.run import run_scenario
+from factorgraph_nl.sim.run import run_scenario
 from factorgraph_nl.sim.scenario import builtin_scenario_path, load_scenario
 
 # scenario -> (verb, map); the second map is aws-small-house (its places are hand-labelled)

@@ -1,8 +1,8 @@
-"""People's observations on the planner's grid (factorgraph_nl.prediction)."""
+"""People's observations on the planner's grid (factorgraph_nl.candidates.prediction)."""
 
 import numpy as np
 
-from factorgraph_nl.prediction import last_seen, moved_within, observe_people, subsample
+from factorgraph_nl.candidates.prediction import last_seen, moved_within, observe_people, subsample
 
 
 def test_subsample_ends_at_the_current_row_and_steps_back():

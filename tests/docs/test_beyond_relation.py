@@ -10,12 +10,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from factorgraph_nl.candidates import CandidateConfig
-from factorgraph_nl.entities import Region
-from factorgraph_nl.graph import GroundingGraph
+from factorgraph_nl.candidates.breadth_first import CandidateConfig
+from factorgraph_nl.control import build_graph
+from factorgraph_nl.graph.grounding_graph import GroundingGraph
 from factorgraph_nl.language import parse_command
 from factorgraph_nl.models.registry import load_plugin, lookup, names, unregister
 from factorgraph_nl.testing import corridor_world, exhaustive_argmin
+from factorgraph_nl.world.entities import Region
 
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLE = ROOT / "docs" / "examples" / "beyond_relation.py"
@@ -59,7 +60,7 @@ def test_scores_follow_the_documented_formula(beyond) -> None:
 
 
 def _graph(command: str) -> GroundingGraph:
-    return GroundingGraph.build(
+    return build_graph(
         parse_command(command), corridor_world(), history=[1.0, 1.0], candidates=CONFIG
     )
 

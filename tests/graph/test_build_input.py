@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
+from factorgraph_nl.control import build_graph
 from factorgraph_nl.errors import BackendError, GraphError, ScenarioError
-from factorgraph_nl.graph import GroundingGraph
 from factorgraph_nl.testing import corridor_world, sdc
 
 GO = [sdc("go", "to", "the kitchen")]
@@ -13,7 +13,7 @@ GO = [sdc("go", "to", "the kitchen")]
 
 def test_the_command_text_is_not_sdcs() -> None:
     with pytest.raises(GraphError, match=r"takes SDCs, not the command's text.*parse_command"):
-        GroundingGraph.build("Go to the kitchen.", corridor_world(), history=[2.0, 1.0])
+        build_graph("Go to the kitchen.", corridor_world(), history=[2.0, 1.0])
 
 
 @pytest.mark.parametrize(
@@ -21,7 +21,7 @@ def test_the_command_text_is_not_sdcs() -> None:
 )
 def test_a_bad_robot_history(history, said) -> None:
     with pytest.raises(GraphError, match=said):
-        GroundingGraph.build(GO, corridor_world(), history=history)
+        build_graph(GO, corridor_world(), history=history)
 
 
 @pytest.mark.parametrize(("kwargs", "error"), [
@@ -29,7 +29,7 @@ def test_a_bad_robot_history(history, said) -> None:
     ({"backend": "bfs"}, BackendError),
 ])  # fmt: skip
 def test_run_scenario_checks_its_arguments_before_running(kwargs, error) -> None:
-    from factorgraph_nl.run import run_scenario
+    from factorgraph_nl.sim.run import run_scenario
     from factorgraph_nl.sim.scenario import default_scenario
 
     with pytest.raises(error):

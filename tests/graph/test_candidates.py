@@ -5,10 +5,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from factorgraph_nl.candidates import CandidateConfig, person_candidates, robot_candidates
+from factorgraph_nl.candidates.breadth_first import (
+    CandidateConfig,
+    person_candidates,
+    robot_candidates,
+)
 from factorgraph_nl.errors import GraphError
-from factorgraph_nl.paths import PathSet, arc_lengths, resample_polylines
 from factorgraph_nl.testing import corridor_world
+from factorgraph_nl.world.paths import PathSet, arc_lengths, resample_polylines
 
 CONFIG = CandidateConfig(depth=3, max_paths=30, horizon_seconds=20.0, dt=1.0)
 START = np.array([2.0, 1.0])
@@ -110,7 +114,11 @@ def test_bad_config_is_one_line() -> None:
 
 
 def test_prefix_primitives_rebuild_the_search(world) -> None:
-    from factorgraph_nl.candidates import extend_prefix, prefixes_to_path_set, start_prefixes
+    from factorgraph_nl.candidates.breadth_first import (
+        extend_prefix,
+        prefixes_to_path_set,
+        start_prefixes,
+    )
 
     roots = [p for p in start_prefixes(world.roadmap, START) if p.pieces]
     grown = [child for p in roots for child in extend_prefix(world.roadmap, p)]
@@ -124,8 +132,12 @@ def test_prefix_primitives_rebuild_the_search(world) -> None:
 
 
 def test_grouped_goal_variants_are_each_groups_own(world) -> None:
-    from factorgraph_nl.candidates import extend_prefix, prefixes_to_path_set, start_prefixes
-    from factorgraph_nl.goals import Goal
+    from factorgraph_nl.candidates.breadth_first import (
+        extend_prefix,
+        prefixes_to_path_set,
+        start_prefixes,
+    )
+    from factorgraph_nl.candidates.goals import Goal
 
     roots = [p for p in start_prefixes(world.roadmap, START) if p.pieces]
     grown = [child for p in roots for child in extend_prefix(world.roadmap, p)]

@@ -3,16 +3,16 @@
 import numpy as np
 import pytest
 
-from factorgraph_nl.candidates import CandidateConfig
-from factorgraph_nl.comes_along import (
+from factorgraph_nl.candidates.breadth_first import CandidateConfig
+from factorgraph_nl.candidates.comes_along import (
     CATCH_RADIUS,
     COMES_ALONG,
     FOLLOW_GAP,
-    comes_along_column,
     comes_along_states,
     follows_robot,
 )
-from factorgraph_nl.graph import GroundingGraph
+from factorgraph_nl.control import build_graph
+from factorgraph_nl.graph.couplings import robot_dependent_column
 from factorgraph_nl.testing import corridor_world, exact_argmin, sdc
 
 LOUNGE_VISITOR = np.array([10.0, 5.0])
@@ -21,7 +21,7 @@ LOUNGE_VISITOR = np.array([10.0, 5.0])
 @pytest.fixture(scope="module")
 def bring_graph():
     config = CandidateConfig(depth=6, max_paths=250, horizon_seconds=30, max_person_paths=6)
-    return GroundingGraph.build(
+    return build_graph(
         [sdc("bring", None, "the visitor"), sdc(None, "to", "kitchen")],
         corridor_world(),
         history=[2.0, 1.0],
@@ -57,7 +57,7 @@ def test_person_never_reached_keeps_own_continuation():
 
 def test_only_the_brought_person_gets_the_candidate(bring_graph):
     assert bring_graph.variables["person_path[visitor]"].labels[-1] == COMES_ALONG
-    follow = GroundingGraph.build(
+    follow = build_graph(
         [sdc("follow", None, "the visitor")],
         corridor_world(),
         history=[2.0, 1.0],
@@ -65,11 +65,11 @@ def test_only_the_brought_person_gets_the_candidate(bring_graph):
         candidates=CandidateConfig(depth=2, max_paths=20, horizon_seconds=8),
     )
     assert COMES_ALONG not in follow.variables["person_path[visitor]"].labels
-    assert comes_along_column(follow, "person_path[visitor]") is None
+    assert robot_dependent_column(follow, "person_path[visitor]") is None
 
 
 def test_bring_plan_fetches_the_person_then_goes_to_the_destination(bring_graph):
-    from factorgraph_nl.expected_futures import expected_futures
+    from factorgraph_nl.control.expected_futures import expected_futures
 
     # The controller's semantics: the brought person's future is the comes-along one.
     planning = expected_futures(bring_graph)
@@ -88,7 +88,7 @@ def test_comes_along_column_is_paired_row_wise(bring_graph):
     g = bring_graph
     verb = next(f for f in g.factors if f.name == "sdc0.verb")
     table = g.log_table(verb)  # figure, landmark, robot_path, person_path
-    column, states = comes_along_column(g, "person_path[visitor]")
+    column, states = robot_dependent_column(g, "person_path[visitor]")
     from factorgraph_nl.models.registry import lookup
 
     bring = lookup("verb", "bring")
@@ -99,7 +99,7 @@ def test_comes_along_column_is_paired_row_wise(bring_graph):
 
 def test_destination_of_bring_is_scored_on_the_brought_person_too(bring_graph):
     from factorgraph_nl.models.registry import lookup
-    from factorgraph_nl.paths import whole_pieces
+    from factorgraph_nl.world.paths import whole_pieces
 
     g = bring_graph
     relation = next(f for f in g.factors if f.name == "sdc1.relation")
@@ -115,7 +115,7 @@ def test_destination_of_bring_is_scored_on_the_brought_person_too(bring_graph):
     to = lookup("relation", "to")
     kitchen = g.entities[g.variables["landmark[1]"].labels[0]]
     visitor = g.variables["landmark[0]"].labels.index("visitor")
-    column, along = comes_along_column(g, "person_path[visitor]")
+    column, along = robot_dependent_column(g, "person_path[visitor]")
     robot = g.paths("robot_path")
     whole = robot.segments.shape[1] - 1
     rows = [1, 7, len(robot) - 1]

@@ -1,14 +1,14 @@
-"""People's futures averaged out of the tables (factorgraph_nl.expected_futures)."""
+"""People's futures averaged out of the tables (factorgraph_nl.control.expected_futures)."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from factorgraph_nl.candidates import CandidateConfig
-from factorgraph_nl.comes_along import COMES_ALONG
-from factorgraph_nl.expected_futures import expected_futures, future_weights
-from factorgraph_nl.graph import GroundingGraph
+from factorgraph_nl.candidates.breadth_first import CandidateConfig
+from factorgraph_nl.candidates.comes_along import COMES_ALONG
+from factorgraph_nl.control import build_graph
+from factorgraph_nl.control.expected_futures import expected_futures, future_weights
 from factorgraph_nl.testing import corridor_world, exact_argmin, example_graph, sdc
 
 
@@ -35,7 +35,7 @@ def test_the_robot_cannot_pick_the_future_that_suits_it() -> None:
     # assume the person turns up the branch; in expectation, staying put is worse.
     world = corridor_world()
     config = CandidateConfig(depth=3, max_paths=60, horizon_seconds=12, max_person_paths=6)
-    graph = GroundingGraph.build(
+    graph = build_graph(
         [sdc("avoid", None, "the person")],
         world,
         history=[[6.0, 1.0], [6.0, 1.0]],
@@ -48,7 +48,7 @@ def test_the_robot_cannot_pick_the_future_that_suits_it() -> None:
 
 
 def _only_stay(graph):
-    from factorgraph_nl.controller import _restricted
+    from factorgraph_nl.control.controller import _restricted
 
     return _restricted(graph, [0])
 
@@ -56,7 +56,7 @@ def _only_stay(graph):
 def test_a_brought_person_keeps_only_the_comes_along_future() -> None:
     world = corridor_world()
     config = CandidateConfig(depth=3, max_paths=60, horizon_seconds=12, max_person_paths=6)
-    graph = GroundingGraph.build(
+    graph = build_graph(
         [sdc("bring", None, "the visitor"), sdc(None, "to", "kitchen")],
         world,
         history=[2.0, 1.0],

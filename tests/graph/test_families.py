@@ -11,7 +11,6 @@ import math
 import numpy as np
 import pytest
 
-from factorgraph_nl.entities import Entity, Region
 from factorgraph_nl.models.landmarks import (
     EXACT,
     GENERIC,
@@ -30,6 +29,7 @@ from factorgraph_nl.models.prior import (
     robot_path_log_prior,
 )
 from factorgraph_nl.models.registry import builtin_families, lookup
+from factorgraph_nl.world.entities import Entity, Region
 
 
 @pytest.fixture(scope="module", autouse=True)

@@ -1,13 +1,14 @@
-"""Goal-directed candidates (factorgraph_nl.goals): where they end, and when they are left out."""
+"""Goal-directed candidates (factorgraph_nl.candidates.goals): where they end, and when they are
+left out."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from factorgraph_nl.candidates import CandidateConfig
-from factorgraph_nl.goals import MAX_SPUR, PERSON_STANDOFF, Goal, goal_routes
-from factorgraph_nl.graph import GroundingGraph
+from factorgraph_nl.candidates.breadth_first import CandidateConfig
+from factorgraph_nl.candidates.goals import MAX_SPUR, PERSON_STANDOFF, Goal, goal_routes
+from factorgraph_nl.control import build_graph
 from factorgraph_nl.testing import corridor_world, sdc
 
 LINE = np.array([[0.0, 0.0], [10.0, 0.0]])
@@ -60,7 +61,7 @@ def test_the_path_that_gets_there_soonest_is_cut() -> None:
 def test_graph_candidates_end_at_the_landmark_and_the_kitchen_goal_is_inside() -> None:
     world = corridor_world()
     config = CandidateConfig(depth=2, max_paths=20, horizon_seconds=20)
-    graph = GroundingGraph.build(
+    graph = build_graph(
         [sdc("go", "to", "kitchen")], world, history=[[2.0, 1.0]], candidates=config
     )
     paths = graph.paths("robot_path")
@@ -69,9 +70,7 @@ def test_graph_candidates_end_at_the_landmark_and_the_kitchen_goal_is_inside() -
     end = paths.states[goal[0], -1]
     assert bool(world.places.place("kitchen").contains(end))
     # The breadth-first candidates are all still there, first and in order.
-    plain = GroundingGraph.build(
-        [sdc("go", "to", "lounge")], world, history=[[2.0, 1.0]], candidates=config
-    )
+    plain = build_graph([sdc("go", "to", "lounge")], world, history=[[2.0, 1.0]], candidates=config)
     shared = [label for label in paths.labels if "@" not in label]
     assert shared == [label for label in plain.paths("robot_path").labels if "@" not in label]
 

@@ -8,14 +8,15 @@ import warnings
 import numpy as np
 import pytest
 
-from factorgraph_nl.candidates import CandidateConfig
-from factorgraph_nl.entities import PersonObservation
+from factorgraph_nl.candidates.breadth_first import CandidateConfig
+from factorgraph_nl.control import build_graph, with_observations
 from factorgraph_nl.errors import GraphError, UnknownNameError
-from factorgraph_nl.graph import GroundingGraph
-from factorgraph_nl.grounding import GroundingWarning, UnmodelledWarning
+from factorgraph_nl.graph.grounding_graph import GroundingGraph
+from factorgraph_nl.graph.structure import GroundingWarning, UnmodelledWarning
 from factorgraph_nl.models.registry import builtin_families, lookup
-from factorgraph_nl.paths import PathSet
 from factorgraph_nl.testing import corridor_world, exhaustive_argmin, sdc
+from factorgraph_nl.world.entities import PersonObservation
+from factorgraph_nl.world.paths import PathSet
 
 
 @pytest.fixture(scope="module", autouse=True)
@@ -38,15 +39,13 @@ def world():
 
 @pytest.fixture(scope="module")
 def follow_graph(world) -> GroundingGraph:
-    return GroundingGraph.build(
-        FOLLOW_TO_KITCHEN, world, history=ROBOT, people=PERSON, candidates=CONFIG
-    )
+    return build_graph(FOLLOW_TO_KITCHEN, world, history=ROBOT, people=PERSON, candidates=CONFIG)
 
 
 def build(world, sdcs, **kwargs) -> GroundingGraph:
     kwargs.setdefault("history", ROBOT)
     kwargs.setdefault("candidates", CONFIG)
-    return GroundingGraph.build(sdcs, world, **kwargs)
+    return build_graph(sdcs, world, **kwargs)
 
 
 def test_structure_follows_eq_4(follow_graph) -> None:
@@ -143,7 +142,7 @@ def test_with_evidence_equals_rebuild(world, follow_graph) -> None:
     history = [[2.0, 1.0], [3.0, 1.0]]
     people = {"person": [[5.0, 1.0], [5.8, 1.0]]}
     follow_graph.tables()  # warm the cache: the update must not reuse stale tables
-    updated = follow_graph.with_evidence(history=history, people=people)
+    updated = with_observations(follow_graph, history=history, people=people)
     rebuilt = build(world, FOLLOW_TO_KITCHEN, history=history, people=people)
     assert [f.name for f in updated.factors] == [f.name for f in rebuilt.factors]
     assert updated.variables == rebuilt.variables
@@ -287,4 +286,4 @@ def test_bad_evidence_is_a_one_line_graph_error(world, history, people, match) -
 
 def test_with_evidence_needs_the_same_people(follow_graph) -> None:
     with pytest.raises(GraphError, match="no observation of"):
-        follow_graph.with_evidence(people={"someone else": [[3.0, 1.0]]})
+        with_observations(follow_graph, people={"someone else": [[3.0, 1.0]]})

@@ -15,12 +15,12 @@ from __future__ import annotations
 
 import pytest
 
-from factorgraph_nl.candidates import CandidateConfig
-from factorgraph_nl.entities import Entity
-from factorgraph_nl.grounding import plan_structure, world_entities
+from factorgraph_nl.candidates.breadth_first import CandidateConfig
+from factorgraph_nl.graph.structure import plan_structure, world_entities
 from factorgraph_nl.language import parse_command
 from factorgraph_nl.models.landmarks import EXACT, UNMATCHED, normalise, score_entities
 from factorgraph_nl.testing import sdc
+from factorgraph_nl.world.entities import Entity
 
 WILLOW_OFFICES = [f"32-3{n}" for n in (30, 31, 32, 33, 35, 37, 41, 43, 45)]
 

@@ -15,9 +15,8 @@ from functools import lru_cache
 import numpy as np
 import pytest
 
-from factorgraph_nl.entities import Entity
-from factorgraph_nl.graph import GroundingGraph
-from factorgraph_nl.grounding import GroundingWarning, world_entities
+from factorgraph_nl.control import build_graph
+from factorgraph_nl.graph.structure import GroundingWarning, world_entities
 from factorgraph_nl.models.landmarks import (
     EXACT,
     HEAD,
@@ -28,6 +27,7 @@ from factorgraph_nl.models.landmarks import (
 )
 from factorgraph_nl.models.paramfile import params_dir
 from factorgraph_nl.testing import sdc
+from factorgraph_nl.world.entities import Entity
 
 
 @lru_cache(maxsize=1)
@@ -156,12 +156,12 @@ def test_a_room_phrase_scores_objects_by_the_table() -> None:
 def test_an_unknown_phrase_gets_the_finite_floor_and_a_warning() -> None:
     assert set(_scores("the zoo").values()) == {UNMATCHED}
     with pytest.warns(GroundingWarning, match="the zoo"):
-        graph = GroundingGraph.build([sdc("go", "to", "the zoo")], _rooms_world(), history=[5, 1])
+        graph = build_graph([sdc("go", "to", "the zoo")], _rooms_world(), history=[5, 1])
     assert any("the zoo" in w for w in graph.warnings)
     assert np.isfinite(UNMATCHED)
 
 
 def test_the_kitchen_graph_grounds_room_1() -> None:
-    graph = GroundingGraph.build([sdc("go", "to", "the kitchen")], _rooms_world(), history=[5, 1])
+    graph = build_graph([sdc("go", "to", "the kitchen")], _rooms_world(), history=[5, 1])
     assert graph.variables["landmark[0]"].labels[0] == "room 1"
     assert not graph.warnings

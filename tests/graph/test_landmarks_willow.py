@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import pytest
 
-from factorgraph_nl.grounding import world_entities
+from factorgraph_nl.graph.structure import world_entities
 from factorgraph_nl.models.landmarks import EXACT, UNMATCHED, score_entities
 
 # phrase -> the entities a person would accept as its grounding (the first is the intended one)

@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from factorgraph_nl.candidates import CandidateConfig
-from factorgraph_nl.graph import GroundingGraph
+from factorgraph_nl.candidates.breadth_first import CandidateConfig
+from factorgraph_nl.control import build_graph
 from factorgraph_nl.models.registry import lookup
 from factorgraph_nl.testing import corridor_world, sdc
 
@@ -18,7 +18,7 @@ def _line(xs, y=1.0):
 
 @pytest.fixture(scope="module")
 def meet_graph():
-    return GroundingGraph.build(
+    return build_graph(
         [sdc("meet", None, "the person"), sdc(None, "in", "lounge")],
         corridor_world(),
         history=_line(np.full(4, 2.0)),
@@ -31,7 +31,7 @@ def test_the_place_clause_of_a_meet_reads_the_person(meet_graph):
     relation = next(f for f in meet_graph.factors if f.kind == "relation")
     assert relation.meeting == "landmark[0]"
     assert {"robot_path", "person_path[person]", "landmark[0]"} <= set(relation.variables)
-    go = GroundingGraph.build(
+    go = build_graph(
         [sdc("go", None, None), sdc(None, "in", "lounge")],
         corridor_world(),
         history=_line(np.full(4, 2.0)),

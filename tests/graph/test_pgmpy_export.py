@@ -9,10 +9,10 @@ import math
 import numpy as np
 import pytest
 
-from factorgraph_nl.candidates import CandidateConfig
-from factorgraph_nl.graph import GroundingGraph
+from factorgraph_nl.candidates.breadth_first import CandidateConfig
+from factorgraph_nl.control import build_graph
+from factorgraph_nl.graph.pgmpy_export import factor_offsets
 from factorgraph_nl.models.registry import builtin_families
-from factorgraph_nl.pgmpy_export import factor_offsets
 from factorgraph_nl.testing import corridor_world, joint_cost_table, random_graph, sdc
 
 
@@ -47,7 +47,7 @@ def test_product_equals_exp_minus_cost(seed) -> None:
 
 
 def test_grounded_graph_exports_with_labels_as_state_names() -> None:
-    g = GroundingGraph.build(
+    g = build_graph(
         [sdc("follow", None, "the person"), sdc(None, "to", "the kitchen")],
         corridor_world(),
         history=[2.0, 1.0],

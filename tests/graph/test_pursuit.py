@@ -1,13 +1,14 @@
-"""The "pursues" future of a person who chases the robot (factorgraph_nl.pursuit)."""
+"""The "pursues" future of a person who chases the robot (factorgraph_nl.candidates.pursuit)."""
 
 import numpy as np
 import pytest
 
-from factorgraph_nl.candidates import CandidateConfig
-from factorgraph_nl.comes_along import COMES_ALONG, FOLLOW_GAP, comes_along_column
-from factorgraph_nl.expected_futures import future_weights
-from factorgraph_nl.graph import GroundingGraph
-from factorgraph_nl.pursuit import PURSUES, approaches_robot, pursuit_states
+from factorgraph_nl.candidates.breadth_first import CandidateConfig
+from factorgraph_nl.candidates.comes_along import COMES_ALONG, FOLLOW_GAP
+from factorgraph_nl.candidates.pursuit import PURSUES, approaches_robot, pursuit_states
+from factorgraph_nl.control import build_graph
+from factorgraph_nl.control.expected_futures import future_weights
+from factorgraph_nl.graph.couplings import robot_dependent_column
 from factorgraph_nl.testing import corridor_world, sdc
 
 CONFIG = CandidateConfig(depth=4, max_paths=60, horizon_seconds=15, max_person_paths=4)
@@ -76,7 +77,7 @@ def test_walking_at_the_robot_is_told_from_walking_past_it():
 
 def _graph(verb, person_track):
     history = _line(np.linspace(12.0, 13.0, len(person_track)))
-    return GroundingGraph.build(
+    return build_graph(
         [sdc(verb, None, "the person")],
         corridor_world(),
         history=history,
@@ -98,7 +99,7 @@ def test_only_a_person_to_avoid_who_walks_at_the_robot_is_a_pursuer():
 def test_the_pursuers_column_is_paired_row_wise_and_planned_alone():
     graph = _graph("avoid", _line(np.linspace(4.0, 9.6, 8)))
     variable = "person_path[person]"
-    column, states = comes_along_column(graph, variable)
+    column, states = robot_dependent_column(graph, variable)
     robot = graph.paths("robot_path")
     assert states.shape == robot.states.shape
     assert graph.variables[variable].labels[column] == PURSUES

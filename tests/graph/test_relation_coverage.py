@@ -13,9 +13,9 @@ from functools import lru_cache
 import numpy as np
 import pytest
 
+from factorgraph_nl.control import build_graph
 from factorgraph_nl.errors import UnknownNameError
-from factorgraph_nl.graph import GroundingGraph
-from factorgraph_nl.grounding import UnmodelledWarning
+from factorgraph_nl.graph.structure import UnmodelledWarning
 from factorgraph_nl.language.lexicon import (
     KNOWN_VERBS,
     RELATION_NAMES,
@@ -72,7 +72,7 @@ def _world():
 def _build(clause):
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        graph = GroundingGraph.build([clause], _world(), history=[2.0, 1.0])
+        graph = build_graph([clause], _world(), history=[2.0, 1.0])
     return graph, [str(w.message) for w in caught if issubclass(w.category, UnmodelledWarning)]
 
 

@@ -10,12 +10,15 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from factorgraph_nl.candidates import CandidateConfig
-from factorgraph_nl.factors import _distinct_pieces, _not_occupied, _verb_scores
-from factorgraph_nl.graph import GroundingGraph
+from factorgraph_nl.candidates.breadth_first import CandidateConfig
+from factorgraph_nl.control import build_graph
+from factorgraph_nl.graph.factors import _verb_scores
+from factorgraph_nl.graph.grounding_graph import GroundingGraph
 from factorgraph_nl.models.learned import current_variant, use_models
 from factorgraph_nl.models.registry import lookup
 from factorgraph_nl.testing import sdc
+from factorgraph_nl.world.occupancy import not_occupied as _not_occupied
+from factorgraph_nl.world.paths import distinct_pieces as _distinct_pieces
 
 
 @pytest.fixture(scope="module", autouse=True)
@@ -39,9 +42,7 @@ def graph(world) -> GroundingGraph:
     robot = world.roadmap.free_point_in(world.places.place("lounge"))
     person = world.roadmap.free_point_in(world.places.place("elevators"))
     config = CandidateConfig(depth=6, max_paths=150, horizon_seconds=20, max_person_paths=5)
-    return GroundingGraph.build(
-        sdcs, world, history=robot, people={"person": [person]}, candidates=config
-    )
+    return build_graph(sdcs, world, history=robot, people={"person": [person]}, candidates=config)
 
 
 def _fresh(graph: GroundingGraph) -> GroundingGraph:
@@ -136,7 +137,7 @@ def test_prior_tested_per_distinct_step_equals_the_prior_on_every_path(graph):
 
 
 def test_occupancy_per_distinct_step_finds_a_wall_on_any_step():
-    from factorgraph_nl.factors import _occupancy_by_step
+    from factorgraph_nl.models.prior import occupancy_by_step as _occupancy_by_step
     from factorgraph_nl.models.prior import occupancy_log_prior
 
     def wall(xy):
@@ -158,9 +159,7 @@ def test_tables_do_not_depend_on_the_order_factors_are_computed_in(world):
     robot = world.roadmap.free_point_in(world.places.place("lounge"))
     person = world.roadmap.free_point_in(world.places.place("elevators"))
     config = CandidateConfig(depth=5, max_paths=80, horizon_seconds=15, max_person_paths=4)
-    graph = GroundingGraph.build(
-        sdcs, world, history=robot, people={"person": [person]}, candidates=config
-    )
+    graph = build_graph(sdcs, world, history=robot, people={"person": [person]}, candidates=config)
     forward = _fresh(graph)
     backward = _fresh(graph)
     first = {f.name: forward.log_table(f) for f in forward.factors}

@@ -1,21 +1,22 @@
-"""The robot's "trail" candidate: a follower goes where the person went (factorgraph_nl.trail)."""
+"""The robot's "trail" candidate: a follower goes where the person went
+(factorgraph_nl.candidates.trail)."""
 
 import itertools
 
 import numpy as np
 import pytest
 
-from factorgraph_nl.candidates import CandidateConfig
-from factorgraph_nl.errors import MapError
-from factorgraph_nl.graph import GroundingGraph
-from factorgraph_nl.models.verbs.follow import follow
-from factorgraph_nl.testing import corridor_world, sdc
-from factorgraph_nl.trail import (
+from factorgraph_nl.candidates.breadth_first import CandidateConfig
+from factorgraph_nl.candidates.trail import (
     TRAIL_GAP,
     follow_states,
-    trail_column,
     trail_walk,
 )
+from factorgraph_nl.control import build_graph
+from factorgraph_nl.errors import MapError
+from factorgraph_nl.graph.couplings import trail_row
+from factorgraph_nl.models.verbs.follow import follow
+from factorgraph_nl.testing import corridor_world, sdc
 
 CONFIG = CandidateConfig(depth=4, max_paths=60, horizon_seconds=12, max_person_paths=4)
 
@@ -72,7 +73,7 @@ def test_with_no_straight_join_the_walk_goes_through_the_route_to_the_nearest_po
 
 
 def test_a_person_coming_round_a_corner_is_joined_through_the_roadmap():
-    from factorgraph_nl.paths import arc_lengths
+    from factorgraph_nl.world.paths import arc_lengths
     from factorgraph_nl.world.roadmap import _example_roadmap
 
     roadmap = _example_roadmap()  # a plus of 1 m corridors crossing at (2.5, 2.5)
@@ -113,7 +114,7 @@ def test_the_follower_keeps_the_gap_and_its_speed_and_never_backs_up():
 @pytest.fixture(scope="module")
 def follow_graph():
     walked = _line(np.linspace(3.0, 7.8, 7))  # 0.8 m/s east, robot behind at x = 1.5
-    return GroundingGraph.build(
+    return build_graph(
         [sdc("follow", None, "the person")],
         corridor_world(),
         history=_line(np.full(7, 1.5)),
@@ -125,7 +126,7 @@ def follow_graph():
 def test_a_followed_walker_gives_the_robot_a_trail_candidate(follow_graph):
     labels = follow_graph.variables["robot_path"].labels
     assert "trail@person" in labels
-    standing = GroundingGraph.build(
+    standing = build_graph(
         [sdc("follow", None, "the person")],
         corridor_world(),
         history=_line(np.full(7, 1.5)),
@@ -133,7 +134,7 @@ def test_a_followed_walker_gives_the_robot_a_trail_candidate(follow_graph):
         candidates=CONFIG,
     )
     assert "trail@person" not in standing.variables["robot_path"].labels
-    avoided = GroundingGraph.build(
+    avoided = build_graph(
         [sdc("avoid", None, "the person")],
         corridor_world(),
         history=_line(np.full(7, 1.5)),
@@ -145,7 +146,7 @@ def test_a_followed_walker_gives_the_robot_a_trail_candidate(follow_graph):
 
 def test_the_trail_is_scored_against_each_continuation_with_its_own_states(follow_graph):
     variable = "person_path[person]"
-    row, states = trail_column(follow_graph, variable)
+    row, states = trail_row(follow_graph, variable)
     person = follow_graph.paths(variable)
     robot = follow_graph.paths("robot_path")
     assert robot.labels[row] == "trail@person" and states.shape[0] == len(person.labels)

@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from factorgraph_nl.control import build_graph
 from factorgraph_nl.errors import GraphError
-from factorgraph_nl.graph import GroundingGraph
 from factorgraph_nl.models.registry import unregister, verb
 from factorgraph_nl.testing import corridor_world, sdc
 
@@ -27,7 +27,7 @@ def declared():
 
 def _build(name):
     # (Tables are computed when first asked for: planning asks for all of them.)
-    graph = GroundingGraph.build(
+    graph = build_graph(
         [sdc(name, None, "the person")],
         corridor_world(),
         history=[2.0, 1.0],

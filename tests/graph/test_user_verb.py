@@ -10,8 +10,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from factorgraph_nl.candidates import CandidateConfig
-from factorgraph_nl.graph import GroundingGraph
+from factorgraph_nl.candidates.breadth_first import CandidateConfig
+from factorgraph_nl.control import build_graph
 from factorgraph_nl.models.registry import load_plugin, lookup, names, unregister
 from factorgraph_nl.sdc import SDC, Phrase
 from factorgraph_nl.testing import corridor_world, exhaustive_argmin
@@ -52,7 +52,7 @@ def test_approach_scores_by_hand(plugin) -> None:
 def test_graph_uses_the_user_verb_and_plans_with_it(plugin) -> None:
     world = corridor_world()
     config = CandidateConfig(depth=3, max_paths=30, horizon_seconds=20, max_person_paths=3)
-    graph = GroundingGraph.build(
+    graph = build_graph(
         [APPROACH],
         world,
         history=[2.0, 1.0],
@@ -69,7 +69,7 @@ def test_graph_uses_the_user_verb_and_plans_with_it(plugin) -> None:
 
 def test_without_the_plugin_the_parser_verb_is_used() -> None:
     unregister("verb", "approach")
-    graph = GroundingGraph.build(
+    graph = build_graph(
         [APPROACH],
         corridor_world(),
         history=[2.0, 1.0],
@@ -90,7 +90,7 @@ def test_fgnl_graph_with_the_plugin(tmp_path) -> None:
     assert done.returncode == 0, done.stderr
     text = out.read_text()
     assert "Approach" in text or "approach" in text
-    from factorgraph_nl.first_step import first_step_graph  # the same graph, in-process
+    from factorgraph_nl.sim.first_step import first_step_graph  # the same graph, in-process
 
     load_plugin(str(EXAMPLE))
     try:

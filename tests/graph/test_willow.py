@@ -5,8 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from factorgraph_nl.candidates import CandidateConfig
-from factorgraph_nl.graph import GroundingGraph
+from factorgraph_nl.candidates.breadth_first import CandidateConfig
+from factorgraph_nl.control import build_graph
+from factorgraph_nl.graph.grounding_graph import GroundingGraph
 from factorgraph_nl.models.registry import builtin_families
 from factorgraph_nl.testing import exhaustive_argmin, sdc
 
@@ -36,7 +37,7 @@ def graph(world) -> GroundingGraph:
     robot = world.roadmap.free_point_in(world.places.place("lounge"))
     person = world.roadmap.free_point_in(world.places.place("elevators"))
     config = CandidateConfig(depth=4, max_paths=40, horizon_seconds=30, max_person_paths=4)
-    return GroundingGraph.build(
+    return build_graph(
         sdcs, world, history=robot, people={"person": [person]}, candidates=config, command=COMMAND
     )
 

@@ -1,4 +1,5 @@
-"""Letting an avoided person pass on the way to a place (factorgraph_nl.yielding, .yielder)."""
+"""Letting an avoided person pass on the way to a place (factorgraph_nl.candidates.yield_paths,
+.yielder)."""
 
 import itertools
 from functools import lru_cache
@@ -6,17 +7,9 @@ from functools import lru_cache
 import numpy as np
 import pytest
 
-from factorgraph_nl.candidates import CandidateConfig
-from factorgraph_nl.controller import Controller, ControllerConfig
-from factorgraph_nl.expected_futures import future_weights
-from factorgraph_nl.graph import GroundingGraph
-from factorgraph_nl.pursuit import PURSUES
-from factorgraph_nl.sim.people import BehaviorSpec, Navigator, Person
-from factorgraph_nl.sim.robot import Robot
-from factorgraph_nl.sim.simulation import Simulation
-from factorgraph_nl.testing import sdc
-from factorgraph_nl.yielder import Yielder, stretched
-from factorgraph_nl.yielding import (
+from factorgraph_nl.candidates.breadth_first import CandidateConfig
+from factorgraph_nl.candidates.pursuit import PURSUES
+from factorgraph_nl.candidates.yield_paths import (
     ONCOMING,
     SAFE_DISTANCE,
     YIELD_PREFIX,
@@ -25,6 +18,15 @@ from factorgraph_nl.yielding import (
     timed_wait,
     yield_candidates,
 )
+from factorgraph_nl.control import build_graph
+from factorgraph_nl.control.controller import Controller, ControllerConfig
+from factorgraph_nl.control.expected_futures import future_weights
+from factorgraph_nl.control.yield_to_oncoming import Yielder, stretched
+from factorgraph_nl.sim.closed_loop import run_closed_loop
+from factorgraph_nl.sim.people import BehaviorSpec, Navigator, Person
+from factorgraph_nl.sim.robot import Robot
+from factorgraph_nl.sim.simulation import Simulation
+from factorgraph_nl.testing import sdc
 
 
 @lru_cache(maxsize=1)
@@ -146,7 +148,7 @@ def test_yield_candidates_wait_in_the_side_room_and_end_at_the_destination():
 
 
 def _graph(track):
-    return GroundingGraph.build(
+    return build_graph(
         [sdc("avoid", None, "the person"), sdc(None, "to", "kitchen")],
         _world(),
         history=_line([6.0, 7.0, 8.0, 9.0]),  # as long as the person's track
@@ -169,7 +171,7 @@ def test_the_oncoming_future_is_added_and_planned_alone_with_yield_candidates_be
     leaving = Yielder().augment(_graph(coming[::-1]), key=(0, 1), driving=())
     assert ONCOMING not in leaving.variables["person_path[person]"].labels
     # Nor for a command without a destination (a standing order to keep away).
-    alone = GroundingGraph.build(
+    alone = build_graph(
         [sdc("avoid", None, "the person")],
         _world(),
         history=_line([6.0, 7.0, 8.0, 9.0]),
@@ -196,8 +198,8 @@ def _run(yielding: bool, monkeypatch):
         candidates=CandidateConfig(depth=3, max_paths=40, horizon_seconds=40, history_seconds=30)
     )
     sdcs = [sdc("avoid", None, "the person"), sdc(None, "to", "kitchen")]
-    controller = Controller(sdcs, world, sim, config)
-    outcome = controller.run()
+    controller = Controller(sdcs, world, config, dt=sim.dt)
+    outcome = run_closed_loop(controller, sim)
     gap = np.linalg.norm(sim.robot_history() - sim.person_history("person"), axis=-1)
     inside = bool(world.places.place("kitchen").contains(sim.robot.xy))
     return outcome, float(gap.min()), inside, controller
@@ -217,7 +219,7 @@ def test_without_yielding_the_robot_meets_the_person_in_the_corridor(monkeypatch
 
 def test_a_wait_beyond_the_horizon_asks_for_a_longer_one_and_fits_in_it():
     coming = _line([22.0, 21.6, 21.2, 20.8])  # a slow walker: 0.4 m/s, long to pass
-    graph = GroundingGraph.build(
+    graph = build_graph(
         [sdc("avoid", None, "the person"), sdc(None, "to", "kitchen")],
         _world(),
         history=_line([6.0, 7.0, 8.0, 9.0]),
@@ -242,7 +244,7 @@ def test_the_oncoming_future_replaces_the_pursuers():
     # Eight seconds of walking at the robot make the person a pursuer (pursuit.approaches_robot);
     # coming down the robot's way to the kitchen, they are planned against as oncoming only.
     coming = _line(np.linspace(22.0, 16.4, 8))  # 0.8 m/s west
-    graph = GroundingGraph.build(
+    graph = build_graph(
         [sdc("avoid", None, "the person"), sdc(None, "to", "kitchen")],
         _world(),
         history=_line(np.linspace(4.0, 8.2, 8)),  # the robot drives east, towards them

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from factorgraph_nl.bench import PGMPY_MAX_JOINT, TARGETS, _pgmpy_columns, targets
-from factorgraph_nl.bench_report import format_report
+from factorgraph_nl.evaluation.bench import PGMPY_MAX_JOINT, TARGETS, _pgmpy_columns, targets
+from factorgraph_nl.evaluation.bench_report import format_report
 from factorgraph_nl.testing import example_graph
 
 

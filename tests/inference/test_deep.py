@@ -7,8 +7,9 @@ import itertools
 import numpy as np
 import pytest
 
-from factorgraph_nl.candidates import CandidateConfig
-from factorgraph_nl.graph import GroundingGraph
+from factorgraph_nl.candidates.breadth_first import CandidateConfig
+from factorgraph_nl.control import build_graph
+from factorgraph_nl.graph.grounding_graph import GroundingGraph
 from factorgraph_nl.inference import _pathlets
 from factorgraph_nl.inference._chain import decomposable_sdcs, solve_chain
 from factorgraph_nl.inference.beam import BeamSearch
@@ -22,7 +23,7 @@ CONFIG = CandidateConfig(depth=6, max_paths=400, horizon_seconds=16, max_person_
 
 @pytest.fixture(scope="module")
 def go_graph() -> GroundingGraph:
-    return GroundingGraph.build(
+    return build_graph(
         [sdc("go", "to", "the lounge"), sdc("go", "to", "the kitchen")],
         corridor_world(),
         history=[3.0, 1.0],
@@ -32,7 +33,7 @@ def go_graph() -> GroundingGraph:
 
 @pytest.fixture(scope="module")
 def follow_graph() -> GroundingGraph:
-    return GroundingGraph.build(
+    return build_graph(
         [sdc("follow", None, "the person"), sdc("go", "to", "the kitchen")],
         corridor_world(),
         history=[3.0, 1.0],
@@ -60,7 +61,7 @@ def _line(xs) -> np.ndarray:
 def test_beam_scores_the_graphs_trail_candidate(width) -> None:
     # A walker followed from behind: the trail (built, not grown) is the best plan, and
     # even the narrowest beam, which never grows a path that keeps behind them, finds it.
-    graph = GroundingGraph.build(
+    graph = build_graph(
         [sdc("follow", None, "the person")],
         corridor_world(),
         history=_line(np.full(7, 1.5)),
@@ -115,7 +116,7 @@ def test_plans_over_own_candidates_are_consistent(follow_graph) -> None:
 
 
 def test_max_product_refuses_when_nothing_decomposes() -> None:
-    g = GroundingGraph.build(
+    g = build_graph(
         [sdc("follow", None, "the person")],
         corridor_world(),
         history=[3.0, 1.0],

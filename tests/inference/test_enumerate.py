@@ -8,8 +8,9 @@ import math
 import numpy as np
 import pytest
 
-from factorgraph_nl.candidates import CandidateConfig
-from factorgraph_nl.graph import GroundingGraph
+from factorgraph_nl.candidates.breadth_first import CandidateConfig
+from factorgraph_nl.control import build_graph
+from factorgraph_nl.graph.grounding_graph import GroundingGraph
 from factorgraph_nl.inference.enumerate import Enumerate, alg1_loop
 from factorgraph_nl.inference.registry import Budget, collect_stats
 from factorgraph_nl.testing import corridor_world, example_graph, sdc
@@ -17,7 +18,7 @@ from factorgraph_nl.testing import corridor_world, example_graph, sdc
 
 @pytest.fixture(scope="module")
 def two_sdc_graph() -> GroundingGraph:
-    return GroundingGraph.build(
+    return build_graph(
         [sdc("follow", None, "the person"), sdc("go", "to", "the lounge")],
         corridor_world(),
         history=[3.0, 1.0],

@@ -9,14 +9,14 @@ import numpy as np
 import pytest
 
 from factorgraph_nl.errors import BackendError
-from factorgraph_nl.factors import TableFactor
-from factorgraph_nl.graph import GroundingGraph
+from factorgraph_nl.graph.factors import TableFactor
+from factorgraph_nl.graph.grounding_graph import GroundingGraph
+from factorgraph_nl.graph.pgmpy_export import to_pgmpy
+from factorgraph_nl.graph.variables import Variable
 from factorgraph_nl.inference._scoring import state_costs
 from factorgraph_nl.inference.enumerate import Enumerate
 from factorgraph_nl.inference.pgmpy import PgmpyBP, map_indices, solve_network
-from factorgraph_nl.pgmpy_export import to_pgmpy
 from factorgraph_nl.testing import check_backend, example_graph
-from factorgraph_nl.variables import Variable
 
 
 def _graph(seed: int) -> GroundingGraph:

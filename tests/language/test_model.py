@@ -8,8 +8,8 @@ from pathlib import Path
 
 import pytest
 
-from factorgraph_nl._shared import shared_data_dir
 from factorgraph_nl.errors import ModelFileError
+from factorgraph_nl.fileio.shared_data import shared_data_dir
 from factorgraph_nl.language import parse_command
 from factorgraph_nl.language.model import (
     MODEL_NAME,

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
+from factorgraph_nl.control import build_graph
 from factorgraph_nl.errors import LanguageError
-from factorgraph_nl.graph import GroundingGraph
 from factorgraph_nl.language import parse_command
 from factorgraph_nl.testing import corridor_world
 
@@ -50,6 +50,6 @@ def test_words_that_only_look_negative_do_not(text) -> None:
 )
 def test_a_negated_clause_is_refused_not_planned_positively(text) -> None:
     with pytest.raises(LanguageError, match=r"negated clause cannot be planned.*fix: say what"):
-        GroundingGraph.build(
+        build_graph(
             parse_command(text), corridor_world(), history=[2.0, 1.0], people={"person": [[5, 1]]}
         )

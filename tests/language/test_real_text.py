@@ -6,7 +6,7 @@ from functools import lru_cache
 
 import pytest
 
-from factorgraph_nl._shared import shared_data_dir
+from factorgraph_nl.fileio.shared_data import shared_data_dir
 from factorgraph_nl.language import huric, parse_command
 from factorgraph_nl.language.evaluation import run_texts, sail_sentences
 from factorgraph_nl.language.training import load_split

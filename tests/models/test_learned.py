@@ -4,11 +4,11 @@ register and switch through the registry."""
 import numpy as np
 import pytest
 
-from factorgraph_nl.entities import Region
 from factorgraph_nl.models import learned
 from factorgraph_nl.models.classifiers import classifier_from_dict
 from factorgraph_nl.models.registry import lookup
 from factorgraph_nl.world import load_world
+from factorgraph_nl.world.entities import Region
 
 DT = 1.0
 
@@ -38,7 +38,7 @@ def _region(willow, name):
 def _path_to(willow, start, place):
     goal = willow.roadmap.free_point_in(willow.places.place(place))
     route = willow.roadmap.route(start, goal)
-    from factorgraph_nl.paths import whole_pieces
+    from factorgraph_nl.world.paths import whole_pieces
 
     return whole_pieces(route[None], 16)[0]
 

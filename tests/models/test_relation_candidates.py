@@ -3,7 +3,6 @@
 import numpy as np
 import pytest
 
-from factorgraph_nl.entities import Region
 from factorgraph_nl.models.demonstrations.corpus import _tiny_config, generate_corpus, labels_for
 from factorgraph_nl.models.demonstrations.motion import Router
 from factorgraph_nl.models.demonstrations.regions import derive_regions
@@ -24,6 +23,7 @@ from factorgraph_nl.models.geometry import (
 from factorgraph_nl.sim import regions as judge_regions
 from factorgraph_nl.sim.rules import Segment, Thresholds, relation_check
 from factorgraph_nl.world import load_world
+from factorgraph_nl.world.entities import Region
 
 SQUARE = Region(np.array([[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]]))  # centre (2, 2)
 #: The judge's own thresholds, no margins.

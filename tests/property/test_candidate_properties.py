@@ -6,10 +6,14 @@ import numpy as np
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from factorgraph_nl.candidates import CandidateConfig, person_candidates, robot_candidates
-from factorgraph_nl.factors import _not_occupied
+from factorgraph_nl.candidates.breadth_first import (
+    CandidateConfig,
+    person_candidates,
+    robot_candidates,
+)
 from factorgraph_nl.models.prior import occupancy_log_prior
 from factorgraph_nl.testing import corridor_world
+from factorgraph_nl.world.occupancy import not_occupied as _not_occupied
 
 SETTINGS = settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 points = st.one_of(

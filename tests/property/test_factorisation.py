@@ -10,11 +10,12 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from factorgraph_nl.candidates import CandidateConfig
-from factorgraph_nl.factors import TableFactor
-from factorgraph_nl.graph import GroundingGraph
+from factorgraph_nl.candidates.breadth_first import CandidateConfig
+from factorgraph_nl.control import build_graph, with_observations
+from factorgraph_nl.graph.factors import TableFactor
+from factorgraph_nl.graph.grounding_graph import GroundingGraph
+from factorgraph_nl.graph.variables import Variable
 from factorgraph_nl.models.registry import builtin_families
-from factorgraph_nl.paths import PathSet
 from factorgraph_nl.testing import (
     corridor_world,
     exact_argmin,
@@ -22,7 +23,7 @@ from factorgraph_nl.testing import (
     random_graph,
     sdc,
 )
-from factorgraph_nl.variables import Variable
+from factorgraph_nl.world.paths import PathSet
 
 
 @pytest.fixture(scope="module", autouse=True)
@@ -57,7 +58,7 @@ def world():
 
 
 def build(sdcs, robot=(2.0, 1.0), person=((4.2, 1.0), (5.0, 1.0))) -> GroundingGraph:
-    return GroundingGraph.build(
+    return build_graph(
         sdcs, world(), history=list(robot), people={"person": list(person)}, candidates=CONFIG
     )
 
@@ -170,7 +171,8 @@ def test_adding_an_sdc_adds_exactly_its_factors(picked, seed) -> None:
     person_prior = {"prior.person_path[person]"} - old
     assert sdc_factors <= new <= sdc_factors | person_prior
     assert all(f.name.startswith(f"sdc{k}.") for f in after.factors if f.sdc == k)
-    # The new landmark may add goal-directed robot candidates (factorgraph_nl.goals); every
+    # The new landmark may add goal-directed robot candidates (factorgraph_nl.candidates.goals);
+    # every
     # candidate of the smaller graph is still there, under the same label.
     old_paths = set(before.variables["robot_path"].labels)
     assert old_paths <= set(after.variables["robot_path"].labels)
@@ -194,8 +196,8 @@ def test_an_evidence_update_equals_a_rebuild(robot, person_before, person_now) -
     graph.tables()
     history = [[2.0, 1.0], list(robot)]
     seen = [list(person_before), list(person_now)]
-    updated = graph.with_evidence(history=history, people={"person": seen})
-    rebuilt = GroundingGraph.build(
+    updated = with_observations(graph, history=history, people={"person": seen})
+    rebuilt = build_graph(
         sdcs, world(), history=history, people={"person": seen}, candidates=CONFIG
     )
     assert updated.variables == rebuilt.variables

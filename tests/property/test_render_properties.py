@@ -8,9 +8,9 @@ import json
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from factorgraph_nl.render_dot import to_dot
-from factorgraph_nl.render_mpl import layout
-from factorgraph_nl.spec import FACTOR_KINDS, VARIABLE_KINDS, GraphSpec, SpecEdge, SpecNode
+from factorgraph_nl.graph.spec import FACTOR_KINDS, VARIABLE_KINDS, GraphSpec, SpecEdge, SpecNode
+from factorgraph_nl.render.dot import to_dot
+from factorgraph_nl.render.matplotlib_graph import layout
 
 WORDS = st.text(alphabet="abcφΦ _{}:\"\\$'", min_size=0, max_size=12)
 

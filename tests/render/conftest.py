@@ -12,7 +12,7 @@ import re
 
 import pytest
 
-from factorgraph_nl.spec import GraphSpec, SpecEdge, SpecNode
+from factorgraph_nl.graph.spec import GraphSpec, SpecEdge, SpecNode
 
 KINDS = ("figure", "verb", "relation", "landmark")
 LETTER = {"figure": "f", "verb": "v", "relation": "sr", "landmark": "l"}

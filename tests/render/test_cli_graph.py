@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from factorgraph_nl import render as render_module
 from factorgraph_nl.cli import main
+from factorgraph_nl.render import factor_graph as render_module
 
 DONE_WHEN = "Follow the person to the kitchen, then go to the restroom."
 

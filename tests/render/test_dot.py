@@ -10,8 +10,8 @@ import subprocess
 import pytest
 
 from factorgraph_nl.errors import GraphError
-from factorgraph_nl.render_dot import to_dot
-from factorgraph_nl.spec import GraphSpec, SpecEdge, SpecNode
+from factorgraph_nl.graph.spec import GraphSpec, SpecEdge, SpecNode
+from factorgraph_nl.render.dot import to_dot
 
 EXPECTED_CLUSTERS = {
     "one": {"cluster_sdc0": "SDC 1: (you) go to the kitchen"},

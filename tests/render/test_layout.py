@@ -6,9 +6,9 @@ import itertools
 
 import pytest
 
-from factorgraph_nl.render_mpl import layout
-from factorgraph_nl.render_style import layer_of, mathtext
-from factorgraph_nl.spec import GraphSpec
+from factorgraph_nl.graph.spec import GraphSpec
+from factorgraph_nl.render.matplotlib_graph import layout
+from factorgraph_nl.render.style import layer_of, mathtext
 
 KIND_ORDER = ("figure", "verb", "relation", "landmark")
 

@@ -10,11 +10,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from factorgraph_nl import render as render_module
 from factorgraph_nl.errors import FgnlError, GraphError
-from factorgraph_nl.render import render
-from factorgraph_nl.render_style import FACTOR_COLOURS
-from factorgraph_nl.spec import GraphSpec, SpecEdge, SpecNode
+from factorgraph_nl.graph.spec import GraphSpec, SpecEdge, SpecNode
+from factorgraph_nl.render import factor_graph as render_module
+from factorgraph_nl.render.factor_graph import render
+from factorgraph_nl.render.style import FACTOR_COLOURS
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 

@@ -8,7 +8,7 @@ import random
 import pytest
 
 from factorgraph_nl.errors import GraphError, UnknownNameError
-from factorgraph_nl.spec import GraphSpec, SpecEdge, SpecNode
+from factorgraph_nl.graph.spec import GraphSpec, SpecEdge, SpecNode
 
 
 def test_round_trip_through_json_is_exact(spec: GraphSpec) -> None:

@@ -17,7 +17,7 @@ import pytest
 from factorgraph_nl.errors import PlacesError
 from factorgraph_nl.sim.judge import judge
 from factorgraph_nl.sim.trace import Grounding, Trace, TraceStep, read_trace, write_trace
-from factorgraph_nl.world.places import load_places
+from factorgraph_nl.world.places_file import load_places
 
 GALLEY_PLACES = """\
 schema: factorgraph_nl/places@1

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from factorgraph_nl.errors import FgnlError
+from factorgraph_nl.render.map_picture import FORMATS, check_format, draw_world, occupancy_image
 from factorgraph_nl.world import World
-from factorgraph_nl.world.draw import FORMATS, check_format, draw_world, occupancy_image
 from factorgraph_nl.world.maps import OccupancyMap
 from factorgraph_nl.world.places import Place, Places, SceneObject
 from factorgraph_nl.world.roadmap import build_roadmap

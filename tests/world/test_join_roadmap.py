@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from factorgraph_nl.candidates import start_prefixes
+from factorgraph_nl.candidates.breadth_first import start_prefixes
 from factorgraph_nl.world.maps import OccupancyMap
 from factorgraph_nl.world.roadmap import build_roadmap
 

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from factorgraph_nl._shared import shared_data_dir
 from factorgraph_nl.errors import MapError
+from factorgraph_nl.fileio.shared_data import shared_data_dir
 from factorgraph_nl.world.maps import (
     FREE,
     OCCUPIED,

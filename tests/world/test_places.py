@@ -17,10 +17,9 @@ from factorgraph_nl.world.places import (
     Place,
     Places,
     builtin_places_path,
-    load_places,
     normalise_name,
-    parse_places,
 )
+from factorgraph_nl.world.places_file import load_places, parse_places
 
 # An L-shape: the 4 x 2 bar [0,4]x[0,2] plus the 2 x 2 block [0,2]x[2,4]. By hand: area 12,
 # centroid = (8 * (2, 1) + 4 * (1, 3)) / 12 = (5/3, 5/3).

@@ -8,8 +8,8 @@ import networkx as nx
 import numpy as np
 import pytest
 
-from factorgraph_nl._shared import shared_data_dir
 from factorgraph_nl.errors import MapError, PlacesError
+from factorgraph_nl.fileio.shared_data import shared_data_dir
 from factorgraph_nl.world.maps import OccupancyMap, load_map
 from factorgraph_nl.world.roadmap import Roadmap, build_roadmap
 

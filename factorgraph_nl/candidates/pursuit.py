@@ -1,0 +1,149 @@
+"""The "pursues" future of a person who chases the robot ("avoid the person", a chase).
+
+A person's ordinary candidate continuations never depend on the robot, so against someone
+who walks at the robot wherever it goes, every plan looks safe until it is too late: a
+dead-end corridor is a trap the plan cannot see. A person the robot is to keep away from
+(the landmark of an :data:`EVADING_VERBS` verb) who has been walking at it
+(:func:`approaches_robot`) gets one more candidate, labelled :data:`PURSUES`. Its states
+depend on the robot's path (:func:`pursuit_states`): the person walks, at their own
+speed, the roadmap route to where the robot is now and then along the robot's planned
+path, never closer than :data:`~factorgraph_nl.candidates.comes_along.FOLLOW_GAP` behind it. A robot
+that keeps moving (faster than a person) keeps its lead; one that stops at the end of a
+dead end is caught.
+
+The candidate is scored like a :data:`~factorgraph_nl.candidates.comes_along.COMES_ALONG` one
+(row-wise against ``robot_path``; :func:`~factorgraph_nl.graph.couplings.robot_dependent_column`),
+and expected futures keep it alone.
+"""
+
+from __future__ import annotations
+
+import contextlib
+from typing import Any
+
+import numpy as np
+
+from factorgraph_nl.errors import FgnlError
+from factorgraph_nl.models.verb_roles import EVADING_VERBS
+
+__all__ = ["EVADING_VERBS", "PURSUES", "approaches_robot", "pursuit_states"]
+
+PURSUES = "pursues"
+#: Verbs whose landmark is planned against as a pursuer once seen walking at the robot.
+
+
+def approaches_robot(
+    robot: np.ndarray,
+    person: np.ndarray,
+    *,
+    dt: float,
+    seconds: float = 5.0,
+    memory: float = 15.0,
+) -> bool:
+    """Whether the person walked at the robot for ``seconds`` at some time in the last ``memory``.
+
+    Over such a stretch the person moved faster than 0.3 m/s at every step, never away from
+    the robot, and on average headed within about 45 degrees of it. The distance need not
+    shrink (a robot that flees keeps it), and a pursuer rounding a corner, or pausing,
+    still counts for ``memory`` seconds. ``robot`` and ``person`` are aligned (T, 2)
+    tracks at ``dt``.
+
+    Examples
+    --------
+    >>> t = np.arange(8.0)[:, None]
+    >>> robot = np.hstack([t * 0.8 + 5.0, np.zeros((8, 1))])  # fleeing east
+    >>> person = np.hstack([t * 0.8, np.zeros((8, 1))])  # walking after it
+    >>> passer = np.hstack([np.full((8, 1), 11.0), t * 0.8 - 3.0])  # crossing its way
+    >>> approaches_robot(robot, person, dt=1.0), approaches_robot(robot, passer, dt=1.0)
+    (True, False)
+    """
+    robot = np.asarray(robot, dtype=float).reshape(-1, 2)
+    person = np.asarray(person, dtype=float).reshape(-1, 2)
+    n = min(len(robot), len(person))
+    window = max(1, round(seconds / dt))
+    span = min(n - 1, window + max(0, round(memory / dt)))
+    if span < window:
+        return False
+    robot, person = robot[n - span - 1 : n], person[n - span - 1 : n]
+    step = np.diff(person, axis=0)
+    speed = np.linalg.norm(step, axis=-1)
+    towards = robot[:-1] - person[:-1]
+    distance = np.linalg.norm(towards, axis=-1)
+    moving = (speed > 0.3 * dt) & (distance > 1e-9)
+    heading = np.einsum("ij,ij->i", step, towards) / np.maximum(speed * distance, 1e-9)
+    heading = np.where(moving, heading, -1.0)
+    for end in range(window, span + 1):
+        stretch = slice(end - window, end)
+        if (heading[stretch] >= 0.0).all() and heading[stretch].mean() >= 0.7:
+            return True
+    return False
+
+
+def _arc(points: np.ndarray) -> np.ndarray:
+    """Cumulative arc length along the last-but-one axis of (..., K, 2) points."""
+    steps = np.linalg.norm(np.diff(points, axis=-2), axis=-1)
+    return np.concatenate([np.zeros((*steps.shape[:-1], 1)), np.cumsum(steps, axis=-1)], axis=-1)
+
+
+def _along(points: np.ndarray, arc: np.ndarray, at: np.ndarray) -> np.ndarray:
+    """Points (len(at), 2) at arc lengths ``at`` along one polyline."""
+    return np.stack([np.interp(at, arc, points[:, 0]), np.interp(at, arc, points[:, 1])], -1)
+
+
+def pursuit_states(
+    robot: np.ndarray,
+    own: np.ndarray,
+    *,
+    history_steps: int,
+    dt: float,
+    speed: float,
+    gap: float,
+    roadmap: Any = None,
+) -> np.ndarray:
+    """The pursuer's states (N, T, 2) for each robot path (N, T, 2), given their own (T, 2).
+
+    Up to now (``history_steps``) they are ``own`` (what was observed). Then they walk at
+    ``speed`` the roadmap route from where they are to where the robot is now (a straight
+    line without ``roadmap``, or when it has no route), then along the robot's planned
+    path, never closer than ``gap`` behind the robot along it.
+
+    Examples
+    --------
+    >>> robot = np.array([[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [2.0, 0.0], [2.0, 0.0]]])
+    >>> own = np.full((5, 2), [-2.0, 0.0])
+    >>> pursuit_states(robot, own, history_steps=1, dt=1.0, speed=1.0, gap=0.5)[
+    ...     0, :, 0].tolist()
+    [-2.0, -1.0, 0.0, 1.0, 1.5]
+    """
+    robot = np.asarray(robot, dtype=float)
+    own = np.asarray(own, dtype=float)
+    n, steps, _ = robot.shape
+    now = history_steps - 1
+    states = np.broadcast_to(own, (n, steps, 2)).copy()
+    here, there = own[now], robot[0, now]
+    route = np.vstack([here, there])
+    if roadmap is not None:
+        with contextlib.suppress(FgnlError):  # no route: walk straight at the robot
+            route = np.asarray(roadmap.route(here, there), dtype=float)
+    route_arc = _arc(route)
+    walked = speed * dt * np.arange(1, steps - now)  # arc walked after each future step
+    on_route = walked < route_arc[-1]
+    future = robot[:, now:]  # the robot's path from now, (N, F, 2)
+    future_arc = _arc(future)
+    if future.shape[1] < 2:
+        return states
+    # Along the robot's path, never past the point ``gap`` behind where it has got to.
+    ahead = np.maximum(future_arc[:, 1:] - gap, 0.0)
+    at = np.clip(np.minimum(walked - route_arc[-1], ahead), 0.0, None)  # (N, F - 1)
+    # Each row's polyline at its own arc lengths (np.interp, one row at a time, vectorised).
+    last = future.shape[1] - 2
+    index = np.clip((future_arc[:, None, :] <= at[:, :, None]).sum(-1) - 1, 0, last)
+    start = np.take_along_axis(future_arc, index, axis=1)
+    span = np.take_along_axis(future_arc, index + 1, axis=1) - start
+    frac = np.clip(np.where(span > 0, (at - start) / np.where(span > 0, span, 1.0), 0.0), 0, 1)
+    rows = np.arange(len(future))[:, None]
+    points = future[rows, index] + frac[..., None] * (future[rows, index + 1] - future[rows, index])
+    if on_route.any():
+        points[:, on_route] = _along(route, route_arc, walked[on_route])
+    states[:, now + 1 :] = points
+    return states
