@@ -244,6 +244,13 @@ def occupancy_by_step(states: np.ndarray, is_free, spacing: float) -> np.ndarray
     steps (the history, common prefixes). ``densify`` cuts every step of a batch into as
     many pieces as its longest step needs, and the distinct steps have the same longest
     step, so each step is tested at exactly the same points as in the whole batch.
+
+    Examples
+    --------
+    >>> wall = lambda xy: np.asarray(xy)[..., 0] < 1.0  # free left of x = 1
+    >>> states = np.array([[[0.0, 0.0], [0.5, 0.0]], [[0.0, 0.0], [2.0, 0.0]]])
+    >>> occupancy_by_step(states, wall, 0.1).tolist()
+    [0.0, -inf]
     """
     if states.shape[1] < 2:
         return occupancy_log_prior(states, is_free, spacing)

@@ -92,8 +92,8 @@ def modelled_verb(sdc: Any) -> str | None:
 
     Examples
     --------
-    >>> from factorgraph_nl.sdc import SDC
-    >>> modelled_verb(SDC(verb="follow")), modelled_verb(SDC(landmark="the kitchen"))
+    >>> from factorgraph_nl.testing import sdc
+    >>> modelled_verb(sdc("follow", None, "the person")), modelled_verb(sdc(None, "to", "kitchen"))
     ('follow', None)
     """
     found = [n for n in (sdc.verb_lemma, sdc.verb_name) if n]

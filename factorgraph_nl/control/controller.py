@@ -143,6 +143,7 @@ class Controller(ClauseRules):
     --------
     >>> from factorgraph_nl.testing import corridor_world, sdc
     >>> from factorgraph_nl.control.observations import Observation
+    >>> from factorgraph_nl.world.path_config import CandidateConfig
     >>> world = corridor_world()
     >>> config = ControllerConfig(candidates=CandidateConfig(depth=2, max_paths=20,
     ...                           horizon_seconds=8))
@@ -198,6 +199,7 @@ class Controller(ClauseRules):
 
         >>> from factorgraph_nl.testing import corridor_world, sdc
         >>> from factorgraph_nl.control.observations import Observation
+        >>> from factorgraph_nl.world.path_config import CandidateConfig
         >>> world = corridor_world()
         >>> config = ControllerConfig(candidates=CandidateConfig(depth=2, max_paths=20,
         ...                           horizon_seconds=8))

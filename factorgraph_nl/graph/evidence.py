@@ -44,7 +44,19 @@ class Coupling(Protocol):
     label: str
 
     def states(self, robot: PathSet, person: PathSet) -> np.ndarray | None:
-        """The coupled candidate's states against each of the other mover's candidates."""
+        """The coupled candidate's states against each of the other mover's candidates.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.world.paths import PathSet
+        >>> class Still:
+        ...     label = "still"
+        ...     def states(self, robot, person):
+        ...         return np.zeros((len(robot), robot.states.shape[1], 2))
+        >>> robot = PathSet.from_states(np.zeros((1, 2)), np.ones((3, 2, 2)), dt=1.0)
+        >>> Still().states(robot, robot).shape
+        (3, 3, 2)
+        """
         ...
 
 

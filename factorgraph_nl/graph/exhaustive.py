@@ -44,6 +44,7 @@ def joint_cost_table(graph: GroundingGraph, max_entries: int = 10**7) -> np.ndar
 
     Examples
     --------
+    >>> from factorgraph_nl.testing import random_graph
     >>> g = random_graph(np.random.default_rng(0), variables=2, factors=3, max_size=3)
     >>> table = joint_cost_table(g)
     >>> table.shape == tuple(v.size for v in g.variables.values())

@@ -140,7 +140,7 @@ def check_observed(structure: GraphStructure, observed: Mapping[str, Any]) -> No
     >>> check_observed(s, {})
     Traceback (most recent call last):
     ...
-    factorgraph_nl.errors.GraphError: no observation of ['person'] ...
+    factorgraph_nl.errors.GraphError: no observation of ['person']; ...
     """
     missing = [p for p in structure.people_used if p not in observed]
     if missing:
@@ -159,6 +159,6 @@ def sdc_names(sdcs: Sequence[SDC]) -> str:
     --------
     >>> from factorgraph_nl.testing import sdc
     >>> sdc_names([sdc("go", "to", "kitchen")])
-    'go to kitchen'
+    'you go to kitchen'
     """
     return " / ".join(" ".join(str(v) for v in s.to_json().values() if v) for s in sdcs)

@@ -17,6 +17,13 @@ __all__ = ["OCCUPIED_THRESHOLD", "axis_aligned_free", "not_occupied"]
 def not_occupied(occupancy_map):
     """A test that points are inside the map and not in an OCCUPIED cell.
 
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import corridor_world
+    >>> free = not_occupied(corridor_world().map)
+    >>> free(np.array([[2.0, 1.0], [-50.0, 1.0]])).tolist()
+    [True, False]
+
     UNKNOWN cells count as passable, as they do for the roadmap (real maps have unknown
     patches inside the building); a wall is what makes a state impossible.
     """
@@ -42,6 +49,13 @@ _PASSABLE: dict[int, tuple[weakref.ref, np.ndarray]] = {}  # id(grid) -> (grid, 
 
 def axis_aligned_free(grid: np.ndarray, origin: tuple, resolution: float):
     """The same test for a map without rotation, with no (..., 2) temporaries.
+
+    Examples
+    --------
+    >>> grid = np.array([[0, 100]])  # one free cell, then a wall, 1 m each
+    >>> free = axis_aligned_free(grid, (0.0, 0.0, 0.0), 1.0)
+    >>> free(np.array([[0.5, 0.5], [1.5, 0.5], [9.0, 0.5]])).tolist()
+    [True, False, False]
 
     ``world_to_cell`` computes ``floor((1 dx + 0 dy) / resolution)``, which is exactly
     ``floor(dx / resolution)``; cells off the grid land in a one-cell blocked border.

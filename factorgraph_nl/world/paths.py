@@ -393,6 +393,14 @@ def distinct_pieces(pieces: np.ndarray, valid: np.ndarray) -> tuple[np.ndarray, 
     Candidates share prefixes, so most pieces repeat (the paper's Alg. 1 caches per
     pathlet for the same reason). Rows are matched by their exact bits: an order-free
     wrapping hash, checked row by row (a collision only costs the deduplication).
+
+    Examples
+    --------
+    >>> pieces = np.zeros((2, 2, 3, 2))
+    >>> pieces[1, 1] += 1.0  # path 1's second piece differs
+    >>> distinct, where = distinct_pieces(pieces, np.ones((2, 2), dtype=bool))
+    >>> len(distinct), where.tolist()
+    (2, [[0, 0], [0, 1]])
     """
     n, s, k, _ = pieces.shape
     rows = np.flatnonzero(valid.ravel())
