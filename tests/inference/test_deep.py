@@ -17,6 +17,7 @@ from factorgraph_nl.inference.enumerate import Enumerate
 from factorgraph_nl.inference.max_product import MaxProduct
 from factorgraph_nl.inference.registry import Budget, collect_stats
 from factorgraph_nl.testing import corridor_world, sdc
+from factorgraph_nl.world.paths import with_future
 
 CONFIG = CandidateConfig(depth=6, max_paths=400, horizon_seconds=16, max_person_paths=3)
 
@@ -78,11 +79,13 @@ def test_beam_scores_the_graphs_trail_candidate(width) -> None:
 def test_constructed_candidates_keep_their_states_at_any_depth(follow_graph) -> None:
     # A hand-built "wait, then go" candidate, as the controller's yielder adds them.
     robot = follow_graph.evidence.robot
-    waiting = robot.select([0])  # "stay": its states are a wait in place
-    extra = robot.concat(waiting, labels=("yield@7",))
+    stay = robot.select([0])  # "stay": its states are a wait in place
+    waiting = with_future(stay, stay.future)  # timed by hand: flagged retimed
+    # A backend finds them by the flag, not by the name: a look-alike label is not one.
+    extra = robot.concat(waiting, labels=("wait@7",)).concat(stay, labels=("yield@8",))
     graph = follow_graph.with_candidates(robot=extra)
     found = _pathlets.constructed(graph, depth=12)
-    assert found.labels == ("yield@7",) and found.depth == 12
+    assert found.labels == ("wait@7",) and found.depth == 12
     np.testing.assert_array_equal(found.states, waiting.states)
     assert not found.segment_valid[:, :12].any() and found.segment_valid[:, 12].all()
     assert _pathlets.constructed(follow_graph, depth=12) is None
