@@ -15,8 +15,8 @@ from factorgraph_nl.candidates.breadth_first import person_candidates, robot_can
 from factorgraph_nl.candidates.command_paths import CommandCandidates, command_candidates
 from factorgraph_nl.world.path_config import CandidateConfig
 
+# CandidateConfig is re-exported for convenience; it is documented in world.path_config.
 __all__ = [
-    "CandidateConfig",
     "CommandCandidates",
     "command_candidates",
     "person_candidates",

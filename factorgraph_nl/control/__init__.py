@@ -6,7 +6,8 @@
 - :class:`Controller`: re-plans as observations come in and says what to drive.
 """
 
-from factorgraph_nl.control.controller import Controller, ControllerConfig, Outcome
+from factorgraph_nl.control.controller import Controller
+from factorgraph_nl.control.controller_config import ControllerConfig, Outcome
 from factorgraph_nl.control.graph_building import build_graph, observe, with_observations
 from factorgraph_nl.control.planning import solve, solve_or_fallback
 

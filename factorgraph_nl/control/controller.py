@@ -117,7 +117,7 @@ from factorgraph_nl.models.landmarks import UNMATCHED
 from factorgraph_nl.models.verb_roles import collects_landmark, modelled_verb
 from factorgraph_nl.sdc import SDC
 
-__all__ = ["Controller", "ControllerConfig", "Outcome", "Replan", "Switch"]
+__all__ = ["Controller"]
 
 
 class Controller(ClauseRules):
