@@ -13,7 +13,7 @@
 
 from factorgraph_nl.candidates.breadth_first import person_candidates, robot_candidates
 from factorgraph_nl.candidates.command_paths import CommandCandidates, command_candidates
-from factorgraph_nl.world.path_config import CandidateConfig
+from factorgraph_nl.world.path_config import CandidateConfig as CandidateConfig
 
 # CandidateConfig is re-exported for convenience; it is documented in world.path_config.
 __all__ = [
