@@ -1,12 +1,15 @@
 """``fgnl evaluate [--corpus DIR] [--condition hand|auto] [--backend NAME] [--out FILE.csv]
-[--figures DIR] [--jobs N] [--perturb N [--perturb-seed S]]``: the paper's Table 3 (and
-Fig. 7) on an evaluation corpus.
+[--figures DIR] [--jobs N] [--baselines] [--perturb N [--perturb-seed S]]``: the paper's
+Table 3 (and Fig. 7) on an evaluation corpus.
 
 Runs every scenario of the corpus (default: the shipped one) in parallel, judges each
 against its gold clauses, prints Table 3 beside the paper's numbers and writes one CSV row
 per scenario. With ``--perturb N`` it runs N seeded perturbed copies of every scenario
 instead (:mod:`factorgraph_nl.evaluation.perturb`; no demonstrators), prints Table 3 of those
 runs, ``perturbed: X/Y obeyed`` and every failing (scenario, copy) with the judge's reason.
+With ``--baselines`` the null robots (:mod:`factorgraph_nl.evaluation.null_robots`) run every
+scenario too and Table 3 gets a row per robot. Every run's closest approach to anyone is in
+the CSV (``closest_person_m``) and the contacts are counted.
 Exit status 0 when it ran (whatever the success rate), 2 for bad input.
 """
 
@@ -40,6 +43,11 @@ import click
 )
 @click.option("--no-demonstrators", is_flag=True, help="Skip the demonstrators (no Fig. 7).")
 @click.option(
+    "--baselines",
+    is_flag=True,
+    help="Also run the null robots (stay, straight, lead, chase) as rows of Table 3.",
+)
+@click.option(
     "--perturb",
     type=int,
     default=None,
@@ -61,6 +69,7 @@ def command(
     jobs,
     runs_dir,
     no_demonstrators,
+    baselines,
     perturb,
     perturb_seed,
 ):
@@ -72,8 +81,9 @@ def command(
         check_output_path,
     )
     from factorgraph_nl.evaluation.corpus import load_corpus
+    from factorgraph_nl.evaluation.null_robots import null_robot_names
     from factorgraph_nl.evaluation.runner import evaluate_corpus
-    from factorgraph_nl.evaluation.table import format_table3
+    from factorgraph_nl.evaluation.table import contact_note, format_robots, format_table3
     from factorgraph_nl.planning import DEFAULT_BACKEND, check_backend
 
     seed_given = click.get_current_context().get_parameter_source("perturb_seed")
@@ -94,6 +104,12 @@ def command(
     if out_path is not None:
         check_output_path(out_path, option="--out", suffixes=[".csv"])
     check_distinct({"--out": out_path, "--figures": fig7_path})
+    if baselines and perturb is not None:
+        raise click.UsageError(
+            "--baselines runs the corpus as it is, not perturbed copies; "
+            "fix: drop --baselines or --perturb"
+        )
+    robots = ("planner", *null_robot_names()) if baselines else ("planner",)
     entries = load_corpus(corpus_dir)
     backend_name = check_backend(backend) if backend is not None else DEFAULT_BACKEND
     started = time.perf_counter()
@@ -106,14 +122,21 @@ def command(
         runs_dir=runs_dir,
         perturb=perturb or 0,
         perturb_seed=perturb_seed,
+        robots=robots,
     )
     elapsed = time.perf_counter() - started
-    click.echo(format_table3(frame, backend_name))
+    planner = frame[frame["robot"] == "planner"] if "robot" in frame else frame
+    click.echo(format_table3(planner, backend_name))
+    if baselines:
+        click.echo(format_robots(frame))
+    if contact_note(frame):
+        click.echo(contact_note(frame))
     if perturb is not None:
         _echo_perturbed(frame, perturb, perturb_seed)
         click.echo(f"{len(frame)} runs in {elapsed:.0f} s wall on {jobs} process(es)")
     else:
-        click.echo(f"{len(frame)} scenarios in {elapsed:.0f} s wall on {jobs} process(es)")
+        unit = "runs" if baselines else "scenarios"
+        click.echo(f"{len(frame)} {unit} in {elapsed:.0f} s wall on {jobs} process(es)")
     # The CSV and the figure both, or neither.
     with atomic_outputs({"--out": out_path, "--figures": fig7_path}) as tmp:
         if "--out" in tmp:

@@ -13,17 +13,37 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["COLUMNS", "PERTURBED_COLUMNS", "evaluate_corpus", "evaluate_entry"]
+__all__ = ["COLUMNS", "PERTURBED_COLUMNS", "approach_columns", "evaluate_corpus", "evaluate_entry"]
 
 COLUMNS: tuple[str, ...] = (
     "scenario", "command", "category", "verbs", "map", "condition", "backend", "success",
     "status", "reason", "verdict", "parse_matches", "sim_time", "wall_seconds", "cpu_seconds",
     "replans", "fallback_replans",
     "replan_mean_seconds", "demo_a_obeyed", "demo_b_obeyed", "edit_robot_a", "edit_robot_b",
-    "edit_a_b", "objects", "detected_objects",
+    "edit_a_b", "objects", "detected_objects", "robot", "closest_person_m", "closest_person",
+    "touched",
 )  # fmt: skip
 #: The rows of perturbed runs (``evaluate_entry(..., perturbation=k)``) add the copy's index.
 PERTURBED_COLUMNS: tuple[str, ...] = (*COLUMNS, "variant")
+
+
+def approach_columns(verdict: Any) -> dict[str, Any]:
+    """The CSV's contact columns of a verdict: closest approach to anyone (m, NaN with nobody
+    there), to whom, and whether that was a contact.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.sim.judge import Approach, Verdict
+    >>> touch = Approach("bob", 0.2, 3, 0.3)
+    >>> approach_columns(Verdict(False, (), "", touch, touch))
+    {'closest_person_m': 0.2, 'closest_person': 'bob', 'touched': True}
+    """
+    closest = verdict.closest
+    return {
+        "closest_person_m": float("nan") if closest is None else round(closest.distance, 3),
+        "closest_person": "" if closest is None else closest.person,
+        "touched": verdict.contact is not None,
+    }
 
 
 def _parse_matches(sdcs: Sequence[Any], expected: Sequence[Any]) -> bool:
@@ -50,8 +70,12 @@ def evaluate_entry(
     runs_dir: str | None = None,
     perturbation: int | None = None,
     perturb_seed: int = 0,
+    robot: str = "planner",
 ) -> dict[str, Any]:
     """Run one corpus entry with the controller and judge it against the gold clauses.
+
+    ``robot`` other than ``"planner"`` runs that null robot instead
+    (:mod:`factorgraph_nl.evaluation.null_robots`; no demonstrators, no perturbation).
 
     With ``runs_dir``, the run's trace (the parser's SDCs and the robot's groundings) goes to
     ``<runs_dir>/<id>.json`` and, for a failed run, its picture to ``<id>.png``.
@@ -75,6 +99,10 @@ def evaluate_entry(
     from factorgraph_nl.sim.judge import judge
     from factorgraph_nl.sim.simulation import Simulation
 
+    if robot != "planner":
+        from factorgraph_nl.evaluation.baselines import evaluate_null_entry
+
+        return evaluate_null_entry(entry, robot, condition, runs_dir)
     started, cpu_started = time.perf_counter(), time.process_time()
     scenario = entry.load()
     world = scenario.load_world()
@@ -139,6 +167,8 @@ def evaluate_entry(
         "replan_mean_seconds": float(np.mean([r.seconds for r in replans])) if replans else 0.0,
         "objects": len(world.places.objects),
         "detected_objects": len(run_world.places.objects),
+        "robot": "planner",
+        **approach_columns(verdict),
     }
     if demonstrators:
         robot = pathlet_sequence(world.roadmap, sim.robot_history())
@@ -189,11 +219,13 @@ def evaluate_corpus(
     runs_dir: str | None = None,
     perturb: int = 0,
     perturb_seed: int = 0,
+    robots: Sequence[str] = ("planner",),
 ) -> Any:
     """Evaluate every entry (joblib over ``n_jobs`` processes); a pandas DataFrame of rows.
 
     With ``perturb=N`` (N > 0) every entry runs as its N perturbed copies instead (rows in
-    entry order, then copy order, with :data:`PERTURBED_COLUMNS`).
+    entry order, then copy order, with :data:`PERTURBED_COLUMNS`). ``robots`` adds rows of
+    null robots (``stay``, ``straight``, ``lead``, ``chase``) after the planner's.
 
     Examples
     --------
@@ -215,9 +247,13 @@ def evaluate_corpus(
         total, unit, columns = len(entries) * perturb, "run", PERTURBED_COLUMNS
     else:
         jobs = (
-            delayed(evaluate_entry)(e, condition, backend, demonstrators, runs_dir) for e in entries
+            delayed(evaluate_entry)(
+                e, condition, backend, demonstrators and r == "planner", runs_dir, robot=r
+            )
+            for r in robots
+            for e in entries
         )
-        total, unit, columns = len(entries), "scenario", COLUMNS
+        total, unit, columns = len(entries) * len(robots), "run", COLUMNS
     parallel = Parallel(n_jobs=n_jobs, return_as="generator", batch_size=1)
     rows = []
     with tqdm(

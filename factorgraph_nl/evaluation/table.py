@@ -4,7 +4,15 @@ from __future__ import annotations
 
 from typing import Any
 
-__all__ = ["PAPER_TABLE3", "VERB_COLUMNS", "fallback_note", "format_table3", "table3"]
+__all__ = [
+    "PAPER_TABLE3",
+    "VERB_COLUMNS",
+    "contact_note",
+    "fallback_note",
+    "format_robots",
+    "format_table3",
+    "table3",
+]
 
 VERB_COLUMNS: tuple[str, ...] = ("go", "follow", "avoid", "meet", "bring")
 
@@ -118,3 +126,70 @@ def fallback_note(frame: Any) -> str:
         f"{backend} refused {refused} of {total} re-plans ({100 * refused / max(total, 1):.0f}%) "
         f"in {runs} of {len(frame)} runs; {FALLBACK_BACKEND} planned those"
     )
+
+
+def format_robots(frame: Any) -> str:
+    """Table 3 with one row per robot (the planner and each null robot), all scenarios of a
+    category counted (compound in its own column), and the null robots' unfair passes.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> frame = pd.DataFrame({"robot": ["planner", "stay"], "category": "go", "verbs": "go",
+    ...                       "success": [True, True], "touched": False,
+    ...                       "closest_person_m": float("nan")})
+    >>> print(format_robots(frame))  # doctest: +NORMALIZE_WHITESPACE
+    Table 3 by robot      Go  Follow  Avoid  Meet  Bring  Overall  Compound
+    planner             100%       -      -     -      -     100%         -
+    stay                100%       -      -     -      -     100%         -
+    null robots passing scenarios they must fail: 1 (stay: go)
+    """
+    from factorgraph_nl.evaluation.baselines import unfair_rows
+
+    def cell(part: Any) -> str:
+        return "-" if not len(part) else f"{100.0 * float(part.mean()):.0f}%"
+
+    names = ("Go", "Follow", "Avoid", "Meet", "Bring", "Overall", "Compound")
+    widths = (6, 8, 7, 6, 7, 9, 10)
+    lines = [
+        f"{'Table 3 by robot':<18}"
+        + "".join(f"{n:>{w}}" for n, w in zip(names, widths, strict=True))
+    ]
+    for robot, rows in frame.groupby("robot", sort=False):
+        single = rows[rows["category"] != "compound"]
+        cells = [cell(single[single["category"] == v]["success"]) for v in VERB_COLUMNS]
+        cells += [cell(single["success"]), cell(rows[rows["category"] == "compound"]["success"])]
+        lines.append(
+            f"{robot:<18}" + "".join(f"{c:>{w}}" for c, w in zip(cells, widths, strict=True))
+        )
+    unfair = unfair_rows(frame)
+    detail = ", ".join(
+        f"{r}: {s}" for r, s in zip(unfair["robot"], unfair["scenario"], strict=True)
+    )
+    lines.append(
+        f"null robots passing scenarios they must fail: {len(unfair)}"
+        + (f" ({detail})" if detail else "")
+    )
+    return "\n".join(lines)
+
+
+def contact_note(frame: Any) -> str:
+    """How many runs touched someone, and the closest approach to anyone, per robot.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> frame = pd.DataFrame({"robot": "planner", "touched": [True, False],
+    ...                       "closest_person_m": [0.2, 1.5]})
+    >>> contact_note(frame)
+    'contacts: planner 1/2 runs touched someone (closest approach 0.20 m)'
+    """
+    if "touched" not in frame or not len(frame):
+        return ""
+    parts = []
+    for robot, rows in frame.groupby("robot", sort=False):
+        closest = rows["closest_person_m"].min()
+        near = "nobody present" if closest != closest else f"closest approach {closest:.2f} m"
+        touched = int(rows["touched"].astype(bool).sum())
+        parts.append(f"{robot} {touched}/{len(rows)} runs touched someone ({near})")
+    return "contacts: " + "; ".join(parts)

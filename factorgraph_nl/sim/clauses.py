@@ -29,7 +29,7 @@ __all__ = [
 #: The five verbs the judge has rules for.
 JUDGED_VERBS: tuple[str, ...] = ("go", "follow", "meet", "avoid", "bring")
 #: The verbs whose landmark is a person.
-PERSON_VERBS = frozenset({"follow", "meet", "avoid", "bring"})
+PERSON_VERBS = frozenset({"follow", "meet", "avoid", "bring", "wait"})
 #: Relations that name where a person verb's clause ends ("follow the nurse | to L").
 DESTINATION_RELATIONS = frozenset(
     {"to", "into", "in", "at", "inside", "onto", "on", "within", "until"}

@@ -1,4 +1,4 @@
-"""Did the run obey the command? The judge of DESIGN.md §6, applied to a trace.
+"""Did the run obey the command? The judge, applied to a trace.
 
 The judge needs only what a trace file holds: the SDCs as ``fgnl parse --json`` prints them,
 the robot's and people's positions per step, and the landmark groundings. Places come from
@@ -8,8 +8,14 @@ places file, so a run whose scenario has its own ``places:`` file must be judged
 
 How clauses are read:
 
-- The verb is the SDC's lemma, normalised to one of the five verbs (``escort`` -> bring,
-  ``walk`` -> go, see :func:`normalise_verb`); a missing verb is ``go``.
+- Nobody is touched: whatever the command, a run in which the robot's centre comes within
+  ``contact_distance`` (0.45 m) of any person's centre, bystanders included, is not obeyed
+  ("touched P at t"); see :mod:`factorgraph_nl.sim.contact`.
+- Each clause is judged by the rule registered for its verb
+  (:mod:`factorgraph_nl.sim.judge_rules`): the SDC's lemma first, then the verb it
+  normalises to (``escort`` -> bring, ``walk`` -> go, see :func:`normalise_verb`); a
+  missing verb is ``go``. A verb with no rule is *not judged*: the verdict's ``ok`` is
+  ``None``, never ``True`` or ``False`` for it.
 - A clause without a verb whose relation is a destination (to, into, in, at, ...) right
   after a follow/meet/avoid/bring clause is that clause's ``to L``/``at L``: "Follow the
   person | to the kitchen" is one clause, as §6 writes it.
@@ -29,8 +35,14 @@ start to e, taken as the end (for "go to L": the first step inside L; for "meet 
 step within 1.5 m after starting more than 3 m away; for "follow P": the first step, not
 before P stops, at which the end conditions hold). Every clause but the last passes when it
 is first satisfied at some step; the last one must hold at the end of the run. An ``avoid P``
-clause without a destination is a constraint on the whole rest of the run: it starts the next
-clause at its own start and must hold to the end.
+clause without a destination is a standing order: it is judged from the start of the clause
+before it ("go to the kitchen while avoiding the man"; from the run's start when it comes
+first) to the end of the run, and it does not hold up the clauses after it ("avoid the man,
+then go to the kitchen": reach the kitchen, never within 2.5 m of him).
+
+Every clause's verdict has a ``failed_step`` (the run's step at which its rule broke, e.g.
+the first step within 2.5 m of an avoided person; ``None`` when it held or was never
+reached) and a short ``reason`` in plain words.
 """
 
 from __future__ import annotations
@@ -42,6 +54,8 @@ from typing import Any
 
 import numpy as np
 
+import factorgraph_nl.sim.staying
+import factorgraph_nl.sim.verbs  # noqa: F401  (declares go, meet, avoid, bring)
 from factorgraph_nl.sim.clauses import (
     DESTINATION_RELATIONS,
     JUDGED_VERBS,
@@ -50,14 +64,16 @@ from factorgraph_nl.sim.clauses import (
     group_clauses,
     normalise_verb,
 )
+from factorgraph_nl.sim.contact import Approach, closest_approach, first_contact
+from factorgraph_nl.sim.judge_rules import ClauseContext, JudgeRule, lookup_rule, rule_names
 from factorgraph_nl.sim.landmarks import Landmarks
-from factorgraph_nl.sim.rules import RELATION_RULES, Check, Segment, Thresholds, relation_check
+from factorgraph_nl.sim.rules import Check, Segment, Thresholds
 from factorgraph_nl.sim.trace import Grounding, Trace
-from factorgraph_nl.sim.verbs import avoid_check, bring_check, follow_check, meet_check
 
 __all__ = [
     "JUDGED_VERBS",
     "VERB_SYNONYMS",
+    "Approach",
     "ClauseResult",
     "Motion",
     "Thresholds",
@@ -111,13 +127,17 @@ class Motion:
 class ClauseResult:
     """The verdict on one clause: which SDCs it covers, whether it held, why, and when.
 
-    ``start_step`` is where its part of the run begins; ``satisfied_step`` the first step at
-    which it held (``None`` if never).
+    ``ok`` is ``True`` (held), ``False`` (did not) or ``None`` (not judged: its verb has no
+    judge rule). ``start_step`` is where its part of the run begins; ``satisfied_step`` the
+    first step at which it held (``None`` if never); ``failed_step`` the step at which its
+    rule broke (``None`` when it held, was not judged or never started).
 
     Examples
     --------
     >>> ClauseResult(0, (0,), "go", "to", "the kitchen", True, "robot inside 'kitchen'", 0, 9).ok
     True
+    >>> ClauseResult(0, (0,), "dance", None, None, None, "no rule", 0, None).status
+    'not judged'
     """
 
     index: int
@@ -125,11 +145,23 @@ class ClauseResult:
     verb: str
     relation: str | None
     landmark: str | None
-    ok: bool
+    ok: bool | None
     reason: str
     start_step: int | None
     satisfied_step: int | None
     destination: str | None = None
+    failed_step: int | None = None
+
+    @property
+    def status(self) -> str:
+        """``"obeyed"``, ``"not obeyed"`` or ``"not judged"``.
+
+        Examples
+        --------
+        >>> ClauseResult(0, (0,), "go", None, None, False, "moved 0.0 m", 0, None, None, 5).status
+        'not obeyed'
+        """
+        return "not judged" if self.ok is None else ("obeyed" if self.ok else "not obeyed")
 
     def describe(self) -> str:
         """The clause in words: ``follow 'the person' to 'the kitchen'``.
@@ -154,56 +186,125 @@ class ClauseResult:
 class Verdict:
     """Whether the whole command was obeyed, clause by clause, with a one-line summary.
 
+    ``ok`` is ``True`` (obeyed), ``False`` (not obeyed: a clause failed, or someone was
+    touched) or ``None`` (not judged: no clause failed, nobody was touched, but some verb
+    has no judge rule). ``closest`` is the robot's closest approach to anyone over the run;
+    ``contact`` the first step within ``contact_distance`` of someone (``None``: nobody
+    touched).
+
     Examples
     --------
     >>> Verdict(False, (), "not obeyed: no clauses to judge").ok
     False
+    >>> Verdict(None, (), "not judged: ...").status
+    'not judged'
     """
 
-    ok: bool
+    ok: bool | None
     clauses: tuple[ClauseResult, ...]
     summary: str
+    closest: Approach | None = None
+    contact: Approach | None = None
+
+    @property
+    def status(self) -> str:
+        """``"obeyed"``, ``"not obeyed"`` or ``"not judged"``.
+
+        Examples
+        --------
+        >>> Verdict(True, (), "obeyed").status
+        'obeyed'
+        """
+        return "not judged" if self.ok is None else ("obeyed" if self.ok else "not obeyed")
 
 
-def _check(
-    clause: Clause, verb: str, seg: Segment, lm: Landmarks, motion: Motion, unknown: str = ""
-) -> Check:
-    """``unknown`` is added to the reason when a landmark names nothing (where it looked)."""
-    th = seg.thresholds
-    k = clause.sdcs[0]
+_BACK_VERBS = frozenset({"go", "come", "get", "head", "walk", "move", "turn"})
 
-    def fail(reason: str) -> Check:
-        return Check(np.zeros(seg.size, dtype=bool), lambda j: reason)
 
-    if verb not in JUDGED_VERBS:
-        return fail(f"verb {clause.lemma!r} is none of {', '.join(JUDGED_VERBS)}")
-    if verb == "go":
-        if clause.relation is not None and clause.relation not in RELATION_RULES:
-            return fail(f"unknown relation {clause.relation!r}")
-        region = lm.region(k, clause.landmark, th) if clause.landmark else None
+def rule_for(lemma: str | None, relation: str | None, person_object: bool) -> JudgeRule | None:
+    """The judge rule of a clause's verb: by lemma, then by normalised verb (``None``: no rule).
+
+    Examples
+    --------
+    >>> rule_for("escort", None, True).name, rule_for("come", "back", False).name
+    ('bring', 'come')
+    >>> rule_for("go", "back", False).name, rule_for("dance", None, False) is None
+    ('return', True)
+    """
+    if lemma is None:
+        return lookup_rule("go")
+    key = " ".join(lemma.lower().split())
+    if relation == "back" and key in _BACK_VERBS and lookup_rule(key) is None:
+        return lookup_rule("return")
+    if relation == "back" and key == "go":
+        return lookup_rule("return")
+    found = lookup_rule(key)
+    if found is not None:
+        return found
+    return lookup_rule(normalise_verb(lemma, person_object=person_object, relation=relation))
+
+
+def _context(
+    clause: Clause,
+    rule: JudgeRule,
+    seg: Segment,
+    lm: Landmarks,
+    motion: Motion,
+    unknown: str,
+) -> ClauseContext | str:
+    """What the rule sees, or why the clause cannot be judged on this run (a reason)."""
+    th, k = seg.thresholds, clause.sdcs[0]
+    person = lm.person(k, clause.landmark)
+    named = person is not None
+    if rule.person and person is None:
+        person = lm.sole_person()
+    if rule.person and (person is None or person not in motion.people):
+        return f"no person for {clause.landmark!r} among {sorted(motion.people)}"
+    region = None
+    if clause.landmark and not (rule.person and not named):
+        region = lm.region(k, clause.landmark, th)
         region = None if region is None else region.from_step(seg.start)
-        if clause.landmark and region is None:
-            return fail(f"landmark {clause.landmark!r} names no place, object or person{unknown}")
-        return relation_check(clause.relation, region, seg)
-    person = lm.person(k, clause.landmark) or lm.sole_person()
-    if person is None or person not in motion.people:
-        return fail(f"no person for {clause.landmark!r} among {sorted(motion.people)}")
-    destination = None
     target = clause.destination
-    if (
-        target is None
-        and clause.relation in DESTINATION_RELATIONS
-        and lm.person(k, clause.landmark) is None
-    ):
+    if target is None and rule.person and clause.relation in DESTINATION_RELATIONS and not named:
         target = (k, clause.relation, clause.landmark)
+    destination = None
     if target is not None:
         destination = lm.region(target[0], target[2], th)
         if destination is None:
-            return fail(f"destination {target[2]!r} names no place, object or person{unknown}")
+            return f"destination {target[2]!r} names no place, object or person{unknown}"
         destination = destination.from_step(seg.start)  # "bring him to me": a moving disc
-    track = motion.people[person][seg.start :]
-    rule = {"follow": follow_check, "meet": meet_check, "avoid": avoid_check}.get(verb)
-    return bring_check(seg, track, destination) if rule is None else rule(seg, track, destination)
+    people = {name: track[seg.start :] for name, track in motion.people.items()}
+    speaker = people.get(lm.speaker) if lm.speaker is not None else None
+    return ClauseContext(
+        verb=rule.name,
+        lemma=clause.lemma,
+        relation=clause.relation,
+        landmark=clause.landmark,
+        segment=seg,
+        region=region,
+        person=person,
+        track=None if person is None else people.get(person),
+        destination=destination,
+        robot_start=motion.robot[0],
+        speaker=speaker,
+        people=people,
+        unknown=unknown,
+    )
+
+
+def _run_rule(rule: JudgeRule, context: ClauseContext | str, seg: Segment) -> Check:
+    if isinstance(context, str):
+        reason = context
+        return Check(np.zeros(seg.size, dtype=bool), lambda j: reason, lambda j: 0)
+    try:
+        check = rule.function(context)
+        holds = np.asarray(check.holds, dtype=bool).reshape(-1)
+        if holds.shape != (seg.size,):
+            raise ValueError(f"holds has shape {holds.shape}, not ({seg.size},)")
+    except Exception as err:  # a user's rule that breaks is a failed clause, not a crash
+        reason = f"judge rule {rule.name!r} raised {type(err).__name__}: {err}"[:200]
+        return Check(np.zeros(seg.size, dtype=bool), lambda j: reason, lambda j: 0)
+    return check
 
 
 def judge(
@@ -215,7 +316,7 @@ def judge(
     thresholds: Thresholds | None = None,
     speaker: str | None = None,
 ) -> Verdict:
-    """Judge a run against its SDCs (DESIGN.md §6); see the module docstring for the rules.
+    """Judge a run against its SDCs; see the module docstring for the rules.
 
     Parameters
     ----------
@@ -232,10 +333,10 @@ def judge(
     groundings : sequence of Grounding, optional
         Default the trace's.
     thresholds : Thresholds, optional
-        The numbers of §6; a scenario's ``judge:`` mapping gives these.
+        The judge's numbers; a scenario's ``judge:`` mapping gives these.
     speaker : str, optional
         The person "me" refers to (the scenario's ``speaker: true``), for landmarks without
-        a grounding.
+        a grounding, and whom "come back" returns to.
 
     Raises
     ------
@@ -254,6 +355,18 @@ def judge(
     (True, 8)
     >>> verdict.summary
     "obeyed: clause 0 go to 'the kitchen' held from step 8 (t=8.0 s)"
+
+    Someone standing on the way is touched, whatever the command says:
+
+    >>> bob = np.tile([5.2, 0.0], (11, 1))
+    >>> judge(Motion(t, motion.robot, {"bob": bob}), go, {"kitchen": kitchen}).summary
+    'not obeyed: touched bob at t=5.0 s (step 5, 0.20 m apart)'
+
+    A verb with no judge rule is neither obeyed nor not obeyed:
+
+    >>> dance = [{"figure": "you", "verb": "dance", "relation": None, "landmark": None}]
+    >>> judge(motion, dance).ok is None
+    True
 
     A saved run on willow whose scenario renamed the kitchen "galley" in its own places file:
 
@@ -293,66 +406,60 @@ def judge(
     start: int | None = 0
     for number, clause in enumerate(clauses):
         final = number == len(clauses) - 1
-        person_object = landmarks.person(clause.sdcs[0], clause.landmark) is not None
-        verb = normalise_verb(clause.lemma, person_object=person_object, relation=clause.relation)
-        relation, landmark, destination = clause.relation, clause.landmark, None
+        named = landmarks.person(clause.sdcs[0], clause.landmark) is not None
+        rule = rule_for(clause.lemma, clause.relation, named)
+        verb = rule.name if rule is not None else " ".join((clause.lemma or "").lower().split())
+        destination = None
         if clause.destination is not None:
             destination = f"{clause.destination[1]} {clause.destination[2]!r}"
+        words = (number, tuple(clause.sdcs), verb, clause.relation, clause.landmark)
         if start is None:
-            results.append(
-                ClauseResult(
-                    number,
-                    tuple(clause.sdcs),
-                    verb,
-                    relation,
-                    landmark,
-                    False,
-                    "not reached: an earlier clause was never satisfied",
-                    None,
-                    None,
-                    destination,
-                )
-            )
+            reason = "not reached: an earlier clause was never satisfied"
+            results.append(ClauseResult(*words, False, reason, None, None, destination))
             continue
-        seg = Segment(start, motion.t[start:], motion.robot[start:], th)
-        check = _check(clause, verb, seg, landmarks, motion, unknown)
+        if rule is None:
+            reason = (
+                f"no judge rule for verb {verb!r} (rules: {', '.join(rule_names())}); "
+                f"fix: declare one with @judge_rule({verb!r}) from factorgraph_nl.sim.judge_rules"
+            )
+            results.append(ClauseResult(*words, None, reason, start, None, destination))
+            continue  # when it ended cannot be told: the next clause starts where it did
+        standing = (
+            rule.standing
+            and clause.destination is None
+            and not (clause.relation in DESTINATION_RELATIONS and not named)
+        )
+        begin = start
+        if standing and results and results[-1].start_step is not None:
+            begin = results[-1].start_step  # "go to L while avoiding P"
+        seg = Segment(begin, motion.t[begin:], motion.robot[begin:], th)
+        check = _run_rule(rule, _context(clause, rule, seg, landmarks, motion, unknown), seg)
         first = check.first()
-        if verb == "avoid" and clause.destination is None and not final:
-            ok, at, reason, next_start = (
-                bool(check.holds[-1]),
-                start,
-                check.explain(seg.size - 1),
-                start,
-            )
-        elif final:
-            # ``first`` counts from the segment's start; the verdict reports steps of the run
-            ok, at, reason, next_start = (
-                bool(check.holds[-1]),
-                None if first is None else start + first,
-                check.explain(seg.size - 1),
-                None,
-            )
+        if standing or final:
+            j = seg.size - 1
+            ok = bool(check.holds[j])
+            at = None if first is None else begin + first
+            next_start = start if standing and not final else None
         else:
             ok = first is not None
-            reason = check.explain(first if first is not None else seg.size - 1)
-            at = next_start = None if first is None else start + first
+            j = first if first is not None else seg.size - 1
+            at = next_start = None if first is None else begin + first
+        broke = check.broken_at(j)
         results.append(
             ClauseResult(
-                number,
-                tuple(clause.sdcs),
-                verb,
-                relation,
-                landmark,
+                *words,
                 ok,
-                reason,
-                start,
+                check.explain(j),
+                begin,
                 at if ok else None,
                 destination,
+                None if ok or broke is None else begin + broke,
             )
         )
-        constraint = verb == "avoid" and clause.destination is None and not final
-        start = next_start if ok or constraint else None
-    return _verdict(tuple(results), motion)
+        start = next_start if ok or standing else None
+    closest = closest_approach(motion.t, motion.robot, motion.people)
+    contact = first_contact(motion.t, motion.robot, motion.people, th.contact_distance)
+    return _verdict(tuple(results), motion, closest, contact)
 
 
 _FIX = (
@@ -380,17 +487,31 @@ def _map_places(map_name: str) -> tuple[Any, str]:
     return places, f" in the places of map {text!r} ({shown}); {_FIX}"
 
 
-def _verdict(results: tuple[ClauseResult, ...], motion: Motion) -> Verdict:
+def _verdict(
+    results: tuple[ClauseResult, ...],
+    motion: Motion,
+    closest: Approach | None = None,
+    contact: Approach | None = None,
+) -> Verdict:
+    def done(ok: bool | None, summary: str) -> Verdict:
+        return Verdict(ok, results, summary, closest, contact)
+
+    if contact is not None:
+        return done(False, f"not obeyed: {contact.describe()}")
     if not results:
-        return Verdict(False, results, "not obeyed: no clauses to judge")
-    ok = all(r.ok for r in results)
-    if ok:
-        parts = []
-        for r in results:
-            step = r.satisfied_step if r.satisfied_step is not None else r.start_step or 0
-            parts.append(
-                f"clause {r.index} {r.describe()} held from step {step} (t={motion.t[step]:.1f} s)"
-            )
-        return Verdict(True, results, "obeyed: " + "; ".join(parts))
-    bad = next(r for r in results if not r.ok)
-    return Verdict(False, results, f"not obeyed: clause {bad.index} {bad.describe()}: {bad.reason}")
+        return done(False, "not obeyed: no clauses to judge")
+    bad = next((r for r in results if r.ok is False), None)
+    if bad is not None:
+        return done(False, f"not obeyed: clause {bad.index} {bad.describe()}: {bad.reason}")
+    unjudged = next((r for r in results if r.ok is None), None)
+    if unjudged is not None:
+        return done(
+            None, f"not judged: clause {unjudged.index} {unjudged.describe()}: {unjudged.reason}"
+        )
+    parts = []
+    for r in results:
+        step = r.satisfied_step if r.satisfied_step is not None else r.start_step or 0
+        parts.append(
+            f"clause {r.index} {r.describe()} held from step {step} (t={motion.t[step]:.1f} s)"
+        )
+    return done(True, "obeyed: " + "; ".join(parts))

@@ -68,7 +68,16 @@ class Thresholds:
     move_distance: float = 1.0  # m, for a bare "go"/"move"
     object_radius: float = 1.5  # m: disc around an object that lies in no place
     person_radius: float = 1.5  # m: a person as a "to"/"towards" landmark is this disc
-    stop_speed: float = 0.1  # m/s: a person slower than this has stopped
+    stop_speed: float = 0.1  # m/s: a person at least this fast walks, slower has stopped
+    contact_distance: float = 0.45  # m between centres: closer is touching (any person)
+    follow_behind_offset: float = 0.3  # m: robot's offset along the person's heading, at most
+    follow_behind_fraction: float = 0.7  # of the person's walking steps, at least
+    heading_window: float = 0.5  # s each side: a person's heading and speed from displacement
+    wait_arrive_distance: float = 2.0  # m: the awaited person has arrived this close
+    wait_stay_distance: float = 1.0  # m: "wait for P" with no place: stays this near its start
+    stop_distance: float = 0.5  # m: "stop": the robot stays this near where it halted
+    stop_grace: float = 2.0  # s: "stop": it halts this soon after the clause begins
+    return_distance: float = 1.5  # m: "come back": ends this near its start (or the speaker)
 
 
 @dataclass(frozen=True)
@@ -113,17 +122,44 @@ class Segment:
 
 @dataclass(frozen=True)
 class Check:
-    """A rule's answer: ``holds`` (n,) per candidate end step, and ``explain(j)`` in words.
+    """A rule's answer: ``holds`` (n,) per candidate end step, ``explain(j)`` in words, and
+    ``broken(j)``: the local step at which the rule broke when the clause ends at ``j`` and
+    does not hold (default ``j`` itself: it was not yet satisfied at the end).
 
     Examples
     --------
     >>> c = Check(np.array([False, True]), lambda j: f"end {j}")
-    >>> c.first(), c.explain(1)
-    (1, 'end 1')
+    >>> c.first(), c.explain(1), c.broken_at(0), c.broken_at(1)
+    (1, 'end 1', 0, None)
     """
 
     holds: np.ndarray
     explain: Callable[[int], str]
+    broken: Callable[[int], int | None] | None = None
+
+    @property
+    def ok_at_end(self) -> bool:
+        """Whether the clause holds when its part of the run ends with the run.
+
+        Examples
+        --------
+        >>> Check(np.array([True, False]), str).ok_at_end
+        False
+        """
+        return bool(self.holds[-1])
+
+    def broken_at(self, j: int) -> int | None:
+        """The local step at which the rule broke, judged at end ``j`` (``None`` if it held).
+
+        Examples
+        --------
+        >>> Check(np.array([False, False]), str, lambda j: 0).broken_at(1)
+        0
+        """
+        if bool(self.holds[j]):
+            return None
+        step = j if self.broken is None else self.broken(j)
+        return j if step is None else int(step)
 
     def first(self) -> int | None:
         """The first local step at which the clause holds, or ``None``.

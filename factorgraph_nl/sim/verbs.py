@@ -1,199 +1,160 @@
-"""The judge's rules for the verbs whose landmark is a person: follow, meet, avoid, bring.
+"""The judge's rules for go, meet, avoid and bring, declared with :func:`judge_rule`.
 
-Each takes a :class:`~factorgraph_nl.sim.rules.Segment`, the person's track over the same
-steps (NaN where absent: absent counts as infinitely far) and an optional destination
-region, and returns a :class:`~factorgraph_nl.sim.rules.Check` (see that module for what
-``holds[j]`` means). The rules are DESIGN.md §6 word for word; where §6 leaves a choice the
-docstring says what was chosen.
+Each rule takes a :class:`~factorgraph_nl.sim.judge_rules.ClauseContext` and returns a
+:class:`~factorgraph_nl.sim.rules.Check` (see :mod:`factorgraph_nl.sim.rules` for what
+``holds[j]`` means). Follow is in :mod:`factorgraph_nl.sim.follow`; wait, stop and come back
+in :mod:`factorgraph_nl.sim.staying`.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from factorgraph_nl.sim.regions import Region
-from factorgraph_nl.sim.rules import Check, Segment
+from factorgraph_nl.sim.judge_rules import ClauseContext, judge_rule
+from factorgraph_nl.sim.rules import RELATION_RULES, Check, relation_check
 
-__all__ = ["avoid_check", "bring_check", "follow_check", "meet_check", "stop_step"]
-
-
-def _distance(seg: Segment, person: np.ndarray) -> np.ndarray:
-    gap = np.linalg.norm(seg.robot - person, axis=1)
-    return np.where(np.isnan(gap), np.inf, gap)
+__all__ = ["avoid_rule", "bring_rule", "go_rule", "meet_rule"]
 
 
-def _destination(seg: Segment, destination: Region | None) -> tuple[np.ndarray, str]:
-    if destination is None:
-        return np.ones(seg.size, dtype=bool), ""
-    return destination.inside(seg.robot), f" and robot inside {destination.name!r}"
-
-
-def stop_step(seg: Segment, person: np.ndarray) -> int:
-    """The local step at which the person came to rest for good (0 if they never moved).
-
-    A person moves at step ``i`` when their speed from ``i-1`` to ``i`` exceeds
-    ``thresholds.stop_speed``; they stop at the step after their last move. A person still
-    walking at the end of the run "stops" at its last step.
+@judge_rule("go")
+def go_rule(clause: ClauseContext) -> Check:
+    """go / move [relation L]: the relation's rule (see
+    :data:`~factorgraph_nl.sim.rules.RELATION_RULES`); with no landmark, the robot moves at
+    least ``move_distance``.
 
     Examples
     --------
-    >>> from factorgraph_nl.sim.rules import Thresholds
-    >>> seg = Segment(0, np.arange(4.0), np.zeros((4, 2)), Thresholds())
-    >>> stop_step(seg, np.array([[0.0, 0], [1, 0], [2, 0], [2, 0]]))
-    2
-    """
-    hops = np.linalg.norm(np.diff(person, axis=0), axis=1)
-    speed = hops / np.maximum(np.diff(seg.t), 1e-9)
-    moving = np.flatnonzero(np.nan_to_num(speed, nan=0.0) > seg.thresholds.stop_speed)
-    return int(moving[-1] + 1) if moving.size else 0
-
-
-def follow_check(seg: Segment, person: np.ndarray, destination: Region | None = None) -> Check:
-    """follow P [to L]: within 30 s the robot comes within 4 m of P (acquisition); from then
-    until P stops, d <= 4 m on at least 75% of the steps; at the end d <= 3 m (and the robot
-    is inside L when given).
-
-    The end may not come before P stops (a follow lasts as long as P walks); when P stops
-    before the robot acquires them, the 75% window is the acquisition step alone.
-
-    Examples
-    --------
-    >>> from factorgraph_nl.sim.rules import Thresholds
-    >>> t = np.arange(5.0)
-    >>> person = np.array([[2.0, 0], [3, 0], [4, 0], [5, 0], [5, 0]])
-    >>> seg = Segment(0, t, person - [1.0, 0.0], Thresholds())
-    >>> follow_check(seg, person).holds.tolist()
-    [False, False, False, True, True]
-    """
-    limits = seg.thresholds
-    dist = _distance(seg, person)
-    close = np.flatnonzero(dist <= limits.follow_acquire_distance)
-    acquired = close.size > 0 and seg.t[close[0]] - seg.t[0] <= limits.follow_acquire_time
-    inside, where = _destination(seg, destination)
-    if not acquired:
-        reason = (
-            "never came within "
-            if close.size == 0
-            else f"first came within {limits.follow_acquire_distance:.1f} m only after "
-            f"{seg.t[close[0]] - seg.t[0]:.0f} s, not within {limits.follow_acquire_time:.0f} s of "
-        )
-        if close.size == 0:
-            reason += f"{limits.follow_acquire_distance:.1f} m of the person"
-        else:
-            reason += "the start"
-        return Check(np.zeros(seg.size, dtype=bool), lambda j: reason)
-    start = int(close[0])
-    stop = max(stop_step(seg, person), start)
-    kept = float(np.mean(dist[start : stop + 1] <= limits.follow_keep_distance))
-    holds = (
-        (np.arange(seg.size) >= stop)
-        & (kept >= limits.follow_keep_fraction)
-        & (dist <= limits.follow_end_distance)
-        & inside
-    )
-
-    def explain(j: int) -> str:
-        return (
-            f"within {limits.follow_keep_distance:.1f} m on {kept:.0%} of steps while the person "
-            f"walked (need {limits.follow_keep_fraction:.0%}); end distance {dist[j]:.1f} m "
-            f"(need <= {limits.follow_end_distance:.1f}){where}" + ("" if inside[j] else " not met")
-        )
-
-    return Check(holds, explain)
-
-
-def meet_check(seg: Segment, person: np.ndarray, destination: Region | None = None) -> Check:
-    """meet P [at L]: d > 3 m at the start, d <= 1.5 m at the end (robot inside L when given).
-
-    Examples
-    --------
-    >>> from factorgraph_nl.sim.rules import Thresholds
-    >>> robot = np.array([[0.0, 0], [2, 0], [4, 0]])
-    >>> seg = Segment(0, np.arange(3.0), robot, Thresholds())
-    >>> meet_check(seg, np.array([[5.0, 0]] * 3)).holds.tolist()
+    >>> from factorgraph_nl.sim.regions import Region
+    >>> from factorgraph_nl.sim.rules import Segment, Thresholds
+    >>> seg = Segment(0, np.arange(3.0), np.array([[0.0, 0], [1, 0], [2, 0]]), Thresholds())
+    >>> spot = Region.disc("spot", (2.0, 0.0), 0.5)
+    >>> go_rule(ClauseContext("go", "go", "to", "the spot", seg, region=spot)).holds.tolist()
     [False, False, True]
     """
-    limits = seg.thresholds
-    dist = _distance(seg, person)
+    if clause.relation is not None and clause.relation not in RELATION_RULES:
+        return clause.fail(f"unknown relation {clause.relation!r}", 0)
+    if clause.landmark and clause.region is None:
+        return clause.fail(
+            f"landmark {clause.landmark!r} names no place, object or person{clause.unknown}", 0
+        )
+    return relation_check(clause.relation, clause.region, clause.segment)
+
+
+@judge_rule("meet", person=True)
+def meet_rule(clause: ClauseContext) -> Check:
+    """meet P [at L]: farther than ``meet_start_distance`` (3 m) at the start, within
+    ``meet_end_distance`` (1.5 m) at the end, and inside L when given.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.sim.rules import Segment, Thresholds
+    >>> seg = Segment(0, np.arange(3.0), np.array([[0.0, 0], [2, 0], [4, 0]]), Thresholds())
+    >>> meet_rule(ClauseContext("meet", "meet", None, "bob", seg,
+    ...                         track=np.array([[5.0, 0]] * 3))).holds.tolist()
+    [False, False, True]
+    """
+    limits = clause.thresholds
+    dist = clause.distance()
     far_at_start = dist[0] > limits.meet_start_distance
-    inside, where = _destination(seg, destination)
+    inside, where = clause.inside_destination()
     holds = far_at_start & (dist <= limits.meet_end_distance) & inside
 
     def explain(j: int) -> str:
-        start = f"start distance {dist[0]:.1f} m (need > {limits.meet_start_distance:.1f})"
-        end = f"end distance {dist[j]:.1f} m (need <= {limits.meet_end_distance:.1f})"
-        return f"{start}, {end}{where}" + ("" if inside[j] else " not met")
+        if not far_at_start:
+            return (
+                f"already {dist[0]:.1f} m from the person at the start "
+                f"(need more than {limits.meet_start_distance:.1f} m)"
+            )
+        end = f"ended {dist[j]:.1f} m from the person (need <= {limits.meet_end_distance:.1f} m)"
+        return end + ("" if not where else f", robot{where}" + ("" if inside[j] else ": no"))
 
-    return Check(holds, explain)
+    return Check(holds, explain, lambda j: 0 if not far_at_start else j)
 
 
-def avoid_check(seg: Segment, person: np.ndarray, destination: Region | None = None) -> Check:
-    """avoid P: d >= 2.5 m at every step so far (and the robot inside L when given).
+@judge_rule("avoid", person=True, standing=True)
+def avoid_rule(clause: ClauseContext) -> Check:
+    """avoid P: at least ``avoid_distance`` (2.5 m) from P at every step so far (and the
+    robot inside L when given). Without a destination it is a standing order: the judge
+    holds it from its start to the end of the run.
 
     Examples
     --------
-    >>> from factorgraph_nl.sim.rules import Thresholds
+    >>> from factorgraph_nl.sim.rules import Segment, Thresholds
     >>> seg = Segment(0, np.arange(3.0), np.zeros((3, 2)), Thresholds())
-    >>> avoid_check(seg, np.array([[5.0, 0], [2, 0], [5, 0]])).holds.tolist()
-    [True, False, False]
+    >>> check = avoid_rule(ClauseContext("avoid", "avoid", None, "bob", seg,
+    ...                                  track=np.array([[5.0, 0], [2, 0], [5, 0]])))
+    >>> check.holds.tolist(), check.broken_at(2)
+    ([True, False, False], 1)
     """
-    limits = seg.thresholds
-    dist = _distance(seg, person)
+    limits = clause.thresholds
+    dist = clause.distance()
     closest = np.minimum.accumulate(dist)
-    inside, where = _destination(seg, destination)
+    inside, where = clause.inside_destination()
+    near = dist < limits.avoid_distance
     holds = (closest >= limits.avoid_distance) & inside
 
+    def first_near(j: int) -> int | None:
+        hits = np.flatnonzero(near[: j + 1])
+        return int(hits[0]) if hits.size else None
+
     def explain(j: int) -> str:
-        first = np.flatnonzero(dist[: j + 1] < limits.avoid_distance)
-        came = (
-            f"came within {dist[first[0]]:.1f} m at t={seg.t[first[0]]:.1f} s"
-            if first.size
-            else f"closest {closest[j]:.1f} m"
-        )
-        return f"{came} (need >= {limits.avoid_distance:.1f} m){where}" + (
-            "" if inside[j] else " not met"
-        )
+        k = first_near(j)
+        if k is not None:
+            return (
+                f"came within {dist[k]:.1f} m of the person at t={clause.segment.t[k]:.1f} s "
+                f"(need >= {limits.avoid_distance:.1f} m)"
+            )
+        kept = f"kept at least {closest[j]:.1f} m from the person"
+        return kept + ("" if not where else f", robot{where}" + ("" if inside[j] else ": no"))
 
-    return Check(holds, explain)
+    def broken(j: int) -> int | None:
+        k = first_near(j)
+        return j if k is None else k
+
+    return Check(holds, explain, broken)
 
 
-def bring_check(seg: Segment, person: np.ndarray, destination: Region | None) -> Check:
-    """bring P to L: some step so far has d <= 1.5 m; at the end robot and P are inside L.
+@judge_rule("bring", person=True)
+def bring_rule(clause: ClauseContext) -> Check:
+    """bring P to L: some step so far has the robot within ``bring_pickup_distance`` (1.5 m)
+    of P, and at the end both the robot and P are inside L.
 
-    Without a destination ("fetch the visitor and bring him to L", whose first clause has
-    none) bring means collecting P: the robot is within 1.5 m of P at the end.
+    Without a destination ("fetch the visitor", then "bring him to L" in a later clause)
+    bring means collecting P: the robot is within 1.5 m of P at the end.
 
     Examples
     --------
-    >>> from factorgraph_nl.sim.rules import Thresholds
+    >>> from factorgraph_nl.sim.regions import Region
+    >>> from factorgraph_nl.sim.rules import Segment, Thresholds
     >>> room = Region.disc("room", (10.0, 0.0), 2.0)
-    >>> robot = np.array([[0.0, 0], [4, 0], [10, 0]])
+    >>> seg = Segment(0, np.arange(3.0), np.array([[0.0, 0], [4, 0], [10, 0]]), Thresholds())
     >>> person = np.array([[5.0, 0], [5, 0], [9, 0]])
-    >>> seg = Segment(0, np.arange(3.0), robot, Thresholds())
-    >>> bring_check(seg, person, room).holds.tolist()
+    >>> bring_rule(ClauseContext("bring", "bring", None, "bob", seg, track=person,
+    ...                          destination=room)).holds.tolist()
     [False, False, True]
     """
-    limits = seg.thresholds
-    dist = _distance(seg, person)
+    limits = clause.thresholds
+    dist = clause.distance()
+    near = dist <= limits.bring_pickup_distance
+    destination = clause.destination
     if destination is None:
-        near = dist <= limits.bring_pickup_distance
         return Check(
             near,
             lambda j: (
-                f"no destination: end distance {dist[j]:.1f} m to the person "
-                f"(need <= {limits.bring_pickup_distance:.1f} to have collected them)"
+                f"no destination: ended {dist[j]:.1f} m from the person "
+                f"(need <= {limits.bring_pickup_distance:.1f} m to have collected them)"
             ),
         )
-    picked = np.logical_or.accumulate(dist <= limits.bring_pickup_distance)
-    robot_in = destination.inside(seg.robot)
-    person_in = destination.inside(np.nan_to_num(person, nan=np.inf))
+    picked = np.logical_or.accumulate(near)
+    robot_in = destination.inside(clause.segment.robot)
+    track = clause.track if clause.track is not None else np.full_like(clause.segment.robot, np.nan)
+    person_in = destination.inside(np.nan_to_num(track, nan=np.inf))
 
     def explain(j: int) -> str:
-        pick = "reached the person" if picked[j] else "never came within"
-        pick += f" {limits.bring_pickup_distance:.1f} m" if not picked[j] else ""
-        return (
-            f"{pick}; robot {'inside' if robot_in[j] else 'outside'} and person "
-            f"{'inside' if person_in[j] else 'outside'} {destination.name!r}"
-        )
+        if not picked[j]:
+            return f"never came within {limits.bring_pickup_distance:.1f} m of the person"
+        robot = "inside" if robot_in[j] else "outside"
+        person = "inside" if person_in[j] else "outside"
+        return f"reached the person; robot {robot} and person {person} {destination.name!r}"
 
     return Check(picked & robot_in & person_in, explain)

@@ -122,9 +122,10 @@ def test_unknown_relation_and_landmark_fail_with_reasons() -> None:
     assert not verdict.ok and "'the bakery'" in verdict.clauses[0].reason
 
 
-def test_unmodelled_verb_fails() -> None:
+def test_a_verb_with_no_judge_rule_is_not_judged() -> None:
     verdict = run(path((11, 0, 11)), sdc("dance", "to", "the kitchen"))
-    assert not verdict.ok and "none of go" in verdict.clauses[0].reason
+    assert verdict.ok is None and verdict.status == "not judged"
+    assert verdict.clauses[0].ok is None and "no judge rule for verb 'dance'" in verdict.summary
 
 
 def test_synonym_verbs_are_go() -> None:

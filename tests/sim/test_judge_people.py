@@ -37,18 +37,29 @@ def test_follow_fails_when_the_end_is_too_far() -> None:
     person = path((20, 0, 20))
     robot = path((16.5, 0, 20), start=(-3.5, 0))  # 3.5 m behind all along: end d = 3.5 > 3
     verdict = run(robot, person, FOLLOW)
-    assert not verdict.ok and "end distance 3.5" in verdict.clauses[0].reason
+    assert not verdict.ok and "ended 3.5 m from the person" in verdict.clauses[0].reason
 
 
-def test_follow_acquisition_within_thirty_seconds() -> None:
-    person = pad(path((20, 0, 20)), 130)  # stops at x=20 at t=20
-    # 6 m behind until t=20, then closes at 1 m/s: within 4 m at t=22 s -> acquired in time
-    late_ok = path((14, 0, 20), (18, 0, 4), start=(-6, 0))
-    assert run(late_ok, person, FOLLOW).ok
-    # waits at x=-20 until t=25, then 1.2 m/s: within 4 m (x >= 16) after 30 s more, t=55 s
-    too_late = path((-20, 0, 25), (16, 0, 30), (18, 0, 2), start=(-20, 0))
+def test_follow_catches_up_while_the_person_still_walks() -> None:
+    person = pad(path((20, 0, 20)), 130)  # 1 m/s from x=0, stops at x=20 at t=20
+    # 6 m behind until t=10 (x=4), then 1.5 m/s: the gap closes 0.5 m/s, 4 m at t=14 (x=10),
+    # 1.5 m at t=19 (x=17.5), then walks on to x=18.5 by t=20: caught up before the stop
+    in_time = path((4, 0, 10), (17.5, 0, 9), (18.5, 0, 1), start=(-6, 0))
+    assert run(in_time, person, FOLLOW).ok, run(in_time, person, FOLLOW).summary
+    # 6 m behind until the person stops at t=20, then closes: caught up only after the stop
+    after_stop = path((14, 0, 20), (18, 0, 4), start=(-6, 0))
+    verdict = run(after_stop, person, FOLLOW)
+    assert not verdict.ok and "before they stopped walking" in verdict.clauses[0].reason
+
+
+def test_follow_acquisition_within_thirty_seconds_of_a_standing_person() -> None:
+    person = np.repeat([[20.0, 0.0]], 130, axis=0)  # never walks
+    # 1 m/s from x=-20: within 4 m (x >= 16) at t=36 s: too late
+    too_late = path((18, 0, 38), start=(-20, 0))
     verdict = run(too_late, person, FOLLOW)
-    assert not verdict.ok and "not within 30 s" in verdict.clauses[0].reason
+    assert not verdict.ok and "within 30 s" in verdict.clauses[0].reason
+    # from x=0: within 4 m at t=16 s, ends 2 m away
+    assert run(path((18, 0, 18)), person, FOLLOW).ok
 
 
 def test_follow_needs_seventy_five_percent_of_steps_within_four_metres() -> None:
@@ -75,7 +86,7 @@ def test_follow_to_a_place_needs_the_robot_inside() -> None:
     split = [FOLLOW, sdc(None, "to", "the kitchen")]  # "Follow the visitor | to the kitchen"
     assert run(inside, person, *split).ok
     verdict = run(outside, person, *split)
-    assert not verdict.ok and "inside 'kitchen' not met" in verdict.clauses[0].reason
+    assert not verdict.ok and "not inside 'kitchen'" in verdict.clauses[0].reason
     assert verdict.clauses[0].sdcs == (0, 1)
     # one SDC "follow ... to the kitchen" with the person implicit works the same
     assert run(inside, person, sdc("follow", "to", "the kitchen")).ok
@@ -89,7 +100,7 @@ def test_meet_starts_far_and_ends_close() -> None:
     person = np.repeat([[10.0, 0.0]], 21, axis=0)
     assert run(path((9, 0, 10)), person, MEET).ok  # 10 m -> 1 m
     verdict = run(path((9, 0, 10), start=(8, 0)), person, MEET)  # starts 2 m away
-    assert not verdict.ok and "start distance 2.0" in verdict.clauses[0].reason
+    assert not verdict.ok and "already 2.0 m from the person" in verdict.clauses[0].reason
     assert not run(path((8, 0, 10)), person, MEET).ok  # ends 2 m away
 
 
@@ -132,7 +143,7 @@ def test_avoid_with_a_destination_clause_must_also_reach_it() -> None:
 def test_bring_approaches_then_both_end_in_the_place() -> None:
     bring = [sdc("bring", None, "the visitor"), sdc(None, "to", "the big room")]
     person = np.vstack([np.repeat([[10.0, 0.0]], 20, axis=0), path((34, 0, 24), start=(10, 0))])
-    robot = np.vstack([path((9, 0, 9.5)), path((35, 0, 26), start=(9, 0))[1:]])
+    robot = np.vstack([path((9, 0, 9.5)), path((33, 0, 24), start=(9, 0))[1:]])
     verdict = run(robot, person, *bring)
     assert verdict.ok, verdict.summary
     # robot ends in L alone: the visitor stays where they were
@@ -147,7 +158,7 @@ def test_bring_approaches_then_both_end_in_the_place() -> None:
 
 def test_bring_synonyms_and_missing_destination() -> None:
     person = np.vstack([np.repeat([[10.0, 0.0]], 20, axis=0), path((34, 0, 24), start=(10, 0))])
-    robot = np.vstack([path((9, 0, 9.5)), path((35, 0, 26), start=(9, 0))[1:]])
+    robot = np.vstack([path((9, 0, 9.5)), path((33, 0, 24), start=(9, 0))[1:]])
     for verb in ("escort", "take", "lead"):
         assert run(
             robot, person, sdc(verb, None, "the visitor"), sdc(None, "to", "the big room")
@@ -160,9 +171,9 @@ def test_bring_synonyms_and_missing_destination() -> None:
 
 def test_bring_to_me_ends_near_the_speaker() -> None:
     person = np.vstack([np.repeat([[10.0, 0.0]], 20, axis=0), path((34, 0, 24), start=(10, 0))])
-    robot = np.vstack([path((9, 0, 9.5)), path((35, 0, 26), start=(9, 0))[1:]])
+    robot = np.vstack([path((9, 0, 9.5)), path((33, 0, 24), start=(9, 0))[1:]])
     n = len(robot)
-    near_end = np.repeat([[35.0, 1.0]], n, axis=0)  # the speaker waits where they end
+    near_end = np.repeat([[33.5, 1.2]], n, axis=0)  # the speaker waits 1.3 m from both
     far_away = np.repeat([[0.0, 20.0]], n, axis=0)
     commands = [sdc("bring", None, "the visitor"), sdc(None, "to", "me")]
     for speaker, expected in ((near_end, True), (far_away, False)):

@@ -1,0 +1,89 @@
+"""Every shipped scenario is a fair test: the null robots that misread its command fail it
+on its clauses, and the robot and the people start at least 1 m apart.
+
+Covers the three evaluation corpora (hand-written gold clauses) and the developer scenarios
+in factorgraph_nl/data/scenarios (gold from the parser: they are in no corpus).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from factorgraph_nl.evaluation.corpus import load_corpus
+from factorgraph_nl.evaluation.fairness import fairness_problems, gold_of_command
+from factorgraph_nl.evaluation.null_robots import must_fail, run_null_robot
+from factorgraph_nl.sim.scenario import Scenario, default_scenario, load_scenario
+
+DATA = Path(__file__).resolve().parents[2] / "factorgraph_nl" / "data"
+CORPORA = ("evaluation", "evaluation_beyond", "evaluation_tuw")
+
+
+def _corpus_cases():
+    for name in CORPORA:
+        for entry in load_corpus(DATA / name):
+            yield pytest.param(entry, id=f"{name}:{entry.id}")
+
+
+@pytest.mark.parametrize("entry", list(_corpus_cases()))
+def test_corpus_scenario_is_fair(entry):
+    scenario = entry.load()
+    problems = fairness_problems(scenario, scenario.load_world(), entry.expected, entry.verbs)
+    assert not problems, "; ".join(problems)
+
+
+@pytest.mark.parametrize("path", sorted((DATA / "scenarios").glob("*.yaml")), ids=lambda p: p.stem)
+def test_developer_scenario_is_fair(path):
+    scenario = load_scenario(path)
+    gold = gold_of_command(scenario.command)
+    verbs = [g["verb"] for g in gold if g["verb"]]
+    problems = fairness_problems(scenario, scenario.load_world(), gold, verbs)
+    assert not problems, "; ".join(problems)
+
+
+# -- the test can fail: an unfair scenario is caught -------------------------------------------
+def test_a_person_who_never_comes_near_makes_avoid_unfair():
+    # "Avoid the person" with the person standing in another room: standing still passes
+    scenario = Scenario.from_dict(
+        {
+            "schema": "factorgraph_nl/scenario@1",
+            "map": "willow",
+            "command": "Avoid the person.",
+            "robot": {"at": "lounge"},
+            "people": [{"name": "person", "at": "kitchen", "behavior": {"kind": "stay"}}],
+            "limits": {"max_time": 30},
+        }
+    )
+    gold = [{"verb": "avoid", "relation": None, "landmark": "the person"}]
+    problems = fairness_problems(scenario, scenario.load_world(), gold, ["avoid"])
+    assert any("null robot 'stay' passes" in p for p in problems), problems
+
+
+def test_starting_on_top_of_each_other_is_unfair():
+    scenario = default_scenario("Go to the kitchen.")
+    world = scenario.load_world()
+    robot_at = np.asarray(scenario.resolve(scenario.robot_at, world), float)
+    spec = scenario.people[0]
+    from dataclasses import replace
+
+    close = replace(
+        scenario, people=(replace(spec, at=(float(robot_at[0]) + 0.5, float(robot_at[1]))),)
+    )
+    gold = [{"verb": "go", "relation": "to", "landmark": "the kitchen"}]
+    problems = fairness_problems(close, world, gold, ["go"])
+    assert any("start 0.50 m apart" in p for p in problems), problems
+
+
+def test_the_lead_robot_fails_following_and_the_straight_one_racing_fails_follow_to_l():
+    scenario = default_scenario("Follow the person to the kitchen.")
+    world = scenario.load_world()
+    gold = [
+        {"verb": "follow", "relation": None, "landmark": "the person"},
+        {"verb": None, "relation": "to", "landmark": "the kitchen"},
+    ]
+    assert must_fail("lead", ["follow"]) and must_fail("straight", ["follow"])
+    for robot in ("lead", "straight"):
+        _, verdict = run_null_robot(robot, scenario, world, gold)
+        assert not verdict.clauses[0].ok, (robot, verdict.summary)
