@@ -6,6 +6,6 @@ robot: {at: dining room}
 people:
 - name: guest
   at: bedroom
-  behavior: {kind: walk_to, goal: bathroom, speed: 0.5}
-limits: {max_time: 40}
+  behavior: {kind: walk_to, goal: dining room, speed: 0.5}  # comes to the robot's room
+limits: {max_time: 60}
 seed: 1306

@@ -6,6 +6,6 @@ robot: {at: dining room}
 people:
 - name: bob
   at: kitchen
-  behavior: {kind: walk_to, goal: study, speed: 0.6}
-limits: {max_time: 40}
+  behavior: {kind: walk_to, goal: dining room, speed: 0.6}  # comes to the robot's room
+limits: {max_time: 60}
 seed: 1309

@@ -5,7 +5,7 @@ command: Avoid Maria on your way to the copy room.
 robot: {at: lobby}
 people:
 - name: maria
-  at: copy room
-  behavior: {kind: walk_to, goal: central hallway, speed: 0.6}
+  at: central hallway  # on the robot's way, and going where it goes
+  behavior: {kind: walk_to, goal: copy room, speed: 0.6}
 limits: {max_time: 60}
 seed: 1305

@@ -7,5 +7,5 @@ people:
 - name: tom
   at: cubicles
   behavior: {kind: walk_to, goal: lounge, speed: 0.7}
-limits: {max_time: 40}
+limits: {max_time: 90}  # long enough for Tom to reach the lounge
 seed: 1302

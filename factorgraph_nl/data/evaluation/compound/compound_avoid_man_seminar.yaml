@@ -5,7 +5,7 @@ command: Avoid the man and go to the seminar room.
 robot: {at: lounge}
 people:
 - name: man
-  at: cubicles
+  at: seminar room  # on the robot's way, walking towards it
   behavior: {kind: walk_to, goal: lounge, speed: 0.6}
 limits: {max_time: 150}
 seed: 1504

@@ -6,6 +6,6 @@ robot: {at: dining room}
 people:
 - name: ann
   at: kitchen
-  behavior: {kind: walk_to, goal: bathroom, speed: 0.6, delay: 2}
+  behavior: {kind: walk_to, goal: bathroom, speed: 0.6, delay: 5}  # waits 5 s: a straight or leading robot gets ahead of her
 limits: {max_time: 90}
 seed: 1107

@@ -5,7 +5,7 @@ command: Follow the nurse into the bedroom.
 robot: {at: living room}
 people:
 - name: nurse
-  at: living room
+  xy: [1.75, -4.01]  # 2 m ahead on her route, not on the robot
   behavior: {kind: walk_to, goal: bedroom, speed: 0.7, delay: 3}
 limits: {max_time: 90}
 seed: 1106

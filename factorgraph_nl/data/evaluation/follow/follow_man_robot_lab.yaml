@@ -5,7 +5,7 @@ command: Follow the man to the robot lab.
 robot: {at: central hallway}
 people:
 - name: man
-  at: central hallway
+  xy: [31.56, 22.58]  # 2 m ahead on his route, not on the robot
   behavior: {kind: walk_to, goal: robot lab, speed: 0.8, delay: 3}
 limits: {max_time: 90}
 seed: 1104

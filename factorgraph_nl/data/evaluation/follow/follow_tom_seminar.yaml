@@ -5,7 +5,7 @@ command: Keep following Tom to the seminar room.
 robot: {at: lounge}
 people:
 - name: tom
-  at: lounge
+  xy: [20.34, 37.83]  # 2 m ahead on his route, not on the robot
   behavior: {kind: walk_to, goal: seminar room, speed: 0.8, delay: 3}
 limits: {max_time: 90}
 seed: 1105

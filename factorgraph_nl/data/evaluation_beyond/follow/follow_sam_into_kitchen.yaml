@@ -6,6 +6,6 @@ robot: {at: bedroom}
 people:
 - name: sam
   at: living room
-  behavior: {kind: walk_to, goal: kitchen, speed: 0.7, delay: 3}
+  behavior: {kind: walk_to, goal: kitchen, speed: 0.7, delay: 7}  # waits 7 s: a straight or leading robot gets ahead of him
 limits: {max_time: 120}
 seed: 2008

@@ -6,7 +6,7 @@ command: Avoid the cleaner, then go to the computer lab.
 robot: {at: elevators}
 people:
 - name: cleaner
-  at: men's restroom
+  at: computer lab
   behavior: {kind: walk_to, goal: elevators, speed: 0.6}
 limits: {max_time: 150}
 seed: 3503
