@@ -75,7 +75,8 @@ def unfair_rows(frame: Any) -> Any:
     Examples
     --------
     >>> import pandas as pd
-    >>> frame = pd.DataFrame({"robot": ["planner", "stay", "chase"], "category": "meet",
+    >>> frame = pd.DataFrame({"robot": ["planner", "stay", "chase"], "scenario": "meet_x",
+    ...                       "category": "meet",
     ...                       "verbs": "meet", "success": [True, True, True]})
     >>> unfair_rows(frame)["robot"].tolist()
     ['stay']

@@ -135,14 +135,15 @@ def format_robots(frame: Any) -> str:
     Examples
     --------
     >>> import pandas as pd
-    >>> frame = pd.DataFrame({"robot": ["planner", "stay"], "category": "go", "verbs": "go",
+    >>> frame = pd.DataFrame({"robot": ["planner", "stay"], "scenario": "go_lab",
+    ...                       "category": "go", "verbs": "go",
     ...                       "success": [True, True], "touched": False,
     ...                       "closest_person_m": float("nan")})
     >>> print(format_robots(frame))  # doctest: +NORMALIZE_WHITESPACE
     Table 3 by robot      Go  Follow  Avoid  Meet  Bring  Overall  Compound
     planner             100%       -      -     -      -     100%         -
     stay                100%       -      -     -      -     100%         -
-    null robots passing scenarios they must fail: 1 (stay: go)
+    null robots passing scenarios they must fail: 1 (stay: go_lab)
     """
     from factorgraph_nl.evaluation.baselines import unfair_rows
 
