@@ -80,11 +80,16 @@ def unfair_rows(frame: Any) -> Any:
     ...                       "verbs": "meet", "success": [True, True, True]})
     >>> unfair_rows(frame)["robot"].tolist()
     ['stay']
+    >>> unfair_rows(frame[frame["robot"] == "planner"]).empty
+    True
     """
+    import pandas as pd
+
     from factorgraph_nl.evaluation.null_robots import must_fail
 
     nulls = frame[frame["robot"] != "planner"]
+    passed = nulls["success"].astype(bool)
     wanted = [
         must_fail(r, str(v).split("+")) for r, v in zip(nulls["robot"], nulls["verbs"], strict=True)
     ]
-    return nulls[[bool(ok) and want for ok, want in zip(nulls["success"], wanted, strict=True)]]
+    return nulls[passed & pd.Series(wanted, index=nulls.index, dtype=bool)]
