@@ -7,8 +7,9 @@ import itertools
 import numpy as np
 import pytest
 
-from factorgraph_nl.candidates import CandidateConfig
-from factorgraph_nl.graph import GroundingGraph
+from factorgraph_nl.candidates.breadth_first import CandidateConfig
+from factorgraph_nl.control import build_graph
+from factorgraph_nl.graph.grounding_graph import GroundingGraph
 from factorgraph_nl.inference import _pathlets
 from factorgraph_nl.inference._chain import decomposable_sdcs, solve_chain
 from factorgraph_nl.inference.beam import BeamSearch
@@ -16,13 +17,14 @@ from factorgraph_nl.inference.enumerate import Enumerate
 from factorgraph_nl.inference.max_product import MaxProduct
 from factorgraph_nl.inference.registry import Budget, collect_stats
 from factorgraph_nl.testing import corridor_world, sdc
+from factorgraph_nl.world.paths import with_future
 
 CONFIG = CandidateConfig(depth=6, max_paths=400, horizon_seconds=16, max_person_paths=3)
 
 
 @pytest.fixture(scope="module")
 def go_graph() -> GroundingGraph:
-    return GroundingGraph.build(
+    return build_graph(
         [sdc("go", "to", "the lounge"), sdc("go", "to", "the kitchen")],
         corridor_world(),
         history=[3.0, 1.0],
@@ -32,7 +34,7 @@ def go_graph() -> GroundingGraph:
 
 @pytest.fixture(scope="module")
 def follow_graph() -> GroundingGraph:
-    return GroundingGraph.build(
+    return build_graph(
         [sdc("follow", None, "the person"), sdc("go", "to", "the kitchen")],
         corridor_world(),
         history=[3.0, 1.0],
@@ -60,7 +62,7 @@ def _line(xs) -> np.ndarray:
 def test_beam_scores_the_graphs_trail_candidate(width) -> None:
     # A walker followed from behind: the trail (built, not grown) is the best plan, and
     # even the narrowest beam, which never grows a path that keeps behind them, finds it.
-    graph = GroundingGraph.build(
+    graph = build_graph(
         [sdc("follow", None, "the person")],
         corridor_world(),
         history=_line(np.full(7, 1.5)),
@@ -77,11 +79,13 @@ def test_beam_scores_the_graphs_trail_candidate(width) -> None:
 def test_constructed_candidates_keep_their_states_at_any_depth(follow_graph) -> None:
     # A hand-built "wait, then go" candidate, as the controller's yielder adds them.
     robot = follow_graph.evidence.robot
-    waiting = robot.select([0])  # "stay": its states are a wait in place
-    extra = robot.concat(waiting, labels=("yield@7",))
+    stay = robot.select([0])  # "stay": its states are a wait in place
+    waiting = with_future(stay, stay.future)  # timed by hand: flagged retimed
+    # A backend finds them by the flag, not by the name: a look-alike label is not one.
+    extra = robot.concat(waiting, labels=("wait@7",)).concat(stay, labels=("yield@8",))
     graph = follow_graph.with_candidates(robot=extra)
     found = _pathlets.constructed(graph, depth=12)
-    assert found.labels == ("yield@7",) and found.depth == 12
+    assert found.labels == ("wait@7",) and found.depth == 12
     np.testing.assert_array_equal(found.states, waiting.states)
     assert not found.segment_valid[:, :12].any() and found.segment_valid[:, 12].all()
     assert _pathlets.constructed(follow_graph, depth=12) is None
@@ -115,7 +119,7 @@ def test_plans_over_own_candidates_are_consistent(follow_graph) -> None:
 
 
 def test_max_product_refuses_when_nothing_decomposes() -> None:
-    g = GroundingGraph.build(
+    g = build_graph(
         [sdc("follow", None, "the person")],
         corridor_world(),
         history=[3.0, 1.0],
