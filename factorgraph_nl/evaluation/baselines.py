@@ -1,8 +1,9 @@
 """The null robots as rows of the evaluation: one CSV row per (scenario, null robot).
 
-A null robot's row has the planner row's columns (:data:`~factorgraph_nl.evaluation.runner.
-COLUMNS`); ``robot`` names it, ``success`` is the judge's verdict on its run against the
-gold clauses, and the planner-only columns (re-plans, parse, demonstrators) are empty.
+A null robot's row has the planner row's columns
+(:data:`~factorgraph_nl.evaluation.columns.COLUMNS`); ``robot`` names it, ``success`` is the
+judge's verdict on its run against the gold clauses, and the planner-only columns (re-plans,
+parse, demonstrators) are empty.
 """
 
 from __future__ import annotations
@@ -28,9 +29,9 @@ def evaluate_null_entry(
     >>> row["robot"], row["success"], row["touched"]
     ('stay', False, False)
     """
+    from factorgraph_nl.evaluation.columns import COLUMNS, approach_columns
     from factorgraph_nl.evaluation.detector import auto_world
     from factorgraph_nl.evaluation.null_robots import run_null_robot
-    from factorgraph_nl.evaluation.runner import COLUMNS, approach_columns
 
     started, cpu_started = time.perf_counter(), time.process_time()
     scenario = entry.load()
