@@ -4,7 +4,7 @@
   ``walk`` -> go, see :func:`normalise_verb`); a missing verb is ``go``.
 - A clause without a verb whose relation is a destination (to, into, in, at, ...) right
   after a follow/meet/avoid/bring clause is that clause's ``to L``/``at L``: "Follow the
-  person | to the kitchen" is one clause, as DESIGN.md §6 writes it.
+  person | to the kitchen" is one clause.
 
 The rules that judge each clause are :mod:`factorgraph_nl.sim.judge`'s.
 """
@@ -29,7 +29,7 @@ __all__ = [
 #: The five verbs the judge has rules for.
 JUDGED_VERBS: tuple[str, ...] = ("go", "follow", "meet", "avoid", "bring")
 #: The verbs whose landmark is a person.
-PERSON_VERBS = frozenset({"follow", "meet", "avoid", "bring"})
+PERSON_VERBS = frozenset({"follow", "meet", "avoid", "bring", "wait"})
 #: Relations that name where a person verb's clause ends ("follow the nurse | to L").
 DESTINATION_RELATIONS = frozenset(
     {"to", "into", "in", "at", "inside", "onto", "on", "within", "until"}
