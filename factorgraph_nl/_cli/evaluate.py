@@ -38,6 +38,7 @@ import click
     default=None,
     help="Folder for every run's trace (.json) and each failure's picture (.png).",
 )
+@click.option("--bags", is_flag=True, help="With --runs: a rosbag2 (MCAP) folder of every run too.")
 @click.option("--no-demonstrators", is_flag=True, help="Skip the demonstrators (no Fig. 7).")
 @click.option(
     "--perturb",
@@ -60,6 +61,7 @@ def command(
     figures_dir,
     jobs,
     runs_dir,
+    bags,
     no_demonstrators,
     perturb,
     perturb_seed,
@@ -91,6 +93,10 @@ def command(
         fig7_path = check_output_folder(figures_dir, option="--figures") / "fig7.png"
     if runs_dir is not None:
         check_output_folder(runs_dir, option="--runs")
+    if bags:
+        from factorgraph_nl.ros.bag import check_bags_option
+
+        check_bags_option(runs_dir)
     if out_path is not None:
         check_output_path(out_path, option="--out", suffixes=[".csv"])
     check_distinct({"--out": out_path, "--figures": fig7_path})
@@ -104,6 +110,7 @@ def command(
         n_jobs=jobs,
         demonstrators=not no_demonstrators and perturb is None,
         runs_dir=runs_dir,
+        bags=bags,
         perturb=perturb or 0,
         perturb_seed=perturb_seed,
     )

@@ -168,6 +168,7 @@ def run_and_report(
 @click.option("--trace", "trace_path", default=None, help="Write the trace here (FILE.json).")
 @click.option("--out", "out_path", default=None, help="Draw the run: .png/.svg/.pdf or .gif.")
 @click.option("--seed", type=int, default=None, help="Override the scenario's seed.")
+@click.option("--bag", "bag_dir", default=None, help="Write the run as a rosbag2 (MCAP) folder.")
 def command(
     command_text: str | None,
     scenario_path: str | None,
@@ -175,16 +176,21 @@ def command(
     trace_path: str | None,
     out_path: str | None,
     seed: int | None,
+    bag_dir: str | None,
 ) -> None:
     """Follow COMMAND in simulation and judge the result."""
     from factorgraph_nl.planning import check_backend
     from factorgraph_nl.sim.scenario import default_scenario, load_scenario
 
     check_run_outputs(trace_path, out_path)  # fail before the slow part
+    if bag_dir is not None:
+        from factorgraph_nl.ros.bag import check_bag_folder, write_run_bag
+
+        check_bag_folder(bag_dir)
     if backend is not None:
         check_backend(backend)
     scenario = load_scenario(scenario_path) if scenario_path else default_scenario(command_text)
-    run_and_report(
+    result = run_and_report(
         scenario,
         command_text,
         backend=backend,
@@ -192,3 +198,5 @@ def command(
         trace_path=trace_path,
         out_path=out_path,
     )
+    if bag_dir is not None:
+        click.echo(write_run_bag(bag_dir, result))

@@ -50,11 +50,14 @@ def evaluate_entry(
     runs_dir: str | None = None,
     perturbation: int | None = None,
     perturb_seed: int = 0,
+    *,
+    bags: bool = False,
 ) -> dict[str, Any]:
     """Run one corpus entry with the controller and judge it against the gold clauses.
 
     With ``runs_dir``, the run's trace (the parser's SDCs and the robot's groundings) goes to
-    ``<runs_dir>/<id>.json`` and, for a failed run, its picture to ``<id>.png``.
+    ``<runs_dir>/<id>.json`` and, for a failed run, its picture to ``<id>.png``; with
+    ``bags``, a rosbag2 of the run to the folder ``<id>.bag``.
 
     With ``perturbation=k`` the run is of the k-th perturbed copy of the scenario
     (:mod:`factorgraph_nl.evaluation.perturb`, drawn from ``perturb_seed``); its files are
@@ -118,6 +121,7 @@ def evaluate_entry(
             controller,
             world,
             None if verdict.ok else verdict,
+            verdict.summary if bags else None,
         )
     row: dict[str, Any] = {
         "scenario": entry.id,
@@ -159,7 +163,9 @@ def evaluate_entry(
     return {column: row.get(column) for column in PERTURBED_COLUMNS}
 
 
-def _write_run(runs_dir, name, sim, parsed, sdcs, status, scenario, controller, world, failed):
+def _write_run(
+    runs_dir, name, sim, parsed, sdcs, status, scenario, controller, world, failed, bag_verdict
+):
     from pathlib import Path
 
     from factorgraph_nl.sim.trace import Grounding, write_trace
@@ -173,6 +179,10 @@ def _write_run(runs_dir, name, sim, parsed, sdcs, status, scenario, controller, 
         switches = tuple(controller.switches)
     trace = sim.to_trace(parsed.command, sdcs, status, map_name=scenario.map, groundings=groundings)
     write_trace(Path(runs_dir) / f"{name}.json", trace)
+    if bag_verdict is not None:
+        from factorgraph_nl.ros.bag import write_bag
+
+        write_bag(Path(runs_dir) / f"{name}.bag", trace, world, verdict=bag_verdict, replace=True)
     if failed is not None:
         from factorgraph_nl.draw_run import draw_run
 
@@ -189,8 +199,11 @@ def evaluate_corpus(
     runs_dir: str | None = None,
     perturb: int = 0,
     perturb_seed: int = 0,
+    bags: bool = False,
 ) -> Any:
     """Evaluate every entry (joblib over ``n_jobs`` processes); a pandas DataFrame of rows.
+
+    With ``bags`` (and ``runs_dir``) every run is also written as a rosbag2 folder.
 
     With ``perturb=N`` (N > 0) every entry runs as its N perturbed copies instead (rows in
     entry order, then copy order, with :data:`PERTURBED_COLUMNS`).
@@ -208,14 +221,17 @@ def evaluate_corpus(
 
     if perturb > 0:
         jobs = (
-            delayed(evaluate_entry)(e, condition, backend, demonstrators, runs_dir, k, perturb_seed)
+            delayed(evaluate_entry)(
+                e, condition, backend, demonstrators, runs_dir, k, perturb_seed, bags=bags
+            )
             for e in entries
             for k in range(perturb)
         )
         total, unit, columns = len(entries) * perturb, "run", PERTURBED_COLUMNS
     else:
         jobs = (
-            delayed(evaluate_entry)(e, condition, backend, demonstrators, runs_dir) for e in entries
+            delayed(evaluate_entry)(e, condition, backend, demonstrators, runs_dir, bags=bags)
+            for e in entries
         )
         total, unit, columns = len(entries), "scenario", COLUMNS
     parallel = Parallel(n_jobs=n_jobs, return_as="generator", batch_size=1)

@@ -19,7 +19,7 @@ import numpy as np
 
 from factorgraph_nl.sim.people import Navigator, Person
 from factorgraph_nl.sim.robot import Move, Robot
-from factorgraph_nl.sim.trace import Grounding, Trace, TraceStep
+from factorgraph_nl.sim.trace import Grounding, PlannedRoute, Trace, TraceStep
 
 if TYPE_CHECKING:
     from factorgraph_nl.sim.scenario import Scenario
@@ -82,6 +82,7 @@ class Simulation:
         self._people = {name: [self._seen(p)] for name, p in self.people.items()}
         self._active = [0]
         self._costs: list[float | None] = [None]
+        self._plans: list[tuple[float, np.ndarray]] = []
         self.last_move: Move | None = None
 
     @classmethod
@@ -177,6 +178,7 @@ class Simulation:
         """
         if dt is not None and abs(dt - self.dt) > 1e-12:
             raise ValueError(f"the simulation step is fixed at {self.dt} s, not {dt}")
+        self._record_plan(robot_route)
         move = self.robot.achieve_state(robot_route, self.dt)
         for name, person in self.people.items():
             person.step(self.dt, self.robot.xy, self._rngs[name])
@@ -188,6 +190,14 @@ class Simulation:
         self._costs.append(plan_cost)
         self.last_move = move
         return move
+
+    def _record_plan(self, route: Any) -> None:
+        # A route given anew (not the same array again) is a new plan: kept for the trace.
+        if not isinstance(route, np.ndarray) or route.ndim != 2:
+            return
+        if self._plans and self._plans[-1][1] is route:
+            return
+        self._plans.append((self.time, route))
 
     def times(self) -> np.ndarray:
         """Times of the recorded states, shape (T,).
@@ -283,6 +293,14 @@ class Simulation:
                     self._costs[i],
                 )
             )
+        plans = tuple(PlannedRoute(t, np.array(route, dtype=float)) for t, route in self._plans)
         return Trace(
-            command, tuple(sdcs), map_name, self.dt, status, tuple(steps), tuple(groundings)
+            command,
+            tuple(sdcs),
+            map_name,
+            self.dt,
+            status,
+            tuple(steps),
+            tuple(groundings),
+            plans=plans,
         )

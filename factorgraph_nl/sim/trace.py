@@ -29,6 +29,7 @@ __all__ = [
     "SCHEMA",
     "STATUSES",
     "Grounding",
+    "PlannedRoute",
     "Trace",
     "TraceError",
     "TraceStep",
@@ -127,6 +128,22 @@ class Grounding:
         return {"sdc": int(self.sdc), "landmark": {"kind": self.kind, "name": self.name}}
 
 
+@dataclass(frozen=True, eq=False)
+class PlannedRoute:
+    """A route the robot was given at time ``t``: one re-plan's path (or a detour).
+
+    Kept with a :class:`Trace` in memory (for ``fgnl run --bag``), not in the trace file.
+
+    Examples
+    --------
+    >>> PlannedRoute(1.0, np.array([[0.0, 0.0], [1.0, 0.0]])).xy.shape
+    (2, 2)
+    """
+
+    t: float
+    xy: np.ndarray
+
+
 @dataclass(frozen=True)
 class Trace:
     """A whole run; see the module docstring for the file format.
@@ -150,6 +167,8 @@ class Trace:
     status: str
     steps: tuple[TraceStep, ...]
     groundings: tuple[Grounding, ...] = ()
+    #: The routes the robot was given, in order (in memory only: not written to the file).
+    plans: tuple[PlannedRoute, ...] = field(default=(), compare=False, repr=False)
 
     def times(self) -> np.ndarray:
         """The step times, shape (T,).
