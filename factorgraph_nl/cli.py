@@ -23,6 +23,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "evaluate": ("evaluate", "Run the evaluation corpus: Table 3 and Fig. 7 of the paper."),
     "graph": ("graph", "Render the factor graph of a command's first planning step."),
     "map": ("map", "Draw a map with its roadmap, places and objects."),
+    "places": ("places", "Make places files: suggest a map's rooms and corridors."),
     "parse": ("parse", "Print the SDCs (figure, verb, relation, landmark) of a command."),
     "run": ("run", "Follow a command in simulation; write a trace and a picture."),
     "roc": ("roc", "ROC curves of the verb and relation models on the held-out map."),
