@@ -32,3 +32,34 @@ def command(map_name: str, places_path: str | None, out_path: str) -> None:
     world = load_world(map_name, places=places_path)
     draw_world(world, out_path)
     click.echo(f"wrote {out_path}: {world.summary()}")
+    explain_dropped(world.roadmap)
+
+
+#: How many dropped roadmap components ``fgnl map`` lists (the longest first).
+LISTED_DROPPED = 10
+
+
+def explain_dropped(roadmap) -> None:  # type: ignore[no-untyped-def]
+    """List the longest dropped roadmap components, where they are and why (one line each).
+
+    Examples
+    --------
+    >>> from types import SimpleNamespace as S
+    >>> from factorgraph_nl.world.roadmap import DroppedComponent
+    >>> explain_dropped(S(dropped=(DroppedComponent(3, 2, 4.2, (1.0, 2.0), "island"),)))
+    dropped roadmap components, longest first (each needs a fix in the map to be used):
+      4.2 m of pathlets at x=1.0, y=2.0: an island: walls all round
+    """
+    if not roadmap.dropped:
+        return
+    click.echo(
+        "dropped roadmap components, longest first (each needs a fix in the map to be used):"
+    )
+    for part in roadmap.dropped[:LISTED_DROPPED]:
+        click.echo(
+            f"  {part.length:.1f} m of pathlets at x={part.xy[0]:.1f}, y={part.xy[1]:.1f}: "
+            f"{part.explanation()}"
+        )
+    if len(roadmap.dropped) > LISTED_DROPPED:
+        rest = roadmap.dropped[LISTED_DROPPED:]
+        click.echo(f"  ... and {len(rest)} more ({sum(p.length for p in rest):.1f} m)")

@@ -31,6 +31,7 @@ import numpy as np
 from scipy import ndimage
 
 from factorgraph_nl.errors import MapError
+from factorgraph_nl.world._dropped import dropped_reasons, reasons_text, unreached_fraction
 from factorgraph_nl.world._polyline import arc_lengths, densify, simplify_in_free_space
 from factorgraph_nl.world._queries import RoadmapQueries, segment_in_mask
 from factorgraph_nl.world._routes import RouteQueries
@@ -42,6 +43,8 @@ __all__ = ["DroppedComponent", "Pathlet", "Roadmap", "build_roadmap"]
 
 SIMPLIFY_TOLERANCE = 0.1  # metres: how far a simplified polyline may stray from the skeleton
 SMOOTHING = 0.1  # metres: radius of the binary opening applied before skeletonising
+#: Above this share of unreached free space (where the robot fits) the roadmap warns.
+UNREACHED_WARNING = 0.2
 
 
 @dataclass(frozen=True, eq=False)
@@ -73,16 +76,40 @@ class Pathlet:
 class DroppedComponent:
     """A roadmap component that was not kept (it is not connected to the largest one).
 
+    ``reason`` says why it is cut off (a key of :data:`~factorgraph_nl.world._dropped.REASONS`:
+    ``narrow``, ``unknown``, ``island`` or ``smoothing``); for ``narrow``, ``opening`` is the
+    width (m) of the widest opening that joins it to the main part.
+
     Examples
     --------
     >>> DroppedComponent(nodes=2, pathlets=1, length=3.5, xy=(1.0, 2.0)).length
     3.5
+    >>> DroppedComponent(2, 1, 3.5, (1.0, 2.0), "narrow", 0.5).explanation()
+    'behind an opening 0.50 m wide (narrower than the robot)'
     """
 
     nodes: int
     pathlets: int
     length: float
     xy: tuple[float, float]
+    reason: str = ""
+    opening: float | None = None
+
+    def explanation(self) -> str:
+        """Why this component is cut off, in words.
+
+        Examples
+        --------
+        >>> DroppedComponent(2, 1, 3.5, (1.0, 2.0), "island").explanation()
+        'an island: walls all round'
+        """
+        if self.reason == "narrow" and self.opening is not None:
+            return f"behind an opening {self.opening:.2f} m wide (narrower than the robot)"
+        return {
+            "unknown": "behind unknown (unscanned) space",
+            "island": "an island: walls all round",
+            "smoothing": "cut off by the roadmap's smoothing (the robot would fit)",
+        }.get(self.reason, "not connected to the main roadmap")
 
 
 @dataclass(eq=False)
@@ -189,14 +216,30 @@ def build_roadmap(
             fix="use a smaller robot radius or min_spur_length, or a map with corridors",
         )
     kept, others = _largest_component(topo)
+    reasons = dropped_reasons(
+        occupancy_map.grid,
+        space.clearance,
+        space.inflated,
+        tuple(topo.nodes[min(kept)]),
+        [tuple(topo.nodes[min(nodes)]) for nodes in others],
+        robot_radius=robot_radius,
+        resolution=resolution,
+    )
     dropped = []
-    for nodes in others:
+    for nodes, (reason, opening) in zip(others, reasons, strict=True):
         keys = {k for n in nodes for k in topo.incident[n]}
         rc = np.array([topo.nodes[n] for n in nodes])
         xy = occupancy_map.cell_to_world(rc.mean(axis=0))
         length = sum(topo.length(k) for k in keys) * resolution
         dropped.append(
-            DroppedComponent(len(nodes), len(keys), float(length), (float(xy[0]), float(xy[1])))
+            DroppedComponent(
+                len(nodes),
+                len(keys),
+                float(length),
+                (float(xy[0]), float(xy[1])),
+                reason,
+                opening,
+            )
         )
     dropped.sort(key=lambda d: -d.length)
 
@@ -240,10 +283,17 @@ def build_roadmap(
     warnings = []
     if dropped:
         lost = sum(d.length for d in dropped)
+        why = reasons_text([(d.reason, d.opening) for d in dropped], [d.length for d in dropped])
         warnings.append(
             f"dropped {len(dropped)} roadmap component(s) not connected to the main one "
             f"({lost:.1f} m of pathlets; largest at x={dropped[0].xy[0]:.1f}, "
-            f"y={dropped[0].xy[1]:.1f})"
+            f"y={dropped[0].xy[1]:.1f}): {why}"
+        )
+    unreached = unreached_fraction(space.inflated, reachable)
+    if unreached > UNREACHED_WARNING:
+        warnings.append(
+            f"the roadmap does not reach {100 * unreached:.0f}% of the free space where the "
+            "robot fits (see the dropped components: fgnl map)"
         )
     return Roadmap(
         graph=graph,
