@@ -26,6 +26,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "places": ("places", "Make places files: suggest a map's rooms and corridors."),
     "parse": ("parse", "Print the SDCs (figure, verb, relation, landmark) of a command."),
     "run": ("run", "Follow a command in simulation; write a trace and a picture."),
+    "ros": ("ros", "Follow commands on a ROS 2 robot (needs the ros extra)."),
     "roc": ("roc", "ROC curves of the verb and relation models on the held-out map."),
     "train": ("train", "Regenerate the trained parameter files, deterministically."),
 }

@@ -22,7 +22,7 @@ if TYPE_CHECKING:  # importing the package must stay cheap: the roadmap pulls in
     from factorgraph_nl.world.roadmap import Roadmap
     from factorgraph_nl.world.visibility import Visibility
 
-__all__ = ["World", "default_places_path", "load_world"]
+__all__ = ["World", "default_places_path", "load_world", "world_from_map"]
 
 
 @dataclass(eq=False)
@@ -146,16 +146,41 @@ def load_world(
 @functools.lru_cache(maxsize=8)
 def _load_world(map_arg: str, yaml_path: str, places_path: str, robot_radius: float) -> World:
     from factorgraph_nl.world.maps import load_map
+
+    del yaml_path  # part of the cache key only
+    occupancy_map = load_map(map_arg)
+    return world_from_map(occupancy_map, places_path or None, robot_radius=robot_radius)
+
+
+def world_from_map(
+    occupancy_map: OccupancyMap,
+    places: str | Path | None = None,
+    *,
+    robot_radius: float = 0.3,
+) -> World:
+    """The world of a map already in memory (a ROS ``/map``, say) and a places file.
+
+    The places are checked against the map, and every place must hold free floor that the
+    robot can reach on the roadmap (a PlacesError names the first that does not).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from factorgraph_nl.world.maps import OccupancyMap
+    >>> grid = np.full((12, 40), 100, dtype=np.int8)
+    >>> grid[1:11, 1:39] = 0
+    >>> world_from_map(OccupancyMap.from_array(grid, resolution=0.1, name="box")).summary()
+    'box: 40x12 cells @0.1 m, 1 pathlets, no places file (0 places, 0 objects)'
+    """
     from factorgraph_nl.world.places import Places, load_places
     from factorgraph_nl.world.roadmap import build_roadmap
     from factorgraph_nl.world.visibility import Visibility
 
-    del yaml_path  # part of the cache key only
-    occupancy_map = load_map(map_arg)
+    places_path = str(places) if places else ""
     # the places file is checked before the (slower) roadmap is built
-    places = load_places(places_path, occupancy_map) if places_path else Places.empty()
+    loaded = load_places(places_path, occupancy_map) if places_path else Places.empty()
     roadmap = build_roadmap(occupancy_map, robot_radius=robot_radius)
-    for place in places.places:
+    for place in loaded.places:
         try:
             point = roadmap.free_point_in(place)
         except FgnlError:
@@ -174,6 +199,6 @@ def _load_world(map_arg: str, yaml_path: str, places_path: str, robot_radius: fl
         name=occupancy_map.name,
         map=occupancy_map,
         roadmap=roadmap,
-        places=places,
+        places=loaded,
         visibility=Visibility(occupancy_map),
     )
