@@ -331,6 +331,8 @@ def run_node(options: NodeOptions, ros_args: list[str] | None = None) -> None:
 
     options.check()
     rclpy = _rclpy()
+    from rclpy.executors import ExternalShutdownException
+
     rclpy.init(args=["fgnl", *(ros_args or [])])
     node = rclpy.create_node("fgnl")
     try:
@@ -341,8 +343,8 @@ def run_node(options: NodeOptions, ros_args: list[str] | None = None) -> None:
         options = dataclasses.replace(options, **values).check()
         FollowerNode(node, options)
         rclpy.spin(node)
-    except KeyboardInterrupt:
-        pass
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass  # Ctrl-C, or the ROS context shut down: a normal end
     finally:
         node.destroy_node()
         if rclpy.ok():

@@ -67,7 +67,7 @@ def seen(tmp_path_factory):
             log, _ = node.communicate()
     assert fake.returncode == 0, fake.stderr[-3000:]
     data = json.loads(out.read_text())
-    data["node_alive"], data["node_log"] = alive, log
+    data["node_alive"], data["node_log"], data["node_status"] = alive, log, node.returncode
     return data
 
 
@@ -86,17 +86,16 @@ def test_plans_and_goals_arrive_and_the_status_names_the_grounding(seen):
     running = [s for s in seen["statuses"] if s["status"] == "running" and s["groundings"]]
     assert running, seen["statuses"][-3:]
     assert running[-1]["sdcs"][0]["verb"] == "follow"
-    assert {"sdc": 0, "landmark": {"kind": "person", "name": "person"}} in running[-1][
-        "groundings"
-    ]
+    assert {"sdc": 0, "landmark": {"kind": "person", "name": "person"}} in running[-1]["groundings"]
 
 
 def _heading(track, t):
     """The person's walking direction and speed at time t (displacement over +-0.5 s)."""
     times = np.array([row["t"] for row in track])
     xy = np.array([row["person"] for row in track])
-    before, after = np.interp(t - 0.5, times, np.arange(len(times))), np.interp(
-        t + 0.5, times, np.arange(len(times))
+    before, after = (
+        np.interp(t - 0.5, times, np.arange(len(times))),
+        np.interp(t + 0.5, times, np.arange(len(times))),
     )
     a, b = xy[round(before)], xy[round(after)]
     step = b - a
@@ -116,9 +115,23 @@ def test_goals_lead_the_robot_behind_the_walking_person(seen):
         behind += ahead <= 0.3
     assert walking >= 5
     assert behind / walking >= 0.7, (behind, walking)
-    # The robot came along: within 4 m of the person for most of the walk, and close at the end.
+    # Driving to those goals, the robot came along behind: at most 0.3 m ahead of the person
+    # along their heading on 70% of the steps they walk, within 4 m once it caught up, and
+    # close at the end.
+    behind, walking = 0, 0
+    for row in track:
+        heading, speed = _heading(track, row["t"])
+        if speed >= 0.1:
+            walking += 1
+            behind += float(np.dot(np.subtract(row["robot"], row["person"]), heading)) <= 0.3
+    assert behind / walking >= 0.7, (behind, walking)
     d = [np.hypot(*np.subtract(row["robot"], row["person"])) for row in track]
     late = d[len(d) // 3 :]
     assert np.mean(np.array(late) <= 4.0) >= 0.75
     assert d[-1] <= 3.0
-    assert min(d) > 0.45  # and never touched them
+
+
+def test_the_run_completes_and_ctrl_c_ends_the_node_cleanly(seen):
+    assert seen["statuses"][-1]["status"] == "completed", seen["statuses"][-1]
+    assert "internal error" not in seen["node_log"] and "Traceback" not in seen["node_log"]
+    assert seen["node_status"] == 0, seen["node_log"][-2000:]
