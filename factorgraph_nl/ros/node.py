@@ -117,13 +117,8 @@ def _message_class(typename: str) -> Any:
     return getattr(importlib.import_module(f"{package}.msg"), name)
 
 
-class FollowerNode:
-    """The node's state and callbacks (built by :func:`run_node`; needs rclpy).
-
-    Examples
-    --------
-    >>> FollowerNode.__name__  # doctest: +SKIP
-    """
+class _Follower:
+    """The node's state and callbacks (built by :func:`run_node`; needs rclpy)."""
 
     def __init__(self, node: Any, options: NodeOptions) -> None:
         from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
@@ -341,7 +336,7 @@ def run_node(options: NodeOptions, ros_args: list[str] | None = None) -> None:
             default = getattr(options, field.name)
             values[field.name] = node.declare_parameter(field.name, default).value
         options = dataclasses.replace(options, **values).check()
-        FollowerNode(node, options)
+        _Follower(node, options)
         rclpy.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass  # Ctrl-C, or the ROS context shut down: a normal end
