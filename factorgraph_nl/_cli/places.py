@@ -36,9 +36,9 @@ def command() -> None:
 )
 def suggest(map_name: str, out_path: str, door_width: float | None, min_area: float) -> None:
     """Suggest rooms and corridors of MAP (a built-in name or a map_server YAML)."""
-    from factorgraph_nl._io import atomic_output, check_output_path
+    from factorgraph_nl.fileio.outputs import atomic_output, check_output_path
     from factorgraph_nl.world.maps import load_map
-    from factorgraph_nl.world.places import load_places
+    from factorgraph_nl.world.places_file import load_places
     from factorgraph_nl.world.roadmap import build_roadmap
     from factorgraph_nl.world.rooms import places_yaml, suggest_rooms
 

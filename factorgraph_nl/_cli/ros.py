@@ -76,7 +76,7 @@ def command(
         speaker=speaker,
     ).check()
     if places:
-        from factorgraph_nl.world.places import load_places
+        from factorgraph_nl.world.places_file import load_places
 
         load_places(places)  # a bad places file fails here, before ROS starts
     run_node(options, extra)

@@ -93,7 +93,7 @@ the pose topic
                     f"{name} must be positive", value=getattr(self, name), fix=f"set {name} > 0"
                 )
         if self.backend:
-            from factorgraph_nl.planning import check_backend
+            from factorgraph_nl.control.planning import check_backend
 
             check_backend(self.backend)
         return self
@@ -289,10 +289,9 @@ class _Follower:
             return
         # Ticks that were missed while a re-plan ran are recorded, so each row of the
         # history stays one tick apart in time.
-        due = int(self.now() / self.options.tick) - run.scene.step_count
+        due = int(self.now() / self.options.tick) - run.steps
         for _missed in range(max(0, due - 1)):
-            run.scene.observe(self.robot, self.people())
-            run.scene.step(robot_route=run.scene.route)
+            run.skip(self.robot, self.people())
         before = (run.active_sdc, run.status)
         update = run.tick(self.robot, self.people())
         t = self.now()

@@ -172,7 +172,8 @@ def world_from_map(
     >>> world_from_map(OccupancyMap.from_array(grid, resolution=0.1, name="box")).summary()
     'box: 40x12 cells @0.1 m, 1 pathlets, no places file (0 places, 0 objects)'
     """
-    from factorgraph_nl.world.places import Places, load_places
+    from factorgraph_nl.world.places import Places
+    from factorgraph_nl.world.places_file import load_places
     from factorgraph_nl.world.roadmap import build_roadmap
     from factorgraph_nl.world.visibility import Visibility
 

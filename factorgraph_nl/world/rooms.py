@@ -122,7 +122,7 @@ def _outline(mask: np.ndarray, occupancy_map: OccupancyMap) -> np.ndarray | None
     """The region's outline in metres, simplified as much as keeps it a simple polygon."""
     from skimage.measure import approximate_polygon, find_contours
 
-    from factorgraph_nl.world._placesfile import _self_intersection
+    from factorgraph_nl.world.places_file import _self_intersection
 
     # One-cell necks make an outline touch itself: open them, keep the largest piece.
     opened = ndimage.binary_opening(mask, np.ones((3, 3), dtype=bool))

@@ -8,7 +8,7 @@ import pytest
 from factorgraph_nl.cli import main
 from factorgraph_nl.world import load_world
 from factorgraph_nl.world.maps import OccupancyMap
-from factorgraph_nl.world.places import load_places
+from factorgraph_nl.world.places_file import load_places
 from factorgraph_nl.world.roadmap import build_roadmap
 from factorgraph_nl.world.rooms import places_yaml, suggest_rooms
 
