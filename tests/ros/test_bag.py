@@ -98,3 +98,24 @@ def test_an_existing_bag_folder_is_refused_before_the_run(tmp_path, capsys):
     assert main(["run", "Go to the kitchen.", "--bag", str(tmp_path)]) == 2
     err = capsys.readouterr().err
     assert "bag folder already exists" in err and "simulating" not in err
+
+
+def test_evaluate_writes_a_bag_beside_every_trace(tmp_path):
+    from factorgraph_nl.evaluation.corpus import load_corpus
+    from factorgraph_nl.evaluation.runner import evaluate_entry
+
+    entry = next(e for e in load_corpus() if e.id == "go_aws_bathroom")
+    evaluate_entry(entry, demonstrators=False, runs_dir=str(tmp_path), bags=True)
+    trace = json.loads((tmp_path / "go_aws_bathroom.json").read_text())
+    topics = bag_topics(tmp_path / "go_aws_bathroom.bag")
+    assert topics["/robot_pose"] == ("geometry_msgs/msg/PoseStamped", len(trace["steps"]))
+    assert topics["/plan"][1] >= 1
+    # A rerun overwrites the bag, as it does the trace.
+    evaluate_entry(entry, demonstrators=False, runs_dir=str(tmp_path), bags=True)
+    assert bag_topics(tmp_path / "go_aws_bathroom.bag") == topics
+
+
+def test_evaluate_bags_without_runs_is_refused_before_the_runs(capsys):
+    assert main(["evaluate", "--bags", "--no-demonstrators"]) == 2
+    err = capsys.readouterr().err
+    assert "--bags needs --runs" in err and "fix: add --runs DIR" in err
