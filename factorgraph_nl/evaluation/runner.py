@@ -43,6 +43,8 @@ def evaluate_entry(
     perturbation: int | None = None,
     perturb_seed: int = 0,
     robot: str = "planner",
+    *,
+    bags: bool = False,
 ) -> dict[str, Any]:
     """Run one corpus entry with the controller and judge it against the gold clauses.
 
@@ -50,7 +52,8 @@ def evaluate_entry(
     (:mod:`factorgraph_nl.evaluation.null_robots`; no demonstrators, no perturbation).
 
     With ``runs_dir``, the run's trace (the parser's SDCs and the robot's groundings) goes to
-    ``<runs_dir>/<id>.json`` and, for a failed run, its picture to ``<id>.png``.
+    ``<runs_dir>/<id>.json`` and, for a failed run, its picture to ``<id>.png``; with
+    ``bags``, a rosbag2 of the run to the folder ``<id>.bag``.
 
     With ``perturbation=k`` the run is of the k-th perturbed copy of the scenario
     (:mod:`factorgraph_nl.evaluation.perturb`, drawn from ``perturb_seed``); its files are
@@ -124,6 +127,7 @@ def evaluate_entry(
             controller,
             world,
             None if verdict.ok else verdict,
+            verdict.summary if bags else None,
         )
     row: dict[str, Any] = {
         "scenario": entry.id,
@@ -167,7 +171,9 @@ def evaluate_entry(
     return {column: row.get(column) for column in PERTURBED_COLUMNS}
 
 
-def _write_run(runs_dir, name, sim, parsed, sdcs, status, scenario, controller, world, failed):
+def _write_run(
+    runs_dir, name, sim, parsed, sdcs, status, scenario, controller, world, failed, bag_verdict
+):
     from pathlib import Path
 
     from factorgraph_nl.sim.trace import Grounding, write_trace
@@ -181,6 +187,10 @@ def _write_run(runs_dir, name, sim, parsed, sdcs, status, scenario, controller, 
         switches = tuple(controller.switches)
     trace = sim.to_trace(parsed.command, sdcs, status, map_name=scenario.map, groundings=groundings)
     write_trace(Path(runs_dir) / f"{name}.json", trace)
+    if bag_verdict is not None:
+        from factorgraph_nl.ros.bag import write_bag
+
+        write_bag(Path(runs_dir) / f"{name}.bag", trace, world, verdict=bag_verdict, replace=True)
     if failed is not None:
         from factorgraph_nl.render.run_picture import draw_run
 
@@ -198,8 +208,11 @@ def evaluate_corpus(
     perturb: int = 0,
     perturb_seed: int = 0,
     robots: Sequence[str] = ("planner",),
+    bags: bool = False,
 ) -> Any:
     """Evaluate every entry (joblib over ``n_jobs`` processes); a pandas DataFrame of rows.
+
+    With ``bags`` (and ``runs_dir``) every run is also written as a rosbag2 folder.
 
     With ``perturb=N`` (N > 0) every entry runs as its N perturbed copies instead (rows in
     entry order, then copy order, with :data:`PERTURBED_COLUMNS`). ``robots`` adds rows of
@@ -218,7 +231,9 @@ def evaluate_corpus(
 
     if perturb > 0:
         jobs = (
-            delayed(evaluate_entry)(e, condition, backend, demonstrators, runs_dir, k, perturb_seed)
+            delayed(evaluate_entry)(
+                e, condition, backend, demonstrators, runs_dir, k, perturb_seed, bags=bags
+            )
             for e in entries
             for k in range(perturb)
         )
@@ -226,7 +241,13 @@ def evaluate_corpus(
     else:
         jobs = (
             delayed(evaluate_entry)(
-                e, condition, backend, demonstrators and r == "planner", runs_dir, robot=r
+                e,
+                condition,
+                backend,
+                demonstrators and r == "planner",
+                runs_dir,
+                robot=r,
+                bags=bags,
             )
             for r in robots
             for e in entries
