@@ -4,17 +4,13 @@ judge as the planner, as rows of Table 3 beside it.
 A corpus scenario is *fair* only if the null robots that misread its command fail it: a
 judge that passes a robot doing the obvious wrong thing says nothing about the planner.
 
-======== ============================================================== ====================
-robot    what it does                                                   must fail
-======== ============================================================== ====================
-stay     never moves                                                    every scenario
-straight drives the shortest roadmap route to the command's last        follow, avoid, bring
-         destination at top speed, ignoring people
-lead     drives the named person's own route ahead of them (where they  follow
-         will be 2 s later), at their speed
-chase    drives to the named person's current position and stops 1 m   avoid, bring, go
-         short, to the end
-======== ============================================================== ====================
+- *stay* never moves; it must fail every scenario.
+- *straight* drives the shortest roadmap route to the command's last destination at top
+  speed, ignoring people; it must fail follow, avoid and bring.
+- *lead* drives the named person's own route ahead of them (where they will be 2 s later),
+  at their speed; it must fail follow.
+- *chase* drives to the named person's current position and stops 1 m short, to the end;
+  it must fail avoid, bring and go.
 
 (*straight* may rightly meet a person who walks to the meeting place, and *chase* may rightly
 meet or follow, so those are not asked of them.) A compound scenario must be failed by every
