@@ -24,12 +24,13 @@ run never hangs on an unreachable goal.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from factorgraph_nl.sim.geometry import advance, polyline_length, samples_along
+from factorgraph_nl.sim.geometry import advance, polyline_length, project, samples_along
 from factorgraph_nl.sim.robot import ROBOT_TOP_SPEED
 
 __all__ = [
@@ -60,6 +61,13 @@ APPROACH_STOP = 1.0  # m: approach_robot stands still this close to the robot
 _REPLAN_PERIOD = 1.0  # s between approach_robot re-routes
 _CRUMB_SPACING = 0.05  # m between the breadcrumbs follow_robot keeps
 _CHECK_SPACING = 0.05  # m between collision checks along a step
+# Steered people (local motion) drift off their route and rejoin it:
+_REJOIN_REACH = 2.0  # m of the route ahead in which the nearest point is looked for
+_LOOKAHEAD = 0.5  # m: they head for the route this far beyond the nearest point on it
+_OFF_ROUTE = 1.5  # m: pushed farther than this from the route, they route again
+_STALL_NEAR = 1.0  # m: this close to the end of a walk ...
+_STALL_SPEED = 0.1  # m/s: ... barely moving ...
+_STALL_SECONDS = 2.0  # s: ... for this long (someone stands there), they count as arrived
 
 
 @dataclass(frozen=True)
@@ -155,6 +163,9 @@ class Person:
         The behaviour's goal (walk_to) or via points (waypoints), resolved to metres.
     vanish_at : float, optional
         Time (s) at which the person disappears.
+    steered : bool
+        Whether a local-motion simulator moves the person (:meth:`intend`, then
+        :meth:`moved`) instead of :meth:`step` walking them straight to their aim.
 
     Examples
     --------
@@ -177,6 +188,7 @@ class Person:
         goals: tuple[np.ndarray, ...] | list[np.ndarray] = (),
         speaker: bool = False,
         vanish_at: float | None = None,
+        steered: bool = False,
     ) -> None:
         self.name = name
         self.xy = np.asarray(xy, dtype=float).reshape(2).copy()
@@ -196,6 +208,9 @@ class Person:
         self._route: np.ndarray | None = None
         self._routed_at = -np.inf
         self._crumbs: list[np.ndarray] = []
+        self.steered = steered  # moved by local motion (see :meth:`moved`)
+        self.target: np.ndarray | None = None  # where the person aims this step
+        self._stalled = 0.0
         if self.kind == "follow_robot" and behavior.speed is None:
             self.speed = ROBOT_TOP_SPEED
 
@@ -215,26 +230,61 @@ class Person:
             self.done = True
 
     def _walk(self, path: np.ndarray, distance: float) -> np.ndarray | None:
-        """Move up to ``distance`` along ``path`` (from self.xy); return the rest, or None."""
+        """Aim up to ``distance`` along ``path`` (from self.xy); return the rest, or None.
+
+        The point aimed at becomes :attr:`target`; :meth:`step` walks there at once, a
+        local-motion simulator steers towards it (:meth:`moved` then says where they got).
+        A steered person's aim is checked against the walls by the simulation, for
+        everyone at once (:meth:`aim_blocked`).
+        """
         here, rest = advance(path, distance)
+        if self.steered:
+            self.target = here
+            return rest
         stretch = np.vstack([path[: len(path) - len(rest) + 1], here])
         checks = samples_along(stretch, _CHECK_SPACING)[1:]
         if len(checks) and not bool(np.all(self.navigator.is_free(checks))):
             return None
-        if np.linalg.norm(here - self.xy) > 1e-9:
-            self.heading = float(np.arctan2(here[1] - self.xy[1], here[0] - self.xy[0]))
-        self.xy = here
+        self.target = here
         return rest
+
+    def _walk_route(self, distance: float) -> float | None:
+        """Aim up to ``distance`` along the route; the length left beyond the aim, or None
+        when the way is blocked.
+
+        A steered person's route is their roadmap route from the point on it nearest them
+        (:meth:`moved` keeps it so); they aim along the straight join from where they stand
+        to the route a little ahead, then along the route.
+        """
+        assert self._route is not None
+        if not self.steered:
+            rest = self._walk(self._route, distance)
+            if rest is not None:
+                self._route = rest
+            return None if rest is None else polyline_length(rest)
+        _, ahead = advance(self._route, _LOOKAHEAD)
+        path = np.vstack([self.xy, ahead])
+        rest = self._walk(path, distance)
+        return None if rest is None else polyline_length(rest)
+
+    def _route_left(self) -> float:
+        """How far the person still has to walk along the route (m)."""
+        assert self._route is not None
+        if not self.steered:
+            return polyline_length(self._route)
+        _, ahead = advance(self._route, _LOOKAHEAD)
+        return polyline_length(np.vstack([self.xy, ahead]))
 
     def _follow_route(self, dt: float) -> bool:
         """Advance along the current route; True when it is finished."""
-        assert self._route is not None
-        rest = self._walk(self._route, self.speed * dt)
-        if rest is None:
+        left = self._walk_route(self.speed * dt)
+        if left is None:
             self._stuck("the way ahead is blocked")
             return False
-        self._route = rest
-        return polyline_length(rest) < 1e-9
+        finished = left < 1e-9 or self._stalled >= _STALL_SECONDS
+        if finished:
+            self._stalled = 0.0
+        return finished
 
     # -- behaviours ----------------------------------------------------------------------
     def _step_goals(self, dt: float) -> None:
@@ -263,12 +313,9 @@ class Person:
             if not self._plan(robot_xy):
                 return
         self.blocked = False
-        gap = polyline_length(self._route) - APPROACH_STOP
-        rest = self._walk(self._route, min(self.speed * dt, max(gap, 0.0)))
-        if rest is None:
+        gap = self._route_left() - APPROACH_STOP
+        if self._walk_route(min(self.speed * dt, max(gap, 0.0))) is None:
             self._stuck("the way to the robot is blocked")
-        else:
-            self._route = rest
 
     def _step_follow(self, dt: float, robot_xy: np.ndarray) -> None:
         if not self._crumbs or np.linalg.norm(robot_xy - self._crumbs[-1]) >= _CRUMB_SPACING:
@@ -293,19 +340,23 @@ class Person:
         self.blocked = False
         self._crumbs = [p for p in rest[1:]] or [robot_xy.copy()]
 
-    def step(self, dt: float, robot_xy: np.ndarray, rng: np.random.Generator) -> None:
-        """Advance the person by ``dt`` seconds, seeing the robot at ``robot_xy``.
+    def intend(self, dt: float, robot_xy: np.ndarray, rng: np.random.Generator) -> None:
+        """Decide this step's move (seeing the robot at ``robot_xy``): sets :attr:`target`.
+
+        ``target`` is None when the person means to stand still (or has vanished). The
+        person does not move; :meth:`moved` is told where they got to.
 
         Examples
         --------
-        >>> bob = Person("bob", (0.0, 0.0), BehaviorSpec("stay", when_reached="follow_robot"),
-        ...              Navigator.open_floor())
-        >>> bob.step(0.1, np.array([1.0, 0.0]), np.random.default_rng(0))
-        >>> bob.kind
-        'follow_robot'
+        >>> bob = Person("bob", (0.0, 0.0), BehaviorSpec("walk_to", speed=1.0),
+        ...              Navigator.open_floor(), goals=[np.array([3.0, 0.0])])
+        >>> bob.intend(0.5, np.array([9.0, 9.0]), np.random.default_rng(0))
+        >>> bob.target.tolist(), bob.xy.tolist()
+        ([0.5, 0.0], [0.0, 0.0])
         """
         robot_xy = np.asarray(robot_xy, dtype=float).reshape(2)
         self.time = round(self.time + dt, 9)  # no drift: 10 x 0.1 s is 1.0 s
+        self.target = None
         if not self.present:
             return
         if self.vanish_at is not None and self.time >= self.vanish_at:
@@ -326,3 +377,78 @@ class Person:
             self._step_approach(dt, robot_xy)
         elif self.kind == "follow_robot":
             self._step_follow(dt, robot_xy)
+
+    def aim_blocked(self) -> None:
+        """The point aimed at is in a wall (a steered person was pushed round a corner):
+        stand this step and take the roadmap from here to where the route was going.
+
+        Examples
+        --------
+        >>> bob = Person("bob", (0.0, 0.0), BehaviorSpec("walk_to", speed=1.0),
+        ...              Navigator.open_floor(), goals=[np.array([3.0, 0.0])], steered=True)
+        >>> bob.intend(0.5, np.array([9.0, 9.0]), np.random.default_rng(0))
+        >>> bob.aim_blocked(); bob.target is None
+        True
+        """
+        self.target = None
+        if self._route is not None:
+            self._plan(self._route[-1])
+
+    def moved(self, xy: np.ndarray, dt: float) -> None:
+        """Where the person got to this step (steered by local motion): rejoin the route.
+
+        Examples
+        --------
+        >>> bob = Person("bob", (0.0, 0.0), BehaviorSpec("walk_to", speed=1.0),
+        ...              Navigator.open_floor(), goals=[np.array([3.0, 0.0])], steered=True)
+        >>> bob.intend(0.5, np.array([9.0, 9.0]), np.random.default_rng(0))
+        >>> bob.moved(np.array([0.4, 0.2]), 0.5)   # side-stepped someone
+        >>> bob.xy.tolist(), bob.heading > 0
+        ([0.4, 0.2], True)
+        """
+        xy = np.asarray(xy, dtype=float).reshape(2)
+        hop = float(np.linalg.norm(xy - self.xy))
+        if hop > 1e-9:
+            self.heading = float(np.arctan2(xy[1] - self.xy[1], xy[0] - self.xy[0]))
+        wanted = self.target is not None and np.linalg.norm(self.target - self.xy) > 1e-9
+        stalling = self.steered and wanted and hop < _STALL_SPEED * dt
+        if stalling and self._route is not None and self._route_left() < _STALL_NEAR:
+            self._stalled += dt  # someone stands where they want to be
+        else:
+            self._stalled = 0.0
+        self.xy = xy
+        if self.steered and self._route is not None:
+            route = _rejoin(self._route, xy)
+            if route is None:  # pushed far off it: route again from here
+                self._plan(self._route[-1])
+            else:
+                self._route = route
+
+    def step(self, dt: float, robot_xy: np.ndarray, rng: np.random.Generator) -> None:
+        """Advance the person by ``dt`` seconds, seeing the robot at ``robot_xy``.
+
+        Without local motion the person walks straight to the point they aim at.
+
+        Examples
+        --------
+        >>> bob = Person("bob", (0.0, 0.0), BehaviorSpec("stay", when_reached="follow_robot"),
+        ...              Navigator.open_floor())
+        >>> bob.step(0.1, np.array([1.0, 0.0]), np.random.default_rng(0))
+        >>> bob.kind
+        'follow_robot'
+        """
+        self.intend(dt, robot_xy, rng)
+        if self.target is not None:
+            self.moved(self.target, dt)
+
+
+def _rejoin(route: np.ndarray, xy: np.ndarray) -> np.ndarray | None:
+    """The route from the point on it nearest ``xy`` (None: ``xy`` is too far from it)."""
+    ahead, walked = 1, 0.0
+    while ahead < len(route) and walked < _REJOIN_REACH:
+        walked += math.dist(route[ahead - 1], route[ahead])
+        ahead += 1
+    index, foot = project(route[:ahead], xy)
+    if np.linalg.norm(foot - xy) > _OFF_ROUTE:
+        return None
+    return np.vstack([foot, route[index + 1 :]])

@@ -6,6 +6,10 @@ once per fixed step (``dt``, 0.1 s by default) with the route it wants the robot
 robot's new position. The history (one row per step, starting with the initial state at
 t = 0) is what the planner conditions on (the paper's H) and what the trace records.
 
+People either walk straight to where their behaviour aims (a Simulation made directly, as
+in small tests) or are steered by reciprocal collision avoidance among each other, the robot
+and the walls (:mod:`factorgraph_nl.sim.local_motion`; every run of a scenario).
+
 Randomness (``wander``) comes from one generator per person, seeded from the scenario's seed
 and the person's index, so the same scenario always gives the same run.
 """
@@ -17,8 +21,9 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from factorgraph_nl.sim.people import Navigator, Person
-from factorgraph_nl.sim.robot import Move, Robot
+from factorgraph_nl.sim.local_motion import LocalMotion, side_step
+from factorgraph_nl.sim.people import PERSON_RADIUS, Navigator, Person
+from factorgraph_nl.sim.robot import ROBOT_RADIUS, Move, Robot
 from factorgraph_nl.sim.trace import Grounding, Trace, TraceStep
 
 if TYPE_CHECKING:
@@ -28,6 +33,7 @@ __all__ = ["DEFAULT_DT", "Simulation"]
 
 #: The fixed simulation step (s): 0.12 m of robot travel at top speed, about a Willow cell.
 DEFAULT_DT = 0.1
+_STILL_SPEED = 0.05  # m/s: slower than this, the robot or a person counts as standing still
 
 
 class Simulation:
@@ -44,6 +50,9 @@ class Simulation:
         Seeds every person's generator.
     max_time : float
         Simulated seconds after which :attr:`timed_out` is true.
+    local_motion : LocalMotion, optional
+        Steers the people (they give way to each other and to the robot, and keep off the
+        walls); without it they walk straight to where their behaviour aims.
 
     Examples
     --------
@@ -65,6 +74,7 @@ class Simulation:
         dt: float = DEFAULT_DT,
         seed: int = 0,
         max_time: float = 240.0,
+        local_motion: LocalMotion | None = None,
     ) -> None:
         self.robot = robot
         self.people = {person.name: person for person in people}
@@ -83,10 +93,25 @@ class Simulation:
         self._active = [0]
         self._costs: list[float | None] = [None]
         self.last_move: Move | None = None
+        self.local_motion = local_motion
+        self._agents: dict[str, int] = {}
+        self._passing: dict[str, tuple[str, float]] = {}  # whom each walker passes, on which side
+        if local_motion is not None:
+            local_motion.add_robot(robot.xy, radius=ROBOT_RADIUS)
+            for name, person in self.people.items():
+                person.steered = True
+                self._agents[name] = local_motion.add_person(
+                    person.xy, radius=PERSON_RADIUS, max_speed=person.speed
+                )
 
     @classmethod
-    def from_scenario(cls, scenario: Scenario, world: Any = None) -> Simulation:
+    def from_scenario(
+        cls, scenario: Scenario, world: Any = None, *, steer_people: bool = True
+    ) -> Simulation:
         """Set up a scenario's robot and people in ``world`` (default: the scenario's world).
+
+        With ``steer_people`` (the default) people are steered by local motion among the
+        map's walls; without, they walk straight along their routes as scripted.
 
         Examples
         --------
@@ -113,12 +138,19 @@ class Simulation:
                     vanish_at=spec.vanish_at,
                 )
             )
+        motion = None
+        if steer_people:
+            from factorgraph_nl.sim.walls import wall_polygons
+
+            walls = wall_polygons(world.map, world.roadmap)
+            motion = LocalMotion(walls, dt=scenario.limits.dt, pooled=True)
         return cls(
             robot,
             people,
             dt=scenario.limits.dt,
             seed=scenario.seed,
             max_time=scenario.limits.max_time,
+            local_motion=motion,
         )
 
     @property
@@ -177,9 +209,13 @@ class Simulation:
         """
         if dt is not None and abs(dt - self.dt) > 1e-12:
             raise ValueError(f"the simulation step is fixed at {self.dt} s, not {dt}")
+        before = self.robot.xy.copy()
         move = self.robot.achieve_state(robot_route, self.dt)
-        for name, person in self.people.items():
-            person.step(self.dt, self.robot.xy, self._rngs[name])
+        if self.local_motion is None:
+            for name, person in self.people.items():
+                person.step(self.dt, self.robot.xy, self._rngs[name])
+        else:
+            self._steer(before)
         self.step_count += 1
         self._robot.append(self.robot.xy.copy())
         for name, person in self.people.items():
@@ -188,6 +224,58 @@ class Simulation:
         self._costs.append(plan_cost)
         self.last_move = move
         return move
+
+    def _steer(self, robot_before: np.ndarray) -> None:
+        """The people's step under local motion (the robot has already moved)."""
+        motion = self.local_motion
+        assert motion is not None and motion.robot is not None
+        robot_velocity = (self.robot.xy - robot_before) / self.dt
+        motion.place(motion.robot, self.robot.xy, robot_velocity)
+        for name, person in self.people.items():
+            person.intend(self.dt, self.robot.xy, self._rngs[name])
+            if not person.present:
+                motion.place(self._agents[name], None)
+        aiming = [p for p in self.people.values() if p.present and p.target is not None]
+        for person, free in zip(aiming, _free(aiming, [p.target for p in aiming]), strict=True):
+            if not free:
+                person.aim_blocked()
+        wishes = {
+            name: np.zeros(2) if person.target is None else (person.target - person.xy) / self.dt
+            for name, person in self.people.items()
+            if person.present
+        }
+        steer = motion.steering
+        # who stands still this step (the robot, when it does): walkers aim past them
+        still = {
+            name: (person.xy, PERSON_RADIUS * 2 + steer.person_margin * 2 + steer.passing_gap)
+            for name, person in self.people.items()
+            if name in wishes and np.linalg.norm(wishes[name]) < _STILL_SPEED
+        }
+        if np.linalg.norm(robot_velocity) < _STILL_SPEED:
+            reach = ROBOT_RADIUS + steer.robot_margin + PERSON_RADIUS + steer.person_margin
+            still[""] = (self.robot.xy, reach + steer.passing_gap)  # "": the robot
+        for name, wish in wishes.items():
+            keys = [key for key in still if key != name]
+            centres = np.array([still[key][0] for key in keys]).reshape(-1, 2)
+            reaches = np.array([still[key][1] for key in keys])
+            passing = self._passing.get(name)
+            side = {keys.index(passing[0]): passing[1]} if passing and passing[0] in keys else {}
+            wish, index, chosen = side_step(
+                self.people[name].xy, wish, centres, reaches, steer.look_ahead, side
+            )
+            if index >= 0:
+                self._passing[name] = (keys[index], chosen)
+            motion.prefer(self._agents[name], wish, max_speed=self.people[name].speed)
+        motion.advance()
+        present = [name for name, person in self.people.items() if person.present]
+        places = [motion.position(self._agents[name]) for name in present]
+        walkers = [self.people[name] for name in present]
+        for name, xy, free in zip(present, places, _free(walkers, places), strict=True):
+            person = self.people[name]
+            if not free:
+                xy = person.xy.copy()  # never into a wall: stay put this step
+                motion.place(self._agents[name], xy)
+            person.moved(xy, self.dt)
 
     def times(self) -> np.ndarray:
         """Times of the recorded states, shape (T,).
@@ -286,3 +374,16 @@ class Simulation:
         return Trace(
             command, tuple(sdcs), map_name, self.dt, status, tuple(steps), tuple(groundings)
         )
+
+
+def _free(people: list[Person], points: list[np.ndarray]) -> np.ndarray:
+    """Whether each person's point is floor they may stand on (one query when they share
+    a navigator, as a scenario's people do)."""
+    if not points:
+        return np.zeros(0, dtype=bool)
+    navigators = {id(person.navigator): person.navigator for person in people}
+    if len(navigators) == 1:
+        return np.asarray(next(iter(navigators.values())).is_free(np.array(points)), bool)
+    return np.array(
+        [bool(p.navigator.is_free(np.asarray(x)[None])[0]) for p, x in zip(people, points)]
+    )
