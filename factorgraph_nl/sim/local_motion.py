@@ -1,4 +1,4 @@
-"""How simulated people steer: reciprocal collision avoidance (ORCA) among people, the robot and walls.
+"""How simulated people steer: reciprocal collision avoidance (ORCA) round people, robot, walls.
 
 Each step every person says where they would like to be (their behaviour's next point
 along their route, :meth:`~factorgraph_nl.sim.people.Person.intend`); that becomes a

@@ -385,5 +385,8 @@ def _free(people: list[Person], points: list[np.ndarray]) -> np.ndarray:
     if len(navigators) == 1:
         return np.asarray(next(iter(navigators.values())).is_free(np.array(points)), bool)
     return np.array(
-        [bool(p.navigator.is_free(np.asarray(x)[None])[0]) for p, x in zip(people, points)]
+        [
+            bool(p.navigator.is_free(np.asarray(x)[None])[0])
+            for p, x in zip(people, points, strict=True)
+        ]
     )
