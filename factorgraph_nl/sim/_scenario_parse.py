@@ -14,7 +14,9 @@ import numpy as np
 
 from factorgraph_nl._yaml import yaml11_float
 from factorgraph_nl.errors import ScenarioError
+from factorgraph_nl.sim.crowd import CrowdSpec
 from factorgraph_nl.sim.people import BEHAVIOR_KINDS, BehaviorSpec
+from factorgraph_nl.sim.perception import PerceptionSpec
 from factorgraph_nl.sim.rules import Thresholds
 from factorgraph_nl.sim.simulation import DEFAULT_DT
 
@@ -23,7 +25,22 @@ if TYPE_CHECKING:
 
 SCHEMA = "factorgraph_nl/scenario@1"
 Location = str | tuple[float, float]
-_TOP_KEYS = ("schema", "map", "places", "command", "robot", "people", "limits", "judge", "seed")
+_TOP_KEYS = (
+    "schema",
+    "map",
+    "places",
+    "command",
+    "robot",
+    "people",
+    "limits",
+    "judge",
+    "crowd",
+    "perception",
+    "seed",
+)
+_CROWD_KEYS = ("count", "seed", "speed")
+_PERCEPTION_KEYS = ("range", "noise", "dropout", "dropout_seconds", "seed")
+_MAX_CROWD = 200
 _PERSON_KEYS = ("name", "at", "xy", "behavior", "speaker", "vanish_at")
 _BEHAVIOR_KEYS = ("kind", "goal", "via", "speed", "delay", "when_reached")
 _MAX_SPEED = 3.0  # m/s: faster than any walker; catches unit mistakes
@@ -189,6 +206,56 @@ def parse_scenario(data: Any, base: Path, source: str) -> Scenario:
     judge_raw = keys(data.get("judge") or {}, tuple(f.name for f in fields(Thresholds)), "judge")
     judge = Thresholds(**{k: number(v, f"judge.{k}") for k, v in judge_raw.items()})
     seed = check_seed(data.get("seed", 0), source=src)
+    crowd = None
+    if data.get("crowd") is not None:
+        raw = keys(data["crowd"], _CROWD_KEYS, "crowd")
+        count = raw.get("count")
+        if not isinstance(count, int) or isinstance(count, bool) or not 0 <= count <= _MAX_CROWD:
+            fail(
+                "crowd.count must be a whole number of people",
+                count,
+                fix=f"give crowd: {{count: N}} with 0 <= N <= {_MAX_CROWD}",
+            )
+        speed = raw.get("speed", [0.6, 1.0])
+        ok = isinstance(speed, list | tuple) and len(speed) == 2
+        low, high = (number(v, "crowd.speed", upper=_MAX_SPEED) for v in speed) if ok else (0, 0)
+        if not ok or low > high:
+            fail(
+                "crowd.speed must be [lowest, highest] in m/s",
+                speed,
+                fix="give e.g. speed: [0.6, 1.0]",
+            )
+        crowd_seed = raw.get("seed")
+        crowd_seed = (
+            None
+            if crowd_seed is None
+            else check_seed(
+                crowd_seed, source=src, fix="give crowd.seed as a whole number, 0 or more"
+            )
+        )
+        crowd = CrowdSpec(count=count, seed=crowd_seed, speed=(low, high))
+    perception = None
+    if data.get("perception") is not None:
+        raw = keys(data["perception"], _PERCEPTION_KEYS, "perception")
+        dropout = number(raw.get("dropout", 0.0), "perception.dropout", positive=False)
+        if dropout >= 1.0:
+            fail(
+                "perception.dropout is the share of steps a track is lost",
+                dropout,
+                fix="give a number from 0 up to (not including) 1, e.g. dropout: 0.05",
+            )
+        sensor_seed = raw.get("seed")
+        perception = PerceptionSpec(
+            range=number(raw.get("range", 10.0), "perception.range"),
+            noise=number(raw.get("noise", 0.1), "perception.noise", positive=False, upper=5.0),
+            dropout=dropout,
+            dropout_seconds=number(raw.get("dropout_seconds", 1.0), "perception.dropout_seconds"),
+            seed=None
+            if sensor_seed is None
+            else check_seed(
+                sensor_seed, source=src, fix="give perception.seed as a whole number, 0 or more"
+            ),
+        )
     return Scenario(
         map=map_ref,
         robot_at=robot,
@@ -199,6 +266,8 @@ def parse_scenario(data: Any, base: Path, source: str) -> Scenario:
         judge=judge,
         seed=seed,
         source=source,
+        crowd=crowd,
+        perception=perception,
     )
 
 
@@ -207,6 +276,8 @@ _MAPPING_EXAMPLES = {
     "person": "- {name: bob, at: lounge}",
     "limits": "limits: {max_time: 240, dt: 0.1}",
     "judge": "judge: {avoid_distance: 3.0}",
+    "crowd": "crowd: {count: 10, seed: 0, speed: [0.6, 1.0]}",
+    "perception": "perception: {range: 10, noise: 0.1, dropout: 0.05}",
 }
 
 

@@ -5,7 +5,8 @@ Behaviours (a scenario's ``behavior: {kind: ...}``, DESIGN.md §5):
 - ``stay``: stands still (done at once).
 - ``walk_to``: waits ``delay`` s, then walks to ``goal`` at ``speed``; done on arrival.
 - ``waypoints``: walks through the ``via`` points in order; done after the last.
-- ``wander``: walks to a random roadmap node, then another, for ever (seeded).
+- ``wander``: walks to a random roadmap node (or, given ``via``, one of those points), then
+  another, for ever (seeded).
 - ``approach_robot``: walks towards the robot, re-routing every second, and stands still
   while within 1 m of it.
 - ``follow_robot``: walks the robot's own track (its "breadcrumbs") and stops 1 m behind
@@ -160,7 +161,8 @@ class Person:
     behavior : BehaviorSpec
     navigator : Navigator
     goals : sequence of (2,) arrays
-        The behaviour's goal (walk_to) or via points (waypoints), resolved to metres.
+        The behaviour's goal (walk_to) or via points (waypoints; wander among them),
+        resolved to metres.
     vanish_at : float, optional
         Time (s) at which the person disappears.
     steered : bool
@@ -299,11 +301,18 @@ class Person:
             self.done = not self.goals
 
     def _step_wander(self, dt: float, rng: np.random.Generator) -> None:
-        if self._route is None and not self._plan(self.navigator.random_goal(rng)):
+        if self._route is None and not self._plan(self._wander_goal(rng)):
             self.blocked = False  # an unreachable node: draw another next step
             return
         if self._follow_route(dt):
             self._route = None
+
+    def _wander_goal(self, rng: np.random.Generator) -> np.ndarray:
+        """The next place to wander to: one of the ``via`` points, else a roadmap node."""
+        if not self.goals:
+            return self.navigator.random_goal(rng)
+        choices = [g for g in self.goals if np.linalg.norm(g - self.xy) > 1.0] or self.goals
+        return choices[int(rng.integers(len(choices)))].copy()
 
     def _step_approach(self, dt: float, robot_xy: np.ndarray) -> None:
         if np.linalg.norm(robot_xy - self.xy) <= APPROACH_STOP:

@@ -15,6 +15,9 @@
         behavior: {kind: walk_to, goal: kitchen, speed: 0.8, delay: 0, when_reached: follow_robot}
     limits: {max_time: 240, dt: 0.1}   # simulated seconds; dt is the fixed simulation step
     judge: {avoid_distance: 3.0}       # optional overrides of the judge's thresholds
+    crowd: {count: 10, seed: 3, speed: [0.6, 1.0]}   # optional bystanders (sim/crowd.py)
+    perception: {range: 10, noise: 0.1, dropout: 0.05, dropout_seconds: 1, seed: 0}
+                                       # optional: the robot sees only this (sim/perception.py)
     seed: 0
 
 Behaviour keys: ``kind`` (see :data:`~factorgraph_nl.sim.people.BEHAVIOR_KINDS`), ``goal``
@@ -34,7 +37,9 @@ import yaml
 
 from factorgraph_nl.errors import FgnlError, ScenarioError, UnknownNameError
 from factorgraph_nl.sim._scenario_parse import SCHEMA, Location, check_seed, parse_scenario
+from factorgraph_nl.sim.crowd import CrowdSpec
 from factorgraph_nl.sim.people import BehaviorSpec
+from factorgraph_nl.sim.perception import PerceptionSpec
 from factorgraph_nl.sim.rules import Thresholds
 from factorgraph_nl.sim.simulation import DEFAULT_DT
 
@@ -91,7 +96,7 @@ class Limits:
 
 @dataclass(frozen=True)
 class PersonSpec:
-    """One person of a scenario.
+    """One person of a scenario; ``crowd`` marks the bystanders a ``crowd:`` adds.
 
     Examples
     --------
@@ -104,6 +109,7 @@ class PersonSpec:
     behavior: BehaviorSpec
     speaker: bool = False
     vanish_at: float | None = None
+    crowd: bool = False
 
 
 @dataclass(frozen=True)
@@ -127,6 +133,8 @@ class Scenario:
     judge: Thresholds = field(default_factory=Thresholds)
     seed: int = 0
     source: str = ""
+    crowd: CrowdSpec | None = None
+    perception: PerceptionSpec | None = None
 
     @classmethod
     def from_dict(

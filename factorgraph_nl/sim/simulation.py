@@ -23,6 +23,7 @@ import numpy as np
 
 from factorgraph_nl.sim.local_motion import LocalMotion, side_step
 from factorgraph_nl.sim.people import PERSON_RADIUS, Navigator, Person
+from factorgraph_nl.sim.perception import Observation, Perception
 from factorgraph_nl.sim.robot import ROBOT_RADIUS, Move, Robot
 from factorgraph_nl.sim.trace import Grounding, Trace, TraceStep
 
@@ -53,6 +54,10 @@ class Simulation:
     local_motion : LocalMotion, optional
         Steers the people (they give way to each other and to the robot, and keep off the
         walls); without it they walk straight to where their behaviour aims.
+    perception : Perception, optional
+        The robot's people sensor: with it, every step records what the robot saw
+        (:meth:`observations`, :meth:`tracks`, the trace's ``seen``); without it the robot
+        sees everyone present, exactly.
 
     Examples
     --------
@@ -75,6 +80,7 @@ class Simulation:
         seed: int = 0,
         max_time: float = 240.0,
         local_motion: LocalMotion | None = None,
+        perception: Perception | None = None,
     ) -> None:
         self.robot = robot
         self.people = {person.name: person for person in people}
@@ -94,6 +100,8 @@ class Simulation:
         self._costs: list[float | None] = [None]
         self.last_move: Move | None = None
         self.local_motion = local_motion
+        self.perception = perception
+        self._observations: list[Observation] = []
         self._agents: dict[str, int] = {}
         self._passing: dict[str, tuple[str, float]] = {}  # whom each walker passes, on which side
         if local_motion is not None:
@@ -103,6 +111,7 @@ class Simulation:
                 self._agents[name] = local_motion.add_person(
                     person.xy, radius=PERSON_RADIUS, max_speed=person.speed
                 )
+        self._observe()
 
     @classmethod
     def from_scenario(
@@ -121,6 +130,10 @@ class Simulation:
         (0.0, ['person'], 0.1)
         """
         world = scenario.load_world() if world is None else world
+        if scenario.crowd is not None:
+            from factorgraph_nl.sim.crowd import with_crowd
+
+            scenario = with_crowd(scenario, world)
         robot = Robot(scenario.resolve(scenario.robot_at, world), world.roadmap.is_free)
         navigator = Navigator.from_roadmap(world.roadmap)
         people = []
@@ -151,6 +164,11 @@ class Simulation:
             seed=scenario.seed,
             max_time=scenario.limits.max_time,
             local_motion=motion,
+            perception=None
+            if scenario.perception is None
+            else Perception(
+                scenario.perception, world.visibility, dt=scenario.limits.dt, seed=scenario.seed
+            ),
         )
 
     @property
@@ -222,8 +240,71 @@ class Simulation:
             self._people[name].append(self._seen(person))
         self._active.append(int(active_sdc))
         self._costs.append(plan_cost)
+        self._observe()
         self.last_move = move
         return move
+
+    def _observe(self) -> None:
+        if self.perception is None:
+            return
+        present = {name: p.xy for name, p in self.people.items() if p.present}
+        self._observations.append(self.perception.observe(self.time, self.robot.xy, present))
+
+    def observation(self) -> Observation:
+        """What the robot knows now: its position and the people it sees (where it sees them).
+
+        Without perception the robot sees every person present where they are.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.sim.people import BehaviorSpec
+        >>> from factorgraph_nl.sim.perception import PerceptionSpec
+        >>> bob = Person("bob", (12.0, 0.0), BehaviorSpec("stay"), Navigator.open_floor())
+        >>> free = lambda p: np.ones(len(p), bool)
+        >>> sensor = Perception(PerceptionSpec(range=10.0), None, dt=0.5)
+        >>> Simulation(Robot((0.0, 0.0), free), [bob], dt=0.5, perception=sensor).observation()
+        Observation(t=0.0, robot=(0.0, 0.0), people={})
+        >>> Simulation(Robot((0.0, 0.0), free), [bob], dt=0.5).observation().seen
+        ('bob',)
+        """
+        if self.perception is not None:
+            return self._observations[-1]
+        people = {n: (float(p.xy[0]), float(p.xy[1])) for n, p in self.people.items() if p.present}
+        return Observation(self.time, (float(self.robot.xy[0]), float(self.robot.xy[1])), people)
+
+    def observations(self) -> list[Observation] | None:
+        """Every step's observation so far (None without perception).
+
+        Examples
+        --------
+        >>> Simulation(Robot((0.0, 0.0), lambda p: np.ones(len(p), bool))).observations() is None
+        True
+        """
+        return None if self.perception is None else list(self._observations)
+
+    def tracks(self) -> dict[str, np.ndarray]:
+        """What the robot has seen of each person: (T, 2) like :meth:`people_history`, with
+        the measured position where seen and NaN where not (ground truth without perception).
+
+        Examples
+        --------
+        >>> from factorgraph_nl.sim.people import BehaviorSpec
+        >>> from factorgraph_nl.sim.perception import PerceptionSpec
+        >>> bob = Person("bob", (11.0, 0.0), BehaviorSpec("stay"), Navigator.open_floor())
+        >>> sensor = Perception(PerceptionSpec(range=10.0), None, dt=0.5)
+        >>> sim = Simulation(Robot((0.0, 0.0), lambda p: np.ones(len(p), bool)), [bob], dt=0.5,
+        ...                  perception=sensor)
+        >>> _ = sim.step(robot_route=(10.0, 0.0)); _ = sim.step(robot_route=(10.0, 0.0))
+        >>> np.isnan(sim.tracks()["bob"][:, 0]).tolist()     # in range from the 2nd step
+        [True, True, False]
+        """
+        if self.perception is None:
+            return self.people_history()
+        tracks = {name: np.full((len(self._observations), 2), np.nan) for name in self.people}
+        for i, observation in enumerate(self._observations):
+            for name, xy in observation.people.items():
+                tracks[name][i] = xy
+        return tracks
 
     def _steer(self, robot_before: np.ndarray) -> None:
         """The people's step under local motion (the robot has already moved)."""
@@ -362,6 +443,7 @@ class Simulation:
                 for name, track in self._people.items()
                 if not np.isnan(track[i][0])
             }
+            seen = None if self.perception is None else self._observations[i].seen
             steps.append(
                 TraceStep(
                     round(float(t), 9),
@@ -369,6 +451,7 @@ class Simulation:
                     people,
                     self._active[i],
                     self._costs[i],
+                    seen=seen,
                 )
             )
         return Trace(

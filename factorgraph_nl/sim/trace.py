@@ -5,6 +5,9 @@ command and its SDCs (as ``fgnl parse --json`` prints them), the map, the fixed 
 step, one entry per simulation step with the robot's and every person's position, and the
 landmark groundings the planner chose.
 
+A step may also hold ``seen``: the names of the people the robot saw at that step (written
+when the scenario has ``perception:``; older traces have none, and still load).
+
 A person who has vanished (a scenario's ``vanish_at``) is left out of ``people`` at the
 steps after it vanished; :meth:`Trace.person_xy` gives NaN there. Extra keys in the file are
 kept out of the dataclasses but never rejected, so later versions may add optional fields.
@@ -64,7 +67,8 @@ class TraceError(FgnlError):
 
 @dataclass(frozen=True)
 class TraceStep:
-    """One simulation step: time, robot position, people's positions, active SDC, plan cost.
+    """One simulation step: time, robot position, people's positions, active SDC, plan cost,
+    and (with perception on) the names of the people the robot saw.
 
     Examples
     --------
@@ -78,11 +82,13 @@ class TraceStep:
     people: Mapping[str, tuple[float, float]] = field(default_factory=dict)
     active_sdc: int = 0
     plan_cost: float | None = None
+    seen: tuple[str, ...] | None = None
 
     def to_json(self) -> dict[str, Any]:
         """The step as the JSON object of DESIGN.md §5.
 
-        A non-finite plan cost (no plan) is written as ``None``, since JSON has no infinity.
+        A non-finite plan cost (no plan) is written as ``None``, since JSON has no infinity;
+        ``seen`` is written only when it is known.
 
         Examples
         --------
@@ -93,13 +99,16 @@ class TraceStep:
         True
         """
         cost = self.plan_cost
-        return {
+        out: dict[str, Any] = {
             "t": float(self.t),
             "robot": [float(self.robot[0]), float(self.robot[1])],
             "people": {name: [float(x), float(y)] for name, (x, y) in self.people.items()},
             "active_sdc": int(self.active_sdc),
             "plan_cost": None if cost is None or not math.isfinite(cost) else float(cost),
         }
+        if self.seen is not None:
+            out["seen"] = list(self.seen)
+        return out
 
 
 @dataclass(frozen=True)
@@ -303,6 +312,7 @@ def trace_from_dict(data: Any, *, source: str = "<trace>") -> Trace:
             people={n: (float(xy[0]), float(xy[1])) for n, xy in s.get("people", {}).items()},
             active_sdc=int(s.get("active_sdc", 0)),
             plan_cost=None if s.get("plan_cost") is None else float(s["plan_cost"]),
+            seen=None if s.get("seen") is None else tuple(s["seen"]),
         )
         for s in data["steps"]
     )
@@ -376,6 +386,11 @@ def _check(data: Any, source: str) -> None:
         cost = step.get("plan_cost")
         if cost is not None and not _is_number(cost):
             fail(f"step {i} plan_cost must be a number or null", cost)
+        seen = step.get("seen")
+        if seen is not None and (
+            not isinstance(seen, list) or not all(isinstance(n, str) for n in seen)
+        ):
+            fail(f"step {i} seen must be a list of names or null", seen)
     groundings = data.get("groundings", [])
     if not isinstance(groundings, list):
         fail("trace groundings must be a list")
