@@ -16,8 +16,11 @@ on their own.
 
 ORCA runs in single precision; with the same inputs it gives the same outputs, so a
 scenario's run stays deterministic. Building the walls' search tree takes a second or two
-on a large office map, so obstacle-loaded simulators are pooled per map and reused (their
-agents cleared) by later runs in the same process.
+on a large office map, so obstacle-loaded simulators are pooled per map and reused by later
+runs in the same process. They are not emptied with pyrvo's ``clear_agents`` (in 0.4.3 its
+agent search tree keeps pointers to the deleted agents, and runs stop being reproducible);
+instead a reused simulator's agents are parked far away and taken over one by one, every
+setting and the velocity set afresh, as a new agent would have them.
 """
 
 from __future__ import annotations
@@ -46,7 +49,10 @@ class Steering:
     max_neighbors : int
         ... and at most this many of them.
     time_horizon : float
-        How far ahead a person keeps clear of other people and the robot.
+        How far ahead a walking person keeps clear of other people and the robot.
+    time_horizon_standing : float
+        How far ahead a person standing still does: they step aside only for someone about
+        to walk into them, and do not back away from everyone who comes near.
     time_horizon_walls : float
         How far ahead a person keeps clear of walls.
     person_margin : float
@@ -68,6 +74,7 @@ class Steering:
     neighbor_distance: float = 4.0
     max_neighbors: int = 10
     time_horizon: float = 2.0
+    time_horizon_standing: float = 0.5
     time_horizon_walls: float = 0.6
     person_margin: float = 0.03
     robot_margin: float = 0.15
@@ -182,29 +189,47 @@ class LocalMotion:
             if entry is None or entry[0] is not walls:
                 entry = _POOL[id(walls)] = (walls, {})
             spare = entry[1].setdefault(self.dt, [])
+        self._used = 0  # agents of this run; any beyond are parked, left from earlier runs
         if spare:
             self._sim = spare.pop()
-            self._sim.clear_agents()
+            for index in range(self._sim.get_num_agents()):
+                self._park(index)
         else:
             self._sim = _build(tuple(np.asarray(w, dtype=float) for w in walls), self.dt)
         if pooled:
             weakref.finalize(self, spare.append, self._sim)
         self._robot: int | None = None
 
+    def _park(self, index: int) -> None:
+        self.place(index, None)
+        self._sim.set_agent_max_speed(index, 0.0)
+
     def _add(self, xy: Any, radius: float, max_speed: float, horizon: float) -> int:
         s = self.steering
         x, y = (float(v) for v in np.asarray(xy, dtype=float).reshape(2))
-        return int(
-            self._sim.add_agent(
-                (x, y),
-                s.neighbor_distance,
-                s.max_neighbors,
-                horizon,
-                s.time_horizon_walls,
-                float(radius),
-                float(max_speed),
+        index = self._used
+        self._used += 1
+        if index >= self._sim.get_num_agents():
+            return int(
+                self._sim.add_agent(
+                    (x, y),
+                    s.neighbor_distance,
+                    s.max_neighbors,
+                    horizon,
+                    s.time_horizon_walls,
+                    float(radius),
+                    float(max_speed),
+                )
             )
-        )
+        sim = self._sim  # take over a parked agent, as add_agent would set it up
+        sim.set_agent_neighbor_dist(index, s.neighbor_distance)
+        sim.set_agent_max_neighbors(index, s.max_neighbors)
+        sim.set_agent_time_horizon(index, horizon)
+        sim.set_agent_time_horizon_obst(index, s.time_horizon_walls)
+        sim.set_agent_radius(index, float(radius))
+        sim.set_agent_max_speed(index, float(max_speed))
+        self.place(index, (x, y))
+        return index
 
     def add_person(self, xy: Any, *, radius: float, max_speed: float) -> int:
         """Add a person (a disc of ``radius`` m walking at up to ``max_speed`` m/s); its index.
@@ -259,8 +284,15 @@ class LocalMotion:
         self._sim.set_agent_velocity(index, (vx, vy))
         self._sim.set_agent_pref_velocity(index, (vx, vy))
 
-    def prefer(self, index: int, velocity: Any, max_speed: float | None = None) -> None:
-        """Set the velocity agent ``index`` would like to walk at (and its top speed).
+    def prefer(
+        self,
+        index: int,
+        velocity: Any,
+        max_speed: float | None = None,
+        time_horizon: float | None = None,
+    ) -> None:
+        """Set the velocity agent ``index`` would like to walk at (and its top speed and
+        time horizon, if given).
 
         Examples
         --------
@@ -274,6 +306,8 @@ class LocalMotion:
         self._sim.set_agent_pref_velocity(index, (vx, vy))
         if max_speed is not None:
             self._sim.set_agent_max_speed(index, float(max_speed))
+        if time_horizon is not None:
+            self._sim.set_agent_time_horizon(index, float(time_horizon))
 
     def advance(self) -> None:
         """One ORCA step of ``dt``: every agent moves (the robot's move is undone).

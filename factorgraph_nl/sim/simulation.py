@@ -346,7 +346,9 @@ class Simulation:
             )
             if index >= 0:
                 self._passing[name] = (keys[index], chosen)
-            motion.prefer(self._agents[name], wish, max_speed=self.people[name].speed)
+            standing = name in still
+            horizon = steer.time_horizon_standing if standing else steer.time_horizon
+            motion.prefer(self._agents[name], wish, self.people[name].speed, horizon)
         motion.advance()
         present = [name for name, person in self.people.items() if person.present]
         places = [motion.position(self._agents[name]) for name in present]
