@@ -1,12 +1,15 @@
 """``fgnl evaluate [--corpus DIR] [--condition hand|auto] [--backend NAME] [--out FILE.csv]
-[--figures DIR] [--jobs N] [--perturb N [--perturb-seed S]]``: the paper's Table 3 (and
-Fig. 7) on an evaluation corpus.
+[--figures DIR] [--jobs N] [--perturb N [--perturb-seed S]] [--crowd N]``: the paper's
+Table 3 (and Fig. 7) on an evaluation corpus.
 
 Runs every scenario of the corpus (default: the shipped one) in parallel, judges each
 against its gold clauses, prints Table 3 beside the paper's numbers and writes one CSV row
 per scenario. With ``--perturb N`` it runs N seeded perturbed copies of every scenario
 instead (:mod:`factorgraph_nl.evaluation.perturb`; no demonstrators), prints Table 3 of those
-runs, ``perturbed: X/Y obeyed`` and every failing (scenario, copy) with the judge's reason.
+runs, ``perturbed: X/Y obeyed`` and every failing (scenario, copy) with the judge's reason
+(the copies have crowds of 0-20 bystanders and perception on). With ``--crowd N`` every
+scenario runs once with N bystanders wandering between the map's places and the robot's
+perception on (range 10 m, noise 0.1 m, drop-outs); no demonstrators.
 Exit status 0 when it ran (whatever the success rate), 2 for bad input.
 """
 
@@ -52,6 +55,12 @@ import click
     show_default=True,
     help="Seed of the perturbed copies (with --perturb).",
 )
+@click.option(
+    "--crowd",
+    type=int,
+    default=None,
+    help="Run every scenario with N bystanders and perception on (implies --no-demonstrators).",
+)
 def command(
     corpus_dir,
     condition,
@@ -63,6 +72,7 @@ def command(
     no_demonstrators,
     perturb,
     perturb_seed,
+    crowd,
 ):
     """Run the evaluation corpus and print Table 3."""
     from factorgraph_nl._io import (
@@ -83,6 +93,7 @@ def command(
             "fix: add --perturb N, or drop --perturb-seed"
         )
     _check_perturb_options(perturb, perturb_seed, figures_dir)
+    _check_crowd_option(crowd, perturb, figures_dir)
     if figures_dir is not None and no_demonstrators:
         raise click.UsageError("--figures needs the demonstrators; fix: drop --no-demonstrators")
     # Every destination is checked before the (long) runs.
@@ -102,10 +113,11 @@ def command(
         condition,
         backend,
         n_jobs=jobs,
-        demonstrators=not no_demonstrators and perturb is None,
+        demonstrators=not no_demonstrators and perturb is None and crowd is None,
         runs_dir=runs_dir,
         perturb=perturb or 0,
         perturb_seed=perturb_seed,
+        crowd=crowd,
     )
     elapsed = time.perf_counter() - started
     click.echo(format_table3(frame, backend_name))
@@ -113,6 +125,9 @@ def command(
         _echo_perturbed(frame, perturb, perturb_seed)
         click.echo(f"{len(frame)} runs in {elapsed:.0f} s wall on {jobs} process(es)")
     else:
+        if crowd is not None:
+            obeyed = int(frame["success"].sum())
+            click.echo(f"crowd {crowd}: {obeyed}/{len(frame)} obeyed, with perception on")
         click.echo(f"{len(frame)} scenarios in {elapsed:.0f} s wall on {jobs} process(es)")
     # The CSV and the figure both, or neither.
     with atomic_outputs({"--out": out_path, "--figures": fig7_path}) as tmp:
@@ -141,6 +156,25 @@ def _check_perturb_options(perturb, perturb_seed, figures_dir) -> None:
     if figures_dir is not None:
         raise click.UsageError(
             "--figures needs the demonstrators, which perturbed runs skip; fix: drop --figures"
+        )
+
+
+def _check_crowd_option(crowd, perturb, figures_dir) -> None:
+    if crowd is None:
+        return
+    if crowd < 0 or crowd > 200:
+        raise click.UsageError(
+            f"--crowd must be a number of bystanders from 0 to 200 (got {crowd}); "
+            "fix: give e.g. --crowd 10"
+        )
+    if perturb is not None:
+        raise click.UsageError(
+            "--crowd and --perturb both add bystanders (perturbed copies get 0-20 of them); "
+            "fix: give one of them"
+        )
+    if figures_dir is not None:
+        raise click.UsageError(
+            "--figures needs the demonstrators, which crowd runs skip; fix: drop --figures"
         )
 
 

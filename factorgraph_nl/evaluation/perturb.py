@@ -11,7 +11,11 @@ little the way a second take of the same situation would differ:
   simulator honours delays of ``walk_to`` and ``waypoints``; ``approach_robot`` starts at once);
 - the robot's and every person's start moves to a random point within 1.5 m of where it was
   (a place start first resolves to its point, as the simulator resolves it);
-- the scenario's seed is replaced by a derived one.
+- the scenario's seed is replaced by a derived one;
+- a crowd of U{0..20} bystanders wanders between the map's places (``crowd:``, with a
+  derived seed; a scenario's own crowd is kept), and the robot sees people through
+  perception (range 10 m, σ 0.1 m, drop-outs on 5% of the steps; ``perception:``, unless the
+  scenario sets its own).
 
 The moves are kept *realistic, not adversarial* by rules that keep the scenario winnable:
 
@@ -59,6 +63,15 @@ _KINDS_WITH_DESTINATION = ("walk_to", "waypoints")
 _CANDIDATES = 32  # points drawn at once when looking for one new start
 
 
+def _sensor() -> Any:
+    from factorgraph_nl.sim.perception import PerceptionSpec
+
+    return PerceptionSpec(range=10.0, noise=0.1, dropout=0.05)
+
+
+_DEFAULT_SENSOR = _sensor()
+
+
 @dataclass(frozen=True)
 class Perturbation:
     """How much a perturbed copy may differ from its scenario (see the module docstring).
@@ -90,6 +103,11 @@ class Perturbation:
         a destination.
     attempts : int
         Joint draws of the starts before keeping the original starts.
+    crowd : (int, int)
+        Bystanders added: a whole number drawn uniformly from this range, ends included
+        (``(0, 0)``: none).
+    perception : PerceptionSpec or None
+        The sensor the copies get (None: the robot sees everyone exactly, as in the corpus).
 
     Examples
     --------
@@ -108,6 +126,8 @@ class Perturbation:
     min_clearance: float = 0.6
     stretch_limits: bool = True
     attempts: int = 50
+    crowd: tuple[int, int] = (0, 20)
+    perception: Any = _DEFAULT_SENSOR
 
 
 def variant_rng(scenario_id: str, seed: int, index: int) -> np.random.Generator:
@@ -233,7 +253,8 @@ def perturb_scenario(
     Returns
     -------
     Scenario
-        Starts as ``xy`` points, new speeds, delays, seed and (with ``stretch_limits``) limits.
+        Starts as ``xy`` points, new speeds, delays, seed, (with ``stretch_limits``) limits,
+        a crowd and perception.
 
     Examples
     --------
@@ -244,6 +265,8 @@ def perturb_scenario(
     (True, False)
     >>> 0.85 * 0.8 <= copy.people[0].behavior.speed <= 1.0
     True
+    >>> 0 <= copy.crowd.count <= 20, copy.perception.range
+    (True, 10.0)
     """
     settings = Perturbation() if settings is None else settings
     world = scenario.load_world() if world is None else world
@@ -271,12 +294,25 @@ def perturb_scenario(
 
         extra = added + settings.start_radius / ROBOT_TOP_SPEED
         limits = replace(limits, max_time=round(limits.max_time * slowdown + extra, 1))
+    seed = int(rng.integers(0, 2**31 - 1))
+    # (drawn last, so that the rest of a copy is what it was before crowds were added)
+    crowd, perception = scenario.crowd, scenario.perception
+    low, high = settings.crowd
+    if crowd is None and high > 0:
+        from factorgraph_nl.sim.crowd import CrowdSpec
+
+        count = int(rng.integers(low, high + 1))
+        crowd = CrowdSpec(count=count, seed=int(rng.integers(0, 2**31 - 1)))
+    if perception is None and settings.perception is not None:
+        perception = replace(settings.perception, seed=int(rng.integers(0, 2**31 - 1)))
     return replace(
         scenario,
         robot_at=_as_xy(robot),
         people=tuple(specs),
         limits=limits,
-        seed=int(rng.integers(0, 2**31 - 1)),
+        seed=seed,
+        crowd=crowd,
+        perception=perception,
     )
 
 

@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["COLUMNS", "PERTURBED_COLUMNS", "evaluate_corpus", "evaluate_entry"]
+__all__ = ["COLUMNS", "PERTURBED_COLUMNS", "crowded", "evaluate_corpus", "evaluate_entry"]
 
 COLUMNS: tuple[str, ...] = (
     "scenario", "command", "category", "verbs", "map", "condition", "backend", "success",
@@ -50,6 +50,7 @@ def evaluate_entry(
     runs_dir: str | None = None,
     perturbation: int | None = None,
     perturb_seed: int = 0,
+    crowd: int | None = None,
 ) -> dict[str, Any]:
     """Run one corpus entry with the controller and judge it against the gold clauses.
 
@@ -59,6 +60,10 @@ def evaluate_entry(
     With ``perturbation=k`` the run is of the k-th perturbed copy of the scenario
     (:mod:`factorgraph_nl.evaluation.perturb`, drawn from ``perturb_seed``); its files are
     ``<id>.v<k>.json`` / ``.png`` and its row has :data:`PERTURBED_COLUMNS`.
+
+    With ``crowd=N`` the scenario runs with N bystanders (``crowd: {count: N}``, seeded
+    from the scenario's seed) and perception on (:func:`crowded`); its files are
+    ``<id>.crowd<N>.json`` / ``.png``.
 
     Examples
     --------
@@ -83,6 +88,8 @@ def evaluate_entry(
 
         rng = variant_rng(entry.id, perturb_seed, perturbation)
         scenario = perturb_scenario(scenario, rng=rng, world=world)
+    if crowd is not None:
+        scenario = crowded(scenario, crowd)
     run_world = auto_world(world, scenario.seed) if condition == "auto" else world
     parsed = parse_command(str(scenario.command))
     config = ControllerConfig() if backend is None else replace(ControllerConfig(), backend=backend)
@@ -109,7 +116,7 @@ def evaluate_entry(
     if runs_dir is not None:
         _write_run(
             runs_dir,
-            entry.id if perturbation is None else f"{entry.id}.v{perturbation}",
+            _run_name(entry.id, perturbation, crowd),
             sim,
             parsed,
             sdcs,
@@ -159,6 +166,34 @@ def evaluate_entry(
     return {column: row.get(column) for column in PERTURBED_COLUMNS}
 
 
+def _run_name(scenario_id: str, perturbation: int | None, crowd: int | None) -> str:
+    name = scenario_id if perturbation is None else f"{scenario_id}.v{perturbation}"
+    return name if crowd is None else f"{name}.crowd{crowd}"
+
+
+def crowded(scenario: Any, count: int) -> Any:
+    """``scenario`` with ``count`` bystanders and the robot's perception on (range 10 m,
+    σ 0.1 m, drop-outs on 5% of the steps), unless it has its own crowd or perception.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.sim.scenario import default_scenario
+    >>> copy = crowded(default_scenario(), 10)
+    >>> copy.crowd.count, copy.perception.noise
+    (10, 0.1)
+    """
+    from dataclasses import replace
+
+    from factorgraph_nl.sim.crowd import CrowdSpec
+    from factorgraph_nl.sim.perception import PerceptionSpec
+
+    return replace(
+        scenario,
+        crowd=scenario.crowd or CrowdSpec(count=int(count)),
+        perception=scenario.perception or PerceptionSpec(range=10.0, noise=0.1, dropout=0.05),
+    )
+
+
 def _write_run(runs_dir, name, sim, parsed, sdcs, status, scenario, controller, world, failed):
     from pathlib import Path
 
@@ -189,11 +224,13 @@ def evaluate_corpus(
     runs_dir: str | None = None,
     perturb: int = 0,
     perturb_seed: int = 0,
+    crowd: int | None = None,
 ) -> Any:
     """Evaluate every entry (joblib over ``n_jobs`` processes); a pandas DataFrame of rows.
 
     With ``perturb=N`` (N > 0) every entry runs as its N perturbed copies instead (rows in
-    entry order, then copy order, with :data:`PERTURBED_COLUMNS`).
+    entry order, then copy order, with :data:`PERTURBED_COLUMNS`). With ``crowd=N`` every
+    run has N bystanders and perception on (see :func:`evaluate_entry`).
 
     Examples
     --------
@@ -208,21 +245,25 @@ def evaluate_corpus(
 
     if perturb > 0:
         jobs = (
-            delayed(evaluate_entry)(e, condition, backend, demonstrators, runs_dir, k, perturb_seed)
+            delayed(evaluate_entry)(
+                e, condition, backend, demonstrators, runs_dir, k, perturb_seed, crowd
+            )
             for e in entries
             for k in range(perturb)
         )
         total, unit, columns = len(entries) * perturb, "run", PERTURBED_COLUMNS
     else:
         jobs = (
-            delayed(evaluate_entry)(e, condition, backend, demonstrators, runs_dir) for e in entries
+            delayed(evaluate_entry)(e, condition, backend, demonstrators, runs_dir, crowd=crowd)
+            for e in entries
         )
         total, unit, columns = len(entries), "scenario", COLUMNS
     parallel = Parallel(n_jobs=n_jobs, return_as="generator", batch_size=1)
     rows = []
     with tqdm(
         total=total,
-        desc=f"evaluate ({condition}{', perturbed' if perturb > 0 else ''})",
+        desc=f"evaluate ({condition}{', perturbed' if perturb > 0 else ''}"
+        f"{f', crowd {crowd}' if crowd is not None else ''})",
         unit=unit,
         file=sys.stderr,
         disable=not progress,
