@@ -113,6 +113,20 @@ def _coloured_path(ax: Any, xy: np.ndarray, t: np.ndarray, cmap: str, vmax: floa
     return lines
 
 
+def _mark_unseen(ax: Any, trace: Any) -> None:
+    """Grey dots where the robot's perception did not see a person (traces with ``seen``)."""
+    if not any(step.seen is not None for step in trace.steps):
+        return
+    labelled = False
+    for name, xy in trace.people_xy().items():
+        unseen = np.array([s.seen is not None and name not in s.seen for s in trace.steps])
+        points = xy[unseen & ~np.isnan(xy[:, 0])]
+        if len(points):
+            label = None if labelled else "not seen by the robot"
+            ax.plot(points[:, 0], points[:, 1], ".", ms=2.5, color="0.3", zorder=4.5, label=label)
+            labelled = True
+
+
 def _title(trace: Any, verdict: Any) -> str:
     status = trace.status
     if verdict is not None:
@@ -203,6 +217,7 @@ def draw_run(
                     zorder=7,
                 )
             del people_lines
+        _mark_unseen(ax, trace)
         lines = _coloured_path(ax, robot, t, "viridis", end, 3.0)
         ax.plot(
             *robot[0], "o", ms=9, mfc="white", mec="#440154", mew=2, zorder=6, label="robot start"
