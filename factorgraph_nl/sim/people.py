@@ -226,6 +226,18 @@ class Person:
         self._route = np.vstack([self.xy, route])
         return True
 
+    def _reroute(self) -> None:
+        """A steered person off their route takes a new one from here to where it went;
+        if the roadmap cannot route from here (pushed close to a wall), they keep the old
+        one and try again next time, rather than giving up on their walk."""
+        assert self._route is not None
+        route = self._route
+        try:
+            fresh = self.navigator.route(self.xy, route[-1])
+        except Exception:  # no route from this spot: keep walking the old one
+            return
+        self._route = np.vstack([self.xy, np.asarray(fresh, dtype=float).reshape(-1, 2)])
+
     def _stuck(self, note: str) -> None:
         self.blocked, self.note, self._route = True, note, None
         if self.kind in ("walk_to", "waypoints"):
@@ -401,7 +413,7 @@ class Person:
         """
         self.target = None
         if self._route is not None:
-            self._plan(self._route[-1])
+            self._reroute()
 
     def moved(self, xy: np.ndarray, dt: float) -> None:
         """Where the person got to this step (steered by local motion): rejoin the route.
@@ -429,7 +441,7 @@ class Person:
         if self.steered and self._route is not None:
             route = _rejoin(self._route, xy)
             if route is None:  # pushed far off it: route again from here
-                self._plan(self._route[-1])
+                self._reroute()
             else:
                 self._route = route
 

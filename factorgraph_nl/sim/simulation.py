@@ -35,6 +35,8 @@ __all__ = ["DEFAULT_DT", "Simulation"]
 #: The fixed simulation step (s): 0.12 m of robot travel at top speed, about a Willow cell.
 DEFAULT_DT = 0.1
 _STILL_SPEED = 0.05  # m/s: slower than this, the robot or a person counts as standing still
+_WEDGED_SECONDS = 1.0  # s held fast by walls before a walker steps on regardless
+_WEDGED_CLEAR = 1.2  # m: ... as long as nobody else is this close
 
 
 class Simulation:
@@ -104,6 +106,7 @@ class Simulation:
         self._observations: list[Observation] = []
         self._agents: dict[str, int] = {}
         self._passing: dict[str, tuple[str, float]] = {}  # whom each walker passes, on which side
+        self._wedged: dict[str, float] = {}  # how long each walker has been held by walls
         if local_motion is not None:
             local_motion.add_robot(robot.xy, radius=ROBOT_RADIUS)
             for name, person in self.people.items():
@@ -353,12 +356,34 @@ class Simulation:
         present = [name for name, person in self.people.items() if person.present]
         places = [motion.position(self._agents[name]) for name in present]
         walkers = [self.people[name] for name in present]
+        everyone = np.array([self.robot.xy, *(p.xy for p in walkers)])
         for name, xy, free in zip(present, places, _free(walkers, places), strict=True):
             person = self.people[name]
             if not free:
                 xy = person.xy.copy()  # never into a wall: stay put this step
                 motion.place(self._agents[name], xy)
+            xy = self._unwedge(name, xy, everyone)
             person.moved(xy, self.dt)
+
+    def _unwedge(self, name: str, xy: np.ndarray, everyone: np.ndarray) -> np.ndarray:
+        """A walker held fast by walls alone (a door the wall outlines make a little too
+        narrow for steering) for :data:`_WEDGED_SECONDS` steps on to their aim."""
+        person, motion = self.people[name], self.local_motion
+        assert motion is not None
+        wants = person.target is not None and np.linalg.norm(person.target - person.xy) > 1e-3
+        if not wants or np.linalg.norm(xy - person.xy) > _STILL_SPEED * self.dt:
+            self._wedged.pop(name, None)
+            return xy
+        nearby = np.linalg.norm(everyone - person.xy, axis=1)
+        if np.sum(nearby < _WEDGED_CLEAR) > 1:  # (one is the person): someone is in the way
+            self._wedged.pop(name, None)
+            return xy
+        self._wedged[name] = self._wedged.get(name, 0.0) + self.dt
+        if self._wedged[name] < _WEDGED_SECONDS - 1e-9:
+            return xy
+        target = np.asarray(person.target, dtype=float)
+        motion.place(self._agents[name], target)
+        return target
 
     def times(self) -> np.ndarray:
         """Times of the recorded states, shape (T,).

@@ -6,6 +6,10 @@ node. Everything else is wall. Its outline is traced with
 :func:`skimage.measure.find_contours` on a grid padded with wall (so every outline is
 closed) and simplified with :func:`skimage.measure.approximate_polygon`.
 
+The outline runs a little inside the wall cells (``_INTO_WALL``), not on their edges, so
+that a door the robot fits through is wide enough for people too; a body may therefore reach
+up to about half a cell (plus the simplification) into a wall cell, never its centre.
+
 The winding matters: ORCA (:mod:`factorgraph_nl.sim.local_motion`) takes an obstacle as
 its vertices counter-clockwise around the solid side. ``find_contours`` winds
 counter-clockwise around the *low* cells (the floor) in (row, col) image coordinates, and
@@ -24,6 +28,12 @@ from scipy import ndimage
 __all__ = ["signed_area", "walkable_floor", "wall_polygons"]
 
 _TOLERANCE_CELLS = 1.0  # how far (in cells) a simplified outline may stray from the traced one
+# The outline runs through wall cells this far from their floor-side edge towards their
+# centre (0: on the edge; 0.5: through the centre). The roadmap lets the robot through a gap
+# whose wall cells' centres are 2 x 0.3 m apart, which is only 0.5 m between their edges at
+# 0.1 m cells; outlines on the cells' edges would close such doors to people (2 x 0.25 m plus
+# the simplification).
+_INTO_WALL = 0.4
 
 
 def walkable_floor(occupancy_map: object, roadmap: object) -> np.ndarray:
@@ -84,7 +94,7 @@ def wall_polygons(
     >>> occupancy = OccupancyMap.from_array(grid, resolution=0.1)
     >>> walls = wall_polygons(occupancy, build_roadmap(occupancy))
     >>> [(len(p), round(signed_area(p), 1)) for p in walls]   # the room's wall, the pillar
-    [(4, -19.7), (4, 0.9)]
+    [(4, -20.1), (4, 0.8)]
     """
     return _cached_polygons(occupancy_map, roadmap, float(tolerance_cells))
 
@@ -97,7 +107,7 @@ def _cached_polygons(
 
     wall = np.pad(~walkable_floor(occupancy, roadmap), 1, constant_values=True).astype(float)
     polygons = []
-    for contour in find_contours(wall, 0.5):
+    for contour in find_contours(wall, 0.5 + _INTO_WALL):
         outline = approximate_polygon(contour, tolerance=tolerance_cells)
         if len(outline) > 1 and np.allclose(outline[0], outline[-1]):
             outline = outline[:-1]

@@ -46,7 +46,8 @@ def test_wall_outlines_wind_counter_clockwise_round_solid_walls(roadmap, walls) 
     # 4.1 x 3.1 m; the outlines cut cell corners, so allow a little less.
     areas = sorted(signed_area(p) for p in walls)
     assert len(walls) == 2
-    assert -(19.6 * 9.6 - 6.8 * 0.2) <= areas[0] <= -(19.6 * 9.6 - 6.8 * 0.2) + 2.0  # clockwise
+    floor_edge = 19.6 * 9.6 - 6.8 * 0.2
+    assert -(floor_edge + 60 * 0.05) <= areas[0] <= -floor_edge + 2.0  # clockwise
     assert 4.1 * 3.1 - 1.0 <= areas[1] <= 4.1 * 3.1  # counter-clockwise round the solid box
 
 
@@ -70,8 +71,9 @@ def test_a_crowd_never_overlaps_nor_enters_walls(roadmap, walls) -> None:
     assert gaps.min() >= 2 * BODY  # bodies never overlap
     cells = roadmap.map.world_to_cell(tracks.reshape(-1, 2))
     assert floor[cells[:, 0], cells[:, 1]].all()  # centres always on the floor
-    # a body may reach into a wall by at most the outline's simplification (one cell)
-    assert to_wall[cells[:, 0], cells[:, 1]].min() >= BODY - 0.1
+    # a body may reach into a wall cell by at most the outline's simplification (one cell)
+    # plus how far inside the wall cells the outline runs (0.04 m)
+    assert to_wall[cells[:, 0], cells[:, 1]].min() >= BODY - 0.15
     walked = np.linalg.norm(np.diff(tracks, axis=0), axis=-1).sum(axis=0)
     assert walked.min() > 10.0  # everyone kept wandering (nobody got stuck for the run)
 
