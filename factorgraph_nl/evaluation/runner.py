@@ -78,6 +78,7 @@ def evaluate_entry(
     from factorgraph_nl.evaluation.edit_distance import levenshtein, pathlet_sequence
     from factorgraph_nl.language.parser import parse_command
     from factorgraph_nl.sim.judge import judge
+    from factorgraph_nl.sim.perceived import PerceivedSimulation
     from factorgraph_nl.sim.simulation import Simulation
 
     started, cpu_started = time.perf_counter(), time.process_time()
@@ -97,8 +98,10 @@ def evaluate_entry(
     status, reason = "failed", ""
     controller = None
     try:
+        # With perception on, the controller knows people only as the robot sees them.
+        view = sim if scenario.perception is None else PerceivedSimulation(sim)
         controller = Controller(
-            parsed.sdcs, run_world, sim, config, command=parsed.command, speaker=scenario.speaker
+            parsed.sdcs, run_world, view, config, command=parsed.command, speaker=scenario.speaker
         )
         outcome = controller.run()
         status, reason = outcome.status, getattr(outcome, "reason", "") or ""

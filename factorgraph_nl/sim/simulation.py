@@ -104,6 +104,7 @@ class Simulation:
         self.local_motion = local_motion
         self.perception = perception
         self._observations: list[Observation] = []
+        self._tracks: dict[str, list[tuple[float, float]]] = {}  # what the robot saw of each
         self._agents: dict[str, int] = {}
         self._passing: dict[str, tuple[str, float]] = {}  # whom each walker passes, on which side
         self._wedged: dict[str, float] = {}  # how long each walker has been held by walls
@@ -251,7 +252,11 @@ class Simulation:
         if self.perception is None:
             return
         present = {name: p.xy for name, p in self.people.items() if p.present}
-        self._observations.append(self.perception.observe(self.time, self.robot.xy, present))
+        observation = self.perception.observe(self.time, self.robot.xy, present)
+        self._observations.append(observation)
+        for name in self.people:
+            xy = observation.people.get(name)
+            self._tracks.setdefault(name, []).append((np.nan, np.nan) if xy is None else xy)
 
     def observation(self) -> Observation:
         """What the robot knows now: its position and the people it sees (where it sees them).
@@ -303,11 +308,7 @@ class Simulation:
         """
         if self.perception is None:
             return self.people_history()
-        tracks = {name: np.full((len(self._observations), 2), np.nan) for name in self.people}
-        for i, observation in enumerate(self._observations):
-            for name, xy in observation.people.items():
-                tracks[name][i] = xy
-        return tracks
+        return {name: np.array(track) for name, track in self._tracks.items()}
 
     def _steer(self, robot_before: np.ndarray) -> None:
         """The people's step under local motion (the robot has already moved)."""
