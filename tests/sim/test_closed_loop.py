@@ -8,6 +8,7 @@ the scenario's people behave, the robot drives, the trace round-trips, and the j
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -40,15 +41,22 @@ def drive(sim: Simulation, world, target, done, max_steps: int = 2400) -> None:
 
 def test_follow_the_person_to_the_kitchen(world, tmp_path: Path) -> None:
     scenario = load_scenario(builtin_scenario_path("willow_default"))
+    # The shipped start (the north hallway) is on the person's way, in a corridor too narrow
+    # to pass the robot; this naive follower (drive where the person is) would block them
+    # there for ever. It starts behind them, by the elevators, instead.
+    scenario = replace(scenario, robot_at=(25.55, 54.35))
     sim = Simulation.from_scenario(scenario, world)
     person = sim.people["person"]
     kitchen = world.places.place("kitchen")
-    drive(
-        sim,
-        world,
-        lambda s: person.xy,
-        lambda s: person.done and bool(kitchen.contains(s.robot.xy)),
-    )
+    floor = world.map.cell_to_world(np.argwhere(world.roadmap.free_mask))
+    floor = floor[kitchen.contains(floor)]
+
+    def behind(s):  # walk after the person, a little behind; once they stop, into the kitchen
+        if person.done:  # beside them (they stand where they were going)
+            return floor[np.argmin(np.abs(np.linalg.norm(floor - person.xy, axis=1) - 1.2))]
+        return person.xy if np.linalg.norm(person.xy - s.robot.xy) > 1.2 else None
+
+    drive(sim, world, behind, lambda s: person.done and bool(kitchen.contains(s.robot.xy)))
     sdcs = [sdc("follow", None, "the person"), sdc(None, "to", "the kitchen")]
     trace = sim.to_trace(
         scenario.command,
