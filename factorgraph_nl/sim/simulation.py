@@ -35,6 +35,7 @@ __all__ = ["DEFAULT_DT", "Simulation"]
 #: The fixed simulation step (s): 0.12 m of robot travel at top speed, about a Willow cell.
 DEFAULT_DT = 0.1
 _STILL_SPEED = 0.05  # m/s: slower than this, the robot or a person counts as standing still
+_WALK_UP_TO_ROBOT = ("follow_robot", "approach_robot")
 _WEDGED_SECONDS = 1.0  # s held fast by walls before a walker steps on regardless
 _WEDGED_CLEAR = 1.2  # m: ... as long as nobody else is this close
 
@@ -350,8 +351,10 @@ class Simulation:
             )
             if index >= 0:
                 self._passing[name] = (keys[index], chosen)
-            standing = name in still
-            horizon = steer.time_horizon_standing if standing else steer.time_horizon
+            # people standing, and people who mean to walk up to the robot (a follower, one
+            # who approaches it), heed others only just ahead: they do not hang back
+            close = name in still or self.people[name].kind in _WALK_UP_TO_ROBOT
+            horizon = steer.time_horizon_standing if close else steer.time_horizon
             motion.prefer(self._agents[name], wish, self.people[name].speed, horizon)
         motion.advance()
         present = [name for name, person in self.people.items() if person.present]
