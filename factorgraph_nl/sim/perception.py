@@ -16,10 +16,11 @@ axis, independently each step). Everything random comes from one generator seede
 ``seed`` (default: the scenario's), drawn in the same order every step, so the same scenario
 gives the same observations.
 
-:class:`Observation` is what a controller gets each step; the simulation keeps them
-(:meth:`~factorgraph_nl.sim.simulation.Simulation.observations`,
-:meth:`~factorgraph_nl.sim.simulation.Simulation.tracks`) and the trace records the names
-seen (``seen``).
+:class:`Sighting` is what the sensor reports each step; the simulation keeps them
+(:meth:`~factorgraph_nl.sim.simulation.Simulation.sightings`,
+:meth:`~factorgraph_nl.sim.simulation.Simulation.tracks`), hands the controller only what
+was seen (:meth:`~factorgraph_nl.sim.simulation.Simulation.observe`: None for a person not
+seen) and the trace records the names seen (``seen``).
 """
 
 from __future__ import annotations
@@ -30,7 +31,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["Observation", "Perception", "PerceptionSpec"]
+__all__ = ["Perception", "PerceptionSpec", "Sighting"]
 
 
 @dataclass(frozen=True)
@@ -51,7 +52,7 @@ class PerceptionSpec:
 
 
 @dataclass(frozen=True)
-class Observation:
+class Sighting:
     """What the robot knows at time ``t``: its own position and the people it sees.
 
     ``people`` maps the name of each person seen to their measured (x, y); a person not in
@@ -59,7 +60,7 @@ class Observation:
 
     Examples
     --------
-    >>> obs = Observation(0.5, (1.0, 2.0), {"bob": (3.0, 2.1)})
+    >>> obs = Sighting(0.5, (1.0, 2.0), {"bob": (3.0, 2.1)})
     >>> obs.seen
     ('bob',)
     """
@@ -74,7 +75,7 @@ class Observation:
 
         Examples
         --------
-        >>> Observation(0.0, (0.0, 0.0), {"zoe": (1.0, 1.0), "al": (2.0, 2.0)}).seen
+        >>> Sighting(0.0, (0.0, 0.0), {"zoe": (1.0, 1.0), "al": (2.0, 2.0)}).seen
         ('al', 'zoe')
         """
         return tuple(sorted(self.people))
@@ -115,7 +116,7 @@ class Perception:
         t: float,
         robot_xy: Any,
         people: Mapping[str, Any],
-    ) -> Observation:
+    ) -> Sighting:
         """What the sensor reports with the robot at ``robot_xy`` and people at ``people``
         (name -> true (x, y); leave out anyone absent).
 
@@ -151,4 +152,4 @@ class Perception:
             if in_sight[i] and not lost:
                 x, y = xy[i] + noise[i]
                 seen[name] = (float(x), float(y))
-        return Observation(float(t), (float(robot[0]), float(robot[1])), seen)
+        return Sighting(float(t), (float(robot[0]), float(robot[1])), seen)

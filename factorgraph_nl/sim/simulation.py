@@ -21,9 +21,10 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from factorgraph_nl.control.observations import Observation
 from factorgraph_nl.sim.local_motion import LocalMotion, side_step
 from factorgraph_nl.sim.people import PERSON_RADIUS, Navigator, Person
-from factorgraph_nl.sim.perception import Observation, Perception
+from factorgraph_nl.sim.perception import Perception, Sighting
 from factorgraph_nl.sim.robot import ROBOT_RADIUS, Move, Robot
 from factorgraph_nl.sim.trace import Grounding, Trace, TraceStep
 
@@ -104,7 +105,7 @@ class Simulation:
         self.last_move: Move | None = None
         self.local_motion = local_motion
         self.perception = perception
-        self._observations: list[Observation] = []
+        self._observations: list[Sighting] = []
         self._tracks: dict[str, list[tuple[float, float]]] = {}  # what the robot saw of each
         self._agents: dict[str, int] = {}
         self._passing: dict[str, tuple[str, float]] = {}  # whom each walker passes, on which side
@@ -259,34 +260,12 @@ class Simulation:
             xy = observation.people.get(name)
             self._tracks.setdefault(name, []).append((np.nan, np.nan) if xy is None else xy)
 
-    def observation(self) -> Observation:
-        """What the robot knows now: its position and the people it sees (where it sees them).
-
-        Without perception the robot sees every person present where they are.
+    def sightings(self) -> list[Sighting] | None:
+        """What the robot's perception reported at every step so far (None without it).
 
         Examples
         --------
-        >>> from factorgraph_nl.sim.people import BehaviorSpec
-        >>> from factorgraph_nl.sim.perception import PerceptionSpec
-        >>> bob = Person("bob", (12.0, 0.0), BehaviorSpec("stay"), Navigator.open_floor())
-        >>> free = lambda p: np.ones(len(p), bool)
-        >>> sensor = Perception(PerceptionSpec(range=10.0), None, dt=0.5)
-        >>> Simulation(Robot((0.0, 0.0), free), [bob], dt=0.5, perception=sensor).observation()
-        Observation(t=0.0, robot=(0.0, 0.0), people={})
-        >>> Simulation(Robot((0.0, 0.0), free), [bob], dt=0.5).observation().seen
-        ('bob',)
-        """
-        if self.perception is not None:
-            return self._observations[-1]
-        people = {n: (float(p.xy[0]), float(p.xy[1])) for n, p in self.people.items() if p.present}
-        return Observation(self.time, (float(self.robot.xy[0]), float(self.robot.xy[1])), people)
-
-    def observations(self) -> list[Observation] | None:
-        """Every step's observation so far (None without perception).
-
-        Examples
-        --------
-        >>> Simulation(Robot((0.0, 0.0), lambda p: np.ones(len(p), bool))).observations() is None
+        >>> Simulation(Robot((0.0, 0.0), lambda p: np.ones(len(p), bool))).sightings() is None
         True
         """
         return None if self.perception is None else list(self._observations)
@@ -388,6 +367,42 @@ class Simulation:
         target = np.asarray(person.target, dtype=float)
         motion.place(self._agents[name], target)
         return target
+
+    def observe(self) -> Observation:
+        """What the robot observes now: the time, its position, the people present.
+
+        A person who is not present (vanished) is known but not seen (None). With perception
+        on, people are where the robot's perception saw them, and None when it did not
+        (:mod:`factorgraph_nl.sim.perception`): the controller then plans on tracks.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.sim.people import BehaviorSpec
+        >>> bob = Person("bob", (2.0, 0.0), BehaviorSpec("stay"), Navigator.open_floor(),
+        ...              vanish_at=0.5)
+        >>> sim = Simulation(Robot((0.0, 0.0), lambda p: np.ones(len(p), bool)), [bob], dt=0.5)
+        >>> sim.observe().people
+        {'bob': (2.0, 0.0)}
+        >>> _ = sim.step(robot_route=(3.0, 0.0))
+        >>> sim.observe().t, sim.observe().robot, sim.observe().people
+        (0.5, (0.6, 0.0), {'bob': None})
+        >>> from factorgraph_nl.sim.perception import PerceptionSpec
+        >>> far = Person("al", (12.0, 0.0), BehaviorSpec("stay"), Navigator.open_floor())
+        >>> sensor = Perception(PerceptionSpec(range=10.0), None, dt=0.5)
+        >>> free = lambda p: np.ones(len(p), bool)
+        >>> Simulation(Robot((0.0, 0.0), free), [far], dt=0.5, perception=sensor).observe().people
+        {'al': None}
+        """
+        people: dict[str, tuple[float, float] | None] = {}
+        for name in self.people:
+            if self.perception is not None:
+                people[name] = self._observations[-1].people.get(name)
+                continue
+            xy = self._people[name][-1]
+            people[name] = None if np.isnan(xy[0]) else (float(xy[0]), float(xy[1]))
+        robot = self._robot[-1]
+        blocked = self.last_move is not None and bool(self.last_move.blocked)
+        return Observation(self.time, (float(robot[0]), float(robot[1])), people, blocked)
 
     def times(self) -> np.ndarray:
         """Times of the recorded states, shape (T,).
