@@ -11,12 +11,12 @@ defaults to the scenario's seed), so the same scenario gives the same crowd.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-__all__ = ["CROWD_PREFIX", "START_GAP", "CrowdSpec", "crowd_people", "with_crowd"]
+__all__ = ["CROWD_PREFIX", "START_GAP", "CrowdSpec", "crowd_starts"]
 
 #: Crowd people are called ``bystander_1``, ``bystander_2``, ...
 CROWD_PREFIX = "bystander_"
@@ -55,64 +55,44 @@ def _free_points(world: Any, place: Any, rng: np.random.Generator) -> np.ndarray
     return points[ok]
 
 
-def crowd_people(scenario: Any, world: Any) -> tuple[Any, ...]:
-    """The scenario's crowd as person specs (empty without ``crowd:``).
+def crowd_starts(
+    spec: CrowdSpec, seed: int, world: Any, taken: list[np.ndarray]
+) -> list[tuple[tuple[float, float], float]]:
+    """Each bystander's start (x, y) and walking speed, drawn from ``spec``'s generator.
+
+    ``seed`` is used when ``spec.seed`` is None; ``taken`` are the starts (robot, people)
+    to keep :data:`START_GAP` from. Fewer than ``spec.count`` when the map has no room.
+    :meth:`~factorgraph_nl.sim.scenario.Scenario.crowd_people` makes the people.
 
     Examples
     --------
-    >>> from dataclasses import replace
-    >>> from factorgraph_nl.sim.scenario import default_scenario
-    >>> scenario = replace(default_scenario(), crowd=CrowdSpec(count=3, seed=1))
-    >>> crowd = crowd_people(scenario, scenario.load_world())
-    >>> [(p.name, p.crowd, p.behavior.kind) for p in crowd][:2]
-    [('bystander_1', True, 'wander'), ('bystander_2', True, 'wander')]
-    >>> crowd == crowd_people(scenario, scenario.load_world())
+    >>> from factorgraph_nl.world import load_world
+    >>> world = load_world("aws-small-house")
+    >>> starts = crowd_starts(CrowdSpec(count=3, seed=1), 0, world, [np.array([2.0, 0.0])])
+    >>> len(starts), all(0.6 <= speed <= 1.0 for _, speed in starts)
+    (3, True)
+    >>> starts == crowd_starts(CrowdSpec(count=3, seed=1), 0, world, [np.array([2.0, 0.0])])
     True
     """
-    from factorgraph_nl.sim.people import BehaviorSpec
-    from factorgraph_nl.sim.scenario import PersonSpec
-
-    spec = scenario.crowd
-    if spec is None or spec.count == 0:
-        return ()
     places = list(world.places.places)
-    if not places:
-        return ()
-    rng = np.random.default_rng(scenario.seed if spec.seed is None else spec.seed)
-    taken = [scenario.resolve(scenario.robot_at, world)]
-    taken += [scenario.resolve(person.at, world) for person in scenario.people]
-    names = tuple(place.name for place in places)
-    people = []
-    for k in range(1, spec.count + 1):
+    if spec.count == 0 or not places:
+        return []
+    rng = np.random.default_rng(seed if spec.seed is None else spec.seed)
+    taken = [np.asarray(t, dtype=float) for t in taken]
+    out = []
+    for _ in range(spec.count):
         start = None
         for _ in range(20):
             points = _free_points(world, places[int(rng.integers(len(places)))], rng)
+            if not len(points):
+                continue
             gaps = np.min(np.linalg.norm(points[:, None] - np.array(taken)[None], axis=2), axis=1)
-            if len(points) and (gaps >= START_GAP).any():
+            if (gaps >= START_GAP).any():
                 start = points[int(np.flatnonzero(gaps >= START_GAP)[0])]
                 break
         if start is None:  # the map is full: leave the rest out rather than overlap
             break
         taken.append(start)
-        speed = float(rng.uniform(*spec.speed))
-        # the wander goals: every place, in a random order (wander draws among them)
-        behavior = BehaviorSpec("wander", via=names, speed=round(speed, 3))
-        xy = (round(float(start[0]), 3), round(float(start[1]), 3))
-        people.append(PersonSpec(f"{CROWD_PREFIX}{k}", xy, behavior, crowd=True))
-    return tuple(people)
-
-
-def with_crowd(scenario: Any, world: Any) -> Any:
-    """The scenario with its crowd added to ``people`` (and ``crowd`` cleared).
-
-    Examples
-    --------
-    >>> from dataclasses import replace
-    >>> from factorgraph_nl.sim.scenario import default_scenario
-    >>> scenario = replace(default_scenario(), crowd=CrowdSpec(count=2))
-    >>> full = with_crowd(scenario, scenario.load_world())
-    >>> [p.name for p in full.people], full.crowd
-    (['person', 'bystander_1', 'bystander_2'], None)
-    """
-    crowd = crowd_people(scenario, world)
-    return replace(scenario, people=tuple(scenario.people) + crowd, crowd=None)
+        speed = round(float(rng.uniform(*spec.speed)), 3)
+        out.append(((round(float(start[0]), 3), round(float(start[1]), 3)), speed))
+    return out

@@ -37,7 +37,7 @@ import yaml
 
 from factorgraph_nl.errors import FgnlError, ScenarioError, UnknownNameError
 from factorgraph_nl.sim._scenario_parse import SCHEMA, Location, check_seed, parse_scenario
-from factorgraph_nl.sim.crowd import CrowdSpec
+from factorgraph_nl.sim.crowd import CROWD_PREFIX, CrowdSpec, crowd_starts
 from factorgraph_nl.sim.people import BehaviorSpec
 from factorgraph_nl.sim.perception import PerceptionSpec
 from factorgraph_nl.sim.rules import Thresholds
@@ -182,6 +182,48 @@ class Scenario:
         'bob'
         """
         return next((person.name for person in self.people if person.speaker), None)
+
+    def crowd_people(self, world: Any) -> tuple[PersonSpec, ...]:
+        """The ``crowd:``'s bystanders as people (none without it): ``bystander_1``, ...,
+        marked ``crowd=True``, wandering between the map's places
+        (:mod:`factorgraph_nl.sim.crowd`).
+
+        Examples
+        --------
+        >>> scenario = replace(default_scenario(), crowd=CrowdSpec(count=3, seed=1))
+        >>> crowd = scenario.crowd_people(scenario.load_world())
+        >>> [(p.name, p.crowd, p.behavior.kind) for p in crowd][:2]
+        [('bystander_1', True, 'wander'), ('bystander_2', True, 'wander')]
+        """
+        if self.crowd is None:
+            return ()
+        taken = [self.resolve(self.robot_at, world)]
+        taken += [self.resolve(person.at, world) for person in self.people]
+        places = tuple(place.name for place in world.places.places)
+        return tuple(
+            PersonSpec(
+                f"{CROWD_PREFIX}{k}",
+                xy,
+                BehaviorSpec("wander", via=places, speed=speed),
+                crowd=True,
+            )
+            for k, (xy, speed) in enumerate(
+                crowd_starts(self.crowd, self.seed, world, taken), start=1
+            )
+        )
+
+    def with_crowd(self, world: Any) -> Scenario:
+        """This scenario with its crowd added to ``people`` (and ``crowd`` cleared).
+
+        Examples
+        --------
+        >>> scenario = replace(default_scenario(), crowd=CrowdSpec(count=2))
+        >>> full = scenario.with_crowd(scenario.load_world())
+        >>> [p.name for p in full.people], full.crowd
+        (['person', 'bystander_1', 'bystander_2'], None)
+        """
+        crowd = self.crowd_people(world)
+        return replace(self, people=tuple(self.people) + crowd, crowd=None)
 
     def load_world(self) -> Any:
         """The scenario's :class:`~factorgraph_nl.world.World` (cached per map and places).

@@ -22,10 +22,11 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from factorgraph_nl.control.observations import Observation
-from factorgraph_nl.sim.local_motion import LocalMotion, side_step
+from factorgraph_nl.sim.local_motion import LocalMotion
 from factorgraph_nl.sim.people import PERSON_RADIUS, Navigator, Person
 from factorgraph_nl.sim.perception import Perception, Sighting
 from factorgraph_nl.sim.robot import ROBOT_RADIUS, Move, Robot
+from factorgraph_nl.sim.steering import steer_people
 from factorgraph_nl.sim.trace import Grounding, Trace, TraceStep
 
 if TYPE_CHECKING:
@@ -35,10 +36,6 @@ __all__ = ["DEFAULT_DT", "Simulation"]
 
 #: The fixed simulation step (s): 0.12 m of robot travel at top speed, about a Willow cell.
 DEFAULT_DT = 0.1
-_STILL_SPEED = 0.05  # m/s: slower than this, the robot or a person counts as standing still
-_WALK_UP_TO_ROBOT = ("follow_robot", "approach_robot")
-_WEDGED_SECONDS = 1.0  # s held fast by walls before a walker steps on regardless
-_WEDGED_CLEAR = 1.2  # m: ... as long as nobody else is this close
 
 
 class Simulation:
@@ -136,10 +133,7 @@ class Simulation:
         (0.0, ['person'], 0.1)
         """
         world = scenario.load_world() if world is None else world
-        if scenario.crowd is not None:
-            from factorgraph_nl.sim.crowd import with_crowd
-
-            scenario = with_crowd(scenario, world)
+        scenario = scenario.with_crowd(world)
         robot = Robot(scenario.resolve(scenario.robot_at, world), world.roadmap.is_free)
         navigator = Navigator.from_roadmap(world.roadmap)
         people = []
@@ -239,7 +233,7 @@ class Simulation:
             for name, person in self.people.items():
                 person.step(self.dt, self.robot.xy, self._rngs[name])
         else:
-            self._steer(before)
+            steer_people(self, before)
         self.step_count += 1
         self._robot.append(self.robot.xy.copy())
         for name, person in self.people.items():
@@ -289,84 +283,6 @@ class Simulation:
         if self.perception is None:
             return self.people_history()
         return {name: np.array(track) for name, track in self._tracks.items()}
-
-    def _steer(self, robot_before: np.ndarray) -> None:
-        """The people's step under local motion (the robot has already moved)."""
-        motion = self.local_motion
-        assert motion is not None and motion.robot is not None
-        robot_velocity = (self.robot.xy - robot_before) / self.dt
-        motion.place(motion.robot, self.robot.xy, robot_velocity)
-        for name, person in self.people.items():
-            person.intend(self.dt, self.robot.xy, self._rngs[name])
-            if not person.present:
-                motion.place(self._agents[name], None)
-        aiming = [p for p in self.people.values() if p.present and p.target is not None]
-        for person, free in zip(aiming, _free(aiming, [p.target for p in aiming]), strict=True):
-            if not free:
-                person.aim_blocked()
-        wishes = {
-            name: np.zeros(2) if person.target is None else (person.target - person.xy) / self.dt
-            for name, person in self.people.items()
-            if person.present
-        }
-        steer = motion.steering
-        # who stands still this step (the robot, when it does): walkers aim past them
-        still = {
-            name: (person.xy, PERSON_RADIUS * 2 + steer.person_margin * 2 + steer.passing_gap)
-            for name, person in self.people.items()
-            if name in wishes and np.linalg.norm(wishes[name]) < _STILL_SPEED
-        }
-        if np.linalg.norm(robot_velocity) < _STILL_SPEED:
-            reach = ROBOT_RADIUS + steer.robot_margin + PERSON_RADIUS + steer.person_margin
-            still[""] = (self.robot.xy, reach + steer.passing_gap)  # "": the robot
-        for name, wish in wishes.items():
-            keys = [key for key in still if key != name]
-            centres = np.array([still[key][0] for key in keys]).reshape(-1, 2)
-            reaches = np.array([still[key][1] for key in keys])
-            passing = self._passing.get(name)
-            side = {keys.index(passing[0]): passing[1]} if passing and passing[0] in keys else {}
-            wish, index, chosen = side_step(
-                self.people[name].xy, wish, centres, reaches, steer.look_ahead, side
-            )
-            if index >= 0:
-                self._passing[name] = (keys[index], chosen)
-            # people standing, and people who mean to walk up to the robot (a follower, one
-            # who approaches it), heed others only just ahead: they do not hang back
-            close = name in still or self.people[name].kind in _WALK_UP_TO_ROBOT
-            horizon = steer.time_horizon_standing if close else steer.time_horizon
-            motion.prefer(self._agents[name], wish, self.people[name].speed, horizon)
-        motion.advance()
-        present = [name for name, person in self.people.items() if person.present]
-        places = [motion.position(self._agents[name]) for name in present]
-        walkers = [self.people[name] for name in present]
-        everyone = np.array([self.robot.xy, *(p.xy for p in walkers)])
-        for name, xy, free in zip(present, places, _free(walkers, places), strict=True):
-            person = self.people[name]
-            if not free:
-                xy = person.xy.copy()  # never into a wall: stay put this step
-                motion.place(self._agents[name], xy)
-            xy = self._unwedge(name, xy, everyone)
-            person.moved(xy, self.dt)
-
-    def _unwedge(self, name: str, xy: np.ndarray, everyone: np.ndarray) -> np.ndarray:
-        """A walker held fast by walls alone (a door the wall outlines make a little too
-        narrow for steering) for :data:`_WEDGED_SECONDS` steps on to their aim."""
-        person, motion = self.people[name], self.local_motion
-        assert motion is not None
-        wants = person.target is not None and np.linalg.norm(person.target - person.xy) > 1e-3
-        if not wants or np.linalg.norm(xy - person.xy) > _STILL_SPEED * self.dt:
-            self._wedged.pop(name, None)
-            return xy
-        nearby = np.linalg.norm(everyone - person.xy, axis=1)
-        if np.sum(nearby < _WEDGED_CLEAR) > 1:  # (one is the person): someone is in the way
-            self._wedged.pop(name, None)
-            return xy
-        self._wedged[name] = self._wedged.get(name, 0.0) + self.dt
-        if self._wedged[name] < _WEDGED_SECONDS - 1e-9:
-            return xy
-        target = np.asarray(person.target, dtype=float)
-        motion.place(self._agents[name], target)
-        return target
 
     def observe(self) -> Observation:
         """What the robot observes now: the time, its position, the people present.
@@ -503,19 +419,3 @@ class Simulation:
         return Trace(
             command, tuple(sdcs), map_name, self.dt, status, tuple(steps), tuple(groundings)
         )
-
-
-def _free(people: list[Person], points: list[np.ndarray]) -> np.ndarray:
-    """Whether each person's point is floor they may stand on (one query when they share
-    a navigator, as a scenario's people do)."""
-    if not points:
-        return np.zeros(0, dtype=bool)
-    navigators = {id(person.navigator): person.navigator for person in people}
-    if len(navigators) == 1:
-        return np.asarray(next(iter(navigators.values())).is_free(np.array(points)), bool)
-    return np.array(
-        [
-            bool(p.navigator.is_free(np.asarray(x)[None])[0])
-            for p, x in zip(people, points, strict=True)
-        ]
-    )

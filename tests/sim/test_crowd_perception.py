@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from factorgraph_nl.errors import FgnlError, ScenarioError
-from factorgraph_nl.sim.crowd import CROWD_PREFIX, START_GAP, CrowdSpec, crowd_people
+from factorgraph_nl.sim.crowd import CROWD_PREFIX, START_GAP, CrowdSpec
 from factorgraph_nl.sim.perception import Perception, PerceptionSpec
 from factorgraph_nl.sim.scenario import SCHEMA, Scenario, load_scenario
 from factorgraph_nl.sim.simulation import Simulation
@@ -70,7 +70,7 @@ def test_bad_crowd_or_perception_is_a_one_line_error(extra, needle) -> None:
 def test_a_crowd_is_marked_started_apart_and_the_same_for_the_same_seed() -> None:
     s = scenario(crowd={"count": 8, "seed": 5})
     world = s.load_world()
-    crowd = crowd_people(s, world)
+    crowd = s.crowd_people(world)
     assert [p.name for p in crowd] == [f"{CROWD_PREFIX}{k}" for k in range(1, 9)]
     assert all(p.crowd and p.behavior.kind == "wander" for p in crowd)
     assert not any(p.crowd for p in s.people)  # the scenario's own people are not crowd
@@ -79,8 +79,8 @@ def test_a_crowd_is_marked_started_apart_and_the_same_for_the_same_seed() -> Non
     gaps = np.linalg.norm(starts[:, None] - others[None], axis=-1)
     gaps[np.arange(8), np.arange(8)] = np.inf
     assert gaps.min() >= START_GAP
-    assert crowd == crowd_people(s, world)
-    assert crowd != crowd_people(replace(s, crowd=CrowdSpec(count=8, seed=6)), world)
+    assert crowd == s.crowd_people(world)
+    assert crowd != replace(s, crowd=CrowdSpec(count=8, seed=6)).crowd_people(world)
 
 
 def test_a_crowd_is_in_the_simulation_and_the_trace() -> None:
