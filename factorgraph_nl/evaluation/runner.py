@@ -15,7 +15,14 @@ import numpy as np
 
 from factorgraph_nl.evaluation.columns import COLUMNS, PERTURBED_COLUMNS, approach_columns
 
-__all__ = ["COLUMNS", "PERTURBED_COLUMNS", "approach_columns", "evaluate_corpus", "evaluate_entry"]
+__all__ = [
+    "COLUMNS",
+    "PERTURBED_COLUMNS",
+    "approach_columns",
+    "crowded",
+    "evaluate_corpus",
+    "evaluate_entry",
+]
 
 
 def _parse_matches(sdcs: Sequence[Any], expected: Sequence[Any]) -> bool:
@@ -42,6 +49,7 @@ def evaluate_entry(
     runs_dir: str | None = None,
     perturbation: int | None = None,
     perturb_seed: int = 0,
+    crowd: int | None = None,
     robot: str = "planner",
     *,
     bags: bool = False,
@@ -58,6 +66,10 @@ def evaluate_entry(
     With ``perturbation=k`` the run is of the k-th perturbed copy of the scenario
     (:mod:`factorgraph_nl.evaluation.perturb`, drawn from ``perturb_seed``); its files are
     ``<id>.v<k>.json`` / ``.png`` and its row has :data:`PERTURBED_COLUMNS`.
+
+    With ``crowd=N`` the scenario runs with N bystanders (``crowd: {count: N}``, seeded
+    from the scenario's seed) and perception on (:func:`crowded`); its files are
+    ``<id>.crowd<N>.json`` / ``.png``.
 
     Examples
     --------
@@ -87,6 +99,8 @@ def evaluate_entry(
 
         rng = variant_rng(entry.id, perturb_seed, perturbation)
         scenario = perturb_scenario(scenario, rng=rng, world=world)
+    if crowd is not None:
+        scenario = crowded(scenario, crowd)
     run_world = auto_world(world, scenario.seed) if condition == "auto" else world
     parsed = parse_command(str(scenario.command))
     config = ControllerConfig() if backend is None else replace(ControllerConfig(), backend=backend)
@@ -94,6 +108,7 @@ def evaluate_entry(
     status, reason = "failed", ""
     controller = None
     try:
+        # (with perception on, sim.observe() tells the controller only what the robot saw)
         controller = Controller(
             parsed.sdcs,
             run_world,
@@ -118,7 +133,7 @@ def evaluate_entry(
     if runs_dir is not None:
         _write_run(
             runs_dir,
-            entry.id if perturbation is None else f"{entry.id}.v{perturbation}",
+            _run_name(entry.id, perturbation, crowd),
             sim,
             parsed,
             sdcs,
@@ -171,6 +186,34 @@ def evaluate_entry(
     return {column: row.get(column) for column in PERTURBED_COLUMNS}
 
 
+def _run_name(scenario_id: str, perturbation: int | None, crowd: int | None) -> str:
+    name = scenario_id if perturbation is None else f"{scenario_id}.v{perturbation}"
+    return name if crowd is None else f"{name}.crowd{crowd}"
+
+
+def crowded(scenario: Any, count: int) -> Any:
+    """``scenario`` with ``count`` bystanders and the robot's perception on (range 10 m,
+    σ 0.1 m, drop-outs on 5% of the steps), unless it has its own crowd or perception.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.sim.scenario import default_scenario
+    >>> copy = crowded(default_scenario(), 10)
+    >>> copy.crowd.count, copy.perception.noise
+    (10, 0.1)
+    """
+    from dataclasses import replace
+
+    from factorgraph_nl.sim.crowd import CrowdSpec
+    from factorgraph_nl.sim.perception import PerceptionSpec
+
+    return replace(
+        scenario,
+        crowd=scenario.crowd or CrowdSpec(count=int(count)),
+        perception=scenario.perception or PerceptionSpec(range=10.0, noise=0.1, dropout=0.05),
+    )
+
+
 def _write_run(
     runs_dir, name, sim, parsed, sdcs, status, scenario, controller, world, failed, bag_verdict
 ):
@@ -209,6 +252,7 @@ def evaluate_corpus(
     perturb_seed: int = 0,
     robots: Sequence[str] = ("planner",),
     bags: bool = False,
+    crowd: int | None = None,
 ) -> Any:
     """Evaluate every entry (joblib over ``n_jobs`` processes); a pandas DataFrame of rows.
 
@@ -216,7 +260,8 @@ def evaluate_corpus(
 
     With ``perturb=N`` (N > 0) every entry runs as its N perturbed copies instead (rows in
     entry order, then copy order, with :data:`PERTURBED_COLUMNS`). ``robots`` adds rows of
-    null robots (``stay``, ``straight``, ``lead``, ``chase``) after the planner's.
+    null robots (``stay``, ``straight``, ``lead``, ``chase``) after the planner's. With
+    ``crowd=N`` every run has N bystanders and perception on (see :func:`evaluate_entry`).
 
     Examples
     --------
@@ -232,7 +277,7 @@ def evaluate_corpus(
     if perturb > 0:
         jobs = (
             delayed(evaluate_entry)(
-                e, condition, backend, demonstrators, runs_dir, k, perturb_seed, bags=bags
+                e, condition, backend, demonstrators, runs_dir, k, perturb_seed, crowd, bags=bags
             )
             for e in entries
             for k in range(perturb)
@@ -246,6 +291,7 @@ def evaluate_corpus(
                 backend,
                 demonstrators and r == "planner",
                 runs_dir,
+                crowd=crowd,
                 robot=r,
                 bags=bags,
             )
@@ -257,7 +303,8 @@ def evaluate_corpus(
     rows = []
     with tqdm(
         total=total,
-        desc=f"evaluate ({condition}{', perturbed' if perturb > 0 else ''})",
+        desc=f"evaluate ({condition}{', perturbed' if perturb > 0 else ''}"
+        f"{f', crowd {crowd}' if crowd is not None else ''})",
         unit=unit,
         file=sys.stderr,
         disable=not progress,

@@ -15,6 +15,9 @@
         behavior: {kind: walk_to, goal: kitchen, speed: 0.8, delay: 0, when_reached: follow_robot}
     limits: {max_time: 240, dt: 0.1}   # simulated seconds; dt is the fixed simulation step
     judge: {avoid_distance: 3.0}       # optional overrides of the judge's thresholds
+    crowd: {count: 10, seed: 3, speed: [0.6, 1.0]}   # optional bystanders (sim/crowd.py)
+    perception: {range: 10, noise: 0.1, dropout: 0.05, dropout_seconds: 1, seed: 0}
+                                       # optional: the robot sees only this (sim/perception.py)
     seed: 0
 
 Behaviour keys: ``kind`` (see :data:`~factorgraph_nl.sim.people.BEHAVIOR_KINDS`), ``goal``
@@ -34,7 +37,9 @@ import yaml
 
 from factorgraph_nl.errors import FgnlError, ScenarioError, UnknownNameError
 from factorgraph_nl.sim._scenario_parse import SCHEMA, Location, check_seed, parse_scenario
+from factorgraph_nl.sim.crowd import CROWD_PREFIX, CrowdSpec, crowd_starts
 from factorgraph_nl.sim.people import BehaviorSpec
+from factorgraph_nl.sim.perception import PerceptionSpec
 from factorgraph_nl.sim.rules import Thresholds
 from factorgraph_nl.sim.simulation import DEFAULT_DT
 
@@ -91,7 +96,7 @@ class Limits:
 
 @dataclass(frozen=True)
 class PersonSpec:
-    """One person of a scenario.
+    """One person of a scenario; ``crowd`` marks the bystanders a ``crowd:`` adds.
 
     Examples
     --------
@@ -104,6 +109,7 @@ class PersonSpec:
     behavior: BehaviorSpec
     speaker: bool = False
     vanish_at: float | None = None
+    crowd: bool = False
 
 
 @dataclass(frozen=True)
@@ -127,6 +133,8 @@ class Scenario:
     judge: Thresholds = field(default_factory=Thresholds)
     seed: int = 0
     source: str = ""
+    crowd: CrowdSpec | None = None
+    perception: PerceptionSpec | None = None
 
     @classmethod
     def from_dict(
@@ -174,6 +182,48 @@ class Scenario:
         'bob'
         """
         return next((person.name for person in self.people if person.speaker), None)
+
+    def crowd_people(self, world: Any) -> tuple[PersonSpec, ...]:
+        """The ``crowd:``'s bystanders as people (none without it): ``bystander_1``, ...,
+        marked ``crowd=True``, wandering between the map's places
+        (:mod:`factorgraph_nl.sim.crowd`).
+
+        Examples
+        --------
+        >>> scenario = replace(default_scenario(), crowd=CrowdSpec(count=3, seed=1))
+        >>> crowd = scenario.crowd_people(scenario.load_world())
+        >>> [(p.name, p.crowd, p.behavior.kind) for p in crowd][:2]
+        [('bystander_1', True, 'wander'), ('bystander_2', True, 'wander')]
+        """
+        if self.crowd is None:
+            return ()
+        taken = [self.resolve(self.robot_at, world)]
+        taken += [self.resolve(person.at, world) for person in self.people]
+        places = tuple(place.name for place in world.places.places)
+        return tuple(
+            PersonSpec(
+                f"{CROWD_PREFIX}{k}",
+                xy,
+                BehaviorSpec("wander", via=places, speed=speed),
+                crowd=True,
+            )
+            for k, (xy, speed) in enumerate(
+                crowd_starts(self.crowd, self.seed, world, taken), start=1
+            )
+        )
+
+    def with_crowd(self, world: Any) -> Scenario:
+        """This scenario with its crowd added to ``people`` (and ``crowd`` cleared).
+
+        Examples
+        --------
+        >>> scenario = replace(default_scenario(), crowd=CrowdSpec(count=2))
+        >>> full = scenario.with_crowd(scenario.load_world())
+        >>> [p.name for p in full.people], full.crowd
+        (['person', 'bystander_1', 'bystander_2'], None)
+        """
+        crowd = self.crowd_people(world)
+        return replace(self, people=tuple(self.people) + crowd, crowd=None)
 
     def load_world(self) -> Any:
         """The scenario's :class:`~factorgraph_nl.world.World` (cached per map and places).

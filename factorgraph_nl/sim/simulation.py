@@ -6,6 +6,10 @@ once per fixed step (``dt``, 0.1 s by default) with the route it wants the robot
 robot's new position. The history (one row per step, starting with the initial state at
 t = 0) is what the planner conditions on (the paper's H) and what the trace records.
 
+People either walk straight to where their behaviour aims (a Simulation made directly, as
+in small tests) or are steered by reciprocal collision avoidance among each other, the robot
+and the walls (:mod:`factorgraph_nl.sim.local_motion`; every run of a scenario).
+
 Randomness (``wander``) comes from one generator per person, seeded from the scenario's seed
 and the person's index, so the same scenario always gives the same run.
 """
@@ -18,8 +22,11 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from factorgraph_nl.control.observations import Observation
-from factorgraph_nl.sim.people import Navigator, Person
-from factorgraph_nl.sim.robot import Move, Robot
+from factorgraph_nl.sim.local_motion import LocalMotion
+from factorgraph_nl.sim.people import PERSON_RADIUS, Navigator, Person
+from factorgraph_nl.sim.perception import Perception, Sighting
+from factorgraph_nl.sim.robot import ROBOT_RADIUS, Move, Robot
+from factorgraph_nl.sim.steering import steer_people
 from factorgraph_nl.sim.trace import Grounding, PlannedRoute, Trace, TraceStep
 
 if TYPE_CHECKING:
@@ -45,6 +52,13 @@ class Simulation:
         Seeds every person's generator.
     max_time : float
         Simulated seconds after which :attr:`timed_out` is true.
+    local_motion : LocalMotion, optional
+        Steers the people (they give way to each other and to the robot, and keep off the
+        walls); without it they walk straight to where their behaviour aims.
+    perception : Perception, optional
+        The robot's people sensor: with it, every step records what the robot saw
+        (:meth:`observations`, :meth:`tracks`, the trace's ``seen``); without it the robot
+        sees everyone present, exactly.
 
     Examples
     --------
@@ -66,6 +80,8 @@ class Simulation:
         dt: float = DEFAULT_DT,
         seed: int = 0,
         max_time: float = 240.0,
+        local_motion: LocalMotion | None = None,
+        perception: Perception | None = None,
     ) -> None:
         self.robot = robot
         self.people = {person.name: person for person in people}
@@ -85,10 +101,30 @@ class Simulation:
         self._costs: list[float | None] = [None]
         self._plans: list[tuple[float, np.ndarray]] = []
         self.last_move: Move | None = None
+        self.local_motion = local_motion
+        self.perception = perception
+        self._observations: list[Sighting] = []
+        self._tracks: dict[str, list[tuple[float, float]]] = {}  # what the robot saw of each
+        self._agents: dict[str, int] = {}
+        self._passing: dict[str, tuple[str, float]] = {}  # whom each walker passes, on which side
+        self._wedged: dict[str, float] = {}  # how long each walker has been held by walls
+        if local_motion is not None:
+            local_motion.add_robot(robot.xy, radius=ROBOT_RADIUS)
+            for name, person in self.people.items():
+                person.steered = True
+                self._agents[name] = local_motion.add_person(
+                    person.xy, radius=PERSON_RADIUS, max_speed=person.speed
+                )
+        self._observe()
 
     @classmethod
-    def from_scenario(cls, scenario: Scenario, world: Any = None) -> Simulation:
+    def from_scenario(
+        cls, scenario: Scenario, world: Any = None, *, steer_people: bool = True
+    ) -> Simulation:
         """Set up a scenario's robot and people in ``world`` (default: the scenario's world).
+
+        With ``steer_people`` (the default) people are steered by local motion among the
+        map's walls; without, they walk straight along their routes as scripted.
 
         Examples
         --------
@@ -98,6 +134,7 @@ class Simulation:
         (0.0, ['person'], 0.1)
         """
         world = scenario.load_world() if world is None else world
+        scenario = scenario.with_crowd(world)
         robot = Robot(scenario.resolve(scenario.robot_at, world), world.roadmap.is_free)
         navigator = Navigator.from_roadmap(world.roadmap)
         people = []
@@ -115,12 +152,24 @@ class Simulation:
                     vanish_at=spec.vanish_at,
                 )
             )
+        motion = None
+        if steer_people:
+            from factorgraph_nl.sim.walls import wall_polygons
+
+            walls = wall_polygons(world.map, world.roadmap)
+            motion = LocalMotion(walls, dt=scenario.limits.dt, pooled=True)
         return cls(
             robot,
             people,
             dt=scenario.limits.dt,
             seed=scenario.seed,
             max_time=scenario.limits.max_time,
+            local_motion=motion,
+            perception=None
+            if scenario.perception is None
+            else Perception(
+                scenario.perception, world.visibility, dt=scenario.limits.dt, seed=scenario.seed
+            ),
         )
 
     @property
@@ -180,15 +229,20 @@ class Simulation:
         if dt is not None and abs(dt - self.dt) > 1e-12:
             raise ValueError(f"the simulation step is fixed at {self.dt} s, not {dt}")
         self._record_plan(robot_route)
+        before = self.robot.xy.copy()
         move = self.robot.achieve_state(robot_route, self.dt)
-        for name, person in self.people.items():
-            person.step(self.dt, self.robot.xy, self._rngs[name])
+        if self.local_motion is None:
+            for name, person in self.people.items():
+                person.step(self.dt, self.robot.xy, self._rngs[name])
+        else:
+            steer_people(self, before)
         self.step_count += 1
         self._robot.append(self.robot.xy.copy())
         for name, person in self.people.items():
             self._people[name].append(self._seen(person))
         self._active.append(int(active_sdc))
         self._costs.append(plan_cost)
+        self._observe()
         self.last_move = move
         return move
 
@@ -200,10 +254,52 @@ class Simulation:
             return
         self._plans.append((self.time, route))
 
+    def _observe(self) -> None:
+        if self.perception is None:
+            return
+        present = {name: p.xy for name, p in self.people.items() if p.present}
+        observation = self.perception.observe(self.time, self.robot.xy, present)
+        self._observations.append(observation)
+        for name in self.people:
+            xy = observation.people.get(name)
+            self._tracks.setdefault(name, []).append((np.nan, np.nan) if xy is None else xy)
+
+    def sightings(self) -> list[Sighting] | None:
+        """What the robot's perception reported at every step so far (None without it).
+
+        Examples
+        --------
+        >>> Simulation(Robot((0.0, 0.0), lambda p: np.ones(len(p), bool))).sightings() is None
+        True
+        """
+        return None if self.perception is None else list(self._observations)
+
+    def tracks(self) -> dict[str, np.ndarray]:
+        """What the robot has seen of each person: (T, 2) like :meth:`people_history`, with
+        the measured position where seen and NaN where not (ground truth without perception).
+
+        Examples
+        --------
+        >>> from factorgraph_nl.sim.people import BehaviorSpec
+        >>> from factorgraph_nl.sim.perception import PerceptionSpec
+        >>> bob = Person("bob", (11.0, 0.0), BehaviorSpec("stay"), Navigator.open_floor())
+        >>> sensor = Perception(PerceptionSpec(range=10.0), None, dt=0.5)
+        >>> sim = Simulation(Robot((0.0, 0.0), lambda p: np.ones(len(p), bool)), [bob], dt=0.5,
+        ...                  perception=sensor)
+        >>> _ = sim.step(robot_route=(10.0, 0.0)); _ = sim.step(robot_route=(10.0, 0.0))
+        >>> np.isnan(sim.tracks()["bob"][:, 0]).tolist()     # in range from the 2nd step
+        [True, True, False]
+        """
+        if self.perception is None:
+            return self.people_history()
+        return {name: np.array(track) for name, track in self._tracks.items()}
+
     def observe(self) -> Observation:
         """What the robot observes now: the time, its position, the people present.
 
-        A person who is not present (vanished) is known but not seen (None).
+        A person who is not present (vanished) is known but not seen (None). With perception
+        on, people are where the robot's perception saw them, and None when it did not
+        (:mod:`factorgraph_nl.sim.perception`): the controller then plans on tracks.
 
         Examples
         --------
@@ -216,9 +312,18 @@ class Simulation:
         >>> _ = sim.step(robot_route=(3.0, 0.0))
         >>> sim.observe().t, sim.observe().robot, sim.observe().people
         (0.5, (0.6, 0.0), {'bob': None})
+        >>> from factorgraph_nl.sim.perception import PerceptionSpec
+        >>> far = Person("al", (12.0, 0.0), BehaviorSpec("stay"), Navigator.open_floor())
+        >>> sensor = Perception(PerceptionSpec(range=10.0), None, dt=0.5)
+        >>> free = lambda p: np.ones(len(p), bool)
+        >>> Simulation(Robot((0.0, 0.0), free), [far], dt=0.5, perception=sensor).observe().people
+        {'al': None}
         """
-        people = {}
+        people: dict[str, tuple[float, float] | None] = {}
         for name in self.people:
+            if self.perception is not None:
+                people[name] = self._observations[-1].people.get(name)
+                continue
             xy = self._people[name][-1]
             people[name] = None if np.isnan(xy[0]) else (float(xy[0]), float(xy[1]))
         robot = self._robot[-1]
@@ -310,6 +415,7 @@ class Simulation:
                 for name, track in self._people.items()
                 if not np.isnan(track[i][0])
             }
+            seen = None if self.perception is None else self._observations[i].seen
             steps.append(
                 TraceStep(
                     round(float(t), 9),
@@ -317,6 +423,7 @@ class Simulation:
                     people,
                     self._active[i],
                     self._costs[i],
+                    seen=seen,
                 )
             )
         plans = tuple(PlannedRoute(t, np.array(route, dtype=float)) for t, route in self._plans)
