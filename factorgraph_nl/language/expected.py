@@ -62,8 +62,8 @@ class ExpectedSDC:
 
         Examples
         --------
-        >>> ExpectedSDC.parse("follow | - | her | =the courier")
-        ExpectedSDC(verb_lemma='follow', verb_name='follow', relation=None, landmark='her', refers_to='the courier')
+        >>> ExpectedSDC.parse("follow | - | her | =the courier").refers_to
+        'the courier'
         >>> ExpectedSDC.parse("go | to")
         Traceback (most recent call last):
         ...
@@ -169,7 +169,8 @@ def score_expected(
 
     Examples
     --------
-    >>> cmd = ExpectedCommand("Go to the kitchen.", "x", (ExpectedSDC.parse("go | to | the kitchen"),))
+    >>> want = (ExpectedSDC.parse("go | to | the kitchen"),)
+    >>> cmd = ExpectedCommand("Go to the kitchen.", "x", want)
     >>> score_expected([cmd])["categories"]["x"]["exact_sdc"]
     1.0
     """

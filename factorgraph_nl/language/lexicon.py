@@ -172,6 +172,10 @@ RELATION_NAMES: dict[str, str] = {
     "ot": "to",
     "int": "into",
     "awya from": "away from",
+    # informal spellings of route directions and texting
+    "thru": "through",
+    "thro": "through",
+    "2": "to",
 }
 
 PRONOUNS: dict[str, str] = {

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import unicodedata
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -18,9 +18,10 @@ from factorgraph_nl.language.lexicon import (
     VERB_NAMES,
 )
 from factorgraph_nl.language.model import load_tagger
+from factorgraph_nl.language.repair import blank_quotes, repair_tags
 from factorgraph_nl.language.segment import build_sdcs
 from factorgraph_nl.language.tokens import Token, lemmatise, tokenise
-from factorgraph_nl.sdc import SDC
+from factorgraph_nl.sdc import SDC, Phrase
 
 __all__ = ["MAX_COMMAND_CHARS", "ParseResult", "parse_command", "tag_command"]
 
@@ -131,6 +132,22 @@ def _understood(word: str, vocabulary: frozenset[str]) -> bool:
     )
 
 
+def _unquoted(sdc: SDC) -> SDC:
+    # A phrase read from the blanked text: its words without the quotes, same span.
+    def tidy(phrase: Phrase | None) -> Phrase | None:
+        if phrase is None:
+            return None
+        return Phrase(" ".join(phrase.text.split()), phrase.start, phrase.end)
+
+    return replace(
+        sdc,
+        figure=tidy(sdc.figure),
+        verb=tidy(sdc.verb),
+        relation=tidy(sdc.relation),
+        landmark=tidy(sdc.landmark),
+    )
+
+
 def parse_command(text: str, *, model_dir: str | Path | None = None) -> ParseResult:
     """Turn a command into a sequence of SDCs (the paper's Sec. 3, Fig. 2).
 
@@ -163,12 +180,17 @@ def parse_command(text: str, *, model_dir: str | Path | None = None) -> ParseRes
     factorgraph_nl.errors.LanguageError: command has no words '?!'; fix: ...
     """
     text = unicodedata.normalize("NFC", _check_text(text))
-    tokens, tags = tag_command(text, model_dir)
+    # Quotes and brackets are blanked (same length, so every span stays put) before tagging.
+    plain = blank_quotes(text)
+    tokens, tags = tag_command(plain, model_dir)
     words = [t for t in tokens if _is_word(t)]
     if not words:
         raise LanguageError("command has no words", value=text, fix=_FIX)
     vocabulary = load_tagger(model_dir).vocabulary
-    sdcs = build_sdcs(text, tokens, tags)
+    tags = repair_tags(tokens, tags)
+    sdcs = build_sdcs(plain, tokens, tags)
+    if plain != text:
+        sdcs = tuple(_unquoted(s) for s in sdcs)
     # Words of a verb phrase read as a modelled verb ("keep your distance from") are understood.
     phrases = [(s.verb.start, s.verb.end) for s in sdcs if s.verb is not None and s.verb_modelled]
     unknown = tuple(

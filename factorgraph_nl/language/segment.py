@@ -34,6 +34,9 @@ _ORDER = {"F": 0, "V": 1, "R": 2, "L": 3}
 _ATTR = {"F": "figure", "V": "verb", "R": "relation", "L": "landmark"}
 _THIRD_PERSON = frozenset({"him", "her", "them"})
 _SPEAKER = frozenset({"me", "us", "myself"})
+# Verbs whose object is a person ("meet the plumber"), whatever the noun.
+_PERSON_VERBS = frozenset({"follow", "meet", "bring", "avoid"})
+_DEICTIC = frozenset({"here", "there", "it", "this", "that"})
 _TURN_VERBS = frozenset({"take", "make", "hang"})
 
 
@@ -178,6 +181,7 @@ def build_sdcs(text: str, tokens: list[Token], tags: list[str]) -> tuple[SDC, ..
         groups[-1][field] = (start, end)
     sdcs: list[SDC] = []
     last_person: Phrase | None = None
+    last_place: Phrase | None = None
     previous_end = 0  # the token after the previous clause
     for group in groups:
         fields = {_ATTR[f]: _phrase(text, tokens, a, b) for f, (a, b) in group.items()}
@@ -192,6 +196,13 @@ def build_sdcs(text: str, tokens: list[Token], tags: list[str]) -> tuple[SDC, ..
             low = landmark.lower
             if low in _SPEAKER:
                 refers_to = "speaker"
+            elif low == "here":
+                refers_to = "here"  # where the speaker is (the robot, with no speaker)
+            elif low == "there":
+                if last_place is not None:
+                    refers_to = last_place.lower
+                else:
+                    notes.append("'there' has no earlier place to refer to")
             elif low in _THIRD_PERSON:
                 if last_person is not None:
                     refers_to = last_person.lower
@@ -231,6 +242,11 @@ def build_sdcs(text: str, tokens: list[Token], tags: list[str]) -> tuple[SDC, ..
             negated = True
             notes.append("the clause is negated; negation is not modelled")
         person = landmark is not None and (is_person(landmark) or refers_to is not None)
+        if landmark is not None and refers_to is None and not person:
+            if "R" not in group and verb_name in _PERSON_VERBS:
+                last_person = landmark  # "greet the plumber": whom one meets is a person
+            elif landmark.lower not in _DEICTIC:
+                last_place = landmark
         if "R" in group:
             relation_name = normalise_relation(fields["relation"].text)
             if verb_lemma in VERBS_GO_WITH_RELATION and not person:
@@ -249,7 +265,9 @@ def build_sdcs(text: str, tokens: list[Token], tags: list[str]) -> tuple[SDC, ..
                 negated=negated,
             )
         )
-    return _while_going(text, _drop_reflexives_and_idioms(sdcs))
+    from factorgraph_nl.language.clauses import everyday_rules
+
+    return _while_going(text, tuple(everyday_rules(text, list(_drop_reflexives_and_idioms(sdcs)))))
 
 
 # "Get yourself to the kitchen": a reflexive object of a motion verb is the figure itself,

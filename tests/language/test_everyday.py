@@ -37,3 +37,22 @@ def test_everyday_set_is_large_and_covers_every_category() -> None:
 def test_no_everyday_command_is_trained_on() -> None:
     train = {c.text.lower().strip() for c in load_split(TRAIN_FILES)}
     assert not [c.text for c in _commands() if c.text.lower().strip() in train]
+
+
+def test_everyday_sets_score_at_least_090_exact_sdc() -> None:
+    first = score_expected(_commands())
+    fresh = score_expected(read_expected(default_model_dir() / "everyday_fresh_test.txt"))
+    assert first["exact_sdc"] >= 0.90, first["failures"][:5]
+    assert fresh["exact_sdc"] >= 0.90, fresh["failures"][:5]
+    assert min(c["exact_sdc"] for c in first["categories"].values()) >= 0.85
+
+
+def test_expected_file_errors_name_the_line(tmp_path) -> None:
+    import pytest
+
+    from factorgraph_nl.errors import LanguageError
+
+    bad = tmp_path / "bad.txt"
+    bad.write_text("Go to the lab.\n  = go | to\n", encoding="utf-8")
+    with pytest.raises(LanguageError, match=r"bad\.txt:2"):
+        read_expected(bad)
