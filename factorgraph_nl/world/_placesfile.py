@@ -18,6 +18,7 @@ from factorgraph_nl.world.places import (
     SceneObject,
     normalise_name,
 )
+from factorgraph_nl.world.reach import REACH, free_within_reach
 
 
 def _fail(what: str, source: str, **kwargs: object) -> PlacesError:
@@ -254,12 +255,17 @@ def _parse_objects(entries: object, source: str, occupancy_map: object) -> tuple
                     value=xy.tolist(),
                     fix=f"put it inside the map extent {_extent_text(occupancy_map)}",
                 )
-            if not bool(occupancy_map.is_free(xy)):  # type: ignore[attr-defined]
+            # A detected refrigerator or copier is an obstacle to the laser that saw it, so
+            # an object may sit on an occupied or unknown cell; it must only be within reach
+            # of free space, where the robot can stand next to it.
+            if not bool(occupancy_map.is_free(xy)) and not free_within_reach(  # type: ignore[attr-defined]
+                occupancy_map, xy
+            ):
                 raise _fail(
-                    f"{label} ({class_name}) is inside an obstacle or unknown space",
+                    f"{label} ({class_name}) is more than {REACH:g} m from any free cell",
                     source,
                     value=xy.tolist(),
-                    fix="move it onto a free cell of the map (e.g. next to the wall)",
+                    fix=f"move it to within {REACH:g} m of the map's free space",
                 )
         xy.setflags(write=False)
         objects.append(SceneObject(name=normalise_name(str(name)), class_name=class_name, xy=xy))

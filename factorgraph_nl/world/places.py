@@ -258,17 +258,35 @@ class Places:
         ...
         factorgraph_nl.errors.UnknownNameError: unknown place 'kitchen'; valid choices: lobby; ...
         """
+        from factorgraph_nl.world.naming import suggestion_text
+
         wanted = normalise_name(name_or_alias)
         for place in self.places:
             if wanted in place.names:
                 return place
+        aliases = [n for place in self.places for n in place.names]
         raise UnknownNameError(
             "unknown place",
             value=name_or_alias,
             choices=self.names(),
-            fix="use a place name or alias from the places file",
+            fix=suggestion_text(name_or_alias, aliases)
+            + "use a place name or alias from the places file",
             source=self.source or None,
         )
+
+    def referable_names(self) -> list[str]:
+        """Every name a command may use: place names, aliases, object classes and names.
+
+        Examples
+        --------
+        >>> fridge = SceneObject("refrigerator 1", "refrigerator", np.zeros(2))
+        >>> places = Places((Place.from_disc("lobby", (0, 0), 1.0, ("exit",)),), (fridge,), "")
+        >>> places.referable_names()
+        ['lobby', 'exit', 'refrigerator', 'refrigerator 1']
+        """
+        names = [n for place in self.places for n in place.names]
+        names += self.object_classes() + [thing.name for thing in self.objects]
+        return list(dict.fromkeys(names))
 
     def object(self, name: str) -> SceneObject:
         """The object called ``name`` ("refrigerator 1").

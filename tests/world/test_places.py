@@ -146,10 +146,6 @@ BAD_FILES = {
         "used by 'hall' and 'lobby'",
     ),
     "object off the map": (_data(objects=[{"class": "sink", "xy": [20, 1]}]), "outside the map"),
-    "object in a wall": (
-        _data(objects=[{"class": "sink", "xy": [4.5, 0.5]}]),
-        "inside an obstacle",
-    ),
     "object without xy": (_data(objects=[{"class": "sink"}]), "needs 'xy'"),
     "object without class": (_data(objects=[{"xy": [1, 1]}]), "needs a 'class'"),
 }
@@ -334,3 +330,30 @@ def test_summary_shows_dropped_roadmap_components() -> None:
     world = load_world("willow")
     assert world.roadmap.dropped, "willow has rooms behind too-narrow doors"
     assert "dropped" in world.summary()
+
+
+def test_an_object_on_an_occupied_cell_within_reach_of_free_space_loads() -> None:
+    # A detected copier is an obstacle to the laser that saw it: 0.5 m into the wall block.
+    places = parse_places(
+        _data(objects=[{"class": "copier", "xy": [4.5, 0.5]}]), occupancy_map=_grid_map()
+    )
+    assert places.object("copier 1").xy.tolist() == [4.5, 0.5]
+
+
+def test_an_object_beyond_reach_of_free_space_is_refused() -> None:
+    grid = np.zeros((60, 100), dtype=np.int8)
+    grid[:, 40:80] = 100  # a 4 m thick block: its middle is 2 m from free space
+    thick = OccupancyMap.from_array(grid, resolution=0.1, name="thick")
+    with pytest.raises(PlacesError, match=r"more than 1 m from any free cell") as caught:
+        parse_places(_data(objects=[{"class": "rack", "xy": [6.0, 3.0]}]), occupancy_map=thick)
+    assert "fix:" in str(caught.value) and "\n" not in str(caught.value)
+
+
+def test_unknown_place_suggests_the_closest_name() -> None:
+    places = parse_places(_data(), occupancy_map=_grid_map())
+    with pytest.raises(UnknownNameError, match=r"did you mean 'kitchen'"):
+        places.place("the kitchn")
+    with pytest.raises(UnknownNameError) as caught:
+        places.place("the zoo")
+    assert "did you mean" not in str(caught.value)
+    assert "sink" in places.referable_names()
