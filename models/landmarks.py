@@ -294,6 +294,14 @@ def person_landmark(phrase: str, entities: Sequence[Entity]) -> np.ndarray:
     [0.0, 0.9]
     >>> np.exp(person_landmark("the person", people)).round(2).tolist()
     [0.5, 0.5]
+
+    A scenario person's description is one of their names, so it picks them out; other
+    people still fit the description's head noun generically:
+
+    >>> crowd = [Entity("ann", "person", "ann", aliases=("woman in the red shirt",)),
+    ...          Entity("cy", "person", "cy")]
+    >>> np.exp(person_landmark("the woman in the red shirt", crowd)).round(2).tolist()
+    [0.9, 0.5]
     """
     phrase = normalise(phrase)
     scores = []
@@ -302,10 +310,29 @@ def person_landmark(phrase: str, entities: Sequence[Entity]) -> np.ndarray:
             scores.append(EXACT if entity.speaker else UNMATCHED)
             continue
         score = _match(phrase, _names(entity))
-        if score == UNMATCHED and phrase and phrase.split()[-1] in _PEOPLE_WORDS:
+        if score == UNMATCHED and _person_head(phrase) in _PEOPLE_WORDS:
             score = GENERIC
         scores.append(score)
     return np.array(scores, dtype=float)
+
+
+# Words that start what a person wears or carries: "the woman in the red shirt".
+_DESCRIPTION_STARTS = frozenset({"in", "with", "wearing", "carrying", "holding", "pushing"})
+
+
+def _person_head(phrase: str) -> str:
+    """The head noun of a (normalised) person phrase, before any description.
+
+    Examples
+    --------
+    >>> _person_head("woman in red shirt"), _person_head("man"), _person_head("")
+    ('woman', 'man', '')
+    """
+    words = phrase.split()
+    for i, word in enumerate(words):
+        if i > 0 and word in _DESCRIPTION_STARTS:
+            return words[i - 1]
+    return words[-1] if words else ""
 
 
 def score_entities(kind: str, phrase: str, entities: Sequence[Entity], **context) -> np.ndarray:
@@ -415,6 +442,6 @@ def named_entities(phrase: str | None, entities: Sequence[Entity]) -> np.ndarray
     """
     named = np.array([names_entity(phrase, e) for e in entities], dtype=bool)
     folded = normalise(phrase)
-    if not named.any() and folded and folded.split()[-1] in _PEOPLE_WORDS:
+    if not named.any() and folded and _person_head(folded) in _PEOPLE_WORDS:
         named = np.array([e.kind == "person" for e in entities], dtype=bool)
     return named

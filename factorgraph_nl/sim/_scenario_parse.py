@@ -24,7 +24,7 @@ if TYPE_CHECKING:
 SCHEMA = "factorgraph_nl/scenario@1"
 Location = str | tuple[float, float]
 _TOP_KEYS = ("schema", "map", "places", "command", "robot", "people", "limits", "judge", "seed")
-_PERSON_KEYS = ("name", "at", "xy", "behavior", "speaker", "vanish_at")
+_PERSON_KEYS = ("name", "at", "xy", "behavior", "speaker", "vanish_at", "description")
 _BEHAVIOR_KEYS = ("kind", "goal", "via", "speed", "delay", "when_reached")
 _MAX_SPEED = 3.0  # m/s: faster than any walker; catches unit mistakes
 
@@ -167,12 +167,24 @@ def parse_scenario(data: Any, base: Path, source: str) -> Scenario:
             when_reached=raw.get("when_reached"),
         )
         vanish = entry.get("vanish_at")
+        description = entry.get("description") or ()
+        if isinstance(description, str):
+            description = (description,)
+        if not isinstance(description, (list, tuple)) or not all(
+            isinstance(d, str) and d.strip() for d in description
+        ):
+            fail(
+                f"{what} description must be text or a list of texts",
+                description,
+                fix='write e.g. description: "woman in the red shirt"',
+            )
         specs.append(
             PersonSpec(
                 name=name,
                 at=location(entry, f"{what} start"),
                 behavior=behavior,
                 speaker=bool(entry.get("speaker", False)),
+                description=tuple(" ".join(d.lower().split()) for d in description),
                 vanish_at=None
                 if vanish is None
                 else number(vanish, f"{what} vanish_at", positive=False),

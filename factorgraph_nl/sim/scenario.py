@@ -97,6 +97,8 @@ class PersonSpec:
     --------
     >>> PersonSpec("bob", "lounge", BehaviorSpec("stay")).speaker
     False
+    >>> PersonSpec("ann", "lobby", BehaviorSpec("stay"), description=("woman in red",)).description
+    ('woman in red',)
     """
 
     name: str
@@ -104,6 +106,8 @@ class PersonSpec:
     behavior: BehaviorSpec
     speaker: bool = False
     vanish_at: float | None = None
+    #: How people may describe them instead of naming them ("woman in the red shirt").
+    description: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)

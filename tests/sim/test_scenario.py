@@ -256,3 +256,18 @@ def test_a_goal_the_person_cannot_walk_to_is_refused(tmp_path) -> None:
     assert load_scenario(_scenario_with(tmp_path, walks % "1.0, 3.0")).people[0].name == "bob"
     with pytest.raises(ScenarioError, match=r"'bob' cannot walk to their goal \[6.0, 2.0\]"):
         load_scenario(_scenario_with(tmp_path, walks % "6.0, 2.0"))  # free, behind the wall
+
+
+def test_person_description_is_optional_text_or_list() -> None:
+    from factorgraph_nl.sim.scenario import SCHEMA, Scenario
+
+    def people(description: object) -> dict:
+        person = {"name": "ann", "xy": [5, 5], "description": description}
+        return {"schema": SCHEMA, "map": "willow", "robot": {"xy": [1, 2]}, "people": [person]}
+
+    one = Scenario.from_dict(people("Woman in the  Red shirt"), check_world=False)
+    assert one.people[0].description == ("woman in the red shirt",)
+    two = Scenario.from_dict(people(["man with the cart", "porter"]), check_world=False)
+    assert two.people[0].description == ("man with the cart", "porter")
+    with pytest.raises(ScenarioError, match="description must be text"):
+        Scenario.from_dict(people(3), check_world=False)
