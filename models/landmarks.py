@@ -132,11 +132,15 @@ def normalise(phrase: str | None) -> str:
     'restroom'
     >>> normalise("my office's kitchenette")
     'office kitchen'
+    >>> normalise("her"), normalise("her office")
+    ('her', 'office')
     """
     if not phrase:
         return ""
     text = re.sub(r"'s\b", "", phrase.lower())
-    words = [w for w in _TOKEN.findall(text) if w not in _DETERMINERS]
+    tokens = _TOKEN.findall(text)
+    # "her" alone is the pronoun ("follow her"), not the possessive of "her office"
+    words = tokens if len(tokens) == 1 else [w for w in tokens if w not in _DETERMINERS]
     folded = []
     for word in words:
         if not _is_number(word):  # "32-331" is one token, never singularised or folded
