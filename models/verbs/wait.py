@@ -1,4 +1,7 @@
-"""The verb "wait" (also "stay", "stop"): stay put, for someone if a landmark is given."""
+"""The verb "wait" (also "stay"): stay put, for someone if a landmark is given.
+
+"stop" has its own family (:mod:`.stop`): a stop waits for nobody.
+"""
 
 from __future__ import annotations
 
@@ -8,7 +11,7 @@ from factorgraph_nl.models.registry import verb
 from factorgraph_nl.models.verbs._common import gap, soft_at_most
 
 
-@verb("wait", aliases=("stay", "stop", "remain"))
+@verb("wait", aliases=("stay", "remain"))
 def wait(figure: np.ndarray, landmark: np.ndarray | None, *, history_steps: int) -> np.ndarray:
     """The figure moves less than 1 m over the plan; with a landmark, it ends within 2 m.
 
