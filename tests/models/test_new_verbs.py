@@ -19,8 +19,9 @@ def test_stop_and_wait_are_separate_families() -> None:
 
 def test_stop_prefers_standing_still_over_rolling_on() -> None:
     stop = lookup("verb", "stop")
-    still, rolling = stop(_line(0, 0, 0.1), None, history_steps=1), stop(
-        _line(0, 1, 2), None, history_steps=1
+    still, rolling = (
+        stop(_line(0, 0, 0.1), None, history_steps=1),
+        stop(_line(0, 1, 2), None, history_steps=1),
     )
     assert still[0] > -0.2 and rolling[0] < -5
 
