@@ -11,6 +11,13 @@ def _cell(value: str | None) -> str:
     return "-" if value is None else value
 
 
+def _has_family(sdc) -> bool:  # type: ignore[no-untyped-def]
+    """Whether a planner verb family is registered for the lemma (wait, stop, return, ...)."""
+    from factorgraph_nl.models.registry import names
+
+    return (sdc.verb_lemma or "") in names("verb")
+
+
 def format_table(result) -> str:  # type: ignore[no-untyped-def]
     """A readable table of a ParseResult: one row per SDC.
 
@@ -20,6 +27,8 @@ def format_table(result) -> str:  # type: ignore[no-untyped-def]
     >>> print(format_table(parse_command("Walk to the lounge")))
     #  figure  verb        relation  landmark
     1  you     walk (go)   to        the lounge
+    >>> print(format_table(parse_command("Dance, then stop")).splitlines()[1:3])
+    ['1  you     dance (unmodelled)  -         -', '2  you     stop                -         -']
     """
     rows = [("#", "figure", "verb", "relation", "landmark")]
     notes: list[str] = []
@@ -28,7 +37,7 @@ def format_table(result) -> str:  # type: ignore[no-untyped-def]
         verb = _cell(data["verb"])
         if sdc.verb_name is not None and sdc.verb_name != sdc.verb_lemma:
             verb += f" ({sdc.verb_name})"
-        elif sdc.verb is not None and not sdc.verb_modelled:
+        elif sdc.verb is not None and not sdc.verb_modelled and not _has_family(sdc):
             verb += " (unmodelled)"
         if sdc.negated:
             verb = "NOT " + verb

@@ -40,9 +40,11 @@ folder first or choose another --trace path
 def check_run_input(scenario: Any, command: str | None, seed: int | None) -> None:
     """Everything about a run that is bad input, checked before simulating (exit 2).
 
-    The command must parse into something to ground, the seed be valid, and every landmark
-    phrase match a place, object or person of the scenario (the test the controller would
-    fail the run on, :func:`factorgraph_nl.first_step.scenario_graph`).
+    The command must parse into something to ground, the seed be valid, every clause's
+    verb and relation be one the planner can plan and the judge can judge
+    (:mod:`factorgraph_nl.sim.supported`), and every landmark phrase match a place, object
+    or person of the scenario (the test the controller would fail the run on,
+    :func:`factorgraph_nl.first_step.scenario_graph`).
 
     Examples
     --------
@@ -54,8 +56,12 @@ def check_run_input(scenario: Any, command: str | None, seed: int | None) -> Non
     """
     from factorgraph_nl.first_step import scenario_graph
     from factorgraph_nl.run import parse_run_command
+    from factorgraph_nl.sim.supported import check_judgeable, check_plannable
 
     parsed = parse_run_command(scenario, command, seed)
+    # Every clause must be one the planner can plan and the judge can judge.
+    check_plannable(parsed.command, parsed.sdcs)
+    check_judgeable(parsed.command, parsed.sdcs)
     scenario_graph(parsed, scenario)
 
 

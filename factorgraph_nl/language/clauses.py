@@ -70,9 +70,9 @@ def _a_person(sdc: SDC) -> bool:
 def _ellipsis(text: str, sdcs: list[SDC]) -> list[SDC]:
     out: list[SDC] = []
     for sdc in sdcs:
-        owner = next((s for s in reversed(out) if s.verb_lemma is not None), None)
+        owner = next((s for s in reversed(out) if s.verb is not None), None)
         if (
-            sdc.verb_lemma is None
+            sdc.verb is None
             and out
             and owner is not None
             and owner.verb_name == "go"
@@ -80,8 +80,11 @@ def _ellipsis(text: str, sdcs: list[SDC]) -> list[SDC]:
             and sdc.landmark is not None
             and _after_joiner(text, out[-1], sdc)
         ):
+            # The clause is a task of its own, as if the verb were written again ("and then
+            # (go) to the study"); its verb phrase is the one it inherits, where it was written.
             sdc = replace(
                 sdc,
+                verb=owner.verb,
                 verb_lemma=owner.verb_lemma,
                 verb_name="go",
                 relation_name=sdc.relation_name or "to",
@@ -91,7 +94,7 @@ def _ellipsis(text: str, sdcs: list[SDC]) -> list[SDC]:
     return out
 
 
-def _return(sdcs: list[SDC]) -> list[SDC]:
+def _return(text: str, sdcs: list[SDC]) -> list[SDC]:
     out: list[SDC] = []
     for sdc in sdcs:
         bare_back = (
@@ -100,6 +103,10 @@ def _return(sdcs: list[SDC]) -> list[SDC]:
             and sdc.relation.lower == "back"
             and sdc.landmark is None
         )
+        if bare_back and sdc.verb is not None and sdc.relation is not None:
+            # the verb phrase is "come back" as written
+            start, end = sdc.verb.start, sdc.relation.end
+            sdc = replace(sdc, verb=Phrase(" ".join(text[start:end].split()), start, end))
         if bare_back or (sdc.verb_lemma == "return" and sdc.relation is None and not sdc.landmark):
             sdc = replace(sdc, relation=None, relation_name=None, verb_lemma="return")
             sdc = replace(sdc, verb_name="return")
@@ -202,7 +209,7 @@ def everyday_rules(text: str, sdcs: list[SDC]) -> list[SDC]:
      {'figure': 'you', 'verb': 'go', 'relation': 'to', 'landmark': 'the study'}]
     """
     sdcs = _serial(text, sdcs)
-    sdcs = _return(sdcs)
+    sdcs = _return(text, sdcs)
     sdcs = _particle(sdcs)
     sdcs = _described(text, sdcs)
     sdcs = _ellipsis(text, sdcs)
