@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from factorgraph_nl.world.maps import load_map
-from factorgraph_nl.world.places import SCHEMA, parse_places
+from factorgraph_nl.world.places import SCHEMA
+from factorgraph_nl.world.places_file import parse_places
 from factorgraph_nl.world.reach import REACH, approach_point
 
 # A real laser map (Willow Garage, BSD; read from ../shared, not copied into the repository).
