@@ -26,13 +26,6 @@ from factorgraph_nl.testing.layout import (
 #: Import circles known when the layout moved, each waiting on the open work that removes
 #: it. This list may only shrink: a circle that is gone must be taken off it.
 KNOWN_MODULE_CIRCLES = {
-    frozenset(
-        {
-            "factorgraph_nl.language.features",
-            "factorgraph_nl.language.lexicon",
-            "factorgraph_nl.language.tokens",
-        }
-    ),
     frozenset({"factorgraph_nl.sim._scenario_parse", "factorgraph_nl.sim.scenario"}),
 }
 #: Folder cycles known when the layout moved: models/demonstrations call the planner's own

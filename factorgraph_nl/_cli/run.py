@@ -42,8 +42,8 @@ def check_run_input(scenario: Any, command: str | None, seed: int | None) -> Non
 
     The command must parse into something to ground, the seed be valid, every clause's
     verb and relation be one the planner can plan and the judge can judge
-    (:mod:`factorgraph_nl.sim.supported`), and every landmark phrase match a place, object
-    or person of the scenario (the test the controller would fail the run on,
+    (:func:`factorgraph_nl.sim.run.parse_run_command`), and every landmark phrase match a
+    place, object or person of the scenario (the test the controller would fail the run on,
     :func:`factorgraph_nl.sim.first_step.scenario_graph`).
 
     Examples
@@ -54,57 +54,11 @@ def check_run_input(scenario: Any, command: str | None, seed: int | None) -> Non
     ...
     factorgraph_nl.errors.UnknownNameError: nothing in the world matches 'the zoo'; ...
     """
-    from factorgraph_nl.errors import UnknownNameError
     from factorgraph_nl.sim.first_step import scenario_graph
     from factorgraph_nl.sim.run import parse_run_command
-    from factorgraph_nl.sim.supported import check_judgeable, check_plannable
 
     parsed = parse_run_command(scenario, command, seed)
-    # Every clause must be one the planner can plan and the judge can judge.
-    check_plannable(parsed.command, parsed.sdcs)
-    check_judgeable(parsed.command, parsed.sdcs)
-    world = scenario.load_world()
-    try:
-        scenario_graph(parsed, scenario, world)
-    except UnknownNameError as err:
-        raise _with_suggestion(err, scenario, world) from None
-
-
-def _with_suggestion(err: Any, scenario: Any, world: Any) -> Any:
-    """The "nothing in the world matches" error, with a "did you mean" and objects as choices.
-
-    Examples
-    --------
-    >>> from factorgraph_nl.errors import UnknownNameError
-    >>> from factorgraph_nl.sim.scenario import default_scenario
-    >>> scenario = default_scenario()
-    >>> err = UnknownNameError("nothing in the world matches", value="the kitchn", fix="name one")
-    >>> str(_with_suggestion(err, scenario, scenario.load_world())).split("; fix: ")[1]
-    "did you mean 'kitchen'? name one"
-    """
-    from factorgraph_nl.errors import UnknownNameError
-    from factorgraph_nl.world.naming import suggestion_text
-
-    if err.what != "nothing in the world matches" or not isinstance(err.value, str):
-        return err
-    from factorgraph_nl.models.landmarks import _SYNONYMS
-
-    people = [person.name for person in scenario.people]
-    people += [d for person in scenario.people for d in person.description]
-    places = world.places
-    classes = places.object_classes()
-    # the choices: places, aliases, object classes and people; the numbered object names
-    # ("couch 2") and the words that mean a class ("fridge") are suggested, not listed
-    choices = [n for place in places.places for n in place.names] + classes + people
-    spoken = [word for word, meaning in _SYNONYMS.items() if meaning in classes]
-    names = [*choices, *places.referable_names(), *spoken]
-    return UnknownNameError(
-        err.what,
-        value=err.value,
-        choices=dict.fromkeys(choices),
-        fix=suggestion_text(err.value, names) + (err.fix or ""),
-        source=err.source,
-    )
+    scenario_graph(parsed, scenario)
 
 
 def run_and_report(

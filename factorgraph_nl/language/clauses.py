@@ -21,6 +21,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from factorgraph_nl.language.lexicon import KNOWN_VERBS, VERB_NAMES
+from factorgraph_nl.language.mentions import is_person
 from factorgraph_nl.sdc import SDC, Phrase
 
 __all__ = ["everyday_rules"]
@@ -59,8 +60,6 @@ def _after_joiner(text: str, before: SDC, after: SDC) -> bool:
 
 
 def _a_person(sdc: SDC) -> bool:
-    from factorgraph_nl.language.segment import is_person
-
     if sdc.landmark_refers_to is not None:
         return True
     words = (sdc.landmark_text or "").split()

@@ -6,8 +6,6 @@ Changing what this module computes changes the model's input: bump
 
 from __future__ import annotations
 
-from functools import lru_cache
-
 from factorgraph_nl.language.lexicon import (
     MOTION_VERBS,
     MULTIWORD_VERBS,
@@ -17,6 +15,7 @@ from factorgraph_nl.language.lexicon import (
     RELATIONS,
     VERB_NAMES,
 )
+from factorgraph_nl.language.spelling import fuzzy_relation, fuzzy_verb
 from factorgraph_nl.language.tokens import Token, lemmatise
 
 __all__ = [
@@ -110,67 +109,6 @@ def _shape(word: str) -> str:
         if not out or out[-1] != kind:
             out.append(kind)
     return "".join(out)
-
-
-@lru_cache(maxsize=4096)
-def _within_one_edit(word: str, target: str) -> bool:
-    if abs(len(word) - len(target)) > 1 or word == target:
-        return word == target
-    if len(word) == len(target):
-        diff = [i for i, (a, b) in enumerate(zip(word, target, strict=True)) if a != b]
-        if len(diff) == 1:
-            return True
-        # one transposition of neighbours: "folow" is an edit, "flolow" a swap
-        return (
-            len(diff) == 2
-            and diff[1] == diff[0] + 1
-            and word[diff[0]] == target[diff[1]]
-            and word[diff[1]] == target[diff[0]]
-        )
-    short, long_ = sorted((word, target), key=len)
-    return any(long_[:i] + long_[i + 1 :] == short for i in range(len(long_)))
-
-
-_SINGLE_VERBS = sorted({v for v in VERB_NAMES if " " not in v and len(v) >= 4})
-
-
-@lru_cache(maxsize=4096)
-def fuzzy_verb(word: str) -> str | None:
-    """The known verb a misspelt word is one edit away from ("folow" -> "follow").
-
-    Examples
-    --------
-    >>> fuzzy_verb("folow"), fuzzy_verb("escrot"), fuzzy_verb("table")
-    ('follow', 'escort', None)
-    """
-    w = word.lower()
-    if len(w) < 4 or not w.isalpha():
-        return None
-    for verb in _SINGLE_VERBS:
-        if _within_one_edit(w, verb):
-            return verb
-    return None
-
-
-_LONG_RELATIONS = sorted({r for r in RELATIONS if " " not in r and len(r) >= 5})
-
-
-@lru_cache(maxsize=4096)
-def fuzzy_relation(word: str) -> str | None:
-    """The one-word relation a misspelt word is one edit away from ("acorss" -> "across").
-
-    Examples
-    --------
-    >>> fuzzy_relation("acorss"), fuzzy_relation("towrads"), fuzzy_relation("kitchen")
-    ('across', 'towards', None)
-    """
-    w = word.lower()
-    if len(w) < 5 or not w.isalpha() or w in _LONG_RELATIONS:
-        return None
-    for relation in _LONG_RELATIONS:
-        if _within_one_edit(w, relation):
-            return relation
-    return None
 
 
 def match_phrases(lowers: list[str], phrases: tuple[str, ...]) -> list[int]:

@@ -17,7 +17,6 @@ __all__ = [
     "RELATION_NAMES",
     "VERB_NAMES",
     "VERB_RELATIONS",
-    "normalise_relation",
     "normalise_verb",
 ]
 
@@ -209,27 +208,6 @@ PLACE_WORDS: frozenset[str] = _words(
     "whiteboard bookshelf lamp plant cubicle cubicles workshop server studio bar den "
     "study nursery ward pharmacy exam waiting"
 )
-
-
-def normalise_relation(phrase: str) -> str:
-    """Return the normalised relation name of a relation phrase.
-
-    Examples
-    --------
-    >>> normalise_relation("Toward")
-    'towards'
-    >>> normalise_relation("on the left of")
-    'to the left of'
-    >>> normalise_relation("down"), normalise_relation("acorss")
-    ('down', 'across')
-    """
-    from factorgraph_nl.language.features import fuzzy_relation
-
-    key = " ".join(phrase.lower().split())
-    if key not in RELATION_NAMES and key not in RELATIONS:
-        words = [fuzzy_relation(w) or w for w in key.split()]
-        key = " ".join(words)
-    return RELATION_NAMES.get(key, key)
 
 
 def normalise_verb(lemma: str, *, direct_object: bool = False, with_person: bool = False) -> str:

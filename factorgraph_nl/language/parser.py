@@ -8,7 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from factorgraph_nl.errors import LanguageError
-from factorgraph_nl.language.features import command_features, fuzzy_relation, fuzzy_verb
+from factorgraph_nl.language.features import command_features
 from factorgraph_nl.language.lexicon import (
     KNOWN_VERBS,
     PERSON_WORDS,
@@ -20,6 +20,7 @@ from factorgraph_nl.language.lexicon import (
 from factorgraph_nl.language.model import load_tagger
 from factorgraph_nl.language.repair import blank_quotes, repair_tags
 from factorgraph_nl.language.segment import build_sdcs
+from factorgraph_nl.language.spelling import fuzzy_relation, fuzzy_verb
 from factorgraph_nl.language.tokens import Token, lemmatise, tokenise
 from factorgraph_nl.sdc import SDC, Phrase
 

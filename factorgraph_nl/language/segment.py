@@ -11,17 +11,17 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from factorgraph_nl.language.features import fuzzy_verb
 from factorgraph_nl.language.lexicon import (
-    PERSON_WORDS,
-    PLACE_WORDS,
     VERB_NAMES,
     VERB_RELATIONS,
     VERBS_BRING_WITH_OBJECT,
     VERBS_GO_WITH_RELATION,
-    normalise_relation,
     normalise_verb,
 )
+from factorgraph_nl.language.mentions import SPEAKER_WORDS as _SPEAKER
+from factorgraph_nl.language.mentions import THIRD_PERSON as _THIRD_PERSON
+from factorgraph_nl.language.mentions import is_person
+from factorgraph_nl.language.spelling import fuzzy_verb, normalise_relation
 from factorgraph_nl.language.tokens import Token, lemmatise
 from factorgraph_nl.sdc import SDC, Phrase
 
@@ -32,8 +32,6 @@ FIELDS = ("F", "V", "R", "L")
 TAGS = ("O", *(f"{p}-{f}" for f in FIELDS for p in "BI"))
 _ORDER = {"F": 0, "V": 1, "R": 2, "L": 3}
 _ATTR = {"F": "figure", "V": "verb", "R": "relation", "L": "landmark"}
-_THIRD_PERSON = frozenset({"him", "her", "them"})
-_SPEAKER = frozenset({"me", "us", "myself"})
 # Verbs whose object is a person ("meet the plumber"), whatever the noun.
 _PERSON_VERBS = frozenset({"follow", "meet", "bring", "avoid"})
 _DEICTIC = frozenset({"here", "there", "it", "this", "that"})
@@ -129,30 +127,6 @@ def _is_negated(tokens: list[Token], verb_start: int) -> bool:
         if low not in _SKIPPABLE:
             return False
     return False
-
-
-def is_person(phrase: Phrase | None) -> bool:
-    """Whether a landmark phrase names a person: a role noun, a pronoun, or a proper name.
-
-    Examples
-    --------
-    >>> is_person(Phrase("the nurse", 0, 9)), is_person(Phrase("Tom", 0, 3))
-    (True, True)
-    >>> is_person(Phrase("the Kitchen", 0, 11)), is_person(Phrase("room 214", 0, 8))
-    (False, False)
-    """
-    if phrase is None:
-        return False
-    words = phrase.text.replace("'s", "").split()
-    lowers = [w.lower().strip(".,") for w in words]
-    if any(w in PLACE_WORDS or w.rstrip("s") in PLACE_WORDS for w in lowers):
-        return False
-    if any(w in PERSON_WORDS or w.rstrip("s") in PERSON_WORDS for w in lowers):
-        return True
-    if lowers and lowers[-1] in _THIRD_PERSON | _SPEAKER:
-        return True
-    # A capitalised word that is not a number reads as a name ("Tom", "Dr. Lee").
-    return any(w[:1].isupper() and w.isalpha() for w in words)
 
 
 def build_sdcs(text: str, tokens: list[Token], tags: list[str]) -> tuple[SDC, ...]:

@@ -63,17 +63,38 @@ def scenario_graph(parsed: Any, scenario: Any, world: Any = None) -> Any:
 
 
 def _unknown_landmark(phrase: str, scenario: Any, world: Any) -> UnknownNameError:
+    """ "Nothing in the world matches", with a "did you mean" and the objects among the choices.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.sim.scenario import default_scenario
+    >>> scenario = default_scenario()
+    >>> err = _unknown_landmark("the kitchn", scenario, scenario.load_world())
+    >>> err.fix.startswith("did you mean 'kitchen'? ")
+    True
+    """
+    from factorgraph_nl.models.landmarks import _SYNONYMS
+    from factorgraph_nl.world.naming import suggestion_text
+
     people = [person.name for person in scenario.people]
+    described = [d for person in scenario.people for d in person.description]
     if phrase.strip().lower() == "me":
         fix = "mark the person who speaks with speaker: true in the scenario (--scenario FILE)"
     else:
         who = f"a person of the scenario ({', '.join(people)})" if people else "a person"
         fix = f"name {who} or a place of the map, or give a --scenario FILE with them"
+    places = world.places
+    classes = places.object_classes()
+    # The choices: places, aliases, object classes and people. The numbered object names
+    # ("couch 2"), the words for a class ("fridge") and descriptions are suggested only.
+    choices = [n for place in places.places for n in place.names] + classes + people
+    spoken = [word for word, meaning in _SYNONYMS.items() if meaning in classes]
+    names = [*choices, *places.referable_names(), *spoken, *described]
     return UnknownNameError(
         "nothing in the world matches",
         value=phrase,
-        choices=list(world.places.names()) + people,
-        fix=fix,
+        choices=dict.fromkeys(choices),
+        fix=suggestion_text(phrase, names) + fix,
     )
 
 

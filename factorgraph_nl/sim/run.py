@@ -10,14 +10,16 @@ finished trace; the controller decides by its own costs when it is done.
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from typing import Any
 
 from factorgraph_nl.control.controller import Controller, ControllerConfig, Outcome, Replan, Switch
-from factorgraph_nl.errors import LanguageError
+from factorgraph_nl.control.plannable import check_plannable, clause_place
+from factorgraph_nl.errors import LanguageError, UnknownNameError
+from factorgraph_nl.sdc import SDC
 
-__all__ = ["RunResult", "parse_run_command", "run_scenario"]
+__all__ = ["RunResult", "check_judgeable", "parse_run_command", "run_scenario"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -81,7 +83,10 @@ def parse_run_command(scenario: Any, command: str | None = None, seed: int | Non
     """The parsed command of a run, after the checks that make it bad input (exit 2).
 
     The command (the scenario's unless given) must be non-empty and have something to
-    ground; a seed that overrides the scenario's must be valid as the YAML ``seed:`` is.
+    ground, every clause must be one the planner can plan
+    (:func:`factorgraph_nl.control.plannable.check_plannable`) and the judge can judge
+    (:func:`check_judgeable`); a seed that overrides the scenario's must be valid as the
+    YAML ``seed:`` is.
 
     Examples
     --------
@@ -105,6 +110,9 @@ def parse_run_command(scenario: Any, command: str | None = None, seed: int | Non
     parsed = parse_command(str(text))
     # A command of nothing but unmodelled verbs is bad input (exit 2), not a failed run.
     check_something_to_ground(parsed.sdcs)
+    # So is any clause the planner cannot plan or the judge cannot judge.
+    check_plannable(parsed.command, parsed.sdcs)
+    check_judgeable(parsed.command, parsed.sdcs)
     if seed is not None:
         check_seed(seed, fix="pass --seed 0 or more (a whole number)")
     return parsed
@@ -177,3 +185,69 @@ def run_scenario(
         world,
         time.perf_counter() - started,
     )
+
+
+def _judge_rules() -> tuple[object, set[str]] | None:
+    """The judge's rule lookup and names, when the judge has an open rule registry."""
+    try:
+        import factorgraph_nl.sim.judge  # noqa: F401  (declares the built-in rules)
+        from factorgraph_nl.sim import judge_rules  # type: ignore[attr-defined]
+    except ImportError:
+        return None
+    return judge_rules.lookup_rule, set(judge_rules.rule_names())
+
+
+def check_judgeable(command: str, sdcs: Sequence[SDC]) -> None:
+    """Raise when the judge could not judge a clause: no rule for its verb, or for going
+    with its relation.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.language import parse_command
+    >>> parsed = parse_command("Go to the kitchen.")
+    >>> check_judgeable(parsed.command, parsed.sdcs)
+    """
+    from factorgraph_nl.sim.clauses import JUDGED_VERBS, normalise_verb
+    from factorgraph_nl.sim.rules import RELATION_RULES
+
+    registry = _judge_rules()
+    for k, sdc in enumerate(sdcs):
+        lemma = sdc.verb_lemma
+        judged = normalise_verb(
+            lemma, person_object=sdc.landmark_refers_to is not None, relation=sdc.relation_name
+        )
+        if registry is not None:
+            lookup, rule_names = registry
+            known = lookup(lemma) is not None or lookup(judged) is not None  # type: ignore[operator]
+            choices = sorted(rule_names)
+        else:
+            known = judged in JUDGED_VERBS
+            choices = list(JUDGED_VERBS)
+        if lemma is not None and not known and registry is None:
+            raise UnknownNameError(
+                f"{clause_place(command, k, sdc)} has a verb the judge cannot judge",
+                value=lemma,
+                choices=choices,
+                fix="say it with one of these verbs",
+            )
+        if (
+            registry is None
+            and lemma is not None
+            and judged == "go"
+            and not sdc.relation_name
+            and sdc.landmark is None
+        ):
+            # "... and then return": a going to nowhere would count as done when it starts
+            raise UnknownNameError(
+                f"{clause_place(command, k, sdc)} names no place to go to, "
+                "so the judge cannot judge it",
+                value=lemma,
+                fix="say where to go ('go back to the lobby')",
+            )
+        if judged == "go" and sdc.relation_name and sdc.relation_name not in RELATION_RULES:
+            raise UnknownNameError(
+                f"{clause_place(command, k, sdc)} has a relation the judge cannot judge",
+                value=sdc.relation_name,
+                choices=sorted(RELATION_RULES),
+                fix="say it with one of these relations",
+            )

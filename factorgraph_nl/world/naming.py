@@ -7,6 +7,7 @@ valid names (edit distance, the article ignored) as a "did you mean".
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterable
 
 __all__ = ["did_you_mean", "edit_distance", "suggestion_text"]
@@ -38,9 +39,9 @@ def edit_distance(a: str, b: str) -> int:
 
 
 def _plain(text: str) -> str:
-    from factorgraph_nl.world.places import normalise_name
-
-    return normalise_name(text)
+    # as places compare names: lower case, single spaces, no leading article
+    words = re.sub(r"\s+", " ", str(text).strip().lower())
+    return re.sub(r"^(the|a|an) ", "", words)
 
 
 def did_you_mean(phrase: str, names: Iterable[str], *, limit: int = 3) -> list[str]:

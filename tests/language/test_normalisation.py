@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from factorgraph_nl.language.lexicon import normalise_relation, normalise_verb
+from factorgraph_nl.language.lexicon import normalise_verb
+from factorgraph_nl.language.spelling import normalise_relation
 from factorgraph_nl.language.tokens import lemmatise, tokenise
 
 

@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import pytest
 
+from factorgraph_nl.control.plannable import check_plannable
 from factorgraph_nl.errors import UnknownNameError
 from factorgraph_nl.language import parse_command
-from factorgraph_nl.sim.supported import check_judgeable, check_plannable
+from factorgraph_nl.sim.run import check_judgeable
 
 
 def _check(text: str) -> None:
@@ -37,7 +38,7 @@ def test_an_unplannable_relation_is_refused() -> None:
 
 
 def test_return_and_stop_are_refused_exactly_when_the_judge_has_no_rule_for_them() -> None:
-    from factorgraph_nl.sim.supported import _judge_rules
+    from factorgraph_nl.sim.run import _judge_rules
 
     registry = _judge_rules()
     if registry is not None and {"return", "stop"} <= registry[1]:
