@@ -83,7 +83,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
@@ -138,6 +138,9 @@ class Controller(ClauseRules):
         The command's text (graph titles).
     speaker : str, optional
         The person "me" refers to.
+    aliases : {name: (str, ...)}, optional
+        Other ways to refer to each person: how a command may describe them ("woman in
+        the red shirt").
 
     Examples
     --------
@@ -162,8 +165,10 @@ class Controller(ClauseRules):
         dt: float,
         command: str = "",
         speaker: str | None = None,
+        aliases: Mapping[str, tuple[str, ...]] | None = None,
     ) -> None:
         self.sdcs = tuple(sdcs)
+        self.aliases = dict(aliases or {})
         self.world = world
         self.log = ObservationLog(dt)
         self.config = config or ControllerConfig()
@@ -285,7 +290,13 @@ class Controller(ClauseRules):
 
         start = self._window()
         history = subsample(self.log.robot_history(), self._every, start)
-        people = observe_people(self.log.people_history(), self._every, start, speaker=self.speaker)
+        people = observe_people(
+            self.log.people_history(),
+            self._every,
+            start,
+            speaker=self.speaker,
+            aliases=self.aliases,
+        )
         return history, people
 
     def _last(self) -> int:

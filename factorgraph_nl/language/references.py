@@ -7,9 +7,9 @@ world, and this module decides it from plain data the grounding hands over (who 
 how far away, who speaks), so the rule is one function with one answer:
 
 - a pronoun with no earlier person refers to the only person the robot can see, else to
-  the nearest visible one; when the two nearest are about as near (within
-  :data:`TIE_METRES`), or nobody is visible, it is ambiguous and the command is refused,
-  naming the candidates;
+  the nearest visible one; with nobody in view, to the only person there is; when the two
+  nearest are about as near (within :data:`TIE_METRES`), or nobody is in view among
+  several, it is ambiguous and the command is refused, naming the candidates;
 - "here" is the speaker, or the robot itself when nobody speaks;
 - "there" with no earlier place is refused.
 """
@@ -95,6 +95,8 @@ def _nearest_visible(word: str, people: Mapping[str, Sighting]) -> str:
         ((s.distance, name) for name, s in people.items() if s.visible and not s.speaker),
     )
     others = sorted(name for name, s in people.items() if not s.speaker)
+    if not seen and len(others) == 1:
+        return others[0]  # nobody in view, but only one person there is to mean
     if not seen:
         raise UnknownNameError(
             "pronoun refers to nobody (no person is mentioned before it or in view)",

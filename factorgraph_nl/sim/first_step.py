@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import re
 import warnings
+from dataclasses import replace
 from typing import Any
 
 from factorgraph_nl.errors import UnknownNameError
@@ -39,6 +40,7 @@ def scenario_graph(parsed: Any, scenario: Any, world: Any = None) -> Any:
     factorgraph_nl.errors.UnknownNameError: nothing in the world matches 'bob'; ...
     """
     from factorgraph_nl.control.graph_building import build_graph
+    from factorgraph_nl.control.references import resolve_references
     from factorgraph_nl.graph.structure import GroundingWarning
     from factorgraph_nl.world.entities import PersonObservation
 
@@ -46,10 +48,22 @@ def scenario_graph(parsed: Any, scenario: Any, world: Any = None) -> Any:
     robot = scenario.resolve(scenario.robot_at, world)
     people = {
         person.name: PersonObservation(
-            person.name, scenario.resolve(person.at, world), person.speaker
+            person.name,
+            scenario.resolve(person.at, world),
+            person.speaker,
+            aliases=person.description,  # "the woman in the red shirt" names her
         )
         for person in scenario.people
     }
+    # Pronouns with nobody mentioned before them: the person in view (or refused here).
+    sdcs = resolve_references(
+        getattr(parsed, "sdcs", parsed),
+        world,
+        robot,
+        {name: p.position for name, p in people.items()},
+        speaker=scenario.speaker,
+    )
+    parsed = replace(parsed, sdcs=sdcs) if hasattr(parsed, "sdcs") else sdcs
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", GroundingWarning)
         graph = build_graph(parsed, world, history=robot, people=people)

@@ -16,6 +16,7 @@ from typing import Any
 
 from factorgraph_nl.control.controller import Controller, ControllerConfig, Outcome, Replan, Switch
 from factorgraph_nl.control.plannable import check_plannable, clause_place
+from factorgraph_nl.control.references import resolve_references
 from factorgraph_nl.errors import LanguageError, UnknownNameError
 from factorgraph_nl.sdc import SDC
 
@@ -158,13 +159,19 @@ def run_scenario(
     started = time.perf_counter()
     world = scenario.load_world()
     sim = Simulation.from_scenario(scenario, world)
+    start = sim.observe()
+    # Pronouns with nobody mentioned before them are whom the robot sees at the start.
+    clauses = resolve_references(
+        parsed.sdcs, world, start.robot, start.people, speaker=scenario.speaker
+    )
     controller = Controller(
-        parsed.sdcs,
+        clauses,
         world,
         config,
         dt=sim.dt,
         command=parsed.command,
         speaker=scenario.speaker,
+        aliases={p.name: p.description for p in scenario.people if p.description},
     )
     outcome = run_closed_loop(controller, sim, progress)
     sdcs = [s.to_json() for s in parsed.sdcs]

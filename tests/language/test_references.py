@@ -36,9 +36,12 @@ def test_equally_near_people_are_ambiguous_and_listed() -> None:
     assert "ann, bo" in str(caught.value) and "fix:" in str(caught.value)
 
 
-def test_nobody_in_view_is_refused() -> None:
-    with pytest.raises(UnknownNameError, match="refers to nobody"):
-        resolve_reference(_landmark_clause("Follow him."), {"ann": Sighting(False, 3.0)})
+def test_nobody_in_view_is_the_only_person_or_refused_among_several() -> None:
+    clause = _landmark_clause("Follow him.")
+    assert resolve_reference(clause, {"ann": Sighting(False, 3.0)}) == "ann"
+    with pytest.raises(UnknownNameError, match="refers to nobody") as caught:
+        resolve_reference(clause, {"ann": Sighting(False, 3.0), "bo": Sighting(False, 5.0)})
+    assert "ann, bo" in str(caught.value)
 
 
 def test_the_speaker_is_never_the_pronoun() -> None:

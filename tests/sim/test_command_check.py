@@ -49,3 +49,48 @@ def test_return_and_stop_are_refused_exactly_when_the_judge_has_no_rule_for_them
         _check("Go to the copy room and then return.")
     with pytest.raises(UnknownNameError, match="verb the judge cannot judge 'stop'"):
         _check("Stop.")
+
+
+def _scenario(tmp_path, command: str, people: list[dict]):
+    import yaml
+
+    from factorgraph_nl.sim.scenario import load_scenario
+
+    data = {
+        "schema": "factorgraph_nl/scenario@1",
+        "map": "willow",
+        "command": command,
+        "robot": {"at": "north hallway"},
+        "people": people,
+        "limits": {"max_time": 60},
+        "seed": 0,
+    }
+    path = tmp_path / "s.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return load_scenario(path)
+
+
+def test_a_description_picks_the_described_person_out(tmp_path) -> None:
+    from factorgraph_nl.sim.first_step import scenario_graph
+
+    people = [
+        {"name": "zoe", "at": "elevators", "description": "woman in the red shirt"},
+        {"name": "al", "at": "lobby", "description": "man with the cart"},
+    ]
+    for command, who in (
+        ("Follow the man with the cart.", "al"),
+        ("Follow the woman in the red shirt.", "zoe"),
+    ):
+        scenario = _scenario(tmp_path, command, people)
+        graph = scenario_graph(parse_command(command), scenario)
+        assert graph.variables["landmark[0]"].labels[0] == who, command
+
+
+def test_a_pronoun_among_people_out_of_view_is_refused_naming_them(tmp_path) -> None:
+    from factorgraph_nl.sim.first_step import scenario_graph
+
+    people = [{"name": "zoe", "at": "kitchen"}, {"name": "al", "at": "lobby"}]
+    scenario = _scenario(tmp_path, "Follow her.", people)
+    with pytest.raises(UnknownNameError, match="refers to nobody") as caught:
+        scenario_graph(parse_command("Follow her."), scenario)
+    assert "al, zoe" in str(caught.value)
