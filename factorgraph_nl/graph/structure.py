@@ -42,6 +42,9 @@ __all__ = [
 ]
 
 OBJECT_RADIUS = 0.5  # metres: the extent given to a detected object
+#: Metres: how far from an object on an occupied cell the robot may stand when no pose
+#: within arm's reach has room for it (the places file allows objects up to 1 m inside).
+REACH_FALLBACK = 1.6
 #: Relations that name where a meeting happens ("meet me | in the lounge"): after a ``meet``
 #: clause they are scored where the robot meets its person (``RelationFactor.meeting``).
 MEETING_PLACE_RELATIONS = frozenset({"in", "at", "into", "inside", "to"})
@@ -94,10 +97,32 @@ def world_entities(world: Any) -> list[Entity]:
                 contents=contents,
             )
         )
+    occupancy = getattr(world, "map", None)
     for obj in objects:
-        region = Region.disc(np.asarray(obj.xy, float), OBJECT_RADIUS)
+        region = Region.disc(_standing_point(occupancy, obj.xy), OBJECT_RADIUS)
         found.append(Entity(obj.name, "object", obj.name, class_name=obj.class_name, region=region))
     return found
+
+
+_STANDING: dict[tuple, np.ndarray] = {}
+
+
+def _standing_point(occupancy: Any, xy: Any) -> np.ndarray:
+    """Where the robot stands to be at an object: the object itself on a free cell, else
+    the nearest free pose within arm's reach that sees it (a fridge is an obstacle to the
+    laser that mapped it: "go to the refrigerator" ends next to it)."""
+    point = np.asarray(xy, float)
+    if occupancy is None or not hasattr(occupancy, "is_free") or bool(occupancy.is_free(point)):
+        return point
+    key = (id(occupancy), occupancy.shape, occupancy.resolution, float(point[0]), float(point[1]))
+    if key not in _STANDING:
+        from factorgraph_nl.world.reach import approach_point
+
+        found = approach_point(occupancy, point)
+        if found is None:  # deeper in than a robot's radius allows: the nearest pose there is
+            found = approach_point(occupancy, point, reach=REACH_FALLBACK)
+        _STANDING[key] = point if found is None else found
+    return _STANDING[key]
 
 
 def normalise_people(people: Any) -> dict[str, PersonObservation]:

@@ -16,9 +16,6 @@ __all__ = ["REACH", "approach_point", "free_within_reach"]
 
 #: Arm's reach (m): how close a free pose must be to an object to count as at it.
 REACH = 1.0
-# The first blocked point on the line of sight must lie this close to the object: the
-# obstacle the line enters is the object itself (its own blob of occupied cells).
-_OWN_FOOTPRINT = 0.5
 
 
 def _disc_offsets(radius: float, step: float) -> np.ndarray:
@@ -54,8 +51,10 @@ def approach_point(
 
     Candidates lie within ``reach`` of the object; each must be free with ``clearance``
     metres around it (the robot's radius), and the line from it to the object must be
-    free until it enters the object's own obstacle. ``None`` when no candidate is left.
-    An object on a free cell, with room around it, is its own approach point.
+    free until it enters the obstacle the object is in, and stay in it (a free gap after
+    the first blocked point means another wall stands in between). ``None`` when no
+    candidate is left. An object on a free cell, with room around it, is its own
+    approach point.
 
     Examples
     --------
@@ -87,6 +86,6 @@ def approach_point(
         if not blocked.any():
             return point
         first = int(np.argmax(blocked))
-        if float(np.hypot(*(line[first] - target))) <= _OWN_FOOTPRINT:
+        if blocked[first:].all():  # the line enters one obstacle and ends in it: the object's
             return point
     return None
