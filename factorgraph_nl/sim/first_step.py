@@ -73,7 +73,46 @@ def scenario_graph(parsed: Any, scenario: Any, world: Any = None) -> Any:
             if match is None:
                 continue  # an unmodelled verb or relation: neutral, shown as a note
             raise _unknown_landmark(match.group("phrase"), scenario, world)
+    _check_reachable(graph, world, robot)
     return graph
+
+
+def _check_reachable(graph: Any, world: Any, robot: Any) -> None:
+    """Refuse a landmark whose every grounding lies where the robot's roadmap cannot go.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.language import parse_command
+    >>> from factorgraph_nl.sim.scenario import default_scenario
+    >>> scenario = default_scenario()
+    >>> world = scenario.load_world()
+    >>> graph = scenario_graph(parse_command("Go to the kitchen."), scenario, world)
+    >>> _check_reachable(graph, world, scenario.resolve(scenario.robot_at, world))  # reachable
+    """
+    from factorgraph_nl.errors import FgnlError, GraphError
+
+    for k, sdc in enumerate(graph.sdcs):
+        variable = f"landmark[{k}]"
+        if variable not in graph.variables:
+            continue
+        fixed = [e for e in graph.domain_entities(variable) if e.kind in ("place", "object")]
+        if not fixed or len(fixed) < len(graph.domain_entities(variable)):
+            continue  # a person (they move), or some grounding that is not a fixed place
+        problems = []
+        for entity in fixed:
+            try:
+                world.roadmap.route(robot, world.roadmap.free_point_in(entity.region))
+            except FgnlError as err:
+                problems.append(f"{entity.kind} {entity.name!r}: {err.what}")
+                continue
+            break
+        else:
+            raise GraphError(
+                f"clause {k}'s landmark cannot be reached on the roadmap from the robot's start "
+                f"({'; '.join(problems)})",
+                value=sdc.landmark_text,
+                fix="name a place the robot can drive to, or start the robot where it can",
+            )
 
 
 def _unknown_landmark(phrase: str, scenario: Any, world: Any) -> UnknownNameError:

@@ -94,3 +94,30 @@ def test_a_pronoun_among_people_out_of_view_is_refused_naming_them(tmp_path) -> 
     with pytest.raises(UnknownNameError, match="refers to nobody") as caught:
         scenario_graph(parse_command("Follow her."), scenario)
     assert "al, zoe" in str(caught.value)
+
+
+def test_a_landmark_the_roadmap_cannot_reach_is_refused() -> None:
+    from types import SimpleNamespace
+
+    from factorgraph_nl.errors import GraphError, MapError
+    from factorgraph_nl.sim.first_step import _check_reachable
+    from factorgraph_nl.testing import sdc
+    from factorgraph_nl.world.entities import Entity, Region
+
+    vault = Entity("vault", "place", "vault", region=Region.disc((9.0, 9.0), 1.0))
+
+    class Roadmap:
+        def free_point_in(self, region):
+            return region.centroid
+
+        def route(self, start, goal):
+            raise MapError("route goal cannot be reached", fix="none")
+
+    graph = SimpleNamespace(
+        sdcs=[sdc("go", "to", "the vault")],
+        variables={"landmark[0]": None},
+        domain_entities=lambda variable: [vault],
+    )
+    with pytest.raises(GraphError, match="clause 0's landmark cannot be reached") as caught:
+        _check_reachable(graph, SimpleNamespace(roadmap=Roadmap()), (0.0, 0.0))
+    assert "place 'vault'" in str(caught.value) and "fix:" in str(caught.value)
