@@ -138,9 +138,9 @@ def _unknown_landmark(phrase: str, scenario: Any, world: Any) -> UnknownNameErro
         fix = f"name {who} or a place of the map, or give a --scenario FILE with them"
     places = world.places
     classes = places.object_classes()
-    # The choices: places, aliases, object classes and people. The numbered object names
+    # The choices: places, object classes and people. Aliases, the numbered object names
     # ("couch 2"), the words for a class ("fridge") and descriptions are suggested only.
-    choices = [n for place in places.places for n in place.names] + classes + people
+    choices = list(places.names()) + classes + people
     spoken = [word for word, meaning in _SYNONYMS.items() if meaning in classes]
     names = [*choices, *places.referable_names(), *spoken, *described]
     return UnknownNameError(
