@@ -21,9 +21,9 @@ from factorgraph_nl.language.lexicon import (
     RELATION_NAMES,
     RELATIONS,
     VERB_NAMES,
-    normalise_relation,
     normalise_verb,
 )
+from factorgraph_nl.language.spelling import normalise_relation
 from factorgraph_nl.models.registry import builtin_families, lookup, names
 from factorgraph_nl.testing import corridor_world, sdc
 
