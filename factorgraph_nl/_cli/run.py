@@ -40,9 +40,11 @@ folder first or choose another --trace path
 def check_run_input(scenario: Any, command: str | None, seed: int | None) -> None:
     """Everything about a run that is bad input, checked before simulating (exit 2).
 
-    The command must parse into something to ground, the seed be valid, and every landmark
-    phrase match a place, object or person of the scenario (the test the controller would
-    fail the run on, :func:`factorgraph_nl.sim.first_step.scenario_graph`).
+    The command must parse into something to ground, the seed be valid, every clause's
+    verb and relation be one the planner can plan and the judge can judge
+    (:func:`factorgraph_nl.sim.run.parse_run_command`), and every landmark phrase match a
+    place, object or person of the scenario (the test the controller would fail the run on,
+    :func:`factorgraph_nl.sim.first_step.scenario_graph`).
 
     Examples
     --------

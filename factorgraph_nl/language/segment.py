@@ -11,17 +11,17 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from factorgraph_nl.language.features import fuzzy_verb
 from factorgraph_nl.language.lexicon import (
-    PERSON_WORDS,
-    PLACE_WORDS,
     VERB_NAMES,
     VERB_RELATIONS,
     VERBS_BRING_WITH_OBJECT,
     VERBS_GO_WITH_RELATION,
-    normalise_relation,
     normalise_verb,
 )
+from factorgraph_nl.language.mentions import SPEAKER_WORDS as _SPEAKER
+from factorgraph_nl.language.mentions import THIRD_PERSON as _THIRD_PERSON
+from factorgraph_nl.language.mentions import is_person
+from factorgraph_nl.language.spelling import fuzzy_verb, normalise_relation
 from factorgraph_nl.language.tokens import Token, lemmatise
 from factorgraph_nl.sdc import SDC, Phrase
 
@@ -32,8 +32,9 @@ FIELDS = ("F", "V", "R", "L")
 TAGS = ("O", *(f"{p}-{f}" for f in FIELDS for p in "BI"))
 _ORDER = {"F": 0, "V": 1, "R": 2, "L": 3}
 _ATTR = {"F": "figure", "V": "verb", "R": "relation", "L": "landmark"}
-_THIRD_PERSON = frozenset({"him", "her", "them"})
-_SPEAKER = frozenset({"me", "us", "myself"})
+# Verbs whose object is a person ("meet the plumber"), whatever the noun.
+_PERSON_VERBS = frozenset({"follow", "meet", "bring", "avoid"})
+_DEICTIC = frozenset({"here", "there", "it", "this", "that"})
 _TURN_VERBS = frozenset({"take", "make", "hang"})
 
 
@@ -128,30 +129,6 @@ def _is_negated(tokens: list[Token], verb_start: int) -> bool:
     return False
 
 
-def is_person(phrase: Phrase | None) -> bool:
-    """Whether a landmark phrase names a person: a role noun, a pronoun, or a proper name.
-
-    Examples
-    --------
-    >>> is_person(Phrase("the nurse", 0, 9)), is_person(Phrase("Tom", 0, 3))
-    (True, True)
-    >>> is_person(Phrase("the Kitchen", 0, 11)), is_person(Phrase("room 214", 0, 8))
-    (False, False)
-    """
-    if phrase is None:
-        return False
-    words = phrase.text.replace("'s", "").split()
-    lowers = [w.lower().strip(".,") for w in words]
-    if any(w in PLACE_WORDS or w.rstrip("s") in PLACE_WORDS for w in lowers):
-        return False
-    if any(w in PERSON_WORDS or w.rstrip("s") in PERSON_WORDS for w in lowers):
-        return True
-    if lowers and lowers[-1] in _THIRD_PERSON | _SPEAKER:
-        return True
-    # A capitalised word that is not a number reads as a name ("Tom", "Dr. Lee").
-    return any(w[:1].isupper() and w.isalpha() for w in words)
-
-
 def build_sdcs(text: str, tokens: list[Token], tags: list[str]) -> tuple[SDC, ...]:
     """Group tagged spans into SDCs and fill in lemmas, names and pronoun referents.
 
@@ -178,6 +155,7 @@ def build_sdcs(text: str, tokens: list[Token], tags: list[str]) -> tuple[SDC, ..
         groups[-1][field] = (start, end)
     sdcs: list[SDC] = []
     last_person: Phrase | None = None
+    last_place: Phrase | None = None
     previous_end = 0  # the token after the previous clause
     for group in groups:
         fields = {_ATTR[f]: _phrase(text, tokens, a, b) for f, (a, b) in group.items()}
@@ -192,6 +170,13 @@ def build_sdcs(text: str, tokens: list[Token], tags: list[str]) -> tuple[SDC, ..
             low = landmark.lower
             if low in _SPEAKER:
                 refers_to = "speaker"
+            elif low == "here":
+                refers_to = "here"  # where the speaker is (the robot, with no speaker)
+            elif low == "there":
+                if last_place is not None:
+                    refers_to = last_place.lower
+                else:
+                    notes.append("'there' has no earlier place to refer to")
             elif low in _THIRD_PERSON:
                 if last_person is not None:
                     refers_to = last_person.lower
@@ -231,6 +216,11 @@ def build_sdcs(text: str, tokens: list[Token], tags: list[str]) -> tuple[SDC, ..
             negated = True
             notes.append("the clause is negated; negation is not modelled")
         person = landmark is not None and (is_person(landmark) or refers_to is not None)
+        if landmark is not None and refers_to is None and not person:
+            if "R" not in group and verb_name in _PERSON_VERBS:
+                last_person = landmark  # "greet the plumber": whom one meets is a person
+            elif landmark.lower not in _DEICTIC:
+                last_place = landmark
         if "R" in group:
             relation_name = normalise_relation(fields["relation"].text)
             if verb_lemma in VERBS_GO_WITH_RELATION and not person:
@@ -249,7 +239,9 @@ def build_sdcs(text: str, tokens: list[Token], tags: list[str]) -> tuple[SDC, ..
                 negated=negated,
             )
         )
-    return _while_going(text, _drop_reflexives_and_idioms(sdcs))
+    from factorgraph_nl.language.clauses import everyday_rules
+
+    return _while_going(text, tuple(everyday_rules(text, list(_drop_reflexives_and_idioms(sdcs)))))
 
 
 # "Get yourself to the kitchen": a reflexive object of a motion verb is the figure itself,

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import re
 import warnings
+from dataclasses import replace
 from typing import Any
 
 from factorgraph_nl.errors import UnknownNameError
@@ -39,6 +40,7 @@ def scenario_graph(parsed: Any, scenario: Any, world: Any = None) -> Any:
     factorgraph_nl.errors.UnknownNameError: nothing in the world matches 'bob'; ...
     """
     from factorgraph_nl.control.graph_building import build_graph
+    from factorgraph_nl.control.references import resolve_references
     from factorgraph_nl.graph.structure import GroundingWarning
     from factorgraph_nl.world.entities import PersonObservation
 
@@ -46,10 +48,22 @@ def scenario_graph(parsed: Any, scenario: Any, world: Any = None) -> Any:
     robot = scenario.resolve(scenario.robot_at, world)
     people = {
         person.name: PersonObservation(
-            person.name, scenario.resolve(person.at, world), person.speaker
+            person.name,
+            scenario.resolve(person.at, world),
+            person.speaker,
+            aliases=person.description,  # "the woman in the red shirt" names her
         )
         for person in scenario.people
     }
+    # Pronouns with nobody mentioned before them: the person in view (or refused here).
+    sdcs = resolve_references(
+        getattr(parsed, "sdcs", parsed),
+        world,
+        robot,
+        {name: p.position for name, p in people.items()},
+        speaker=scenario.speaker,
+    )
+    parsed = replace(parsed, sdcs=sdcs) if hasattr(parsed, "sdcs") else sdcs
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", GroundingWarning)
         graph = build_graph(parsed, world, history=robot, people=people)
@@ -59,21 +73,81 @@ def scenario_graph(parsed: Any, scenario: Any, world: Any = None) -> Any:
             if match is None:
                 continue  # an unmodelled verb or relation: neutral, shown as a note
             raise _unknown_landmark(match.group("phrase"), scenario, world)
+    _check_reachable(graph, world, robot)
     return graph
 
 
+def _check_reachable(graph: Any, world: Any, robot: Any) -> None:
+    """Refuse a landmark whose every grounding lies where the robot's roadmap cannot go.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.language import parse_command
+    >>> from factorgraph_nl.sim.scenario import default_scenario
+    >>> scenario = default_scenario()
+    >>> world = scenario.load_world()
+    >>> graph = scenario_graph(parse_command("Go to the kitchen."), scenario, world)
+    >>> _check_reachable(graph, world, scenario.resolve(scenario.robot_at, world))  # reachable
+    """
+    from factorgraph_nl.errors import FgnlError, GraphError
+
+    for k, sdc in enumerate(graph.sdcs):
+        variable = f"landmark[{k}]"
+        if variable not in graph.variables:
+            continue
+        fixed = [e for e in graph.domain_entities(variable) if e.kind in ("place", "object")]
+        if not fixed or len(fixed) < len(graph.domain_entities(variable)):
+            continue  # a person (they move), or some grounding that is not a fixed place
+        problems = []
+        for entity in fixed:
+            try:
+                world.roadmap.route(robot, world.roadmap.free_point_in(entity.region))
+            except FgnlError as err:
+                problems.append(f"{entity.kind} {entity.name!r}: {err.what}")
+                continue
+            break
+        else:
+            raise GraphError(
+                f"clause {k}'s landmark cannot be reached on the roadmap from the robot's start "
+                f"({'; '.join(problems)})",
+                value=sdc.landmark_text,
+                fix="name a place the robot can drive to, or start the robot where it can",
+            )
+
+
 def _unknown_landmark(phrase: str, scenario: Any, world: Any) -> UnknownNameError:
+    """ "Nothing in the world matches", with a "did you mean" and the objects among the choices.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.sim.scenario import default_scenario
+    >>> scenario = default_scenario()
+    >>> err = _unknown_landmark("the kitchn", scenario, scenario.load_world())
+    >>> err.fix.startswith("did you mean 'kitchen'? ")
+    True
+    """
+    from factorgraph_nl.models.landmarks import _SYNONYMS
+    from factorgraph_nl.world.naming import suggestion_text
+
     people = [person.name for person in scenario.people]
+    described = [d for person in scenario.people for d in person.description]
     if phrase.strip().lower() == "me":
         fix = "mark the person who speaks with speaker: true in the scenario (--scenario FILE)"
     else:
         who = f"a person of the scenario ({', '.join(people)})" if people else "a person"
         fix = f"name {who} or a place of the map, or give a --scenario FILE with them"
+    places = world.places
+    classes = places.object_classes()
+    # The choices: places, object classes and people. Aliases, the numbered object names
+    # ("couch 2"), the words for a class ("fridge") and descriptions are suggested only.
+    choices = list(places.names()) + classes + people
+    spoken = [word for word, meaning in _SYNONYMS.items() if meaning in classes]
+    names = [*choices, *places.referable_names(), *spoken, *described]
     return UnknownNameError(
         "nothing in the world matches",
         value=phrase,
-        choices=list(world.places.names()) + people,
-        fix=fix,
+        choices=dict.fromkeys(choices),
+        fix=suggestion_text(phrase, names) + fix,
     )
 
 

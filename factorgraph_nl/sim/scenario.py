@@ -102,6 +102,8 @@ class PersonSpec:
     --------
     >>> PersonSpec("bob", "lounge", BehaviorSpec("stay")).speaker
     False
+    >>> PersonSpec("ann", "lobby", BehaviorSpec("stay"), description=("woman in red",)).description
+    ('woman in red',)
     """
 
     name: str
@@ -110,6 +112,8 @@ class PersonSpec:
     speaker: bool = False
     vanish_at: float | None = None
     crowd: bool = False
+    #: How people may describe them instead of naming them ("woman in the red shirt").
+    description: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
