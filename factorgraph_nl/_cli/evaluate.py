@@ -1,12 +1,15 @@
 """``fgnl evaluate [--corpus DIR] [--condition hand|auto] [--backend NAME] [--out FILE.csv]
-[--figures DIR] [--jobs N] [--perturb N [--perturb-seed S]]``: the paper's Table 3 (and
-Fig. 7) on an evaluation corpus.
+[--figures DIR] [--jobs N | --scheduler ADDRESS|local:N] [--runs DIR] [--perturb N
+[--perturb-seed S]]``: the paper's Table 3 (and Fig. 7) on an evaluation corpus.
 
 Runs every scenario of the corpus (default: the shipped one) in parallel, judges each
 against its gold clauses, prints Table 3 beside the paper's numbers and writes one CSV row
 per scenario. With ``--perturb N`` it runs N seeded perturbed copies of every scenario
 instead (:mod:`factorgraph_nl.evaluation.perturb`; no demonstrators), prints Table 3 of those
 runs, ``perturbed: X/Y obeyed`` and every failing (scenario, copy) with the judge's reason.
+With ``--scheduler`` the runs go to a Dask cluster (``local:N`` starts one here). With
+``--runs DIR`` every finished run is recorded there as it ends, and running the same
+command again runs only the runs not recorded yet (it prints how many it resumed).
 Exit status 0 when it ran (whatever the success rate), 2 for bad input.
 """
 
@@ -38,6 +41,11 @@ import click
     default=None,
     help="Folder for every run's trace (.json) and each failure's picture (.png).",
 )
+@click.option(
+    "--scheduler",
+    default=None,
+    help="Run on a Dask cluster: its scheduler's ADDRESS, or local:N to start N workers here.",
+)
 @click.option("--no-demonstrators", is_flag=True, help="Skip the demonstrators (no Fig. 7).")
 @click.option(
     "--perturb",
@@ -60,6 +68,7 @@ def command(
     figures_dir,
     jobs,
     runs_dir,
+    scheduler,
     no_demonstrators,
     perturb,
     perturb_seed,
@@ -83,6 +92,8 @@ def command(
             "fix: add --perturb N, or drop --perturb-seed"
         )
     _check_perturb_options(perturb, perturb_seed, figures_dir)
+    if scheduler is not None:
+        _check_scheduler(scheduler)
     if figures_dir is not None and no_demonstrators:
         raise click.UsageError("--figures needs the demonstrators; fix: drop --no-demonstrators")
     # Every destination is checked before the (long) runs.
@@ -106,14 +117,18 @@ def command(
         runs_dir=runs_dir,
         perturb=perturb or 0,
         perturb_seed=perturb_seed,
+        scheduler=scheduler,
     )
     elapsed = time.perf_counter() - started
     click.echo(format_table3(frame, backend_name))
     if perturb is not None:
         _echo_perturbed(frame, perturb, perturb_seed)
-        click.echo(f"{len(frame)} runs in {elapsed:.0f} s wall on {jobs} process(es)")
-    else:
-        click.echo(f"{len(frame)} scenarios in {elapsed:.0f} s wall on {jobs} process(es)")
+    resumed = frame.attrs.get("resumed", 0)
+    if resumed:
+        click.echo(f"resumed {resumed} of {len(frame)} runs from the records in {runs_dir}")
+    what = "runs" if perturb is not None else "scenarios"
+    where = frame.attrs.get("where", f"{jobs} process(es)")
+    click.echo(f"{len(frame)} {what} in {elapsed:.0f} s wall on {where}")
     # The CSV and the figure both, or neither.
     with atomic_outputs({"--out": out_path, "--figures": fig7_path}) as tmp:
         if "--out" in tmp:
@@ -125,6 +140,20 @@ def command(
     for written in (out_path, fig7_path):
         if written is not None:
             click.echo(f"wrote {written}")
+
+
+def _check_scheduler(scheduler: str) -> None:
+    """A bad address, a --jobs beside it, or no Dask: one line, before any run."""
+    from factorgraph_nl.evaluation.distributed import _import_distributed, parse_scheduler
+
+    parse_scheduler(scheduler)
+    jobs_given = click.get_current_context().get_parameter_source("jobs")
+    if jobs_given is not click.core.ParameterSource.DEFAULT:
+        raise click.UsageError(
+            "--jobs sets the local processes, but with --scheduler the cluster's workers run "
+            "the scenarios; fix: drop --jobs (or --scheduler)"
+        )
+    _import_distributed()
 
 
 def _check_perturb_options(perturb, perturb_seed, figures_dir) -> None:

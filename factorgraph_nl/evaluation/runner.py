@@ -189,8 +189,14 @@ def evaluate_corpus(
     runs_dir: str | None = None,
     perturb: int = 0,
     perturb_seed: int = 0,
+    scheduler: str | None = None,
 ) -> Any:
     """Evaluate every entry (joblib over ``n_jobs`` processes); a pandas DataFrame of rows.
+
+    With ``scheduler`` (an address, or ``local:N``) the runs go to a Dask cluster instead,
+    and with ``runs_dir`` the evaluation is resumable: the runs recorded there already are
+    not run again (:mod:`factorgraph_nl.evaluation.distributed`). ``frame.attrs`` says how
+    many rows came from records (``resumed``) and where the others ran (``where``).
 
     With ``perturb=N`` (N > 0) every entry runs as its N perturbed copies instead (rows in
     entry order, then copy order, with :data:`PERTURBED_COLUMNS`).
@@ -200,34 +206,30 @@ def evaluate_corpus(
     >>> from factorgraph_nl.evaluation.corpus import load_corpus
     >>> frame = evaluate_corpus(load_corpus()[:1], n_jobs=1, progress=False)  # doctest: +SKIP
     """
-    import sys
-
     import pandas as pd
-    from joblib import Parallel, delayed
-    from tqdm import tqdm
 
+    from factorgraph_nl.evaluation.distributed import EvaluationRun, run_evaluations
+
+    common = {"condition": condition, "backend": backend, "demonstrators": demonstrators}
     if perturb > 0:
-        jobs = (
-            delayed(evaluate_entry)(e, condition, backend, demonstrators, runs_dir, k, perturb_seed)
+        runs = [
+            EvaluationRun(e, {**common, "perturbation": k, "perturb_seed": perturb_seed})
             for e in entries
             for k in range(perturb)
-        )
-        total, unit, columns = len(entries) * perturb, "run", PERTURBED_COLUMNS
+        ]
+        unit, columns = "run", PERTURBED_COLUMNS
     else:
-        jobs = (
-            delayed(evaluate_entry)(e, condition, backend, demonstrators, runs_dir) for e in entries
-        )
-        total, unit, columns = len(entries), "scenario", COLUMNS
-    parallel = Parallel(n_jobs=n_jobs, return_as="generator", batch_size=1)
-    rows = []
-    with tqdm(
-        total=total,
+        runs = [EvaluationRun(e, common) for e in entries]
+        unit, columns = "scenario", COLUMNS
+    result = run_evaluations(
+        runs,
+        n_jobs=n_jobs,
+        scheduler=scheduler,
+        runs_dir=runs_dir,
+        progress=progress,
         desc=f"evaluate ({condition}{', perturbed' if perturb > 0 else ''})",
         unit=unit,
-        file=sys.stderr,
-        disable=not progress,
-    ) as bar:
-        for row in parallel(jobs):
-            rows.append(row)
-            bar.update(1)
-    return pd.DataFrame(rows, columns=list(columns))
+    )
+    frame = pd.DataFrame(result.rows, columns=list(columns))
+    frame.attrs.update(resumed=result.resumed, where=result.where)
+    return frame
