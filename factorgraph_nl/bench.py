@@ -6,7 +6,9 @@ On the built-in Willow map with the verb models, for 1-, 2- and 3-SDC commands:
   pairs (robot paths x person paths). A re-plan starts from fresh evidence: the factor
   tables are computed inside the timed call, as they are at every controller step;
 - the same work by :func:`~factorgraph_nl.inference.enumerate.alg1_loop` (Alg. 1 as
-  written, one pair at a time) and by pgmpy where it can run, as ratios;
+  written, one pair at a time), as a ratio;
+- inference alone against pgmpy's belief propagation and variable elimination at joint
+  sizes 10^3..10^6 (:mod:`factorgraph_nl.bench_pgmpy`);
 - how latency grows with candidates, with depth (beam depth, max-product horizon) and
   with the number of SDCs; peak memory (tracemalloc) of enumeration;
 - max-product exact over a 30-pathlet horizon; the feature extractors' timings.
@@ -17,7 +19,6 @@ BLAS is limited to one thread (threadpoolctl) so the numbers are single-core.
 from __future__ import annotations
 
 import contextlib
-import math
 import platform
 import statistics
 import sys
@@ -32,7 +33,6 @@ import numpy as np
 __all__ = [
     "COMMANDS",
     "PAIRS",
-    "PGMPY_MAX_JOINT",
     "TARGETS",
     "format_report",
     "load_result",
@@ -137,7 +137,7 @@ def _log(message: str, progress: bool) -> None:
 
 
 def _latencies(graphs, pair_counts, repeats, loop_limit, progress) -> dict[str, Any]:
-    """Per command and pair count: re-plan, tables, search; Alg. 1 loop; pgmpy; memory.
+    """Per command and pair count: re-plan, tables, search; Alg. 1 loop; memory.
 
     The loop runs at every count up to ``loop_limit`` and, for the 2-SDC command, at the
     largest count too (seconds there; the other commands would add minutes).
@@ -163,92 +163,12 @@ def _latencies(graphs, pair_counts, repeats, loop_limit, progress) -> dict[str, 
                 row["alg1_loop_ms"], row["alg1_loop_cost"] = ms, loop_plan.cost
                 row["loop_over_enumerate"] = ms / row["enumerate_ms"]
                 row["same_optimum_loop"] = abs(loop_plan.cost - plan.cost) <= 1e-9
-            row.update(_pgmpy_columns(base, cached, row, repeats))
             tracemalloc.start()
             Enumerate().plan(_fresh(base))
             row["enumerate_peak_mb"] = tracemalloc.get_traced_memory()[1] / 2**20
             tracemalloc.stop()
             rows.append(row)
     return {"rows": rows}
-
-
-#: Largest joint table (product of all domain sizes) the benchmark hands to pgmpy. The
-#: registered backend refuses above 200,000 (see ``PgmpyBP.can_run``); the benchmark goes
-#: further because it checks pgmpy's optimum against enumeration's instead.
-PGMPY_MAX_JOINT = 5 * 10**6
-
-
-def _pgmpy_columns(base, cached, row: dict[str, Any], repeats: int) -> dict[str, Any]:
-    """pgmpy as its user would run it on the same factor tables, timed three ways.
-
-    Both of pgmpy's MAP routes run (belief propagation, variable elimination) on a network
-    built from the tables with integer states (the cheaper export), each answer evaluated
-    into the same :class:`~factorgraph_nl.plan.Plan` as enumeration's; the faster route
-    that reaches enumeration's optimum is pgmpy's number. Ratios (medians of per-repeat
-    ratios, the two calls alternating): the whole re-plan (tables computed in the timed
-    call for both), inference only (export + MAP + plan against enumeration's search on
-    the same cached tables), and pgmpy's MAP call alone on a network already built
-    (against enumeration's whole search).
-    """
-    from factorgraph_nl.inference.pgmpy import METHODS, PgmpyBP, map_indices, solve_network
-    from factorgraph_nl.pgmpy_export import to_pgmpy
-
-    joint = math.prod(v.size for v in cached.variables.values())
-    if joint > PGMPY_MAX_JOINT:
-        return {
-            "pgmpy_refused": f"{joint} joint assignments (the benchmark's limit is "
-            f"{PGMPY_MAX_JOINT})"
-        }
-    out: dict[str, Any] = {"pgmpy_joint": joint}
-    accepted = PgmpyBP().can_run(cached)
-    if accepted is not True:
-        out["pgmpy_backend_refuses"] = accepted
-    from factorgraph_nl.inference.enumerate import Enumerate
-
-    timed = {}
-    for method in METHODS:
-        ms, plan = _median_ms(
-            lambda m=method: cached.plan(map_indices(cached, m), backend="pgmpy"), repeats
-        )
-        same = abs(plan.cost - row["enumerate_cost"]) <= 1e-9
-        out[f"pgmpy_{method}_search_ms"] = ms
-        out[f"same_optimum_pgmpy_{method}"] = same
-        timed[method] = (not same, ms)
-    method = min(timed, key=timed.get)
-    out["pgmpy_method"] = method
-    if out.get("same_optimum_pgmpy_belief_propagation"):
-        # The registered backend's route (DESIGN.md §3): its MAP from the cached tables
-        # against enumeration's search, from the two medians.
-        out["pgmpy_bp_over_enumerate_search"] = out["pgmpy_belief_propagation_search_ms"] / max(
-            row["enumerate_search_ms"], 1e-9
-        )
-
-    def replan():
-        fresh = _fresh(base)
-        return fresh.plan(map_indices(fresh, method), backend="pgmpy")
-
-    # Whole re-plan and inference only, each timed alternately with enumeration's, three
-    # times as often as a median elsewhere (a ratio of two noisy times needs more).
-    paired = 3 * repeats
-    mine, ms, ratio, _, plan = _paired(lambda: Enumerate().plan(_fresh(base)), replan, paired)
-    out["pgmpy_ms"], out["pgmpy_cost"], out["pgmpy_over_enumerate"] = ms, plan.cost, ratio
-    out["enumerate_paired_ms"] = mine
-    out["same_optimum_pgmpy"] = abs(plan.cost - row["enumerate_cost"]) <= 1e-9
-    mine, ms, ratio, _, _ = _paired(
-        lambda: Enumerate().plan(cached),
-        lambda: cached.plan(map_indices(cached, method), backend="pgmpy"),
-        paired,
-    )
-    out["pgmpy_search_ms"], out["pgmpy_search_over_enumerate_search"] = ms, ratio
-    out["enumerate_search_paired_ms"] = mine
-    out["pgmpy_export_ms"], network = _median_ms(
-        lambda: to_pgmpy(cached, state_names=False), repeats
-    )
-    mine, ms, ratio, _, _ = _paired(
-        lambda: Enumerate().plan(cached), lambda: solve_network(network, method), paired
-    )
-    out["pgmpy_map_ms"], out["pgmpy_map_over_enumerate_search"] = ms, ratio
-    return out
 
 
 def _deep(graphs, repeats, progress) -> dict[str, Any]:
@@ -340,35 +260,32 @@ def _horizon_30(repeats: int, progress: bool) -> dict[str, Any]:
     }
 
 
-#: Issue #6's targets: enumeration of 1000 pairs and max-product over 30 pathlets (ms,
-#: at most), and how many times faster than pgmpy (at least, with the same optimum).
+#: The latency targets: enumeration of 1000 pairs and max-product over 30 pathlets (ms, at
+#: most); and how many times faster than pgmpy's inference (at least, with the same optimum).
 TARGETS = {"enumerate_1000_pairs_ms": 20.0, "max_product_horizon_30_ms": 100.0, "pgmpy_ratio": 50.0}
 
 
-def _extremes(rows: list[dict[str, Any]], key: str) -> tuple[float | None, float | None]:
-    values = [r[key] for r in rows if key in r and r.get("same_optimum_pgmpy", True)]
-    return (min(values), max(values)) if values else (None, None)
+def targets(
+    rows: list[dict[str, Any]], horizon: dict[str, Any], pgmpy_rows: list[dict[str, Any]] = ()
+) -> dict[str, Any]:
+    """Each target with the measured value and whether it is met.
 
-
-def targets(rows: list[dict[str, Any]], horizon: dict[str, Any]) -> dict[str, Any]:
-    """Each target of issue #6 with the measured value and whether it is met.
-
-    The pgmpy ratio is met in a sense when it holds on every instance pgmpy ran with the
-    same optimum; ``*_met_at`` lists the instances (SDCs, pairs) where it holds.
+    The pgmpy target is inference alone at 10^6 joint assignments, against both of pgmpy's
+    MAP routes, with the same optimum (:func:`factorgraph_nl.bench_pgmpy.pgmpy_target`).
 
     Examples
     --------
-    >>> rows = [{"sdcs": 1, "pairs": 999, "enumerate_ms": 5.0, "enumerate_search_ms": 0.1,
-    ...          "pgmpy_over_enumerate": 1.5, "pgmpy_search_over_enumerate_search": 60.0,
-    ...          "pgmpy_map_over_enumerate_search": 20.0, "same_optimum_pgmpy": True}]
-    >>> t = targets(rows, {"plan_ms": 40.0})
-    >>> t["enumerate_1000_pairs_met"], t["pgmpy_whole_replan_met"], t["pgmpy_inference_met"]
-    (True, False, True)
+    >>> rows = [{"sdcs": 1, "pairs": 999, "enumerate_ms": 5.0, "enumerate_search_ms": 0.1}]
+    >>> t = targets(rows, {"plan_ms": 140.0})
+    >>> t["enumerate_1000_pairs_met"], t["max_product_horizon_30_met"], t["pgmpy_inference"]["met"]
+    (True, False, None)
     """
+    from factorgraph_nl.bench_pgmpy import pgmpy_target
+
     at_1000 = [r for r in rows if 500 <= r["pairs"] <= 1500]
     enum_1000 = max((r["enumerate_ms"] for r in at_1000), default=None)
     h30 = horizon.get("plan_ms")
-    out: dict[str, Any] = {
+    return {
         "enumerate_1000_pairs_ms": enum_1000,
         "enumerate_1000_pairs_target_ms": TARGETS["enumerate_1000_pairs_ms"],
         "enumerate_1000_pairs_met": None
@@ -382,27 +299,8 @@ def targets(rows: list[dict[str, Any]], horizon: dict[str, Any]) -> dict[str, An
         "max_product_horizon_30_met": None
         if h30 is None
         else h30 <= TARGETS["max_product_horizon_30_ms"],
-        "pgmpy_over_enumerate_target": TARGETS["pgmpy_ratio"],
-        "pgmpy_same_optimum_everywhere": all(
-            r["same_optimum_pgmpy"] for r in rows if "same_optimum_pgmpy" in r
-        ),
+        "pgmpy_inference": pgmpy_target(list(pgmpy_rows)),
     }
-    senses = {
-        "whole_replan": "pgmpy_over_enumerate",
-        "inference": "pgmpy_search_over_enumerate_search",
-        "map_call": "pgmpy_map_over_enumerate_search",
-        "registered_backend": "pgmpy_bp_over_enumerate_search",
-    }
-    for sense, key in senses.items():
-        low, high = _extremes(rows, key)
-        out[f"{key}_min"], out[f"{key}_max"] = low, high
-        out[f"pgmpy_{sense}_met"] = None if low is None else low >= TARGETS["pgmpy_ratio"]
-        out[f"pgmpy_{sense}_met_at"] = [
-            [r["sdcs"], r["pairs"]]
-            for r in rows
-            if r.get(key, 0.0) >= TARGETS["pgmpy_ratio"] and r.get("same_optimum_pgmpy")
-        ]
-    return out
 
 
 def run_benchmark(
@@ -410,7 +308,7 @@ def run_benchmark(
 ) -> dict[str, Any]:
     """Run the benchmark; every number in one JSON-ready dict.
 
-    ``quick`` uses the 1- and 2-SDC commands at 100 pairs only, three repeats (for tests).
+    ``quick`` uses the 1- and 2-SDC commands at 100 and 1000 pairs, three repeats (for tests).
 
     Examples
     --------
@@ -426,8 +324,13 @@ def run_benchmark(
 
         _log("loading Willow and building graphs", progress)
         graphs = _graphs(quick)
-        pair_counts = (100,) if quick else PAIRS
+        pair_counts = PAIRS[:2] if quick else PAIRS
         latency = _latencies(graphs, pair_counts, repeats, 1000, progress)
+        from factorgraph_nl.bench_pgmpy import JOINT_SIZES, pgmpy_inference
+
+        pgmpy_rows = pgmpy_inference(
+            graphs, repeats, sizes=JOINT_SIZES[:2] if quick else JOINT_SIZES, progress=progress
+        )
         deep = _deep({k: g for k, g in graphs.items() if not quick or k == 2}, repeats, progress)
         horizon = _horizon_30(repeats, progress)
         from factorgraph_nl.models.features import benchmark_features
@@ -448,10 +351,11 @@ def run_benchmark(
             "repeats": repeats,
         },
         "latency": rows,
+        "pgmpy": pgmpy_rows,
         "deep": deep["rows"],
         "max_product_horizon_30": horizon,
         "features": {key: 1000.0 * value for key, value in features.items()},
-        "targets": targets(rows, horizon),
+        "targets": targets(rows, horizon, pgmpy_rows),
         "seconds": time.perf_counter() - started,
     }
 

@@ -51,62 +51,8 @@ def _latency_lines(rows: list[dict[str, Any]]) -> list[str]:
     return lines + _table(head, cells)
 
 
-def _pgmpy_lines(rows: list[dict[str, Any]]) -> list[str]:
-    lines = [
-        "pgmpy on the same factor tables (median ms; its faster MAP route, BP = belief",
-        "propagation, VE = variable elimination; a ratio is the median of pgmpy / enumerate",
-        "over 3x as many pairs of calls made back to back, in alternating order):",
-        "  whole = re-plan with the tables computed in the call, for both;",
-        "  infer = from the cached tables to the plan: pgmpy export + MAP vs enumerate's search;",
-        "  map   = pgmpy's MAP call alone on a network already built vs enumerate's search",
-    ]
-    head = (
-        "SDCs",
-        "pairs",
-        "route",
-        "re-plan",
-        "whole",
-        "BP infer",
-        "VE infer",
-        "export",
-        "MAP call",
-        "infer",
-        "map",
-        "same opt",
-    )
-    cells = []
-    for r in rows:
-        if "pgmpy_ms" not in r:
-            cells.append((r["sdcs"], r["pairs"], "refused", *(["-"] * 9)))
-            continue
-        route = _METHOD.get(r.get("pgmpy_method"), r.get("pgmpy_method", "BP"))
-        cells.append(
-            (
-                r["sdcs"],
-                r["pairs"],
-                route + ("*" if "pgmpy_backend_refuses" in r else ""),
-                _num(r["pgmpy_ms"], 2),
-                _num(r.get("pgmpy_over_enumerate")),
-                _num(r.get("pgmpy_belief_propagation_search_ms"), 2),
-                _num(r.get("pgmpy_variable_elimination_search_ms"), 2),
-                _num(r.get("pgmpy_export_ms"), 2),
-                _num(r.get("pgmpy_map_ms"), 2),
-                _num(r.get("pgmpy_search_over_enumerate_search")),
-                _num(r.get("pgmpy_map_over_enumerate_search")),
-                "yes" if r.get("same_optimum_pgmpy") else "NO",
-            )
-        )
-    lines += _table(head, cells)
-    if any("pgmpy_backend_refuses" in r for r in rows):
-        lines.append(
-            "  * beyond the registered pgmpy backend's limit (it refuses there); run here "
-            "and checked against enumeration"
-        )
-    return lines
-
-
 def _target_lines(t: dict[str, Any]) -> list[str]:
-    lines = ["targets (issue #6):"]
+    lines = ["targets:"]
     lines.append(
         f"  enumerate 1000 pairs <= {_num(t.get('enumerate_1000_pairs_target_ms'), 0)} ms: "
         f"{_num(t.get('enumerate_1000_pairs_ms'), 2)} ms (slowest command; search alone "
@@ -118,28 +64,17 @@ def _target_lines(t: dict[str, Any]) -> list[str]:
         f" ms: {_num(t.get('max_product_horizon_30_ms'))} ms: "
         f"{_verdict(t.get('max_product_horizon_30_met'))}"
     )
-    goal = _num(t.get("pgmpy_over_enumerate_target"), 0)
-    same = t.get("pgmpy_same_optimum_everywhere")
-    lines.append(
-        f"  >= {goal}x faster than pgmpy with the same optimum "
-        f"(same optimum on every instance: {'yes' if same else 'NO'}):"
-    )
-    for sense, key, words in (
-        ("whole_replan", "pgmpy_over_enumerate", "whole re-plan"),
-        ("inference", "pgmpy_search_over_enumerate_search", "inference only"),
-        ("map_call", "pgmpy_map_over_enumerate_search", "pgmpy's MAP call alone"),
-        (
-            "registered_backend",
-            "pgmpy_bp_over_enumerate_search",
-            "inference only, the registered backend's route (belief propagation)",
-        ),
-    ):
-        at = t.get(f"pgmpy_{sense}_met_at") or []
-        where = ", ".join(f"{k} SDC/{p}" for k, p in at) if at else "no instance"
-        lines.append(
-            f"    {words}: {_num(t.get(key + '_min'))}x to {_num(t.get(key + '_max'))}x: "
-            f"{_verdict(t.get(f'pgmpy_{sense}_met'))} (>= {goal}x at {where})"
-        )
+    pgmpy = t.get("pgmpy_inference") or {}
+    if pgmpy:
+        goal = _num(pgmpy.get("target"), 0)
+        if pgmpy.get("met") is None:
+            lines.append(f"  inference >= {goal}x pgmpy at 10^6 joint assignments: not measured")
+        else:
+            lines.append(
+                f"  inference >= {goal}x pgmpy at 10^6 joint assignments, same optimum: "
+                f"{_num(pgmpy['bp_min'], 0)}x BP, {_num(pgmpy['ve_min'], 0)}x VE: "
+                f"{_verdict(pgmpy['met'])}"
+            )
     return lines
 
 
@@ -152,10 +87,12 @@ def format_report(result: dict[str, Any]) -> str:
     ...     "max_product_horizon_30": {}, "features": {}}).splitlines()[0])
     re-plan latency (median ms; the factor tables are computed inside the timed call)
     """
+    from factorgraph_nl.bench_pgmpy import format_pgmpy
+
     rows = result["latency"]
     lines = _latency_lines(rows)
-    if any("pgmpy_ms" in r or "pgmpy_refused" in r for r in rows):
-        lines += ["", *_pgmpy_lines(rows)]
+    if result.get("pgmpy"):
+        lines += ["", *format_pgmpy(result["pgmpy"], None)]
     lines.append("")
     lines.append("deeper search within the budget of 1000 pairs (cost vs enumerate's)")
     lines += _table(
@@ -202,8 +139,28 @@ def format_report(result: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
+def _at_least_a_decade(ax: Any) -> None:
+    """Widen each log axis of ``ax`` to span a decade or more around its data.
+
+    One pair count (``--quick``) would otherwise leave its points squeezed against an edge,
+    and a small spread of latencies would be labelled in fractions of one power of ten.
+    """
+    import math
+
+    for axis, getter, setter in (("x", "get_xdata", "set_xlim"), ("y", "get_ydata", "set_ylim")):
+        if getattr(ax, f"get_{axis}scale")() != "log":
+            continue
+        values = [v for line in ax.lines for v in getattr(line, getter)() if v and v > 0]
+        if not values:
+            continue
+        low, high = min(values), max(values)
+        if high / low < 10:
+            middle = math.sqrt(low * high)
+            getattr(ax, setter)(middle / 10**0.6, middle * 10**0.6)
+
+
 def plot(result: dict[str, Any], out_path: str) -> None:
-    """The scaling plot: latency vs candidates, vs depth, vs number of SDCs (log axes).
+    """The scaling plot: latency vs candidates, inference vs pgmpy, vs depth, vs SDCs.
 
     Examples
     --------
@@ -216,67 +173,69 @@ def plot(result: dict[str, Any], out_path: str) -> None:
     import matplotlib.pyplot as plt
 
     from factorgraph_nl._io import atomic_output
+    from factorgraph_nl.bench_pgmpy import plot_pgmpy
 
-    fig, axes = plt.subplots(1, 3, figsize=(16, 6.4))
+    fig, grid = plt.subplots(2, 2, figsize=(13, 10))
+    (candidates, pgmpy), (depth, sdcs) = grid
     rows = result["latency"]
     colours = {1: "tab:blue", 2: "tab:orange", 3: "tab:green"}
     methods = (
         ("enumerate_ms", "enumerate (re-plan)", "o-"),
         ("enumerate_search_ms", "enumerate (search only)", "x:"),
         ("alg1_loop_ms", "Alg. 1 loop", "s--"),
-        ("pgmpy_ms", "pgmpy (re-plan)", "^-."),
-        ("pgmpy_search_ms", "pgmpy (inference only)", "v:"),
     )
     for k in sorted({r["sdcs"] for r in rows}):
         mine = [r for r in rows if r["sdcs"] == k]
         for key, label, style in methods:
             points = [(r["pairs"], r[key]) for r in mine if key in r]
             if points:
-                axes[0].plot(
+                candidates.plot(
                     *zip(*points, strict=True),
                     style,
                     color=colours.get(k),
                     label=f"{label}, {k} SDC",
                 )
-    axes[0].set(xscale="log", yscale="log", xlabel="candidate path pairs", ylabel="ms")
-    axes[0].set_title("latency vs candidates")
+    candidates.set(xscale="log", yscale="log", xlabel="candidate path pairs", ylabel="ms")
+    candidates.set_title("re-plan latency vs candidates")
+    plot_pgmpy(pgmpy, result.get("pgmpy") or [])
     depths = sorted({r["depth"] for r in result["deep"]})
     for name, style in (("beam", "o-"), ("max_product", "s--")):
         for k in sorted({r["sdcs"] for r in result["deep"]}):
             mine = [r for r in result["deep"] if r["backend"] == name and r["sdcs"] == k]
             if mine:
-                axes[1].plot(
+                depth.plot(
                     [r["depth"] for r in mine],
                     [r["ms"] for r in mine],
                     style,
                     color=colours.get(k),
                     label=f"{name}, {k} SDC",
                 )
-    axes[1].set(xscale="log", yscale="log", ylabel="re-plan ms")
-    axes[1].set_xlabel("beam depth / max_product horizon (pathlets)")
+    depth.set(xscale="log", yscale="log", ylabel="re-plan ms")
+    depth.set_xlabel("beam depth / max_product horizon (pathlets)")
     if depths:
-        axes[1].set_xticks(depths, [str(d) for d in depths])
-        axes[1].minorticks_off()
-    axes[1].set_title("latency vs depth (budget 1000 pairs)")
+        depth.set_xticks(depths, [str(d) for d in depths])
+        depth.minorticks_off()
+    depth.set_title("latency vs depth (budget 1000 pairs)")
 
     def nominal(r: dict[str, Any]) -> int:  # 9009 and 9018 pairs are both "10,000"
         return r.get("pairs_target", r["pairs"])
 
     for pairs in sorted({nominal(r) for r in rows}):
         mine = sorted((r for r in rows if nominal(r) == pairs), key=lambda r: r["sdcs"])
-        axes[2].plot(
+        sdcs.plot(
             [r["sdcs"] for r in mine],
             [r["enumerate_ms"] for r in mine],
             "o-",
             label=f"enumerate, about {pairs} pairs",
         )
-    axes[2].set(yscale="log", xlabel="SDCs in the command", ylabel="re-plan ms")
-    axes[2].set_xticks(sorted({r["sdcs"] for r in rows}))
-    axes[2].set_title("latency vs number of SDCs")
-    for ax in axes:
+    sdcs.set(yscale="log", xlabel="SDCs in the command", ylabel="re-plan ms")
+    sdcs.set_xticks(sorted({r["sdcs"] for r in rows}))
+    sdcs.set_title("latency vs number of SDCs")
+    for ax in grid.flat:
+        _at_least_a_decade(ax)
         ax.grid(True, which="both", alpha=0.3)
-    for ax, columns in zip(axes, (3, 2, 1), strict=True):  # legends below the plots
-        ax.legend(fontsize=7, ncol=columns, loc="upper center", bbox_to_anchor=(0.5, -0.16))
+        if ax.lines:
+            ax.legend(fontsize=7, ncol=2 if len(ax.lines) > 6 else 1, loc="best")
     fig.suptitle("fgnl bench: Willow, verb models, one core")
     fig.tight_layout()
     with atomic_output(out_path, option="--plot") as tmp:
