@@ -304,11 +304,18 @@ def targets(
 
 
 def run_benchmark(
-    *, quick: bool = False, progress: bool = True, repeats: int | None = None
+    *,
+    quick: bool = False,
+    progress: bool = True,
+    repeats: int | None = None,
+    closed_loop: bool = False,
 ) -> dict[str, Any]:
     """Run the benchmark; every number in one JSON-ready dict.
 
     ``quick`` uses the 1- and 2-SDC commands at 100 and 1000 pairs, three repeats (for tests).
+    ``closed_loop`` adds the re-plan percentiles of whole runs, per shipped corpus and for a
+    crowd on the TU Wien map (:mod:`factorgraph_nl.bench_closed_loop`; ``quick`` runs two
+    scenarios a corpus), under the key ``closed_loop``.
 
     Examples
     --------
@@ -340,6 +347,12 @@ def run_benchmark(
             n_paths=100 if quick else 1000, n_steps=50 if quick else 100, repeats=repeats
         )
     rows = latency["rows"]
+    extra: dict[str, Any] = {}
+    if closed_loop:
+        from factorgraph_nl.bench_closed_loop import closed_loop as run_closed_loop
+
+        _log("closed loop over the shipped corpora", progress)
+        extra["closed_loop"] = run_closed_loop(quick=quick, progress=progress)
     return {
         "schema": "factorgraph_nl/bench@1",
         "quick": quick,
@@ -356,6 +369,7 @@ def run_benchmark(
         "max_product_horizon_30": horizon,
         "features": {key: 1000.0 * value for key, value in features.items()},
         "targets": targets(rows, horizon, pgmpy_rows),
+        **extra,
         "seconds": time.perf_counter() - started,
     }
 

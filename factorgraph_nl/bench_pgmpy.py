@@ -236,4 +236,8 @@ def plot_pgmpy(ax: Any, rows: list[dict[str, Any]]) -> None:
             fontsize=8,
         )
     ax.set(xscale="log", yscale="log", xlabel="joint assignments", ylabel="inference ms")
+    times = [r[key] for r in rows for key, *_ in series if r[key] > 0]
+    if times:  # room below the lines for the legend
+        ax.set_ylim(min(times) / 60, max(times) * 2)
+        ax.legend(fontsize=7, ncol=2, loc="lower right")
     ax.set_title("inference alone vs pgmpy (BP / VE ratio at the largest)")

@@ -125,6 +125,11 @@ def format_report(result: dict[str, Any]) -> str:
             "feature extractors (median ms): "
             + ", ".join(f"{k} {_num(v, 2)}" for k, v in result["features"].items())
         )
+    if result.get("closed_loop"):
+        from factorgraph_nl.bench_closed_loop import format_closed_loop
+
+        lines.append("")
+        lines += format_closed_loop(result["closed_loop"])
     if result["targets"]:
         lines.append("")
         lines += _target_lines(result["targets"])
@@ -234,7 +239,7 @@ def plot(result: dict[str, Any], out_path: str) -> None:
     for ax in grid.flat:
         _at_least_a_decade(ax)
         ax.grid(True, which="both", alpha=0.3)
-        if ax.lines:
+        if ax.lines and ax.get_legend() is None:
             ax.legend(fontsize=7, ncol=2 if len(ax.lines) > 6 else 1, loc="best")
     fig.suptitle("fgnl bench: Willow, verb models, one core")
     fig.tight_layout()

@@ -17,6 +17,11 @@ import click
     help="Refresh the generated section of a Markdown file (e.g. docs/inference.md).",
 )
 @click.option("--quick", is_flag=True, help="A small run (seconds), for tests and smoke checks.")
+@click.option(
+    "--closed-loop",
+    is_flag=True,
+    help="Also run the shipped corpora and a TU Wien crowd: re-plan p50/p95/p99 per corpus.",
+)
 @click.option("--repeats", type=int, default=None, help="Repeats per median (default 5; quick 3).")
 @click.option(
     "--from-json",
@@ -29,6 +34,7 @@ def command(
     plot_path: str | None,
     markdown_path: str | None,
     quick: bool,
+    closed_loop: bool,
     repeats: int | None,
     saved_path: str | None,
 ) -> None:
@@ -44,15 +50,16 @@ def command(
         )
     _check_outputs(json_path, plot_path, markdown_path)
     if saved_path is not None:
-        if quick or repeats is not None:
+        if quick or repeats is not None or closed_loop:
             raise FgnlError(
-                "--from-json reports a saved run; --quick and --repeats only apply to measuring",
+                "--from-json reports a saved run; --quick, --repeats and --closed-loop only "
+                "apply to measuring",
                 value=saved_path,
-                fix="drop --quick/--repeats, or drop --from-json to measure",
+                fix="drop --quick/--repeats/--closed-loop, or drop --from-json to measure",
             )
         result = load_result(saved_path)
     else:
-        result = run_benchmark(quick=quick, repeats=repeats)
+        result = run_benchmark(quick=quick, repeats=repeats, closed_loop=closed_loop)
     try:
         report = format_report(result)
     except (KeyError, TypeError, ValueError, AttributeError) as err:

@@ -88,6 +88,7 @@ def run_and_report(
     from factorgraph_nl._io import atomic_outputs
     from factorgraph_nl.cli import set_exit_status
     from factorgraph_nl.draw_run import draw_run
+    from factorgraph_nl.evaluation.latency import format_latency, latency_summary
     from factorgraph_nl.run import run_scenario
     from factorgraph_nl.sim.trace import write_trace
 
@@ -136,6 +137,7 @@ def run_and_report(
         f" s simulated, {result.wall_seconds:.1f} s wall; re-plans {len(result.replans)}, "
         f"{1000 * mean:.0f} ms mean, {1000 * worst:.0f} ms max"
     )
+    click.echo(format_latency(latency_summary(r.seconds for r in result.replans)))
     refused = [r.note for r in result.replans if r.note]
     if refused:
         # A backend that refuses a graph (can_run) is replaced, re-plan by re-plan: say so.

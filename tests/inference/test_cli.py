@@ -43,8 +43,12 @@ def test_bench_quick_writes_json_with_the_expected_keys(tmp_path, capsys) -> Non
     for key in ("sdcs", "pairs", "enumerate_ms", "alg1_loop_ms", "loop_over_enumerate"):
         assert key in row
     assert row["same_optimum_loop"] is True
+    # Inference alone against pgmpy at the sizes --quick reaches, every answer the same.
+    assert {r["joint_target"] for r in data["pgmpy"]} == {10**3, 10**4}
+    assert all(r["same_optimum_bp"] and r["same_optimum_ve"] for r in data["pgmpy"])
     assert plot.stat().st_size > 10_000
     measured = capsys.readouterr().out
+    assert "issue" not in measured.lower() and "10^4" in measured
     # A saved run reports again, unchanged, without measuring: the docs draw from it.
     again = tmp_path / "again.png"
     assert main(["bench", "--from-json", str(out), "--plot", str(again)]) == 0
@@ -71,7 +75,9 @@ def test_bench_from_json_rejects_bad_files_with_one_line(tmp_path, capsys) -> No
         err = capsys.readouterr().err
         assert message in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
     assert main(["bench", "--from-json", str(partial), "--quick"]) == 2
-    assert "--quick and --repeats only apply" in capsys.readouterr().err
+    assert "--quick, --repeats and --closed-loop only apply" in capsys.readouterr().err
+    assert main(["bench", "--from-json", str(partial), "--closed-loop"]) == 2
+    assert "--closed-loop only apply" in capsys.readouterr().err
 
 
 def test_bench_refuses_a_non_png_plot(capsys) -> None:
