@@ -80,6 +80,10 @@ class Simulation:
         self.step_count = 0
         self._robot = [robot.xy.copy()]
         self._people = {name: [self._seen(p)] for name, p in self.people.items()}
+        # The histories as arrays, grown by the rows added since the last call (the
+        # controller asks for them at every re-plan; rebuilding them from the lists of
+        # rows cost milliseconds a re-plan in a crowd).
+        self._stacked: dict[str | None, np.ndarray] = {}
         self._active = [0]
         self._costs: list[float | None] = [None]
         self.last_move: Move | None = None
@@ -202,6 +206,15 @@ class Simulation:
         """
         return np.arange(len(self._robot)) * self.dt
 
+    def _history(self, key: str | None, rows: list[np.ndarray]) -> np.ndarray:
+        done = self._stacked.get(key)
+        if done is None or len(done) > len(rows):
+            done = np.array(rows, dtype=float).reshape(-1, 2)
+        elif len(done) < len(rows):
+            done = np.concatenate([done, np.array(rows[len(done) :], dtype=float)])
+        self._stacked[key] = done
+        return done.copy()
+
     def robot_history(self) -> np.ndarray:
         """Robot positions so far, shape (T, 2), the first row at t = 0.
 
@@ -213,7 +226,7 @@ class Simulation:
         >>> sim.robot_history().tolist()
         [[0.0, 0.0], [0.6, 0.0]]
         """
-        return np.array(self._robot)
+        return self._history(None, self._robot)
 
     def person_history(self, name: str) -> np.ndarray:
         """A person's positions so far, shape (T, 2); NaN once they have vanished.
@@ -228,7 +241,7 @@ class Simulation:
         >>> sim.person_history("bob").tolist()
         [[2.0, 0.0], [nan, nan]]
         """
-        return np.array(self._people[name])
+        return self._history(name, self._people[name])
 
     def people_history(self) -> dict[str, np.ndarray]:
         """Every person's history (see :meth:`person_history`).
