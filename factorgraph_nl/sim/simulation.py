@@ -12,7 +12,7 @@ and the person's index, so the same scenario always gives the same run.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -266,6 +266,7 @@ class Simulation:
         *,
         map_name: str,
         groundings: Sequence[Grounding] = (),
+        replans: Sequence[Mapping[str, Any]] = (),
     ) -> Trace:
         """The run so far as a :class:`~factorgraph_nl.sim.trace.Trace` (absent people omitted).
 
@@ -297,5 +298,12 @@ class Simulation:
                 )
             )
         return Trace(
-            command, tuple(sdcs), map_name, self.dt, status, tuple(steps), tuple(groundings)
+            command,
+            tuple(sdcs),
+            map_name,
+            self.dt,
+            status,
+            tuple(steps),
+            tuple(groundings),
+            tuple(replans),
         )

@@ -150,6 +150,9 @@ class Trace:
     status: str
     steps: tuple[TraceStep, ...]
     groundings: tuple[Grounding, ...] = ()
+    #: Each re-plan (optional): ``{"t", "seconds", "deadline_met"}``, its simulated time,
+    #: its wall time and whether it ended within the controller's deadline.
+    replans: tuple[Mapping[str, Any], ...] = ()
 
     def times(self) -> np.ndarray:
         """The step times, shape (T,).
@@ -234,6 +237,7 @@ class Trace:
             "status": self.status,
             "steps": [step.to_json() for step in self.steps],
             "groundings": [g.to_json() for g in self.groundings],
+            **({"replans": [dict(r) for r in self.replans]} if self.replans else {}),
         }
 
 
@@ -311,6 +315,10 @@ def trace_from_dict(data: Any, *, source: str = "<trace>") -> Trace:
         for g in data.get("groundings", [])
     )
     sdcs = tuple({key: sdc.get(key) for key in _SDC_KEYS} for sdc in data["sdcs"])
+    replans = tuple(
+        {"t": float(r["t"]), "seconds": float(r["seconds"]), "deadline_met": r["deadline_met"]}
+        for r in data.get("replans", [])
+    )
     return Trace(
         command=data["command"],
         sdcs=sdcs,
@@ -319,6 +327,7 @@ def trace_from_dict(data: Any, *, source: str = "<trace>") -> Trace:
         status=data["status"],
         steps=steps,
         groundings=groundings,
+        replans=replans,
     )
 
 
@@ -376,6 +385,15 @@ def _check(data: Any, source: str) -> None:
         cost = step.get("plan_cost")
         if cost is not None and not _is_number(cost):
             fail(f"step {i} plan_cost must be a number or null", cost)
+    replans = data.get("replans", [])
+    if not isinstance(replans, list) or not all(
+        isinstance(r, dict)
+        and _is_number(r.get("t"))
+        and _is_number(r.get("seconds"))
+        and isinstance(r.get("deadline_met"), bool)
+        for r in replans
+    ):
+        fail("trace replans must be a list of {t, seconds, deadline_met}")
     groundings = data.get("groundings", [])
     if not isinstance(groundings, list):
         fail("trace groundings must be a list")
