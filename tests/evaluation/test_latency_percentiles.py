@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from factorgraph_nl.bench_closed_loop import CROWD, closed_loop, crowded_scenario
+from factorgraph_nl.evaluation.bench_closed_loop import CROWD, closed_loop, crowded_scenario
 from factorgraph_nl.evaluation.latency import latency_summary
 
 TINY = Path(__file__).resolve().parent / "tiny_corpus"
@@ -34,7 +34,7 @@ def test_a_crowd_is_seeded_and_nobody_starts_near_anyone() -> None:
 
 
 def test_closed_loop_summarises_each_corpus_and_the_crowd(monkeypatch) -> None:
-    import factorgraph_nl.bench_closed_loop as bench
+    import factorgraph_nl.evaluation.bench_closed_loop as bench
 
     monkeypatch.setattr(bench, "CORPORA", {"tiny": str(TINY)})
     summary = closed_loop(quick=True, progress=False)

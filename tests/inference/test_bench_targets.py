@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from factorgraph_nl.bench import TARGETS, targets
-from factorgraph_nl.bench_pgmpy import JOINT_SIZES, pgmpy_inference, pgmpy_target
-from factorgraph_nl.bench_report import format_report
+from factorgraph_nl.evaluation.bench import TARGETS, targets
+from factorgraph_nl.evaluation.bench_pgmpy import JOINT_SIZES, pgmpy_inference, pgmpy_target
+from factorgraph_nl.evaluation.bench_report import format_report
 from factorgraph_nl.testing import example_graph
 
 
