@@ -8,6 +8,7 @@ when the command was obeyed, 1 when the run ended without obeying it.
 
 from __future__ import annotations
 
+import math
 import sys
 from pathlib import Path
 from typing import Any
@@ -67,6 +68,7 @@ def run_and_report(
     seed: int | None,
     trace_path: str | None,
     out_path: str | None,
+    config: Any = None,
 ) -> Any:
     """Run, show progress on stderr, write the trace and picture, print the summary.
 
@@ -86,10 +88,11 @@ def run_and_report(
     from tqdm import tqdm
 
     from factorgraph_nl.cli import set_exit_status
+    from factorgraph_nl.control.controller_config import ControllerConfig
+    from factorgraph_nl.evaluation.latency import format_latency, latency_summary
     from factorgraph_nl.fileio.outputs import atomic_outputs
     from factorgraph_nl.render.run_picture import draw_run
     from factorgraph_nl.sim.run import run_scenario
-    from factorgraph_nl.evaluation.latency import format_latency, latency_summary
     from factorgraph_nl.sim.trace import write_trace
 
     # Bad input is reported before the progress bar starts.
@@ -109,7 +112,9 @@ def run_and_report(
         bar.update(min(t, limit) - bar.n)
 
     try:
-        result = run_scenario(scenario, command, backend=backend, seed=seed, progress=progress)
+        result = run_scenario(
+            scenario, command, config=config, backend=backend, seed=seed, progress=progress
+        )
     except BaseException:
         bar.close()
         sys.stderr.write("\n")  # the error message gets a line of its own, not the bar's
@@ -137,7 +142,11 @@ def run_and_report(
         f" s simulated, {result.wall_seconds:.1f} s wall; re-plans {len(result.replans)}, "
         f"{1000 * mean:.0f} ms mean, {1000 * worst:.0f} ms max"
     )
-    click.echo(format_latency(latency_summary(r.seconds for r in result.replans)))
+    deadline = (config or ControllerConfig()).deadline
+    summary = latency_summary((r.seconds for r in result.replans), deadline or math.inf)
+    click.echo(format_latency(summary) if deadline else format_latency(summary).split(";")[0])
+    if config is not None and config.anytime:
+        click.echo("  (anytime: each search was bounded by the deadline)")
     refused = [r.note for r in result.replans if r.note]
     if refused:
         # A backend that refuses a graph (can_run) is replaced, re-plan by re-plan: say so.
@@ -170,6 +179,24 @@ def run_and_report(
 @click.option("--trace", "trace_path", default=None, help="Write the trace here (FILE.json).")
 @click.option("--out", "out_path", default=None, help="Draw the run: .png/.svg/.pdf or .gif.")
 @click.option("--seed", type=int, default=None, help="Override the scenario's seed.")
+@click.option(
+    "--deadline",
+    "deadline_ms",
+    type=float,
+    default=None,
+    help="Wall-time deadline of a re-plan in ms, counted as met or missed (default 100).",
+)
+@click.option(
+    "--anytime",
+    is_flag=True,
+    help="Bound each re-plan's search by the deadline (the best plan found by then).",
+)
+@click.option(
+    "--replan-period",
+    type=float,
+    default=None,
+    help="Simulated seconds between re-plans (default 1.0).",
+)
 def command(
     command_text: str | None,
     scenario_path: str | None,
@@ -177,6 +204,9 @@ def command(
     trace_path: str | None,
     out_path: str | None,
     seed: int | None,
+    deadline_ms: float | None,
+    anytime: bool,
+    replan_period: float | None,
 ) -> None:
     """Follow COMMAND in simulation and judge the result."""
     from factorgraph_nl.control.planning import check_backend
@@ -185,6 +215,7 @@ def command(
     check_run_outputs(trace_path, out_path)  # fail before the slow part
     if backend is not None:
         check_backend(backend)
+    config = _config(deadline_ms, replan_period, anytime)
     scenario = load_scenario(scenario_path) if scenario_path else default_scenario(command_text)
     run_and_report(
         scenario,
@@ -193,4 +224,31 @@ def command(
         seed=seed,
         trace_path=trace_path,
         out_path=out_path,
+        config=config,
     )
+
+
+def _config(deadline_ms: float | None, replan_period: float | None, anytime: bool) -> Any:
+    """The controller's configuration with --deadline, --anytime, --replan-period (checked)."""
+    from dataclasses import replace
+
+    from factorgraph_nl.control.controller_config import ControllerConfig
+
+    config = ControllerConfig()
+    if deadline_ms is not None:
+        if not deadline_ms > 0 or not math.isfinite(deadline_ms):
+            raise click.UsageError(
+                f"--deadline must be a positive number of ms (got {deadline_ms}); "
+                "fix: give --deadline 100, for example"
+            )
+        config = replace(config, deadline=deadline_ms / 1000.0)
+    if anytime:
+        config = replace(config, anytime=True)
+    if replan_period is not None:
+        if not replan_period > 0 or not math.isfinite(replan_period):
+            raise click.UsageError(
+                f"--replan-period must be a positive number of seconds (got {replan_period}); "
+                "fix: give --replan-period 0.2, for example"
+            )
+        config = replace(config, replan_period=replan_period)
+    return config

@@ -113,6 +113,7 @@ from factorgraph_nl.control.replanning import (
 from factorgraph_nl.control.yield_to_oncoming import Yielder, stretched
 from factorgraph_nl.errors import FgnlError
 from factorgraph_nl.graph.grounding_graph import GroundingGraph
+from factorgraph_nl.inference.registry import Budget
 from factorgraph_nl.models.landmarks import UNMATCHED
 from factorgraph_nl.models.verb_roles import collects_landmark, modelled_verb
 from factorgraph_nl.sdc import SDC
@@ -354,7 +355,7 @@ class Controller(ClauseRules):
                 graph = expected_futures(graph, self.config.prediction_margin)
             else:
                 graph = _likely_continuations(graph, self.config.prediction_margin)
-            plan, note = solve_or_fallback(graph, self.config.backend, self.config.budget)
+            plan, note = solve_or_fallback(graph, self.config.backend, self._budget(started))
             if not math.isfinite(plan.cost):
                 raise RunFailureError("no plan has a finite cost (every path is impossible)")
             stay = self._score_candidates(_restricted(graph, [0]))
@@ -378,18 +379,38 @@ class Controller(ClauseRules):
             return
         self.route = _route(graph.evidence.history[-1], chosen)
         self._pieces = _pieces(chosen.assignment["robot_path"])
+        seconds = time.perf_counter() - started
+        deadline = self.config.deadline
         record = Replan(
             self.log.time,
             self.active,
             plan.cost,
             stay.cost,
             plan.assignment["robot_path"],
-            time.perf_counter() - started,
+            seconds,
             tuple({**g, "sdc": first + int(g["sdc"])} for g in chosen.groundings),
             note,
+            None if deadline is None else seconds <= deadline,
         )
         self.replans.append(record)
         self._advance(record, plan, graph, first)
+
+    def _budget(self, started: float) -> Any:
+        """The search's budget: the configured one, within what is left of the deadline
+        when the deadline bounds the search (``anytime``).
+
+        The search always gets at least a tenth of the deadline, so that a re-plan whose
+        graph took the whole deadline to build still has a plan (late, and recorded so).
+        """
+        deadline, budget = self.config.deadline, self.config.budget
+        if deadline is None or not self.config.anytime:
+            return budget
+        left = max(deadline - (time.perf_counter() - started), deadline / 10)
+        if budget is not None and budget.max_seconds is not None:
+            left = min(left, budget.max_seconds)
+        return Budget(
+            max_seconds=left, max_candidates=None if budget is None else budget.max_candidates
+        )
 
     def _score_candidates(self, graph: GroundingGraph) -> Any:
         # The best of the graph's own candidates. Beam and max_product grow paths of their

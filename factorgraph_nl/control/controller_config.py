@@ -6,6 +6,7 @@ Kept apart from :mod:`factorgraph_nl.control.controller`, which holds the loop, 
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -56,9 +57,20 @@ class ControllerConfig:
     --------
     >>> ControllerConfig().replan_period, ControllerConfig().inflection_k
     (1.0, 3)
+    >>> ControllerConfig().deadline
+    0.1
+
+    ``deadline`` is the wall time (s) a re-plan should take: every re-plan records whether
+    it met it (:attr:`Replan.deadline_met`). With ``anytime=True`` the deadline also bounds
+    the search: it gets what is left of the deadline once the graph is built, and the
+    backend (every one is anytime) returns the best plan it has found by then. That makes
+    the plans depend on the machine's speed and load, so it is off by default (runs,
+    evaluations and tests give the same result on any machine).
     """
 
     replan_period: float = 1.0
+    deadline: float | None = 0.1
+    anytime: bool = False
     inflection_k: int = 3
     inflection_rise: float = 0.5
     backend: str = DEFAULT_BACKEND
@@ -79,6 +91,17 @@ class ControllerConfig:
     budget: Any = None
 
     def __post_init__(self) -> None:
+        for name in ("replan_period", "deadline"):
+            value = getattr(self, name)
+            if value is None and name == "deadline":
+                continue
+            if not isinstance(value, (int, float)) or not math.isfinite(value) or value <= 0:
+                raise FgnlError(
+                    f"{name} must be a positive number of seconds",
+                    value=value,
+                    fix=f"give {name} > 0"
+                    + (", or None for no deadline" if name == "deadline" else ""),
+                )
         if self.futures not in FUTURES:
             raise FgnlError(
                 "unknown way to plan against people's futures",
@@ -108,6 +131,8 @@ class Replan:
     seconds: float
     groundings: tuple[dict[str, Any], ...] = ()
     note: str = ""
+    #: Whether the re-plan ended within the controller's deadline (None: no deadline).
+    deadline_met: bool | None = None
 
 
 @dataclass(frozen=True)

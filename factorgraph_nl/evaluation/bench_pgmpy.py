@@ -78,9 +78,9 @@ def pgmpy_inference(
     import warnings
 
     from factorgraph_nl.evaluation.bench import _paired
+    from factorgraph_nl.graph.pgmpy_export import to_pgmpy
     from factorgraph_nl.inference._scoring import state_costs
     from factorgraph_nl.inference.pgmpy import solve_network
-    from factorgraph_nl.graph.pgmpy_export import to_pgmpy
 
     rows = []
     for sdcs, graph in graphs.items():

@@ -178,8 +178,8 @@ def plot(result: dict[str, Any], out_path: str) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from factorgraph_nl.fileio.outputs import atomic_output
     from factorgraph_nl.evaluation.bench_pgmpy import plot_pgmpy
+    from factorgraph_nl.fileio.outputs import atomic_output
 
     fig, grid = plt.subplots(2, 2, figsize=(13, 10))
     (candidates, pgmpy), (depth, sdcs) = grid

@@ -17,7 +17,7 @@ from typing import Any
 from factorgraph_nl.control.controller import Controller, ControllerConfig, Outcome, Replan, Switch
 from factorgraph_nl.errors import LanguageError
 
-__all__ = ["RunResult", "parse_run_command", "run_scenario"]
+__all__ = ["RunResult", "parse_run_command", "run_scenario", "trace_replans"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -75,6 +75,26 @@ class RunResult:
         """
         seconds = [r.seconds for r in self.replans] or [0.0]
         return round(sum(seconds) / len(seconds), 9), max(seconds)
+
+
+def trace_replans(replans: Any) -> list[dict[str, Any]]:
+    """What a trace records of each re-plan: its time, wall seconds, whether it met the deadline.
+
+    A re-plan made without a deadline counts as met.
+
+    Examples
+    --------
+    >>> trace_replans([Replan(0.0, 0, 1.0, 1.0, "stay", 0.25, deadline_met=False)])
+    [{'t': 0.0, 'seconds': 0.25, 'deadline_met': False}]
+    """
+    return [
+        {
+            "t": round(float(r.t), 9),
+            "seconds": float(r.seconds),
+            "deadline_met": r.deadline_met is not False,
+        }
+        for r in replans
+    ]
 
 
 def parse_run_command(scenario: Any, command: str | None = None, seed: int | None = None) -> Any:
@@ -164,7 +184,12 @@ def run_scenario(
         Grounding(k, g["kind"], g["name"]) for k, g in sorted(controller.groundings.items())
     ]
     trace = sim.to_trace(
-        parsed.command, sdcs, outcome.status, map_name=scenario.map, groundings=groundings
+        parsed.command,
+        sdcs,
+        outcome.status,
+        map_name=scenario.map,
+        groundings=groundings,
+        replans=trace_replans(controller.replans),
     )
     verdict = judge(trace, places=world, thresholds=scenario.judge, speaker=scenario.speaker)
     return RunResult(
