@@ -81,3 +81,25 @@ def test_pgmpy_on_a_small_graph_reaches_enumerations_optimum() -> None:
     assert 50 / 1.5 <= row["joint"] <= 50 * 1.5
     for key in ("ours_ms", "bp_ms", "ve_ms", "bp_ratio", "ve_ratio"):
         assert row[key] > 0
+
+
+def test_report_shows_the_closed_loop_percentiles_per_corpus() -> None:
+    from factorgraph_nl.evaluation.latency import latency_summary
+
+    row = {**latency_summary([0.01] * 9 + [0.3]), "runs": 2, "obeyed": 2, "fallback_replans": 0}
+    result = {
+        "latency": [],
+        "deep": [],
+        "max_product_horizon_30": {},
+        "features": {},
+        "targets": {},
+        "closed_loop": {"paper": row, "tuw_crowd_20": row},
+    }
+    lines = format_report(result).splitlines()
+    start = lines.index(
+        "closed loop: re-plan wall time over whole runs (ms; misses over the deadline)"
+    )
+    assert lines[start + 2].split() == ["paper", "2", "2", "10", "10.0", "300.0", "300.0",
+                                        "300.0", "1", "0"]  # fmt: skip
+    assert lines[start + 3].split()[0] == "tuw_crowd_20"
+    assert lines[start + 4] == "  deadline 100 ms"
