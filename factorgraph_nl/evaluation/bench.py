@@ -42,6 +42,7 @@ __all__ = [
     "update_markdown",
 ]
 
+
 # The presentation lives in bench_report; re-exported so callers need one module.
 from factorgraph_nl.evaluation.bench_report import format_report, plot, update_markdown
 
@@ -73,34 +74,6 @@ def _median_ms(run: Callable[[], Any], repeats: int, warm: bool = True) -> tuple
         result = run()
         times.append(1000.0 * (time.perf_counter() - started))
     return statistics.median(times), result
-
-
-def _timed(run: Callable[[], Any]) -> tuple[float, Any]:
-    started = time.perf_counter()
-    result = run()
-    return 1000.0 * (time.perf_counter() - started), result
-
-
-def _paired(ours: Callable[[], Any], theirs: Callable[[], Any], repeats: int) -> tuple:
-    """Two calls timed back to back ``repeats`` times (after a warm-up of each): their
-    median ms, the median of the per-repeat ratios theirs / ours, and each last result.
-
-    Back to back puts both under the same load at nearly the same moment, so the ratio is
-    steadier than a ratio of medians taken minutes apart on a shared machine; the order
-    alternates, since the second call of a pair tends to pay for the first's garbage.
-    """
-    ours(), theirs()
-    mine, other, ratios = [], [], []
-    a = b = None
-    for i in range(repeats):
-        if i % 2:
-            (tb, b), (ta, a) = _timed(theirs), _timed(ours)
-        else:
-            (ta, a), (tb, b) = _timed(ours), _timed(theirs)
-        mine.append(ta)
-        other.append(tb)
-        ratios.append(tb / max(ta, 1e-9))
-    return statistics.median(mine), statistics.median(other), statistics.median(ratios), a, b
 
 
 def _graphs(quick: bool) -> dict[int, Any]:

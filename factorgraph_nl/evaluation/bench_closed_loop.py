@@ -160,7 +160,7 @@ def format_closed_loop(summary: dict[str, dict[str, Any]]) -> list[str]:
     >>> print(format_closed_loop({"paper": row})[-2])
          paper       1        1        3     20.0    300.0    300.0    300.0        1         0
     """
-    from factorgraph_nl.evaluation.bench_report import _num
+    from factorgraph_nl.evaluation.bench_common import _num
 
     lines = ["closed loop: re-plan wall time over whole runs (ms; misses over the deadline)"]
     head = (

@@ -77,7 +77,7 @@ def pgmpy_inference(
     """
     import warnings
 
-    from factorgraph_nl.evaluation.bench import _paired
+    from factorgraph_nl.evaluation.bench_common import _paired
     from factorgraph_nl.graph.pgmpy_export import to_pgmpy
     from factorgraph_nl.inference._scoring import state_costs
     from factorgraph_nl.inference.pgmpy import solve_network
@@ -155,7 +155,7 @@ def format_pgmpy(rows: list[dict[str, Any]], target: dict[str, Any] | None) -> l
     >>> print(format_pgmpy(rows, pgmpy_target(rows))[-1])
       at 10^6 joint: 300x BP, 500x VE, same optimum: MET
     """
-    from factorgraph_nl.evaluation.bench_report import _num, _table
+    from factorgraph_nl.evaluation.bench_common import _num, _table
 
     lines = [
         "inference alone against pgmpy, from the same factor tables (median ms; a ratio is the",

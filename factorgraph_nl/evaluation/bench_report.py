@@ -11,19 +11,7 @@ from typing import Any
 
 __all__ = ["MARKERS", "check_markdown", "format_report", "plot", "update_markdown"]
 
-
-def _num(value: Any, digits: int = 1) -> str:
-    if value is None:
-        return "-"
-    if isinstance(value, float) and math.isfinite(value):
-        return f"{value:.{digits}f}"
-    return str(value)
-
-
-def _table(head: tuple[str, ...], rows: list[tuple], width: int = 10) -> list[str]:
-    lines = ["  ".join(f"{h:>{width}}" for h in head)]
-    lines += ["  ".join(f"{c!s:>{width}}" for c in cells) for cells in rows]
-    return lines
+from factorgraph_nl.evaluation.bench_common import _num, _table
 
 
 def _verdict(met: bool | None) -> str:
@@ -151,7 +139,6 @@ def _at_least_a_decade(ax: Any) -> None:
     One pair count (``--quick``) would otherwise leave its points squeezed against an edge,
     and a small spread of latencies would be labelled in fractions of one power of ten.
     """
-    import math
 
     for axis, getter, setter in (("x", "get_xdata", "set_xlim"), ("y", "get_ydata", "set_ylim")):
         if getattr(ax, f"get_{axis}scale")() != "log":

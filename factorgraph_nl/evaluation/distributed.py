@@ -23,7 +23,7 @@ import contextlib
 import re
 import sys
 import tempfile
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -163,15 +163,13 @@ class EvaluationRun:
 
 
 def _run_one(
-    index: int, run: EvaluationRun, keep_files: bool
+    index: int, run: EvaluationRun, keep_files: bool, evaluate: Callable[..., dict[str, Any]]
 ) -> tuple[int, dict[str, Any], dict[str, bytes]]:
     """Run on a worker: the row, and the bytes of the files the run wrote."""
-    from factorgraph_nl.evaluation.runner import evaluate_entry
-
     if not keep_files:
-        return index, evaluate_entry(run.entry, **run.settings), {}
+        return index, evaluate(run.entry, **run.settings), {}
     with tempfile.TemporaryDirectory(prefix="fgnl-run-") as folder:
-        row = evaluate_entry(run.entry, **run.settings, runs_dir=folder)
+        row = evaluate(run.entry, **run.settings, runs_dir=folder)
         files = {p.name: p.read_bytes() for p in sorted(Path(folder).iterdir()) if p.is_file()}
     return index, row, files
 
@@ -193,6 +191,7 @@ class EvaluationResult:
 
 def run_evaluations(
     runs: Sequence[EvaluationRun],
+    evaluate: Callable[..., dict[str, Any]],
     *,
     n_jobs: int = 2,
     scheduler: str | None = None,
@@ -201,7 +200,11 @@ def run_evaluations(
     desc: str = "evaluate",
     unit: str = "run",
 ) -> EvaluationResult:
-    """Run every run (locally over ``n_jobs`` processes, or on ``scheduler``); the rows.
+    """``evaluate(run.entry, **run.arguments)`` for every run, locally or on ``scheduler``.
+
+    ``evaluate`` is :func:`factorgraph_nl.evaluation.runner.evaluate_entry` (an importable
+    function: the workers receive it by name); it takes ``runs_dir=FOLDER`` for its files.
+    The runs execute over ``n_jobs`` local processes, or on the cluster of ``scheduler``.
 
     With ``runs_dir``, the runs recorded there already are not run again (their rows and
     files come from the records), and every run that finishes is recorded as it ends.
@@ -210,8 +213,9 @@ def run_evaluations(
     --------
     >>> from factorgraph_nl.evaluation.corpus import load_corpus
     >>> entry = load_corpus()[0]
+    >>> from factorgraph_nl.evaluation.runner import evaluate_entry
     >>> result = run_evaluations([EvaluationRun(entry, {"demonstrators": False})],
-    ...                          n_jobs=1, progress=False)  # doctest: +SKIP
+    ...                          evaluate_entry, n_jobs=1, progress=False)  # doctest: +SKIP
     """
     from joblib import Parallel, delayed
     from tqdm import tqdm
@@ -251,7 +255,7 @@ def run_evaluations(
         )
         if pending:
             parallel = Parallel(n_jobs=workers, return_as="generator_unordered", batch_size=1)
-            jobs = (delayed(_run_one)(i, runs[i], store is not None) for i in pending)
+            jobs = (delayed(_run_one)(i, runs[i], store is not None, evaluate) for i in pending)
             for index, row, files in parallel(jobs):
                 if store is not None:
                     store.write_files(files)

@@ -229,6 +229,7 @@ def evaluate_corpus(
         unit, columns = "scenario", COLUMNS
     result = run_evaluations(
         runs,
+        evaluate_entry,
         n_jobs=n_jobs,
         scheduler=scheduler,
         runs_dir=runs_dir,
