@@ -237,7 +237,10 @@ def run_evaluations(
         pending.append(index)
     resumed = len(runs) - len(pending)
     with contextlib.ExitStack() as stack:
-        if scheduler is not None:
+        if scheduler is not None and not pending:
+            where = "the records (nothing left to run)"
+            workers = n_jobs
+        elif scheduler is not None:
             where = stack.enter_context(_dask_backend(scheduler))
             workers = -1
         else:
