@@ -1,7 +1,7 @@
 """``fgnl evaluate [--corpus DIR] [--condition hand|auto] [--backend NAME] [--out FILE.csv]
-[--figures DIR] [--jobs N] [--baselines] [--perturb N [--perturb-seed S]] [--crowd N]``: the
-paper's
-Table 3 (and Fig. 7) on an evaluation corpus.
+[--figures DIR] [--jobs N | --scheduler ADDRESS|local:N] [--runs DIR [--bags]] [--baselines]
+[--perturb N [--perturb-seed S]] [--crowd N]``: the paper's Table 3 (and Fig. 7) on an
+evaluation corpus.
 
 Runs every scenario of the corpus (default: the shipped one) in parallel, judges each
 against its gold clauses, prints Table 3 beside the paper's numbers and writes one CSV row
@@ -13,7 +13,10 @@ scenario runs once with N bystanders wandering between the map's places and the 
 perception on (range 10 m, noise 0.1 m, drop-outs); no demonstrators. With ``--baselines``
 the null robots (:mod:`factorgraph_nl.evaluation.null_robots`) run every scenario too and
 Table 3 gets a row per robot. Every run's closest approach to anyone is in the CSV
-(``closest_person_m``) and the contacts are counted.
+(``closest_person_m``) and the contacts are counted. With ``--scheduler`` the runs go to a
+Dask cluster (``local:N`` starts one here). With ``--runs DIR`` every finished run is
+recorded there as it ends, and running the same command again runs only the runs not
+recorded yet (it prints how many it resumed).
 Exit status 0 when it ran (whatever the success rate), 2 for bad input.
 """
 
@@ -46,6 +49,11 @@ import click
     help="Folder for every run's trace (.json) and each failure's picture (.png).",
 )
 @click.option("--bags", is_flag=True, help="With --runs: a rosbag2 (MCAP) folder of every run too.")
+@click.option(
+    "--scheduler",
+    default=None,
+    help="Run on a Dask cluster: its scheduler's ADDRESS, or local:N to start N workers here.",
+)
 @click.option("--no-demonstrators", is_flag=True, help="Skip the demonstrators (no Fig. 7).")
 @click.option(
     "--baselines",
@@ -80,6 +88,7 @@ def command(
     jobs,
     runs_dir,
     bags,
+    scheduler,
     no_demonstrators,
     baselines,
     perturb,
@@ -107,6 +116,8 @@ def command(
         )
     _check_perturb_options(perturb, perturb_seed, figures_dir)
     _check_crowd_option(crowd, perturb, figures_dir)
+    if scheduler is not None:
+        _check_scheduler(scheduler)
     if figures_dir is not None and no_demonstrators:
         raise click.UsageError("--figures needs the demonstrators; fix: drop --no-demonstrators")
     # Every destination is checked before the (long) runs.
@@ -143,6 +154,7 @@ def command(
         perturb_seed=perturb_seed,
         robots=robots,
         crowd=crowd,
+        scheduler=scheduler,
     )
     elapsed = time.perf_counter() - started
     planner = frame[frame["robot"] == "planner"] if "robot" in frame else frame
@@ -153,13 +165,15 @@ def command(
         click.echo(contact_note(frame))
     if perturb is not None:
         _echo_perturbed(frame, perturb, perturb_seed)
-        click.echo(f"{len(frame)} runs in {elapsed:.0f} s wall on {jobs} process(es)")
-    else:
-        if crowd is not None:
-            obeyed = int(frame["success"].sum())
-            click.echo(f"crowd {crowd}: {obeyed}/{len(frame)} obeyed, with perception on")
-        unit = "runs" if baselines else "scenarios"
-        click.echo(f"{len(frame)} {unit} in {elapsed:.0f} s wall on {jobs} process(es)")
+    if crowd is not None:
+        obeyed = int(frame["success"].sum())
+        click.echo(f"crowd {crowd}: {obeyed}/{len(frame)} obeyed, with perception on")
+    resumed = frame.attrs.get("resumed", 0)
+    if resumed:
+        click.echo(f"resumed {resumed} of {len(frame)} runs from the records in {runs_dir}")
+    what = "runs" if perturb is not None or baselines else "scenarios"
+    where = frame.attrs.get("where", f"{jobs} process(es)")
+    click.echo(f"{len(frame)} {what} in {elapsed:.0f} s wall on {where}")
     # The CSV and the figure both, or neither.
     with atomic_outputs({"--out": out_path, "--figures": fig7_path}) as tmp:
         if "--out" in tmp:
@@ -171,6 +185,20 @@ def command(
     for written in (out_path, fig7_path):
         if written is not None:
             click.echo(f"wrote {written}")
+
+
+def _check_scheduler(scheduler: str) -> None:
+    """A bad address, a --jobs beside it, or no Dask: one line, before any run."""
+    from factorgraph_nl.evaluation.distributed import _import_distributed, parse_scheduler
+
+    parse_scheduler(scheduler)
+    jobs_given = click.get_current_context().get_parameter_source("jobs")
+    if jobs_given is not click.core.ParameterSource.DEFAULT:
+        raise click.UsageError(
+            "--jobs sets the local processes, but with --scheduler the cluster's workers run "
+            "the scenarios; fix: drop --jobs (or --scheduler)"
+        )
+    _import_distributed()
 
 
 def _check_perturb_options(perturb, perturb_seed, figures_dir) -> None:

@@ -253,10 +253,15 @@ def evaluate_corpus(
     robots: Sequence[str] = ("planner",),
     bags: bool = False,
     crowd: int | None = None,
+    scheduler: str | None = None,
 ) -> Any:
     """Evaluate every entry (joblib over ``n_jobs`` processes); a pandas DataFrame of rows.
 
     With ``bags`` (and ``runs_dir``) every run is also written as a rosbag2 folder.
+    With ``scheduler`` (an address, or ``local:N``) the runs go to a Dask cluster instead,
+    and with ``runs_dir`` the evaluation is resumable: the runs recorded there already are
+    not run again (:mod:`factorgraph_nl.evaluation.distributed`). ``frame.attrs`` says how
+    many rows came from records (``resumed``) and where the others ran (``where``).
 
     With ``perturb=N`` (N > 0) every entry runs as its N perturbed copies instead (rows in
     entry order, then copy order, with :data:`PERTURBED_COLUMNS`). ``robots`` adds rows of
@@ -268,48 +273,46 @@ def evaluate_corpus(
     >>> from factorgraph_nl.evaluation.corpus import load_corpus
     >>> frame = evaluate_corpus(load_corpus()[:1], n_jobs=1, progress=False)  # doctest: +SKIP
     """
-    import sys
-
     import pandas as pd
-    from joblib import Parallel, delayed
-    from tqdm import tqdm
 
+    from factorgraph_nl.evaluation.distributed import EvaluationRun, run_evaluations
+
+    common: dict[str, Any] = {
+        "condition": condition,
+        "backend": backend,
+        "demonstrators": demonstrators,
+    }
+    if crowd is not None:
+        common["crowd"] = crowd
+    if bags:
+        common["bags"] = True
     if perturb > 0:
-        jobs = (
-            delayed(evaluate_entry)(
-                e, condition, backend, demonstrators, runs_dir, k, perturb_seed, crowd, bags=bags
-            )
+        runs = [
+            EvaluationRun(e, {**common, "perturbation": k, "perturb_seed": perturb_seed})
             for e in entries
             for k in range(perturb)
-        )
-        total, unit, columns = len(entries) * perturb, "run", PERTURBED_COLUMNS
+        ]
+        unit, columns = "run", PERTURBED_COLUMNS
     else:
-        jobs = (
-            delayed(evaluate_entry)(
-                e,
-                condition,
-                backend,
-                demonstrators and r == "planner",
-                runs_dir,
-                crowd=crowd,
-                robot=r,
-                bags=bags,
+        runs = [
+            EvaluationRun(
+                e, {**common, "demonstrators": demonstrators and r == "planner", "robot": r}
             )
             for r in robots
             for e in entries
-        )
-        total, unit, columns = len(entries) * len(robots), "run", COLUMNS
-    parallel = Parallel(n_jobs=n_jobs, return_as="generator", batch_size=1)
-    rows = []
-    with tqdm(
-        total=total,
+        ]
+        unit, columns = ("run" if len(robots) > 1 else "scenario"), COLUMNS
+    result = run_evaluations(
+        runs,
+        evaluate_entry,
+        n_jobs=n_jobs,
+        scheduler=scheduler,
+        runs_dir=runs_dir,
+        progress=progress,
         desc=f"evaluate ({condition}{', perturbed' if perturb > 0 else ''}"
         f"{f', crowd {crowd}' if crowd is not None else ''})",
         unit=unit,
-        file=sys.stderr,
-        disable=not progress,
-    ) as bar:
-        for row in parallel(jobs):
-            rows.append(row)
-            bar.update(1)
-    return pd.DataFrame(rows, columns=list(columns))
+    )
+    frame = pd.DataFrame(result.rows, columns=list(columns))
+    frame.attrs.update(resumed=result.resumed, where=result.where)
+    return frame

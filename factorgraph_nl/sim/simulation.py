@@ -16,7 +16,7 @@ and the person's index, so the same scenario always gives the same run.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -97,6 +97,10 @@ class Simulation:
         self.step_count = 0
         self._robot = [robot.xy.copy()]
         self._people = {name: [self._seen(p)] for name, p in self.people.items()}
+        # The histories as arrays, grown by the rows added since the last call (the
+        # controller asks for them at every re-plan; rebuilding them from the lists of
+        # rows cost milliseconds a re-plan in a crowd).
+        self._stacked: dict[str | None, np.ndarray] = {}
         self._active = [0]
         self._costs: list[float | None] = [None]
         self._plans: list[tuple[float, np.ndarray]] = []
@@ -343,6 +347,15 @@ class Simulation:
         """
         return np.arange(len(self._robot)) * self.dt
 
+    def _history(self, key: str | None, rows: list[np.ndarray]) -> np.ndarray:
+        done = self._stacked.get(key)
+        if done is None or len(done) > len(rows):
+            done = np.array(rows, dtype=float).reshape(-1, 2)
+        elif len(done) < len(rows):
+            done = np.concatenate([done, np.array(rows[len(done) :], dtype=float)])
+        self._stacked[key] = done
+        return done.copy()
+
     def robot_history(self) -> np.ndarray:
         """Robot positions so far, shape (T, 2), the first row at t = 0.
 
@@ -354,7 +367,7 @@ class Simulation:
         >>> sim.robot_history().tolist()
         [[0.0, 0.0], [0.6, 0.0]]
         """
-        return np.array(self._robot)
+        return self._history(None, self._robot)
 
     def person_history(self, name: str) -> np.ndarray:
         """A person's positions so far, shape (T, 2); NaN once they have vanished.
@@ -369,7 +382,7 @@ class Simulation:
         >>> sim.person_history("bob").tolist()
         [[2.0, 0.0], [nan, nan]]
         """
-        return np.array(self._people[name])
+        return self._history(name, self._people[name])
 
     def people_history(self) -> dict[str, np.ndarray]:
         """Every person's history (see :meth:`person_history`).
@@ -394,6 +407,7 @@ class Simulation:
         *,
         map_name: str,
         groundings: Sequence[Grounding] = (),
+        replans: Sequence[Mapping[str, Any]] = (),
     ) -> Trace:
         """The run so far as a :class:`~factorgraph_nl.sim.trace.Trace` (absent people omitted).
 
@@ -436,4 +450,5 @@ class Simulation:
             tuple(steps),
             tuple(groundings),
             plans=plans,
+            replans=tuple(replans),
         )

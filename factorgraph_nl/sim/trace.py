@@ -178,6 +178,9 @@ class Trace:
     groundings: tuple[Grounding, ...] = ()
     #: The routes the robot was given, in order (in memory only: not written to the file).
     plans: tuple[PlannedRoute, ...] = field(default=(), compare=False, repr=False)
+    #: Each re-plan (optional): ``{"t", "seconds", "deadline_met"}``, its simulated time,
+    #: its wall time and whether it ended within the controller's deadline.
+    replans: tuple[Mapping[str, Any], ...] = ()
 
     def times(self) -> np.ndarray:
         """The step times, shape (T,).
@@ -262,6 +265,7 @@ class Trace:
             "status": self.status,
             "steps": [step.to_json() for step in self.steps],
             "groundings": [g.to_json() for g in self.groundings],
+            **({"replans": [dict(r) for r in self.replans]} if self.replans else {}),
         }
 
 
@@ -340,6 +344,10 @@ def trace_from_dict(data: Any, *, source: str = "<trace>") -> Trace:
         for g in data.get("groundings", [])
     )
     sdcs = tuple({key: sdc.get(key) for key in _SDC_KEYS} for sdc in data["sdcs"])
+    replans = tuple(
+        {"t": float(r["t"]), "seconds": float(r["seconds"]), "deadline_met": r["deadline_met"]}
+        for r in data.get("replans", [])
+    )
     return Trace(
         command=data["command"],
         sdcs=sdcs,
@@ -348,6 +356,7 @@ def trace_from_dict(data: Any, *, source: str = "<trace>") -> Trace:
         status=data["status"],
         steps=steps,
         groundings=groundings,
+        replans=replans,
     )
 
 
@@ -410,6 +419,15 @@ def _check(data: Any, source: str) -> None:
             not isinstance(seen, list) or not all(isinstance(n, str) for n in seen)
         ):
             fail(f"step {i} seen must be a list of names or null", seen)
+    replans = data.get("replans", [])
+    if not isinstance(replans, list) or not all(
+        isinstance(r, dict)
+        and _is_number(r.get("t"))
+        and _is_number(r.get("seconds"))
+        and isinstance(r.get("deadline_met"), bool)
+        for r in replans
+    ):
+        fail("trace replans must be a list of {t, seconds, deadline_met}")
     groundings = data.get("groundings", [])
     if not isinstance(groundings, list):
         fail("trace groundings must be a list")
