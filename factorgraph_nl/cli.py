@@ -20,12 +20,13 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "bench": ("bench", "Benchmark the inference backends (latency, ratios, scaling)."),
     "compare": ("compare", "Plan a command with several backends and compare them."),
     "demo": ("demo", "Run the built-in demo on the built-in office map."),
+    "demonstrate": ("demonstrate", "Record a demonstration of a verb by driving the robot."),
     "evaluate": ("evaluate", "Run the evaluation corpus: Table 3 and Fig. 7 of the paper."),
     "graph": ("graph", "Render the factor graph of a command's first planning step."),
     "map": ("map", "Draw a map with its roadmap, places and objects."),
     "parse": ("parse", "Print the SDCs (figure, verb, relation, landmark) of a command."),
     "run": ("run", "Follow a command in simulation; write a trace and a picture."),
-    "roc": ("roc", "ROC curves of the verb and relation models on the held-out map."),
+    "roc": ("roc", "ROC curves of the verb and relation models, across demonstrators and maps."),
     "train": ("train", "Regenerate the trained parameter files, deterministically."),
 }
 

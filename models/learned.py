@@ -12,13 +12,20 @@ Which variant scores is chosen by the ``FGNL_MODELS`` environment variable, read
 module is imported, or at run time by :func:`use_models`:
 
 =====================  ====================================================================
-``shipped``            per model, the classifier with the better held-out log loss
+``learned``            (default) per model, the classifier with the lower cross-validated
+                       log loss (``shipped`` is another name for it)
 ``logistic``           the calibrated logistic regression for every model
 ``naive_bayes``        the paper's naive Bayes for every model
-``geometric``          (default) the hand-written families of models.verbs / models.relations
-``learned_verbs``      the shipped learned verbs with the geometric relations
-``learned_relations``  the geometric verbs with the shipped learned relations
+``geometric``          the hand-written families of models.verbs / models.relations (a
+                       baseline)
+``learned_verbs``      the learned verbs with the geometric relations
+``learned_relations``  the geometric verbs with the learned relations
 =====================  ====================================================================
+
+Every model was trained on demonstrations only (docs/models.md says which): the labels are
+the demonstrators' intents. A verb that the parameter file has a model for but that is not
+built in (one taught with ``fgnl demonstrate`` and ``fgnl train --demonstrations``) is
+registered too, replacing any family declared under its name.
 """
 
 from __future__ import annotations
@@ -68,6 +75,7 @@ RELATIONS: tuple[str, ...] = (
     "down",
 )
 VARIANTS: tuple[str, ...] = (
+    "learned",
     "shipped",
     "logistic",
     "naive_bayes",
@@ -79,7 +87,7 @@ VERB_FILE, RELATION_FILE = "verbs.json", "relations.json"
 #: A verb model entry with ``"landmark": OWN_END`` scores the figure against its own end point.
 OWN_END = "own end"
 
-_state: dict[str, object] = {"variant": "shipped", "dir": None}
+_state: dict[str, object] = {"variant": "learned", "dir": None}
 _geometric: dict[tuple[str, str], tuple[object, tuple[str, ...]]] = {}
 
 
@@ -146,7 +154,7 @@ def load_models(kind: str) -> dict:
 def _classifier(kind: str, name: str):
     models = load_models(kind)["models"][name]
     variant = _state["variant"]
-    if variant == "shipped" or variant not in models:  # or a mix using the shipped ones
+    if variant in ("learned", "shipped") or variant not in models:  # or a mix
         variant = models["shipped"]
     return models[variant]
 
@@ -313,7 +321,7 @@ def use_models(variant: str, *, directory: str | Path | None = None) -> None:
     >>> use_models("geometric")
     >>> lookup("verb", "follow").function.__module__
     'factorgraph_nl.models.verbs.follow'
-    >>> use_models("shipped")
+    >>> use_models("learned")
     >>> lookup("verb", "follow").function.__name__
     'learned_follow'
     """
@@ -337,6 +345,18 @@ def use_models(variant: str, *, directory: str | Path | None = None) -> None:
                 continue
             maker = _verb_family if kind == "verb" else _relation_family
             register(kind, name, maker(name), aliases=aliases, replace=True)
+    if variant not in {"geometric", "learned_relations"}:
+        for name in _taught_verbs():
+            register("verb", name, _verb_family(name), replace=True)
+
+
+def _taught_verbs() -> list[str]:
+    """Verbs the parameter file has models for beyond the built-in ones."""
+    try:
+        models = load_models("verb")["models"]
+    except FgnlError:
+        return []
+    return [name for name in models if name not in VERBS]
 
 
 def current_variant() -> str:
@@ -350,8 +370,8 @@ def current_variant() -> str:
     return str(_state["variant"])
 
 
-#: The variant used when FGNL_MODELS is unset: the one that obeys most commands in closed
-#: loop (docs/evaluation.md measures every variant; the learned verbs lag behind).
-DEFAULT_VARIANT = "geometric"
+#: The variant used when FGNL_MODELS is unset: the models learned from demonstrations, as in
+#: the paper (docs/evaluation.md measures every variant against the geometric baseline).
+DEFAULT_VARIANT = "learned"
 
 use_models(os.environ.get("FGNL_MODELS", DEFAULT_VARIANT).strip().lower() or DEFAULT_VARIANT)

@@ -20,16 +20,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from factorgraph_nl.models.feature_inputs import FeatureInputError, as_paths, check_finite
-from factorgraph_nl.models.features import (
+from factorgraph_nl.models.feature_config import (
     _PAIRS,
     BOOLEAN_NAMES,
     VerbFeatureConfig,
     Visibility,
     _check_dt,
-    _check_visibility_answer,
     window_half_steps,
 )
+from factorgraph_nl.models.feature_inputs import FeatureInputError, as_paths, check_finite
+from factorgraph_nl.models.features import _check_visibility_answer, distance_bank_features
 
 __all__ = ["verb_features_pairs"]
 
@@ -217,6 +217,11 @@ def verb_features_pairs(
     if config.extremes:
         columns.append((whole @ _BITS > 0).astype(np.float64))
         columns.append(_BITS[per_pair[..., -1].reshape(-1)])
+    if config.distance_bank:
+        # distance[slot, b] -> per pair and step (landmark-major, like the codes)
+        per_step = distance.T[:, slot_of].reshape(-1, n_steps)
+        everywhere = np.ones(per_step.shape, dtype=bool)
+        columns.append(distance_bank_features(per_step, everywhere, config.distance_bank))
     features = np.concatenate(columns, axis=1).reshape(n_landmarks, n_figures, -1)
     return features.transpose(1, 0, 2)
 

@@ -1,12 +1,13 @@
-"""``fgnl train`` for the models: corpus -> features -> classifiers -> parameter files.
+"""``fgnl train`` for the models: demonstrations -> features -> classifiers -> parameter files.
 
-:func:`train` generates the demonstration corpus (:mod:`.demonstrations`), computes the
-features the learned families use, fits both classifiers per verb and relation on the
-training maps, ships the one with the lower log loss in leave-one-map-out cross-validation over
-the training maps, and writes ``verbs.json``, ``relations.json`` and
-``training_report.json`` (corpus
-sizes, held-out log losses and AUCs on the held-out map, derived landmark regions). Same
-config and seed, same bytes.
+:func:`train` generates the demonstration corpus (:mod:`.demonstrations`) and adds any
+recorded demonstrations (``--demonstrations DIR``), computes the features the learned
+families use, fits both classifiers per verb and relation on the training families and
+maps, ships the one with the lower log loss in leave-one-map-out cross-validation over the
+training maps, and writes ``verbs.json``, ``relations.json`` and ``training_report.json``
+(corpus sizes, log losses, and AUCs on the held-out map for the training family and for the
+held-out family: the cross-demonstrator, cross-map numbers of Fig. 3). Labels are the
+demonstrators' intents only. Same config, seed and recordings, same bytes.
 """
 
 from __future__ import annotations
@@ -18,8 +19,13 @@ import numpy as np
 
 from factorgraph_nl.models.classifiers import CLASSIFIER_KINDS, fit_classifier, log_loss, roc_auc
 from factorgraph_nl.models.demonstrations import CorpusConfig, generate_corpus, labels_for
+from factorgraph_nl.models.feature_config import DISTANCE_BANK
 from factorgraph_nl.models.features import VerbFeatureConfig, verb_feature_names, verb_features
-from factorgraph_nl.models.geometry import relation_feature_names, relation_features
+from factorgraph_nl.models.geometry import (
+    TABLE2_FEATURE_NAMES,
+    relation_feature_names,
+    relation_features,
+)
 from factorgraph_nl.models.learned import (
     OWN_END,
     RELATION_FILE,
@@ -33,6 +39,8 @@ from factorgraph_nl.models.paramfile import params_dir, write_params
 __all__ = [
     "FEATURE_DT",
     "SEGMENT_POINTS",
+    "VERB_CONFIG",
+    "held_out_scores",
     "relation_columns",
     "relation_matrix",
     "train",
@@ -44,26 +52,17 @@ __all__ = [
 FEATURE_DT = 1.0
 #: Points a relation path is resampled to by arc length (the graph's segment_points).
 SEGMENT_POINTS = 16
-#: The paper's features with temporal thirds (the configuration of the first shipped models).
-VERB_CONFIG = VerbFeatureConfig(temporal_thirds=True)
-#: Per verb. Avoid, meet and bring add the extremes (ever / at the end) and put IsClose at
-#: the distance the judge uses (DESIGN.md §6): 2.5 m to avoid, 1.5 m to reach for meet and
-#: bring. Go and follow keep :data:`VERB_CONFIG` (follow measured worse in closed loop with
-#: IsClose at 4 m).
-VERB_CONFIGS: dict[str, VerbFeatureConfig] = {
-    "go": VERB_CONFIG,
-    "follow": VERB_CONFIG,
-    **{
-        name: VerbFeatureConfig(temporal_thirds=True, extremes=True, close_distance=close)
-        for name, close in (("meet", 1.5), ("avoid", 2.5), ("bring", 1.5))
-    },
-}
+#: The verb features of every verb: the paper's 21 (Table 2, Eq. 5-7), their first and last
+#: thirds, their extremes, and the distance bank (0.5-6 m), so the classifier finds the
+#: distances that matter to each verb itself.
+VERB_CONFIG = VerbFeatureConfig(temporal_thirds=True, extremes=True, distance_bank=DISTANCE_BANK)
+VERB_CONFIGS: dict[str, VerbFeatureConfig] = {name: VERB_CONFIG for name in VERBS}
 
-
-#: relation -> the relation features its models are fitted on, where not all of them (the
-#: Table 2 ones, :data:`~factorgraph_nl.models.geometry.TABLE2_FEATURE_NAMES`, and the
-#: judge's, :data:`~factorgraph_nl.models.geometry.JUDGE_FEATURE_NAMES`).
-RELATION_FEATURES: dict[str, tuple[str, ...]] = {}
+#: relation -> the relation features its models are fitted on, where not all of the
+#: geometry columns: every relation reads the path-geometry ones
+#: (:data:`~factorgraph_nl.models.geometry.TABLE2_FEATURE_NAMES`), none of the clipped
+#: columns placed at a rule's decision point.
+RELATION_FEATURES: dict[str, tuple[str, ...]] = {name: TABLE2_FEATURE_NAMES for name in RELATIONS}
 
 #: verb -> what its landmark is in training and scoring, where not the example's own.
 VERB_LANDMARKS: dict[str, str] = {"go": OWN_END}
@@ -89,9 +88,9 @@ def verb_matrix(
     >>> from factorgraph_nl.models.demonstrations.corpus import _tiny_config
     >>> corpus = generate_corpus(_tiny_config())
     >>> verb_matrix(corpus.verbs[:3], 0.1).shape
-    (3, 34)
-    >>> verb_matrix(corpus.verbs[:3], 0.1, config=VERB_CONFIGS["avoid"]).shape
-    (3, 46)
+    (3, 64)
+    >>> verb_matrix(corpus.verbs[:3], 0.1, config=VerbFeatureConfig()).shape
+    (3, 21)
     """
     rows = np.zeros((len(examples), len(verb_feature_names(config))))
     by_map: dict[str, list[int]] = {}
@@ -125,18 +124,18 @@ def verb_matrix(
     return rows
 
 
-def _verb_matrices(examples, dt: float, visibility_of) -> dict[str, np.ndarray]:
+def _verb_matrices(examples, dt: float, visibility_of, verb_names) -> dict[str, np.ndarray]:
     """Verb name -> the features of every example under that verb's configuration."""
     by_config: dict[tuple, np.ndarray] = {}
-    for name in VERBS:
-        key = (VERB_CONFIGS[name], VERB_LANDMARKS.get(name) == OWN_END)
+    out = {}
+    for name in verb_names:
+        key = (VERB_CONFIG, VERB_LANDMARKS.get(name) == OWN_END)
         if key not in by_config:
             by_config[key] = verb_matrix(
                 examples, dt, visibility_of=visibility_of, config=key[0], own_end=key[1]
             )
-    return {
-        name: by_config[(VERB_CONFIGS[name], VERB_LANDMARKS.get(name) == OWN_END)] for name in VERBS
-    }
+        out[name] = by_config[key]
+    return out
 
 
 def relation_matrix(examples) -> np.ndarray:
@@ -167,7 +166,7 @@ def relation_columns(name: str) -> np.ndarray:
 
     Examples
     --------
-    >>> len(relation_columns("to")) == len(relation_feature_names())
+    >>> len(relation_columns("to")) == len(TABLE2_FEATURE_NAMES) < len(relation_feature_names())
     True
     """
     wanted = RELATION_FEATURES.get(name, relation_feature_names())
@@ -201,18 +200,21 @@ def _map_cross_validation(x, labels, maps, train_rows, train_maps, classifier, n
     return float(np.mean(losses)) if losses else float("inf")
 
 
-def _fit_one(x, kinds, maps, kind, name, train_maps, test_map, seed, feature_names):
+def _fit_one(x, kinds, maps, families, kind, name, config: CorpusConfig, feature_names):
     labels = labels_for(kind, name, kinds)
     usable = labels >= 0
-    train_rows = usable & np.isin(maps, train_maps)
+    train_maps, test_map = list(config.train_maps), config.test_map
+    trained = config.train_families if kind == "verb" else config.train_relation_families
+    shown = np.isin(maps, train_maps) & np.isin(families, trained)
+    train_rows = usable & (shown | (families == "recorded"))  # recordings: any map
     test_rows = usable & (maps == test_map)
     if len(set(labels[train_rows].tolist())) < 2:
         from factorgraph_nl.errors import FgnlError
 
         raise FgnlError(
-            f"the training maps have no positive and negative examples of {kind}",
+            f"the training demonstrations have no positive and negative examples of {kind}",
             value=name,
-            fix="generate more demonstrations (CorpusConfig counts) or add a training map",
+            fix="record demonstrations of it (fgnl demonstrate) or add a training map",
         )
     entry: dict = {}
     report: dict = {
@@ -221,6 +223,7 @@ def _fit_one(x, kinds, maps, kind, name, train_maps, test_map, seed, feature_nam
         "test_positives": int((labels[test_rows] == 1).sum()),
         "test_negatives": int((labels[test_rows] == 0).sum()),
     }
+    held_families = sorted(set(families[test_rows].tolist()))
     for classifier in CLASSIFIER_KINDS:
         val_loss = _map_cross_validation(
             x, labels, maps, train_rows, train_maps, classifier, feature_names
@@ -231,6 +234,15 @@ def _fit_one(x, kinds, maps, kind, name, train_maps, test_map, seed, feature_nam
             "cross_validation_log_loss": _finite(val_loss),
             "held_out_log_loss": _finite(log_loss(held, labels[test_rows])),
             "held_out_auc": _finite(roc_auc(held[:, 1], labels[test_rows])),
+            "held_out_auc_by_family": {
+                family: _finite(
+                    roc_auc(
+                        held[families[test_rows] == family, 1],
+                        labels[test_rows][families[test_rows] == family],
+                    )
+                )
+                for family in held_families
+            },
         }
         entry[classifier] = model.to_dict()
     losses = {c: _or_inf(report[c]["cross_validation_log_loss"]) for c in CLASSIFIER_KINDS}
@@ -239,8 +251,22 @@ def _fit_one(x, kinds, maps, kind, name, train_maps, test_map, seed, feature_nam
     return entry, report
 
 
-def train_models(config: CorpusConfig | None = None, *, progress: bool = True):
+def _verb_names(examples) -> list[str]:
+    """The built-in verbs, then any other verb that recorded demonstrations show."""
+    extra = sorted({e.kind for e in examples if e.family == "recorded"} - set(VERBS))
+    return [*VERBS, *(k for k in extra if "/" not in k and "~" not in k)]
+
+
+def train_models(
+    config: CorpusConfig | None = None,
+    *,
+    progress: bool = True,
+    recorded: tuple = (),
+):
     """Fit every verb and relation model; returns (verb payload, relation payload, report).
+
+    ``recorded`` are extra :class:`~.demonstrations.VerbExample` (family ``"recorded"``,
+    from ``fgnl demonstrate``); a verb they show that is not built in gets a model too.
 
     Examples
     --------
@@ -255,36 +281,41 @@ def train_models(config: CorpusConfig | None = None, *, progress: bool = True):
 
     config = config or CorpusConfig()
     corpus = generate_corpus(config, progress=progress)
+    examples = (*corpus.verbs, *recorded)
+    verb_names = _verb_names(examples)
     bar = None
     if progress:
         from tqdm import tqdm
 
-        bar = tqdm(total=2 + len(VERBS) + len(RELATIONS), desc="models", unit="step", leave=False)
+        total = 2 + len(verb_names) + len(RELATIONS)
+        bar = tqdm(total=total, desc="models", unit="model", leave=False)
     visibility_of = lambda name: load_world(name).visibility  # noqa: E731
-    verb_rows = _verb_matrices(corpus.verbs, config.dt, visibility_of)
+    verb_rows = _verb_matrices(examples, config.dt, visibility_of, verb_names)
     rel_rows = relation_matrix(corpus.relations)
     if bar is not None:
         bar.update(2)
-    train_maps, test_map = list(config.train_maps), config.test_map
-    verb_kinds = [e.kind for e in corpus.verbs]
-    verb_maps = np.array([e.map for e in corpus.verbs])
+    verb_kinds = [e.kind for e in examples]
+    verb_maps = np.array(
+        [e.map if e.family != "recorded" else config.train_maps[0] for e in examples]
+    )
+    verb_families = np.array([e.family for e in examples])
     rel_kinds = [e.kind for e in corpus.relations]
     rel_maps = np.array([e.map for e in corpus.relations])
+    rel_families = np.array([e.family for e in corpus.relations])
     rel_names = relation_feature_names()
     verb_models, rel_models, report = {}, {}, {"verbs": {}, "relations": {}}
-    for name in VERBS:
+    for name in verb_names:
         verb_models[name], report["verbs"][name] = _fit_one(
             verb_rows[name],
             verb_kinds,
             verb_maps,
+            verb_families,
             "verb",
             name,
-            train_maps,
-            test_map,
-            config.seed,
-            verb_feature_names(VERB_CONFIGS[name]),
+            config,
+            verb_feature_names(VERB_CONFIG),
         )
-        verb_models[name]["feature_config"] = VERB_CONFIGS[name].__dict__.copy()
+        verb_models[name]["feature_config"] = _config_dict(VERB_CONFIG)
         if name in VERB_LANDMARKS:
             verb_models[name]["landmark"] = VERB_LANDMARKS[name]
         if bar is not None:
@@ -295,11 +326,10 @@ def train_models(config: CorpusConfig | None = None, *, progress: bool = True):
             rel_rows[:, columns],
             rel_kinds,
             rel_maps,
+            rel_families,
             "relation",
             name,
-            train_maps,
-            test_map,
-            config.seed,
+            config,
             tuple(rel_names[c] for c in columns),
         )
         if bar is not None:
@@ -307,10 +337,12 @@ def train_models(config: CorpusConfig | None = None, *, progress: bool = True):
     if bar is not None:
         bar.close()
     corpus_info = {"config": config.to_dict(), "counts": corpus.counts()}
+    corpus_info["recorded"] = _recorded_counts(recorded)
     verb_payload = {
         "feature_dt": FEATURE_DT,
-        "feature_config": VERB_CONFIG.__dict__.copy(),
+        "feature_config": _config_dict(VERB_CONFIG),
         "corpus": corpus_info["config"],
+        "recorded": corpus_info["recorded"],
         "models": verb_models,
     }
     rel_payload = {
@@ -323,15 +355,37 @@ def train_models(config: CorpusConfig | None = None, *, progress: bool = True):
     return verb_payload, rel_payload, report
 
 
+def _config_dict(config: VerbFeatureConfig) -> dict:
+    out = config.__dict__.copy()
+    out["distance_bank"] = list(config.distance_bank)
+    return out
+
+
+def _config_from(stored: dict) -> VerbFeatureConfig:
+    return VerbFeatureConfig(
+        **{k: tuple(v) if isinstance(v, list) else v for k, v in stored.items()}
+    )
+
+
+def _recorded_counts(recorded) -> dict[str, int]:
+    counts: dict[str, int] = {}
+    for example in recorded:
+        counts[example.kind] = counts.get(example.kind, 0) + 1
+    return dict(sorted(counts.items()))
+
+
 def train(
     *,
     out_dir: str | Path | None = None,
     config: CorpusConfig | None = None,
     seed: int = 0,
     progress: bool = True,
+    demonstrations: str | Path | None = None,
 ) -> list[Path]:
     """Regenerate ``verbs.json``, ``relations.json`` and ``training_report.json``.
 
+    ``demonstrations`` is a folder of recorded demonstration files (``fgnl demonstrate``)
+    added to the training set (:func:`~.demonstrations.recorded.read_demonstrations`).
     Into the package (no ``out_dir``) it also rebuilds ``object_rooms.json`` when the
     third-party source data is at hand (see :func:`_shared_data`).
 
@@ -346,7 +400,12 @@ def train(
     config = replace(config or CorpusConfig(), seed=seed) if seed else (config or CorpusConfig())
     target = Path(out_dir) if out_dir is not None else params_dir()
     target.mkdir(parents=True, exist_ok=True)
-    verbs, relations, report = train_models(config, progress=progress)
+    recorded: tuple = ()
+    if demonstrations is not None:
+        from factorgraph_nl.models.demonstrations.recorded import read_demonstrations
+
+        recorded = read_demonstrations(demonstrations)
+    verbs, relations, report = train_models(config, progress=progress, recorded=recorded)
     written = [
         write_params(target / VERB_FILE, "verb-models", verbs),
         write_params(target / RELATION_FILE, "relation-models", relations),
@@ -375,15 +434,17 @@ def _shared_data() -> Path | None:
 def held_out_scores(directory: str | Path | None = None) -> dict[str, dict]:
     """Scores of every shipped model on the held-out map, for ROC curves (``fgnl roc``).
 
-    Regenerates the held-out part of the corpus the files were trained with (its streams are
-    seeded per map, so it is the same data) and returns, per model name, the labels, both
-    classifiers' ``log p(True)`` and which one is shipped.
+    Regenerates the held-out map's part of the corpus the files were trained with (its
+    streams are seeded per map, so it is the same data): every demonstrator family plays
+    there, the ones held out of training included. Returns, per model name, the labels,
+    each example's ``family``, both classifiers' ``log p(True)`` and which one is shipped.
+    Models with no examples there (a verb known only from recordings) are left out.
 
     Examples
     --------
     >>> scores = held_out_scores()   # doctest: +SKIP
     >>> sorted(scores["follow"])     # doctest: +SKIP
-    ['group', 'labels', 'logistic', 'naive_bayes', 'shipped']
+    ['families', 'group', 'labels', 'logistic', 'naive_bayes', 'shipped', 'trained_families']
     """
     from factorgraph_nl.models.classifiers import classifier_from_dict
     from factorgraph_nl.models.paramfile import read_params
@@ -394,7 +455,7 @@ def held_out_scores(directory: str | Path | None = None) -> dict[str, dict]:
     relations = read_params(folder / RELATION_FILE, "relation-models")
     stored = dict(verbs["corpus"])
     stored["train_maps"] = ()
-    config = CorpusConfig(**{k: tuple(v) if isinstance(v, list) else v for k, v in stored.items()})
+    config = CorpusConfig.from_dict(stored)
     corpus = generate_corpus(config)
     visibility_of = lambda m: load_world(m).visibility  # noqa: E731
     verb_rows = {
@@ -417,7 +478,16 @@ def held_out_scores(directory: str | Path | None = None) -> dict[str, dict]:
             x = matrices[name] if matrices is not None else rel_rows
             labels = labels_for(group, name, [e.kind for e in examples])
             rows = labels >= 0
-            result = {"group": group, "labels": labels[rows], "shipped": entry["shipped"]}
+            if len(set(labels[rows].tolist())) < 2:
+                continue
+            trained = config.train_families if group == "verb" else config.train_relation_families
+            result = {
+                "group": group,
+                "labels": labels[rows],
+                "families": np.array([e.family for e in examples])[rows],
+                "trained_families": tuple(trained),
+                "shipped": entry["shipped"],
+            }
             for classifier in CLASSIFIER_KINDS:
                 model = classifier_from_dict(entry[classifier])
                 columns = x if matrices is not None else x[:, _columns_of(model)]

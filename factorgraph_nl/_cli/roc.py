@@ -1,8 +1,12 @@
-"""``fgnl roc --out FILE.png``: the paper's Fig. 3 on the held-out map.
+"""``fgnl roc --out FILE.png``: the paper's Fig. 3, across demonstrators and maps.
 
-One panel per verb and relation: the ROC curve of the calibrated logistic model (solid) and
-of the paper's naive Bayes (dashed), on the held-out map's demonstrations. Prints
-``AUC <name> <value>`` for the shipped classifier of each model.
+The models were trained on some demonstrator families on the training maps; this scores
+them on the held-out map, on the demonstrations of the families held out of training (a
+hand and a building the models never saw). One panel per verb and relation: the ROC curve
+of the calibrated logistic model (solid) and of the paper's naive Bayes (dashed) on the
+held-out family, and the shipped classifier on the training family's demonstrations of the
+held-out map (thin grey: the same hand, a new building). Prints ``AUC <name> <value>`` for
+the shipped classifier on the held-out family, then ``same-hand AUC <name> <value>``.
 """
 
 from __future__ import annotations
@@ -10,6 +14,43 @@ from __future__ import annotations
 from pathlib import Path
 
 import click
+import numpy as np
+
+
+def cross_demonstrator(entry: dict) -> dict:
+    """The rows of one model's scores from the families held out of training.
+
+    Entries without family information (older callers) are returned whole.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> entry = {"labels": np.array([0, 1, 1]), "families": np.array(["a", "b", "b"]),
+    ...          "trained_families": ("a",), "logistic": np.zeros(3), "shipped": "logistic"}
+    >>> cross_demonstrator(entry)["labels"].tolist()
+    [1, 1]
+    """
+    if "families" not in entry:
+        return entry
+    rows = ~np.isin(entry["families"], list(entry["trained_families"]))
+    return {k: (v[rows] if isinstance(v, np.ndarray) else v) for k, v in entry.items()}
+
+
+def same_hand(entry: dict) -> dict | None:
+    """The rows from the training families (on the held-out map), or None without them.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> entry = {"labels": np.array([0, 1, 1]), "families": np.array(["a", "b", "b"]),
+    ...          "trained_families": ("a",), "shipped": "logistic"}
+    >>> same_hand(entry)["labels"].tolist()
+    [0]
+    """
+    if "families" not in entry:
+        return None
+    rows = np.isin(entry["families"], list(entry["trained_families"]))
+    return {k: (v[rows] if isinstance(v, np.ndarray) else v) for k, v in entry.items()}
 
 
 def draw_roc(scores: dict[str, dict], out_path: str | Path) -> None:
@@ -40,7 +81,11 @@ def draw_roc(scores: dict[str, dict], out_path: str | Path) -> None:
     for ax in axes.ravel()[len(names) :]:
         ax.axis("off")
     for ax, name in zip(axes.ravel(), names, strict=False):
-        entry = scores[name]
+        entry = cross_demonstrator(scores[name])
+        same = same_hand(scores[name])
+        if same is not None and len(set(same["labels"].tolist())) == 2:
+            fpr, tpr = roc_curve(same[same["shipped"]], same["labels"])
+            ax.plot(fpr, tpr, "-", color="0.6", lw=0.8, label="same hand")
         for kind, style, label in (("logistic", "-", "logistic"), ("naive_bayes", "--", "NB")):
             fpr, tpr = roc_curve(entry[kind], entry["labels"])
             auc = roc_auc(entry[kind], entry["labels"])
@@ -57,7 +102,11 @@ def draw_roc(scores: dict[str, dict], out_path: str | Path) -> None:
         ax.set_ylabel("TP rate", fontsize=8)
     for ax in axes[-1, :]:
         ax.set_xlabel("FP rate", fontsize=8)
-    figure.suptitle("ROC on the held-out map (solid: logistic, dashed: naive Bayes)", fontsize=11)
+    figure.suptitle(
+        "ROC on a held-out demonstrator family and map (solid: logistic, dashed: naive Bayes;"
+        " grey: the training family on the held-out map)",
+        fontsize=10,
+    )
     figure.tight_layout()
     target = Path(out_path)
     with atomic_output(target, option="--out") as tmp:
@@ -78,6 +127,12 @@ def command(out: str, params: str | None) -> None:
     check_output_path(out, option="--out", suffixes=[".png", ".svg", ".pdf"])
     scores = held_out_scores(params)
     for name, entry in scores.items():
-        click.echo(f"AUC {name} {roc_auc(entry[entry['shipped']], entry['labels']):.3f}")
+        cross = cross_demonstrator(entry)
+        click.echo(f"AUC {name} {roc_auc(cross[cross['shipped']], cross['labels']):.3f}")
+    for name, entry in scores.items():
+        same = same_hand(entry)
+        if same is not None and len(set(same["labels"].tolist())) == 2:
+            auc = roc_auc(same[same["shipped"]], same["labels"])
+            click.echo(f"same-hand AUC {name} {auc:.3f}")
     draw_roc(scores, out)
     click.echo(f"wrote {out}")

@@ -2,7 +2,8 @@
 
 Each trainable part registers ONE line in :data:`TRAINERS`: its name and
 ``"module:function"``. The function takes keyword arguments only, all optional; it may
-accept ``out_dir`` (``--out-dir``) and ``rebuild_corpus`` (``--rebuild-corpus``), and
+accept ``out_dir`` (``--out-dir``), ``rebuild_corpus`` (``--rebuild-corpus``) and
+``demonstrations`` (``--demonstrations``, a folder of recorded demonstrations), and
 returns the path (or paths) it wrote.
 """
 
@@ -91,12 +92,24 @@ def check_out_dir(out_dir: str) -> None:
     is_flag=True,
     help="Also regenerate generated corpus files (language: grammar and HuRIC).",
 )
-def command(only: tuple[str, ...], out_dir: str | None, rebuild_corpus: bool) -> None:
+@click.option(
+    "--demonstrations",
+    "demonstrations",
+    default=None,
+    help="Also train the models on the demonstration files in this folder (fgnl demonstrate).",
+)
+def command(
+    only: tuple[str, ...], out_dir: str | None, rebuild_corpus: bool, demonstrations: str | None
+) -> None:
     """Regenerate the trained parameter files, deterministically."""
     names = list(only) or list(TRAINERS)
     trainers = [(name, load_trainer(name)) for name in names]
     if out_dir is not None:
         check_out_dir(out_dir)  # before training, which takes minutes
+    if demonstrations is not None:
+        from factorgraph_nl.models.demonstrations.recorded import read_demonstrations
+
+        read_demonstrations(demonstrations)  # a bad folder or file fails before training
     for name, trainer in trainers:
         accepted = inspect.signature(trainer).parameters
         kwargs: dict[str, object] = {}
@@ -104,6 +117,8 @@ def command(only: tuple[str, ...], out_dir: str | None, rebuild_corpus: bool) ->
             kwargs["out_dir"] = out_dir
         if rebuild_corpus and "rebuild_corpus" in accepted:
             kwargs["rebuild_corpus"] = True
+        if demonstrations is not None and "demonstrations" in accepted:
+            kwargs["demonstrations"] = demonstrations
         written = trainer(**kwargs)
         paths = written if isinstance(written, list | tuple) else [written]
         for path in paths:

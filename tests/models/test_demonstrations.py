@@ -7,10 +7,11 @@ import numpy as np
 import pytest
 
 from factorgraph_nl.models.demonstrations import CorpusConfig, generate_corpus, labels_for
-from factorgraph_nl.models.demonstrations.corpus import _tiny_config
+from factorgraph_nl.models.demonstrations.corpus import VERB_FAMILIES, _tiny_config
+from factorgraph_nl.models.demonstrations.corruptions import corrupt
+from factorgraph_nl.models.demonstrations.episode import Episode
 from factorgraph_nl.models.demonstrations.motion import Router
 from factorgraph_nl.models.demonstrations.relations import RELATION_DEMONSTRATORS
-from factorgraph_nl.models.demonstrations.verbs import NEAR_MISSES, VERB_DEMONSTRATORS, Episode
 from factorgraph_nl.models.paramfile import params_dir, read_params
 from factorgraph_nl.world import load_world
 
@@ -37,48 +38,74 @@ def _gap(pair):
     return np.linalg.norm(figure - landmark, axis=1)
 
 
-def test_follow_stays_behind_within_reach(episode):
-    for figure, person in _draw(VERB_DEMONSTRATORS["follow"], episode):
+FAMILIES = sorted(VERB_FAMILIES)
+
+
+def _hand(family, verb):
+    return VERB_FAMILIES[family][0][verb]
+
+
+@pytest.mark.parametrize("family", FAMILIES)
+def test_follow_stays_near_the_person(episode, family):
+    for figure, person in _draw(_hand(family, "follow"), episode):
         gap = _gap((figure, person))
-        assert np.mean(gap <= 4.0) >= 0.75 and gap[-1] <= 3.0
-        assert 10 <= len(figure) * DT <= 60
+        assert np.median(gap) <= 5.0 and gap[-1] <= 6.0
+        assert 8 <= len(figure) * DT <= 70
 
 
-def test_meet_starts_far_and_ends_close(episode):
-    for pair in _draw(VERB_DEMONSTRATORS["meet"], episode):
+@pytest.mark.parametrize("family", FAMILIES)
+def test_meet_starts_far_and_ends_close(episode, family):
+    for pair in _draw(_hand(family, "meet"), episode):
         gap = _gap(pair)
         assert gap[0] > 3.0 and gap[-1] <= 1.6
 
 
-def test_avoid_keeps_its_distance_and_the_near_miss_does_not(episode):
-    for pair in _draw(VERB_DEMONSTRATORS["avoid"], episode, 8):
-        assert _gap(pair).min() >= 2.5
-    for pair in _draw(NEAR_MISSES["avoid/pass-close"][1], episode, 8):
-        assert 0.8 <= _gap(pair).min() <= 1.8
+@pytest.mark.parametrize("family", FAMILIES)
+def test_avoid_ends_farther_than_its_closest(episode, family):
+    for pair in _draw(_hand(family, "avoid"), episode, 8):
+        gap = _gap(pair)
+        assert gap[-1] > gap.min() or gap.min() > 3.0
 
 
-def test_bring_collects_then_arrives_together(episode):
-    for figure, person in _draw(VERB_DEMONSTRATORS["bring"], episode):
+@pytest.mark.parametrize("family", FAMILIES)
+def test_bring_collects_then_arrives_together(episode, family):
+    for figure, person in _draw(_hand(family, "bring"), episode):
         gap = np.linalg.norm(figure - person, axis=1)
-        assert gap.min() <= 1.5
+        assert gap.min() <= 1.6
         assert gap[-1] <= 3.0  # together at the end
         assert np.linalg.norm(person[-1] - person[0]) > 4.0  # the person was brought somewhere
-    for _, person in _draw(NEAR_MISSES["bring/alone"][1], episode, 6):
-        assert np.linalg.norm(person[-1] - person[0]) < 0.5
 
 
-def test_follow_near_miss_walks_ahead(episode):
+def test_the_two_hands_differ(episode):
+    # The reactive hand treads a time lag behind and keeps a comfort gap; the steady one keeps
+    # route distance: their closest approaches to the person differ in distribution.
+    closest = {
+        family: np.median([_gap(p).min() for p in _draw(_hand(family, "follow"), episode, 10)])
+        for family in FAMILIES
+    }
+    assert abs(closest["reactive"] - closest["steady"]) > 0.2
+
+
+def test_ahead_corruption_puts_the_robot_in_front(episode):
+    rng = np.random.default_rng(0)
     shares = []
-    for figure, person in _draw(NEAR_MISSES["follow/ahead"][1], episode, 6):
-        # Ahead: the robot is nearer where the person will be in 3 s than where they were 3 s
-        # ago (a follower is the other way round), while the person walks.
-        k = 30
-        later = np.linalg.norm(figure[k:-k] - person[2 * k :], axis=1)
-        earlier = np.linalg.norm(figure[k:-k] - person[: -2 * k], axis=1)
+    for figure, person in _draw(_hand("steady", "follow"), episode, 6):
+        spoiled, _ = corrupt(rng, "ahead", figure, person, DT, person)
+        k = 20
+        later = np.linalg.norm(spoiled[k:-k] - person[2 * k :], axis=1)
+        earlier = np.linalg.norm(spoiled[k:-k] - person[: -2 * k], axis=1)
         walking = np.linalg.norm(person[2 * k :] - person[: -2 * k], axis=1) > 1.0
         shares.append((later < earlier)[walking].mean())
-    # Most are clearly ahead (on a winding route the arc order and the geometry can disagree).
-    assert np.mean(np.array(shares) > 0.9) >= 0.8
+    assert np.mean(np.array(shares) > 0.8) >= 0.8
+
+
+def test_stopped_early_holds_still_after_the_cut(episode):
+    rng = np.random.default_rng(1)
+    figure, person = _draw(_hand("steady", "meet"), episode, 1)[0]
+    spoiled, same_person = corrupt(rng, "stopped-early", figure, person, DT, person)
+    assert same_person is person
+    assert np.allclose(spoiled[-1], spoiled[len(spoiled) // 2])
+    assert _gap((spoiled, person))[-1] > _gap((figure, person))[-1] + 1.0
 
 
 @pytest.fixture(scope="module")
@@ -131,7 +158,11 @@ def test_corpus_is_deterministic():
 
 
 def test_labels_leave_ambiguous_kinds_out():
-    assert labels_for("verb", "meet", ["meet", "go", "meet/short"]).tolist() == [1, -1, 0]
+    assert labels_for("verb", "meet", ["meet", "go", "meet/pass"]).tolist() == [1, -1, 0]
+    # A spoiled demonstration is a negative of its own verb only.
+    kinds = ["follow~ahead", "follow~mirrored", "meet~ahead", "follow"]
+    assert labels_for("verb", "follow", kinds).tolist() == [0, 0, -1, 1]
+    assert labels_for("verb", "meet", kinds).tolist() == [-1, -1, 0, 0]
     # go is a going: going elsewhere counts, other movers are left out, staying is not.
     kinds = ["go", "go/elsewhere", "follow", "go/stay", "meet/close", "random"]
     assert labels_for("verb", "go", kinds).tolist() == [1, 1, -1, 0, 0, -1]
@@ -142,10 +173,14 @@ def test_shipped_corpus_sizes_and_held_out_map():
     report = read_params(params_dir() / "training_report.json", "training-report")
     config = report["corpus"]["config"]
     assert config["test_map"] not in config["train_maps"] and len(config["train_maps"]) >= 3
+    # A demonstrator family is held out of training, for verbs and for relations.
+    assert set(VERB_FAMILIES) - set(config["train_families"])
     for group, minimum in (("verbs", 300), ("relations", 200)):
         for name, entry in report[group].items():
             assert entry["train_positives"] >= minimum, name
             assert entry["test_positives"] > 0 and entry["test_negatives"] > 0
+            by_family = entry[entry["shipped"]]["held_out_auc_by_family"]
+            assert len(by_family) == 2, name
 
 
 def test_training_twice_gives_identical_files(tmp_path):
