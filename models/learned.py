@@ -9,7 +9,8 @@ classifier's ``predict_log_proba``. A verb entry with ``"landmark": "own end"`` 
 figure against its own end point whatever landmark it is given.
 
 Which variant scores is chosen by the ``FGNL_MODELS`` environment variable, read when this
-module is imported, or at run time by :func:`use_models`:
+module is imported, or at run time by :func:`use_models`; ``FGNL_MODELS_DIR`` reads the
+parameter files from another folder (one ``fgnl train --out-dir`` wrote):
 
 =====================  ====================================================================
 ``learned``            (default) per model, the classifier with the lower cross-validated
@@ -374,4 +375,7 @@ def current_variant() -> str:
 #: the paper (docs/evaluation.md measures every variant against the geometric baseline).
 DEFAULT_VARIANT = "learned"
 
-use_models(os.environ.get("FGNL_MODELS", DEFAULT_VARIANT).strip().lower() or DEFAULT_VARIANT)
+use_models(
+    os.environ.get("FGNL_MODELS", DEFAULT_VARIANT).strip().lower() or DEFAULT_VARIANT,
+    directory=os.environ.get("FGNL_MODELS_DIR") or None,
+)

@@ -31,6 +31,7 @@ def _fit(path: np.ndarray, steps: int) -> np.ndarray:
 
 
 def _shift(path: np.ndarray, steps: int) -> np.ndarray:
+    steps = int(np.clip(steps, 1 - len(path), len(path) - 1))
     if steps > 0:  # later: it waits at its start first
         return _fit(np.concatenate([np.repeat(path[:1], steps, axis=0), path]), len(path))
     return _fit(path[-steps:], len(path))

@@ -217,17 +217,19 @@ def avoid(rng, episode: Episode):
     ways = [w[2] for w in ways if w is not None and len(w[2]) >= 2]
     if not ways:
         return None
-    coming = person[min(len(person) - 1, episode.steps(2.0))] - person[0]
-    away = -coming / max(float(np.hypot(*coming)), 1e-9)
+    close = np.flatnonzero(np.linalg.norm(person - here, axis=1) < comfort)
+    start = int(close[0]) if len(close) else steps
+    seen = person[min(start, steps - 1)]  # where the person is when it decides
+    away = (here - seen) / max(float(np.hypot(*(here - seen))), 1e-9)
 
     def outward(way: np.ndarray) -> float:
         probe = at_arc(way, np.array([min(3.0, arc_positions(way)[-1])]))[0] - way[0]
         return float(probe @ away / max(float(np.hypot(*probe)), 1e-9))
 
     way = max(ways, key=outward)
+    if outward(way) < 0.0:  # cornered: every way out leads at the person; not a scene to show
+        return None
     length = arc_positions(way)[-1]
-    close = np.flatnonzero(np.linalg.norm(person - here, axis=1) < comfort)
-    start = int(close[0]) if len(close) else steps
     speed = rng.uniform(*ROBOT_SPEED)
     arc = np.minimum(np.maximum(np.arange(steps) - start, 0) * speed * episode.dt, length)
     return wobble(rng, at_arc(way, arc), 0.05), person

@@ -61,10 +61,9 @@ def test_meet_starts_far_and_ends_close(episode, family):
 
 
 @pytest.mark.parametrize("family", FAMILIES)
-def test_avoid_ends_farther_than_its_closest(episode, family):
-    for pair in _draw(_hand(family, "avoid"), episode, 8):
-        gap = _gap(pair)
-        assert gap[-1] > gap.min() or gap.min() > 3.0
+def test_avoid_is_never_reached(episode, family):
+    for pair in _draw(_hand(family, "avoid"), episode, 12):
+        assert _gap(pair).min() > 1.0
 
 
 @pytest.mark.parametrize("family", FAMILIES)
@@ -77,13 +76,17 @@ def test_bring_collects_then_arrives_together(episode, family):
 
 
 def test_the_two_hands_differ(episode):
-    # The reactive hand treads a time lag behind and keeps a comfort gap; the steady one keeps
-    # route distance: their closest approaches to the person differ in distribution.
-    closest = {
-        family: np.median([_gap(p).min() for p in _draw(_hand(family, "follow"), episode, 10)])
+    # Asked to avoid, the steady hand leaves within about 2 s; the reactive one stands until
+    # the person comes within its comfort radius.
+    def first_move(pair):
+        figure = pair[0]
+        return np.argmax(np.linalg.norm(figure - figure[0], axis=1) > 0.3) * DT
+
+    starts = {
+        family: np.median([first_move(p) for p in _draw(_hand(family, "avoid"), episode, 12)])
         for family in FAMILIES
     }
-    assert abs(closest["reactive"] - closest["steady"]) > 0.2
+    assert starts["steady"] < 2.5 < starts["reactive"]
 
 
 def test_ahead_corruption_puts_the_robot_in_front(episode):

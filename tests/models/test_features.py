@@ -337,6 +337,26 @@ def test_bad_config_is_an_error(kwargs):
         VerbFeatureConfig(**kwargs)
 
 
+BANKED = VerbFeatureConfig(temporal_thirds=True, extremes=True, distance_bank=(0.5, 1.0, 3.0))
+
+
+def test_distance_bank_counts_steps_within_each_distance():
+    t = np.arange(11.0)
+    figure = np.stack([t, np.zeros_like(t)], axis=1)[None]  # walks from 0 to 10 m
+    landmark = np.zeros((11, 2))  # standing at the start
+    config = VerbFeatureConfig(distance_bank=(0.5, 3.0))
+    named = dict(
+        zip(
+            verb_feature_names(config),
+            verb_features(figure, landmark, dt=1.0, config=config)[0],
+            strict=True,
+        )
+    )
+    assert named["within_0.5m"] == pytest.approx(1 / 11)  # only t = 0
+    assert named["within_3m"] == pytest.approx(3 / 11)  # 0, 1, 2 m
+    assert named["within_3m_ever"] == 1.0 and named["within_3m_at_end"] == 0.0
+
+
 def _shared_prefix_paths(rng, n_paths, n_steps, branch_at):
     """Paths that share a start and a prefix, then branch (like roadmap candidates)."""
     base = np.cumsum(rng.normal(0, 0.5, (n_steps, 2)), axis=0)
@@ -357,7 +377,7 @@ def test_pair_features_equal_the_pairwise_extractor_bit_for_bit(landmark_moves):
     else:
         landmarks = np.tile([[0.3, -0.2]], (2, 12, 1))
     for visibility in (None, WallVisibility(0.5)):
-        for config in (VerbFeatureConfig(), THIRDS, EXTREMES):
+        for config in (VerbFeatureConfig(), THIRDS, EXTREMES, BANKED):
             pairs = verb_features_pairs(
                 figures, landmarks, dt=0.5, visibility=visibility, config=config
             )
