@@ -92,7 +92,7 @@ def command(scenario: str, verb: str, out_dir: str, person: str | None, keys: st
     """Drive the robot through SCENARIO (a file or built-in name) to demonstrate VERB."""
     from pathlib import Path
 
-    from factorgraph_nl._io import check_output_folder
+    from factorgraph_nl.fileio.outputs import check_output_folder
     from factorgraph_nl.sim.recorder import DemonstrationRecorder
     from factorgraph_nl.sim.scenario import builtin_scenario_path, load_scenario
 

@@ -18,7 +18,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from factorgraph_nl.entities import Region
 from factorgraph_nl.models.demonstrations.corruptions import VERB_CORRUPTIONS, corrupt
 from factorgraph_nl.models.demonstrations.episode import Episode, random_motion, stay, walk_away
 from factorgraph_nl.models.demonstrations.labels import labels_for, positive_kinds
@@ -31,6 +30,7 @@ from factorgraph_nl.models.demonstrations.regions import LandmarkRegion, derive_
 from factorgraph_nl.models.demonstrations.relation_paths import STILL_DEMONSTRATORS, random_path
 from factorgraph_nl.models.demonstrations.relations import RELATION_DEMONSTRATORS
 from factorgraph_nl.models.demonstrations.steady import STEADY_DEMONSTRATORS, STEADY_NEAR_MISSES
+from factorgraph_nl.world.entities import Region
 
 __all__ = [
     "RELATION_FAMILIES",
