@@ -37,36 +37,36 @@ def _shift(path: np.ndarray, steps: int) -> np.ndarray:
     return _fit(path[-steps:], len(path))
 
 
-def time_shifted(rng, figure, landmark, dt, other):
+def _time_shifted(rng, figure, landmark, dt, other):
     shift = round(rng.uniform(6.0, 15.0) / dt) * (1 if rng.random() < 0.5 else -1)
     return figure, _shift(landmark, shift)
 
 
-def mirrored(rng, figure, landmark, dt, other):
+def _mirrored(rng, figure, landmark, dt, other):
     return figure[::-1].copy(), landmark
 
 
-def stopped_early(rng, figure, landmark, dt, other):
+def _stopped_early(rng, figure, landmark, dt, other):
     cut = max(1, int(len(figure) * rng.uniform(0.15, 0.5)))
     return _fit(figure[:cut], len(figure)), landmark
 
 
-def wrong_person(rng, figure, landmark, dt, other):
+def _wrong_person(rng, figure, landmark, dt, other):
     return figure, _fit(other, len(figure))
 
 
-def ahead(rng, figure, landmark, dt, other):
+def _ahead(rng, figure, landmark, dt, other):
     lead = round(rng.uniform(1.5, 4.0) / dt)
     return _fit(landmark[lead:], len(landmark)) + rng.normal(0, 0.1, 2), landmark
 
 
 #: name -> corruption.
 CORRUPTIONS: dict[str, Callable] = {
-    "time-shifted": time_shifted,
-    "mirrored": mirrored,
-    "stopped-early": stopped_early,
-    "wrong-person": wrong_person,
-    "ahead": ahead,
+    "time-shifted": _time_shifted,
+    "mirrored": _mirrored,
+    "stopped-early": _stopped_early,
+    "wrong-person": _wrong_person,
+    "ahead": _ahead,
 }
 #: verb -> the corruptions that spoil it. None for "go": it is scored against the figure's
 #: own end point, and a going played backwards, shifted or cut short is still a going.
