@@ -80,6 +80,17 @@ def play_keys(recorder, script: list[tuple[str, int]]) -> None:  # type: ignore[
     send("press", "enter")
 
 
+def _interactive(backend: str) -> bool:
+    """Whether a matplotlib backend opens windows.
+
+    Examples
+    --------
+    >>> _interactive("agg"), _interactive("TkAgg")
+    (False, True)
+    """
+    return backend.lower() not in {"agg", "pdf", "ps", "svg", "cairo", "template", "pgf"}
+
+
 @click.command("demonstrate")
 @click.argument("scenario")
 @click.option("--verb", "verb", required=True, help="The verb you demonstrate (one word).")
@@ -96,7 +107,15 @@ def command(scenario: str, verb: str, out_dir: str, person: str | None, keys: st
     from factorgraph_nl.sim.recorder import DemonstrationRecorder
     from factorgraph_nl.sim.scenario import builtin_scenario_path, load_scenario
 
+    import matplotlib
+
     script = parse_keys(keys) if keys is not None else None
+    if script is None and not _interactive(matplotlib.get_backend()):
+        raise FgnlError(
+            "no window can open: matplotlib's backend is not interactive",
+            value=matplotlib.get_backend(),
+            fix="run where a display is available (or set MPLBACKEND=TkAgg), or pass --keys",
+        )
     target = Path(out_dir).absolute()
     existing = target
     while not existing.exists() and existing != existing.parent:
@@ -105,8 +124,6 @@ def command(scenario: str, verb: str, out_dir: str, person: str | None, keys: st
     path = scenario if Path(scenario).is_file() else builtin_scenario_path(scenario)
     recorder = DemonstrationRecorder(load_scenario(path), verb, person=person)
     if script is not None:
-        import matplotlib
-
         matplotlib.use("Agg")
         play_keys(recorder, script)
     else:

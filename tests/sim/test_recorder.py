@@ -89,3 +89,10 @@ def test_cli_plays_a_key_script(tmp_path, capsys):
     assert (out / "retreat-1.json").is_file()
     assert main([*argv, "--keys", "q:3"]) == 2
     assert "--keys" in capsys.readouterr().err
+
+
+def test_cli_without_a_display_says_to_use_keys(tmp_path, capsys):
+    argv = ["demonstrate", "willow_default", "--verb", "go", "--out", str(tmp_path)]
+    assert main(argv) == 2  # Agg: no window can open
+    assert "--keys" in capsys.readouterr().err
+    assert not list(tmp_path.iterdir())
