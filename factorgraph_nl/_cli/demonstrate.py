@@ -103,11 +103,11 @@ def command(scenario: str, verb: str, out_dir: str, person: str | None, keys: st
     """Drive the robot through SCENARIO (a file or built-in name) to demonstrate VERB."""
     from pathlib import Path
 
+    import matplotlib
+
     from factorgraph_nl.fileio.outputs import check_output_folder
     from factorgraph_nl.sim.recorder import DemonstrationRecorder
     from factorgraph_nl.sim.scenario import builtin_scenario_path, load_scenario
-
-    import matplotlib
 
     script = parse_keys(keys) if keys is not None else None
     if script is None and not _interactive(matplotlib.get_backend()):
