@@ -30,14 +30,11 @@ KNOWN_MODULE_CIRCLES = {
 }
 #: Folder cycles known when the layout moved: models/demonstrations call the planner's own
 #: candidate generators (the learned-verbs work removes that). May only shrink.
-KNOWN_FOLDER_CIRCLES = {frozenset({"models", "candidates"})}
+KNOWN_FOLDER_CIRCLES: set[frozenset[str]] = set()
 
 #: Modules over the limit when the layout moved, which the learned-verbs work rewrites
 #: (its demonstrators). May only shrink.
-KNOWN_LONG = {
-    "factorgraph_nl.models.demonstrations.relations",
-    "factorgraph_nl.models.demonstrations.verbs",
-}
+KNOWN_LONG: set[str] = set()
 TOP_LEVEL = {"__init__", "sdc", "errors", "cli", "testing"}
 MAX_LINES = 500
 
