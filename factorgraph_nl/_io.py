@@ -132,26 +132,40 @@ first or choose another --out path
 
 
 def check_output_folder(folder: str | os.PathLike[str], *, option: str) -> Path:
-    """Check, before the work, that ``folder`` exists and files can be written into it.
+    """Check, before the work, that files can be written into ``folder``; create it if missing.
+
+    A folder that does not exist yet is created (with its parents), as ``mkdir -p`` would;
+    a path that is a file, or a folder that cannot be created or written, is bad input.
 
     Examples
     --------
     >>> import pathlib, tempfile
     >>> check_output_folder(tempfile.mkdtemp(), option="--runs").is_dir()
     True
-    >>> check_output_folder("/no/such/folder", option="--runs")
+    >>> new = pathlib.Path(tempfile.mkdtemp()) / "runs" / "today"
+    >>> check_output_folder(new, option="--runs").is_dir()
+    True
+    >>> check_output_folder(__file__, option="--runs")
     Traceback (most recent call last):
     ...
-    factorgraph_nl.errors.FgnlError: --runs folder does not exist '/no/such/folder'; fix: ...
+    factorgraph_nl.errors.FgnlError: --runs folder is a file, not a folder ...
     """
     target = Path(folder)
-    if not target.is_dir():
-        what = "is a file, not a folder" if target.exists() else "does not exist"
+    if target.exists() and not target.is_dir():
         raise FgnlError(
-            f"{option} folder {what}",
+            f"{option} folder is a file, not a folder",
             value=str(target),
-            fix=f"create the folder first or give {option} an existing folder",
+            fix=f"give {option} a folder (an existing one, or a new name to create)",
         )
+    if not target.exists():
+        try:
+            target.mkdir(parents=True, exist_ok=True)
+        except OSError as err:
+            raise FgnlError(
+                f"cannot create the {option} folder",
+                value=str(target),
+                fix=f"give {option} a folder you can create ({err.strerror or type(err).__name__})",
+            ) from None
     err = _probe(target)
     if err is not None:
         raise FgnlError(

@@ -87,7 +87,7 @@ UNWRITABLE = {
         "choose another --out path",
     ),
     "evaluate csv suffix": (["evaluate", "--out", "r.txt"], "valid choices: .csv"),
-    "evaluate runs folder missing": (["evaluate", "--runs", "nodir"], "--runs folder does not"),
+    "evaluate runs folder is a file": (["evaluate", "--runs", "afile"], "--runs folder is a file"),
     "bench json in a missing folder": (
         ["bench", "--quick", "--json", "nodir/b.json"],
         "choose another --json path",
@@ -374,3 +374,12 @@ def test_train_out_dir_is_checked_before_training(out_dir, message, here, monkey
     monkeypatch.setattr("factorgraph_nl._cli.train.load_trainer", lambda name: _never)
     assert main(["train", "--out-dir", out_dir]) == 2
     assert message in _one_line_error(capsys)
+
+
+def test_a_missing_output_folder_is_created(tmp_path) -> None:
+    # `fgnl evaluate --runs DIR` and `--figures DIR` make the folder, as mkdir -p would.
+    from factorgraph_nl._io import check_output_folder
+
+    target = tmp_path / "runs" / "today"
+    assert check_output_folder(target, option="--runs") == target
+    assert target.is_dir()

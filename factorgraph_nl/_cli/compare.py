@@ -22,7 +22,7 @@ def _groundings(plan: Any, sdc_count: int) -> str:
         landmark = plan.assignment.get(f"landmark[{k}]")
         segment = plan.assignment.get(f"segment[{k}]")
         words = [w for w in (landmark, segment) if w]
-        parts.append(f"{k}:" + ("/".join(words) if words else "-"))
+        parts.append(f"{k + 1}:" + ("/".join(words) if words else "-"))  # SDCs from 1
     return " ".join(parts)
 
 
@@ -42,7 +42,7 @@ def compare_rows(graph: Any, names: list[str], budget: Any) -> list[dict[str, An
     >>> from factorgraph_nl.testing import example_graph
     >>> from factorgraph_nl.inference.registry import Budget
     >>> rows = compare_rows(example_graph(), ["enumerate"], Budget())
-    >>> rows[0]["backend"], rows[0]["groundings"].startswith("0:person 1:kitchen/")
+    >>> rows[0]["backend"], rows[0]["groundings"].startswith("1:person 2:kitchen/")
     ('enumerate', True)
     """
     from factorgraph_nl.inference.registry import can_run, collect_stats, get_backend, run_backend
@@ -112,6 +112,17 @@ def format_table(rows: list[dict[str, Any]]) -> str:
     return "\n".join(lines)
 
 
+#: Printed under the table: what its columns mean and how to read the costs.
+COLUMNS_EXPLAINED = """\
+cost: the plan's total cost in nats, the sum of its factors' costs (lower is better).
+groundings: per SDC, numbered from 1: what grounds its landmark / which piece of the path
+  grounds its relation.
+candidates: the candidate path pairs the backend scored; ms: its wall-clock time.
+A lower cost from beam or max_product than from enumerate is not a bug: enumerate scores a
+fixed set of candidate paths exactly, while beam and max_product grow their own, longer
+paths from the roadmap and can find a better one outside that set."""
+
+
 def _check_positive(option: str, value: float | None, example: str) -> None:
     """A budget option must be positive; the error shows the value as it was given.
 
@@ -167,6 +178,7 @@ def command(
     rows = compare_rows(graph, names, budget)
     click.echo(f"command: {command_text}")
     click.echo(format_table(rows))
+    click.echo(COLUMNS_EXPLAINED)
     if paths:
         for row in rows:
             if "robot_path" in row:

@@ -1,6 +1,6 @@
 """``fgnl run [COMMAND] [--scenario FILE] [--backend NAME] [--trace FILE] [--out FILE] [--seed N]``.
 
-Follows a command in simulation (DESIGN.md §4): the scenario's command unless COMMAND is
+Follows a command in simulation: the scenario's command unless COMMAND is
 given; without ``--scenario`` the default Willow scenario (the robot and a walking
 person). Prints the SDCs, the groundings chosen and the judge's verdict; exit status 0
 when the command was obeyed, 1 when the run ended without obeying it.
@@ -59,6 +59,30 @@ def check_run_input(scenario: Any, command: str | None, seed: int | None) -> Non
     scenario_graph(parsed, scenario)
 
 
+def finish_progress(bar: Any, t_end: float) -> None:
+    """End the progress bar at 100%: a run that stops before its time limit is done, not cut.
+
+    The bar counts simulated seconds up to the scenario's ``max_time``; a run that obeys
+    early stops short of it, so the bar's total becomes the time the run took.
+
+    Examples
+    --------
+    >>> import io
+    >>> from tqdm import tqdm
+    >>> out = io.StringIO()
+    >>> bar = tqdm(total=150, file=out, bar_format="{percentage:3.0f}% {n:.0f}/{total:.0f} s")
+    >>> _ = bar.update(80)
+    >>> finish_progress(bar, 81.0)
+    >>> out.getvalue().split(chr(13))[-1].strip()
+    '100% 81/81 s'
+    """
+    if t_end < bar.total:
+        bar.total = t_end
+    bar.update(bar.total - bar.n)
+    bar.refresh()
+    bar.close()
+
+
 def run_and_report(
     scenario: Any,
     command: str | None,
@@ -89,6 +113,7 @@ def run_and_report(
     from factorgraph_nl.cli import set_exit_status
     from factorgraph_nl.draw_run import draw_run
     from factorgraph_nl.run import run_scenario
+    from factorgraph_nl.sim.report import clause_number, stop_words, switch_words, verdict_lines
     from factorgraph_nl.sim.trace import write_trace
 
     # Bad input is reported before the progress bar starts.
@@ -114,7 +139,7 @@ def run_and_report(
         sys.stderr.write("\n")  # the error message gets a line of its own, not the bar's
         sys.stderr.flush()
         raise
-    bar.close()
+    finish_progress(bar, result.trace.steps[-1].t if result.trace.steps else 0.0)
     trace = result.trace
     where = Path(scenario.source).name if scenario.source else "default scenario"
     click.echo(f"scenario: {where} on map {scenario.map}")
@@ -125,22 +150,22 @@ def run_and_report(
             for key in ("figure", "verb", "relation", "landmark")
             if sdc.get(key)
         )
-        click.echo(f"  SDC {k}: {fields}")
+        click.echo(f"  SDC {clause_number(k)}: {fields}")
     for g in trace.groundings:
-        click.echo(f"  grounding: SDC {g.sdc} landmark -> {g.kind} {g.name!r}")
+        click.echo(f"  grounding: SDC {clause_number(g.sdc)} landmark -> {g.kind} {g.name!r}")
     for s in result.switches:
-        click.echo(f"  t={s.t:5.1f} s: clause {s.sdc} done ({s.reason})")
+        click.echo(f"  {switch_words(s, trace.sdcs)}")
     mean, worst = result.latency()
     click.echo(
-        f"status: {result.outcome.status} ({result.outcome.reason}) after {trace.steps[-1].t:.1f}"
-        f" s simulated, {result.wall_seconds:.1f} s wall; re-plans {len(result.replans)}, "
-        f"{1000 * mean:.0f} ms mean, {1000 * worst:.0f} ms max"
+        f"run stopped: {stop_words(result.outcome.status, result.outcome.reason)} after "
+        f"{trace.steps[-1].t:.1f} s simulated, {result.wall_seconds:.1f} s wall; re-plans "
+        f"{len(result.replans)}, {1000 * mean:.0f} ms mean, {1000 * worst:.0f} ms max"
     )
     refused = [r.note for r in result.replans if r.note]
     if refused:
         # A backend that refuses a graph (can_run) is replaced, re-plan by re-plan: say so.
         click.echo(f"note: {len(refused)} of {len(result.replans)} re-plans: {refused[0]}")
-    click.echo(f"verdict: {result.verdict.summary}")
+    click.echo("\n".join(verdict_lines(result.verdict, [step.t for step in trace.steps])))
     # Both files or neither: a picture that fails to draw takes the trace with it.
     with atomic_outputs({"--trace": trace_path or None, "--out": out_path or None}) as tmp:
         if "--trace" in tmp:

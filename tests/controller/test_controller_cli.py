@@ -113,16 +113,18 @@ def test_a_command_of_only_unmodelled_verbs_is_bad_input(scenario, tmp_path, cap
     assert not trace.exists()
 
 
-def test_run_numbers_clauses_from_zero_throughout(scenario, capsys):
-    # As the trace (active_sdc, groundings) and the judge do: "SDC 0", "clause 0 done",
-    # and the status's reason names clause 0 too (it said "clause 1 arrived").
+def test_run_numbers_clauses_from_one_throughout(scenario, capsys):
+    # As fgnl parse, fgnl graph and the paper do: "SDC 1", "clause 1", and the stop
+    # reason names clause 1 too (the controller's own reason says "clause 0 arrived").
     main(["run", "--scenario", str(scenario)])
     lines = capsys.readouterr().out.splitlines()
-    assert any(line.strip().startswith("SDC 0:") for line in lines)
-    status = next(line for line in lines if line.startswith("status:"))
-    assert "(clause 0 " in status and "clause 1" not in status
-    verdict = next(line for line in lines if line.startswith("verdict:"))
-    assert "clause 0 " in verdict
+    assert any(line.strip().startswith("SDC 1:") for line in lines)
+    assert not any(line.strip().startswith("SDC 0:") for line in lines)
+    stopped = next(line for line in lines if line.startswith("run stopped:"))
+    assert "(clause 1 " in stopped and "clause 0" not in stopped
+    assert "completed" not in stopped  # the stop is not the verdict
+    verdict = lines.index(next(line for line in lines if line.startswith("verdict:")))
+    assert lines[verdict + 1].strip().startswith("clause 1 ")
 
 
 def test_run_says_when_the_chosen_backend_was_replaced(scenario, capsys):

@@ -32,7 +32,7 @@ def test_compare_runs_a_plugin_backend(tmp_path) -> None:
     plugin.write_text(PLUGIN)
     done = _fgnl(["compare", "Go to the kitchen.", "--backends", "enumerate,mine"], str(plugin))
     assert done.returncode == 0, done.stderr
-    rows = {line.split()[0]: line.split()[1] for line in done.stdout.splitlines()[2:]}
+    rows = {line.split()[0]: line.split()[1] for line in done.stdout.splitlines()[2:4]}
     assert rows["mine"] == rows["enumerate"]  # the same search under another name
 
 
