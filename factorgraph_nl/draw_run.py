@@ -1,9 +1,11 @@
-"""Pictures of a run: the map around the action, the paths coloured by time, the switches.
+"""Pictures of a run: the map around the action, who went where, and why a run failed.
 
 :func:`draw_run` writes a PNG (or SVG/PDF): the robot's path coloured by time (viridis,
-with a colour bar), each person's path in a second colour map (oranges), start and end
-markers, a marker with the clause's words where the controller switched clauses, the
-landmark places outlined, and a title with the command and the judge's verdict.
+with a colour bar below the map) and drawn under everyone else's, each person's path in a
+colour of their own with their name at its start and end, a marker with the SDC's words
+where the planner finished each SDC, the landmark places outlined, a title with the command
+and the judge's verdict and, when the run was not obeyed, a red cross where and when the
+judge's rule broke, with the rule's words. Labels never cover one another or a marker.
 :func:`animate_run` writes the same scene as a GIF (matplotlib's Pillow writer), the
 robot and people moving with their recent trails.
 """
@@ -18,8 +20,16 @@ import numpy as np
 
 from factorgraph_nl._io import atomic_output
 from factorgraph_nl.errors import FgnlError
+from factorgraph_nl.render_labels import LabelPlacer
 
-__all__ = ["RUN_FORMATS", "animate_run", "check_run_format", "draw_run"]
+__all__ = [
+    "PERSON_COLOURS",
+    "RUN_FORMATS",
+    "animate_run",
+    "check_run_format",
+    "draw_run",
+    "person_colour",
+]
 
 #: Output suffixes ``fgnl run --out`` accepts.
 RUN_FORMATS = (".png", ".svg", ".pdf", ".gif")
@@ -74,9 +84,10 @@ def _background(ax: Any, world: Any) -> None:
     draw_occupancy(ax, world.map)
 
 
-def _outline_places(ax: Any, places: Sequence[Any]) -> None:
+def _outline_places(ax: Any, places: Sequence[Any]) -> list[Any]:
     from matplotlib.patches import Polygon
 
+    names = []
     for place in places:
         ax.add_patch(
             Polygon(place.polygon, closed=True, fill=False, ec="#2ca02c", lw=2.0, ls="--", zorder=2)
@@ -84,7 +95,7 @@ def _outline_places(ax: Any, places: Sequence[Any]) -> None:
         # the name goes inside the top edge, away from the paths and switch notes
         polygon = np.asarray(place.polygon, dtype=float)
         cx, top = float(np.asarray(place.centroid, dtype=float)[0]), float(polygon[:, 1].max())
-        ax.text(
+        text = ax.text(
             cx,
             top - 0.15,
             place.name,
@@ -96,6 +107,8 @@ def _outline_places(ax: Any, places: Sequence[Any]) -> None:
             zorder=6,
             bbox={"boxstyle": "round,pad=0.2", "fc": "white", "ec": "none", "alpha": 0.7},
         )
+        names.append(text)
+    return names
 
 
 def _coloured_path(ax: Any, xy: np.ndarray, t: np.ndarray, cmap: str, vmax: float, width: float):
@@ -106,24 +119,52 @@ def _coloured_path(ax: Any, xy: np.ndarray, t: np.ndarray, cmap: str, vmax: floa
     if len(xy) < 2:
         return None
     segments = np.stack([xy[:-1], xy[1:]], axis=1)
-    lines = LineCollection(segments, cmap=cmap, linewidths=width, zorder=4)
+    # under the people's paths, and see-through, so a person walking with the robot shows
+    lines = LineCollection(segments, cmap=cmap, linewidths=width, zorder=3, alpha=0.85)
+    lines.set_capstyle("round")  # wide butt-capped segments leave spikes at sharp turns
+    lines.set_joinstyle("round")
     lines.set_array(t[:-1])
     lines.set_clim(0.0, max(vmax, 1e-6))
     ax.add_collection(lines)
     return lines
 
 
+#: One colour per person, in the order of the trace (none of them in viridis, the robot's).
+PERSON_COLOURS = ("#d95f02", "#e7298a", "#a6761d", "#1f78b4", "#e31a1c", "#6a3d9a", "#b15928")
+_FAILED = "#c00000"
+
+
+def person_colour(index: int) -> str:
+    """The colour of the ``index``-th person of a run picture (cycles after seven).
+
+    Examples
+    --------
+    >>> person_colour(0), person_colour(7) == person_colour(0)
+    ('#d95f02', True)
+    """
+    return PERSON_COLOURS[index % len(PERSON_COLOURS)]
+
+
 def _title(trace: Any, verdict: Any) -> str:
-    status = trace.status
-    if verdict is not None:
-        status += ", " + ("obeyed" if verdict.ok else "not obeyed")
+    from factorgraph_nl.sim.report import STOP_WORDS
+
     command = trace.command if len(trace.command) <= 70 else trace.command[:67] + "..."
-    return f"{command}\n{status} after {trace.steps[-1].t:.0f} s"
+    stopped = STOP_WORDS.get(trace.status, trace.status)
+    if verdict is None:
+        return f"{command}\n{stopped} after {trace.steps[-1].t:.0f} s (not judged)"
+    word = "obeyed" if verdict.ok else ("not judged" if verdict.ok is None else "NOT OBEYED")
+    return f"{command}\n{word}: {stopped} after {trace.steps[-1].t:.0f} s"
 
 
 def _sdc_words(sdc: Any) -> str:
     words = [sdc.get(key) for key in ("verb", "relation", "landmark")]
     return " ".join(w for w in words if w) or "(clause)"
+
+
+def _wrap(text: str, width: int = 44) -> str:
+    import textwrap
+
+    return "\n".join(textwrap.wrap(text, width)) or text
 
 
 def draw_run(
@@ -136,6 +177,11 @@ def draw_run(
 ) -> None:
     """Draw a run (a :class:`~factorgraph_nl.sim.trace.Trace`) over its map; GIF animates.
 
+    The robot's path is coloured by time (viridis, colour bar below), each person has one
+    colour and a name label at their start and end, a diamond marks where the planner
+    finished each SDC, and, when the judge says "not obeyed", a red cross marks where and
+    when its rule broke, with the rule's words. Labels are placed so that they do not
+    overlap one another or the markers, inside the map; the legend sits below it.
     ``switches`` are the controller's :class:`~factorgraph_nl.controller.Switch` records.
 
     Examples
@@ -159,86 +205,172 @@ def draw_run(
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib import patheffects
+    from matplotlib.lines import Line2D
+    from matplotlib.transforms import offset_copy
+
+    from factorgraph_nl.sim.report import clause_span, failure_point, sdc_label
 
     places = _landmark_places(world, trace)
     xmin, xmax, ymin, ymax = _crop(world, trace, places)
     aspect = (ymax - ymin) / max(xmax - xmin, 1e-6)
-    fig, ax = plt.subplots(figsize=(9.0, float(np.clip(7.5 * aspect + 1.2, 4.5, 11.0))))
+    fig, ax = plt.subplots(figsize=(9.0, float(np.clip(7.5 * aspect + 2.2, 5.5, 12.0))))
     try:
         _background(ax, world)
-        _outline_places(ax, places)
-        t = trace.times()
-        end = float(t[-1]) if len(t) else 1.0
-        robot = trace.robot_xy()
-        for index_of_person, (name, xy) in enumerate(trace.people_xy().items()):
-            people_lines = _coloured_path(ax, xy, t, "Oranges", end, 2.0)
-            seen = xy[~np.isnan(xy[:, 0])]
-            if len(seen):
-                first = index_of_person == 0
-                ax.plot(
-                    *seen[0],
-                    "o",
-                    ms=7,
-                    mfc="#fdd0a2",
-                    mec="#a63603",
-                    zorder=5,
-                    label="person start" if first else None,
-                )
-                ax.plot(
-                    *seen[-1],
-                    "s",
-                    ms=7,
-                    mfc="#a63603",
-                    mec="black",
-                    zorder=5,
-                    label="person end" if first else None,
-                )
-                ax.annotate(
-                    name,
-                    seen[-1],
-                    xytext=(6, -10),
-                    textcoords="offset points",
-                    fontsize=8,
-                    color="#a63603",
-                    zorder=7,
-                )
-            del people_lines
-        lines = _coloured_path(ax, robot, t, "viridis", end, 3.0)
-        ax.plot(
-            *robot[0], "o", ms=9, mfc="white", mec="#440154", mew=2, zorder=6, label="robot start"
-        )
-        ax.plot(*robot[-1], "*", ms=15, mfc="#fde725", mec="black", zorder=6, label="robot end")
-        for index, switch in enumerate(switches):
-            words = _sdc_words(trace.sdcs[switch.sdc]) if switch.sdc < len(trace.sdcs) else ""
-            ax.plot(
-                *switch.xy,
-                "D",
-                ms=9,
-                mfc="#d62728",
-                mec="black",
-                zorder=7,
-                label="clause done" if index == 0 else None,
-            )
-            ax.annotate(
-                f"{switch.t:.0f} s: done '{words}' ({switch.reason})",
-                switch.xy,
-                xytext=(10, 10 + 16 * (index % 3)),  # stagger switches that fall close together
-                textcoords="offset points",
-                fontsize=8,
-                zorder=8,
-                arrowprops={"arrowstyle": "-", "color": "#d62728", "lw": 0.8},
-                bbox={"boxstyle": "round,pad=0.2", "fc": "#fff5f0", "ec": "#d62728"},
-            )
-        if lines is not None:
-            bar = fig.colorbar(lines, ax=ax, fraction=0.04, pad=0.02)
-            bar.set_label("time (s): robot (viridis); people in oranges")
+        place_names = _outline_places(ax, places)
         ax.set_xlim(xmin, xmax)
         ax.set_ylim(ymin, ymax)
         ax.set_aspect("equal")
+        t = trace.times()
+        end = float(t[-1]) if len(t) else 1.0
+        robot = trace.robot_xy()
+        lines = _coloured_path(ax, robot, t, "viridis", end, 6.0)  # wide, under the people
+        # the colour bar takes its space before any label is placed against the axes
+        legend_anchor = ax
+        if lines is not None:
+            bar = fig.colorbar(
+                lines,
+                ax=ax,
+                orientation="horizontal",
+                fraction=0.035,
+                pad=36.0 / (72.0 * 0.8 * fig.get_figheight()),  # about 36 pt below the axis
+                aspect=50,
+            )
+            bar.set_label("robot's time along its path (s)", fontsize=8)
+            bar.ax.tick_params(labelsize=7)
+            legend_anchor = bar.ax
+        halo = [patheffects.withStroke(linewidth=4.0, foreground="white")]
+        handles: list[Any] = [
+            Line2D([], [], color="#21918c", lw=6, alpha=0.85, label="robot path (colour: time)"),
+            Line2D(
+                [],
+                [],
+                ls="",
+                marker="o",
+                ms=9,
+                mfc="white",
+                mec="#440154",
+                mew=2,
+                label="robot start",
+            ),
+            Line2D([], [], ls="", marker="*", ms=14, mfc="#fde725", mec="black", label="robot end"),
+        ]
+        ax.plot(*robot[0], "o", ms=9, mfc="white", mec="#440154", mew=2, zorder=6)
+        ax.plot(*robot[-1], "*", ms=15, mfc="#fde725", mec="black", zorder=8)
+        fig.canvas.draw()  # the label placer measures text in display coordinates
+        placer = LabelPlacer(fig, ax)
+        placer.block(robot[0])
+        placer.block(robot[-1])
+        for text in place_names:
+            placer.taken.append(text.get_window_extent(placer.renderer))
+        people = []
+        for index, (name, xy) in enumerate(trace.people_xy().items()):
+            colour = person_colour(index)
+            seen = xy[~np.isnan(xy[:, 0])]
+            if not len(seen):
+                continue
+            ax.plot(seen[:, 0], seen[:, 1], "-", color=colour, lw=2.0, zorder=4, path_effects=halo)
+            ax.plot(*seen[0], "o", ms=7, mfc="white", mec=colour, mew=2, zorder=5)
+            ax.plot(*seen[-1], "s", ms=7, mfc=colour, mec="black", zorder=5)
+            placer.block(seen[0])
+            placer.block(seen[-1])
+            people.append((name, seen, colour))
+            handles.append(
+                Line2D(
+                    [],
+                    [],
+                    color=colour,
+                    lw=2,
+                    marker="s",
+                    ms=6,
+                    mfc=colour,
+                    mec="black",
+                    label=f"{name} (o start, \u25a0 end)",
+                )
+            )
+        for index, switch in enumerate(switches):
+            ax.plot(*switch.xy, "D", ms=8, mfc="#ffffff", mec="#444444", mew=1.5, zorder=7)
+            placer.block(switch.xy)
+            if index == 0:
+                handles.append(
+                    Line2D(
+                        [],
+                        [],
+                        ls="",
+                        marker="D",
+                        ms=7,
+                        mfc="white",
+                        mec="#444444",
+                        label="planner finished an SDC",
+                    )
+                )
+        failure = failure_point(verdict, t)
+        if failure is not None:
+            step, words = failure
+            at = robot[step]
+            ax.plot(*at, "X", ms=16, mfc=_FAILED, mec="white", mew=1.5, zorder=8)
+            placer.block(at, 12)
+            handles.append(
+                Line2D(
+                    [],
+                    [],
+                    ls="",
+                    marker="X",
+                    ms=12,
+                    mfc=_FAILED,
+                    mec="white",
+                    label="where the judge's rule broke",
+                )
+            )
+        # labels last, so that each avoids every marker
+        for name, seen, colour in people:
+            style = {"fontsize": 8, "weight": "bold", "path_effects": halo}
+            placer.place(f"{name} start", seen[0], colour=colour, **style)
+            placer.place(name, seen[-1], colour=colour, **style)
+        for switch in switches:
+            k = int(switch.sdc)
+            words = _sdc_words(trace.sdcs[k]) if k < len(trace.sdcs) else ""
+            label = sdc_label(clause_span(trace.sdcs, k))
+            placer.place(
+                f"{switch.t:.0f} s: {sdc_label([k])} '{words}' finished ({switch.reason})"
+                if label == sdc_label([k])
+                else f"{switch.t:.0f} s: {sdc_label([k])} '{words}' ({label}) finished"
+                f" ({switch.reason})",
+                switch.xy,
+                colour="#333333",
+                line=True,
+                fontsize=7.5,
+                bbox={"boxstyle": "round,pad=0.2", "fc": "white", "ec": "#888888", "alpha": 0.9},
+            )
+        if failure is not None:
+            step, words = failure
+            placer.place(
+                _wrap(f"t={t[step]:.0f} s: not obeyed: {words}"),
+                robot[step],
+                colour=_FAILED,
+                line=True,
+                fontsize=8,
+                bbox={"boxstyle": "round,pad=0.3", "fc": "#fff0f0", "ec": _FAILED},
+                multialignment="left",
+            )
         ax.set_xlabel("x (m)")
         ax.set_ylabel("y (m)")
-        ax.set_title(_title(trace, verdict), fontsize=10)
-        ax.legend(loc="lower right", fontsize=8, framealpha=0.8)
+        ax.set_title(
+            _title(trace, verdict),
+            fontsize=10,
+            color=_FAILED if verdict is not None and verdict.ok is False else "black",
+        )
+        fig.canvas.draw()
+        below = legend_anchor.get_tightbbox(placer.renderer).transformed(fig.transFigure.inverted())
+        fig.legend(
+            handles=handles,
+            loc="upper center",
+            ncol=3,
+            fontsize=8,
+            frameon=False,
+            bbox_to_anchor=(0.5, below.y0),
+            bbox_transform=offset_copy(fig.transFigure, fig=fig, y=-4, units="points"),
+        )
         with atomic_output(out_path) as tmp:
             fig.savefig(tmp, format=fmt, dpi=110, bbox_inches="tight")
     finally:
@@ -291,10 +423,11 @@ def animate_run(
         (robot_dot,) = ax.plot([], [], "o", ms=10, mfc="#fde725", mec="black", zorder=6)
         person_art = {
             name: (
-                ax.plot([], [], "-", color="#fd8d3c", lw=1.5, zorder=4)[0],
-                ax.plot([], [], "o", ms=8, mfc="#a63603", mec="black", zorder=6)[0],
+                ax.plot([], [], "-", color=person_colour(k), lw=1.5, zorder=4)[0],
+                ax.plot([], [], "o", ms=8, mfc=person_colour(k), mec="black", zorder=6)[0],
+                ax.text(0, 0, name, fontsize=7, color=person_colour(k), weight="bold", zorder=7),
             )
-            for name in people
+            for k, name in enumerate(people)
         }
         title = ax.set_title("", fontsize=9)
         steps = len(trace.steps)
@@ -304,17 +437,21 @@ def animate_run(
         def draw(i: int) -> list:
             robot_trail.set_data(robot[: i + 1, 0], robot[: i + 1, 1])
             robot_dot.set_data([robot[i, 0]], [robot[i, 1]])
-            for name, (trail, dot) in person_art.items():
+            for name, (trail, dot, label) in person_art.items():
                 xy = people[name][: i + 1]
                 trail.set_data(xy[:, 0], xy[:, 1])
                 last = xy[-1]
-                dot.set_data([last[0]], [last[1]]) if not np.isnan(last[0]) else dot.set_data(
-                    [], []
-                )
+                if np.isnan(last[0]):
+                    dot.set_data([], [])
+                    label.set_visible(False)
+                else:
+                    dot.set_data([last[0]], [last[1]])
+                    label.set_position((last[0] + 0.4, last[1] + 0.4))
+                    label.set_visible(True)
             step = trace.steps[i]
             active = step.active_sdc
             words = _sdc_words(trace.sdcs[active]) if active < len(trace.sdcs) else ""
-            title.set_text(f"{head}\nt = {step.t:.0f} s, clause {active + 1}: {words}")
+            title.set_text(f"{head}\nt = {step.t:.0f} s, SDC {active + 1}: {words}")
             return [robot_trail, robot_dot, title]
 
         animation = FuncAnimation(fig, draw, frames=picks, blit=False)

@@ -1,9 +1,10 @@
 """How a run is told to its user: one numbering of clauses, and words that cannot mislead.
 
 Everything a user reads about a run (``fgnl run``'s summary, the run picture and GIF)
-numbers the SDCs of a command from 1, as ``fgnl parse`` and ``fgnl graph`` do and as the
-paper does; the judge's clause *k* is the clause that starts at SDC *k*. Internally, and in
-the trace file, an SDC is its index in the list, from 0: these functions add the 1.
+names the parts of a command by their SDC numbers, from 1, as ``fgnl parse`` and
+``fgnl graph`` do and as the paper does. A clause the judge reads as one ("follow the
+person | to the lounge") is named by the SDCs it covers: "SDCs 2-3". Internally, and in the
+trace file, an SDC is its index in the list, from 0: these functions add the 1.
 
 The controller's own status (``completed``, ``timeout``, ``failed``) says why the run
 *stopped*, not whether it obeyed: a controller can finish its last clause and still be
@@ -19,7 +20,9 @@ from typing import Any
 
 __all__ = [
     "clause_number",
+    "clause_span",
     "failure_point",
+    "sdc_label",
     "stop_words",
     "switch_words",
     "verdict_lines",
@@ -47,15 +50,49 @@ def clause_number(index: int) -> str:
     return str(int(index) + 1)
 
 
+def sdc_label(indices: Sequence[int]) -> str:
+    """How a user sees the SDCs at ``indices`` (from 0): ``SDC 2`` or ``SDCs 2-3``.
+
+    Examples
+    --------
+    >>> sdc_label([1]), sdc_label((1, 2))
+    ('SDC 2', 'SDCs 2-3')
+    """
+    numbers = sorted(int(k) + 1 for k in indices)
+    if len(numbers) == 1:
+        return f"SDC {numbers[0]}"
+    return f"SDCs {numbers[0]}-{numbers[-1]}"
+
+
+def clause_span(sdcs: Sequence[Any], k: int) -> list[int]:
+    """The SDC indices (from 0) of the judged clause that holds SDC ``k`` (``[k]`` if unknown).
+
+    Examples
+    --------
+    >>> follow = [{"verb": "follow", "relation": None, "landmark": "the nurse"},
+    ...           {"verb": None, "relation": "to", "landmark": "the kitchen"}]
+    >>> clause_span(follow, 1)
+    [0, 1]
+    """
+    if not sdcs or not all(isinstance(sdc, dict) for sdc in sdcs):
+        return [k]
+    from factorgraph_nl.sim.clauses import group_clauses
+
+    for clause in group_clauses(sdcs):
+        if k in clause.sdcs:
+            return list(clause.sdcs)
+    return [k]
+
+
 def _renumber(text: str) -> str:
     """Rewrite the controller's ``clause K`` (from 0) as the user's clause number (from 1).
 
     Examples
     --------
     >>> _renumber("clause 0 not done at max_time")
-    'clause 1 not done at max_time'
+    'SDC 1 not done at max_time'
     """
-    return _CLAUSE.sub(lambda m: f"clause {clause_number(int(m.group(1)))}", text)
+    return _CLAUSE.sub(lambda m: f"SDC {clause_number(int(m.group(1)))}", text)
 
 
 def stop_words(status: str, reason: str = "") -> str:
@@ -71,9 +108,9 @@ def stop_words(status: str, reason: str = "") -> str:
     Examples
     --------
     >>> stop_words("completed", "clause 2 arrived")
-    'the planner finished its last clause (clause 3 arrived)'
+    'the planner finished its last clause (SDC 3 arrived)'
     >>> stop_words("timeout", "clause 0 not done at max_time")
-    'the time limit was reached (clause 1 not done at max_time)'
+    'the time limit was reached (SDC 1 not done at max_time)'
     """
     words = STOP_WORDS.get(status, f"stopped: {status}")
     return f"{words} ({_renumber(reason)})" if reason else words
@@ -104,17 +141,23 @@ def switch_words(switch: Any, sdcs: Sequence[Any]) -> str:
     >>> from types import SimpleNamespace as S
     >>> avoid = {"verb": "avoid", "relation": None, "landmark": "the man"}
     >>> print(switch_words(S(t=1.0, sdc=0, reason="arrived"), [avoid]))
-    t=  1.0 s: clause 1 is a standing order (avoid): the planner moves on, it holds to the end
+    t=  1.0 s: SDC 1 is a standing order (avoid): the planner moves on, it holds to the end
     >>> print(switch_words(S(t=8.0, sdc=0, reason="arrived"), [{"verb": "go"}]))
-    t=  8.0 s: planner finished clause 1 (arrived)
+    t=  8.0 s: planner finished SDC 1 (arrived)
     """
     k = int(switch.sdc)
+    label = sdc_label(clause_span(sdcs, k))
     if 0 <= k < len(sdcs) and _is_standing_order(sdcs[k]):
         return (
-            f"t={switch.t:5.1f} s: clause {clause_number(k)} is a standing order (avoid): "
+            f"t={switch.t:5.1f} s: {label} is a standing order (avoid): "
             "the planner moves on, it holds to the end"
         )
-    return f"t={switch.t:5.1f} s: planner finished clause {clause_number(k)} ({switch.reason})"
+    return f"t={switch.t:5.1f} s: planner finished {label} ({switch.reason})"
+
+
+def _result_label(result: Any) -> str:
+    sdcs = getattr(result, "sdcs", None)
+    return sdc_label(sdcs) if sdcs else f"SDC {clause_number(result.index)}"
 
 
 def failure_point(verdict: Any, times: Sequence[float]) -> tuple[int, str] | None:
@@ -135,10 +178,10 @@ def failure_point(verdict: Any, times: Sequence[float]) -> tuple[int, str] | Non
     Examples
     --------
     >>> from types import SimpleNamespace as S
-    >>> bad = S(index=1, ok=False, reason="came within 1.2 m at t=1.0 s", start_step=0,
-    ...         satisfied_step=None, describe=lambda: "avoid 'bob'")
+    >>> bad = S(index=1, sdcs=(1,), ok=False, reason="came within 1.2 m at t=1.0 s",
+    ...         start_step=0, satisfied_step=None, describe=lambda: "avoid 'bob'")
     >>> failure_point(S(ok=False, clauses=(bad,)), [0.0, 0.5, 1.0, 1.5])
-    (2, "clause 2 avoid 'bob': came within 1.2 m at t=1.0 s")
+    (2, "SDC 2 avoid 'bob': came within 1.2 m at t=1.0 s")
     """
     if verdict is None or verdict.ok is not False or not len(times):
         return None
@@ -149,7 +192,7 @@ def failure_point(verdict: Any, times: Sequence[float]) -> tuple[int, str] | Non
     for result in verdict.clauses:
         if result.ok is not False:
             continue
-        words = f"clause {clause_number(result.index)} {result.describe()}: {result.reason}"
+        words = f"{_result_label(result)} {result.describe()}: {result.reason}"
         step = getattr(result, "failed_step", None)  # bridge: judges without failed_step
         if step is None:
             named = _AT_TIME.search(result.reason or "")
@@ -173,12 +216,12 @@ def verdict_lines(verdict: Any, times: Sequence[float]) -> list[str]:
     Examples
     --------
     >>> from types import SimpleNamespace as S
-    >>> held = S(index=0, ok=True, reason="robot inside 'kitchen'", start_step=0,
+    >>> held = S(index=0, sdcs=(0,), ok=True, reason="robot inside 'kitchen'", start_step=0,
     ...          satisfied_step=2, describe=lambda: "go to 'the kitchen'")
     >>> for line in verdict_lines(S(ok=True, clauses=(held,)), [0.0, 0.5, 1.0]):
     ...     print(line)
     verdict: obeyed
-      clause 1 go to 'the kitchen': held from t=1.0 s (robot inside 'kitchen')
+      SDC 1 go to 'the kitchen': held from t=1.0 s (robot inside 'kitchen')
     """
     ok = verdict.ok
     word = "obeyed" if ok else ("not judged" if ok is None else "NOT OBEYED")
@@ -191,7 +234,7 @@ def verdict_lines(verdict: Any, times: Sequence[float]) -> list[str]:
         return "" if step is None or not 0 <= step < len(times) else f" t={times[step]:.1f} s"
 
     for r in verdict.clauses:
-        head = f"  clause {clause_number(r.index)} {r.describe()}"
+        head = f"  {_result_label(r)} {r.describe()}"
         if r.ok:
             lines.append(f"{head}: held from{at(r.satisfied_step)} ({r.reason})")
         elif r.ok is None:

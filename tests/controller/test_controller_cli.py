@@ -114,17 +114,17 @@ def test_a_command_of_only_unmodelled_verbs_is_bad_input(scenario, tmp_path, cap
 
 
 def test_run_numbers_clauses_from_one_throughout(scenario, capsys):
-    # As fgnl parse, fgnl graph and the paper do: "SDC 1", "clause 1", and the stop
-    # reason names clause 1 too (the controller's own reason says "clause 0 arrived").
+    # As fgnl parse, fgnl graph and the paper do: "SDC 1", and the stop reason and the
+    # verdict name SDC 1 too (the controller's own reason says "clause 0 arrived").
     main(["run", "--scenario", str(scenario)])
     lines = capsys.readouterr().out.splitlines()
     assert any(line.strip().startswith("SDC 1:") for line in lines)
     assert not any(line.strip().startswith("SDC 0:") for line in lines)
     stopped = next(line for line in lines if line.startswith("run stopped:"))
-    assert "(clause 1 " in stopped and "clause 0" not in stopped
+    assert "(SDC 1 " in stopped and "clause 0" not in stopped
     assert "completed" not in stopped  # the stop is not the verdict
     verdict = lines.index(next(line for line in lines if line.startswith("verdict:")))
-    assert lines[verdict + 1].strip().startswith("clause 1 ")
+    assert lines[verdict + 1].strip().startswith("SDC 1 ")
 
 
 def test_run_says_when_the_chosen_backend_was_replaced(scenario, capsys):
