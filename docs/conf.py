@@ -21,6 +21,8 @@ extensions = [
     "sphinx.ext.mathjax",
     "sphinx.ext.viewcode",
     "numpydoc",
+    "sphinx_copybutton",  # a copy button on every code block
+    "sphinx_gallery.gen_gallery",  # docs/gallery/*.py run at build time, output and pictures shown
     "fgnl_docs",  # docs/_ext: factor-graph, fgnl-cli, fgnl-exec, fgnl-file, run at build time
     "docstring_tables",  # docs/_ext: a malformed table in a docstring is shown as text
 ]
@@ -34,6 +36,7 @@ exclude_patterns = [
     "_generated",
     "**/_generated",
     "examples",
+    "gallery",  # the gallery's sources; sphinx-gallery writes their pages to tutorials/gallery
     "Thumbs.db",
     ".DS_Store",
 ]
@@ -53,11 +56,45 @@ numpydoc_class_members_toctree = False
 numpydoc_xref_param_type = False
 numpydoc_validation_checks: set[str] = set()  # style is ruff's and review's job, not the build's
 
-html_theme = "alabaster"
+# The theme networkx and scikit-learn use: navigation on the left and the page's own
+# contents on the right at desktop widths, a menu button below ~960 px, code that scrolls.
+html_theme = "pydata_sphinx_theme"
 html_title = "factorgraph_nl"
-html_static_path: list[str] = []
-html_theme_options = {"page_width": "1280px", "sidebar_width": "240px"}
+html_static_path = ["_static"]
+html_css_files = ["fgnl.css"]
+html_theme_options = {
+    "navigation_depth": 2,
+    "show_toc_level": 2,
+    "navbar_align": "left",
+    "header_links_before_dropdown": 6,
+    "secondary_sidebar_items": ["page-toc"],
+    "footer_start": ["copyright"],
+    "footer_end": ["sphinx-version"],
+}
+html_sidebars = {"**": ["sidebar-nav-bs"]}
 pygments_style = "sphinx"
+
+# Copy buttons leave out the prompt of shell and Python examples.
+copybutton_prompt_text = r"\$ |>>> |\.\.\. "
+copybutton_prompt_is_regexp = True
+
+# The tutorials gallery: each script in docs/gallery runs once per build (about a minute in
+# all on 2 cores); its printed output and its figures appear on its page.
+sphinx_gallery_conf = {
+    "examples_dirs": str(HERE / "gallery"),
+    "gallery_dirs": str(HERE / "tutorials" / "gallery"),
+    "filename_pattern": r"/plot_",
+    "within_subsection_order": "FileNameSortKey",
+    "download_all_examples": False,
+    "remove_config_comments": True,
+    "matplotlib_animations": False,
+    "image_scrapers": ("matplotlib",),
+    "reset_modules": ("matplotlib",),
+    "capture_repr": (),
+    "show_memory": False,
+    "line_numbers": False,
+    "plot_gallery": "True",
+}
 
 nitpicky = False
 suppress_warnings = ["myst.header"]

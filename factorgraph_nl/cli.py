@@ -1,8 +1,9 @@
-"""The ``fgnl`` command line (DESIGN.md §4).
+"""The ``fgnl`` command line.
 
 Each sub-command lives in its own module under ``factorgraph_nl._cli`` and is imported
 only when it runs, so ``fgnl parse`` does not pay for pgmpy or matplotlib. Exit status:
-0 success, 1 the run ended without obeying, 2 bad input or usage (one line on stderr).
+0 success, 1 the run ended without obeying, 2 bad input or usage (one line on stderr),
+3 an internal error (docs/formats.md lists them).
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "bench": ("bench", "Benchmark the inference backends (latency, ratios, scaling)."),
     "compare": ("compare", "Plan a command with several backends and compare them."),
     "demo": ("demo", "Run the built-in demo on the built-in office map."),
+    "doctor": ("doctor", "Check the install: versions, extras, graphviz, places that fit a map."),
     "evaluate": ("evaluate", "Run the evaluation corpus: Table 3 and Fig. 7 of the paper."),
     "graph": ("graph", "Render the factor graph of a command's first planning step."),
     "map": ("map", "Draw a map with its roadmap, places and objects."),

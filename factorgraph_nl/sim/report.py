@@ -146,7 +146,7 @@ def switch_words(switch: Any, sdcs: Sequence[Any]) -> str:
     t=  8.0 s: planner finished SDC 1 (arrived)
     """
     k = int(switch.sdc)
-    label = sdc_label(clause_span(sdcs, k))
+    label = sdc_label([k])
     if 0 <= k < len(sdcs) and _is_standing_order(sdcs[k]):
         return (
             f"t={switch.t:5.1f} s: {label} is a standing order (avoid): "
