@@ -119,7 +119,7 @@ def check_places(map_name: str, places_path: str | None) -> list[str]:
 
 
 def _graphviz() -> tuple[bool, str]:
-    from factorgraph_nl.render import graphviz_available
+    from factorgraph_nl.render.factor_graph import graphviz_available
 
     if graphviz_available():
         return True, f"found {shutil.which('dot')}: fgnl graph lays out SVG/PNG with graphviz"
@@ -166,7 +166,7 @@ def report(map_name: str | None, places_path: str | None) -> tuple[list[str], bo
             )
         else:
             lines.append(f"  {extra}: installed")
-    has_dot, words = _graphviz()
+    _, words = _graphviz()
     lines.append(f"graphviz: {words}")
     if map_name is not None or places_path is not None:
         name = map_name or "willow"
