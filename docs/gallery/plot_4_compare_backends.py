@@ -13,8 +13,8 @@ import matplotlib.pyplot as plt
 
 from factorgraph_nl._cli.compare import compare_rows
 from factorgraph_nl.cli import main
-from factorgraph_nl.sim.first_step import first_step_graph
 from factorgraph_nl.inference.registry import Budget
+from factorgraph_nl.sim.first_step import first_step_graph
 
 main(["compare", "Go to the kitchen.", "--backends", "enumerate,beam,max_product"])
 

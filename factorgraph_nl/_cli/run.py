@@ -112,8 +112,8 @@ def run_and_report(
     from factorgraph_nl.cli import set_exit_status
     from factorgraph_nl.fileio.outputs import atomic_outputs
     from factorgraph_nl.render.run_picture import draw_run
-    from factorgraph_nl.sim.run import run_scenario
     from factorgraph_nl.sim.report import clause_number, stop_words, switch_words, verdict_lines
+    from factorgraph_nl.sim.run import run_scenario
     from factorgraph_nl.sim.trace import write_trace
 
     # Bad input is reported before the progress bar starts.
