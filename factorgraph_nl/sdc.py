@@ -121,7 +121,7 @@ class SDC:
         return self.landmark.lower if self.landmark is not None else None
 
     def to_json(self) -> dict[str, Any]:
-        """The DESIGN.md §4 form: figure ("you" when implicit), verb lemma, relation, landmark.
+        """The ``fgnl parse --json`` form: figure ("you" if implicit), verb, relation, landmark.
 
         The verb is the lemma as written ("escort"), not the normalised ``verb_name``.
 

@@ -1,4 +1,4 @@
-"""The reference backend: pgmpy's MAP inference on the exported graph (DESIGN.md §3).
+"""The reference backend: pgmpy's MAP inference on the exported graph (docs/inference.md).
 
 The graph is exported with :func:`~factorgraph_nl.graph.pgmpy_export.to_pgmpy` (a
 ``DiscreteMarkovNetwork``, each factor rescaled so its largest entry is 1; integer

@@ -5,7 +5,7 @@ Two kinds, both fitted with scikit-learn and then reduced to arrays that numpy a
 
 - :class:`NaiveBayes` — the paper's choice (Sec. 4.1): Gaussian naive Bayes over the
   averaged-boolean features. It treats the strongly correlated features as independent, so
-  its probabilities are over-confident (DESIGN.md §3).
+  its probabilities are over-confident (docs/inference.md).
 - :class:`Logistic` — the calibrated alternative: standardised logistic regression with an
   L2 penalty; its probabilities are fitted by maximum likelihood, so they are calibrated.
 

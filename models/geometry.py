@@ -41,7 +41,7 @@ polygon and centroid together leaves every column unchanged.
 ==================================  =============================================================
 
 The columns after those (:data:`JUDGE_FEATURE_NAMES`) restate the judge's conditions
-(DESIGN.md §6) in forms a linear classifier can threshold sharply: distances clipped to the
+(docs/judge.md) in forms a linear classifier can threshold sharply: distances clipped to the
 few metres around where the judge decides, so their scale is not set by paths 30 m away.
 
 ==================================  =============================================================

@@ -47,7 +47,7 @@ SEGMENT_POINTS = 16
 #: The paper's features with temporal thirds (the configuration of the first shipped models).
 VERB_CONFIG = VerbFeatureConfig(temporal_thirds=True)
 #: Per verb. Avoid, meet and bring add the extremes (ever / at the end) and put IsClose at
-#: the distance the judge uses (DESIGN.md §6): 2.5 m to avoid, 1.5 m to reach for meet and
+#: the distance the judge uses (docs/judge.md): 2.5 m to avoid, 1.5 m to reach for meet and
 #: bring. Go and follow keep :data:`VERB_CONFIG` (follow measured worse in closed loop with
 #: IsClose at 4 m).
 VERB_CONFIGS: dict[str, VerbFeatureConfig] = {

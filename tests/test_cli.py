@@ -1,4 +1,4 @@
-"""The CLI's contract: exit statuses and one-line errors (DESIGN.md §4)."""
+"""The CLI's contract: exit statuses and one-line errors (docs/formats.md)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Bad input to every `fgnl` command: exit 2, one line on stderr, nothing written (DESIGN.md §4).
+"""Bad input to every `fgnl` command: exit 2, one line on stderr, nothing written (docs/formats.md).
 
 The slow parts (simulation, corpus runs, benchmark, ROC scoring) are replaced by functions
 that fail the test if reached: every check here must happen before the work starts.

@@ -1,4 +1,4 @@
-"""``fgnl parse COMMAND [--json]``: print the SDCs of a command (DESIGN.md §4)."""
+"""``fgnl parse COMMAND [--json]``: print the SDCs of a command (docs/formats.md)."""
 
 from __future__ import annotations
 
@@ -49,7 +49,7 @@ def format_table(result) -> str:  # type: ignore[no-untyped-def]
 
 @click.command("parse")
 @click.argument("command_words", nargs=-1, required=True, metavar="COMMAND")
-@click.option("--json", "as_json", is_flag=True, help="Print the DESIGN.md §4 JSON form.")
+@click.option("--json", "as_json", is_flag=True, help="Print the JSON form (docs/formats.md).")
 def command(command_words: tuple[str, ...], as_json: bool) -> None:
     """Print the SDCs (figure, verb, relation, landmark) of COMMAND."""
     from factorgraph_nl.language import parse_command

@@ -217,7 +217,7 @@ def _pgmpy_columns(base, cached, row: dict[str, Any], repeats: int) -> dict[str,
     method = min(timed, key=timed.get)
     out["pgmpy_method"] = method
     if out.get("same_optimum_pgmpy_belief_propagation"):
-        # The registered backend's route (DESIGN.md §3): its MAP from the cached tables
+        # The registered backend's route (docs/inference.md): its MAP from the cached tables
         # against enumeration's search, from the two medians.
         out["pgmpy_bp_over_enumerate_search"] = out["pgmpy_belief_propagation_search_ms"] / max(
             row["enumerate_search_ms"], 1e-9

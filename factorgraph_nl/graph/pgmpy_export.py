@@ -1,4 +1,4 @@
-"""Export a grounding graph to pgmpy (the interchange and reference; DESIGN.md §3).
+"""Export a grounding graph to pgmpy (the interchange and reference; docs/inference.md).
 
 Each factor becomes one :class:`pgmpy.factors.discrete.DiscreteFactor` over the same
 variables, with values ``exp(log_table - max(log_table))``: rescaled per factor so the

@@ -131,7 +131,7 @@ RELATIONS: tuple[str, ...] = tuple(
     )
 )
 
-#: Spelling variants -> the normalised relation name (DESIGN.md §4, lower case).
+#: Spelling variants -> the normalised relation name (as ``fgnl parse --json`` prints it).
 RELATION_NAMES: dict[str, str] = {
     "toward": "towards",
     "forwards": "forward",

@@ -68,7 +68,7 @@ class ParseResult:
     unknown_words: tuple[str, ...] = ()
 
     def to_json(self) -> dict[str, Any]:
-        """The DESIGN.md §4 form: ``{"command": str, "sdcs": [sdc.to_json(), ...]}``.
+        """The ``fgnl parse --json`` form: ``{"command": str, "sdcs": [sdc.to_json(), ...]}``.
 
         Examples
         --------

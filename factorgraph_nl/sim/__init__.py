@@ -5,7 +5,7 @@
 - :mod:`~factorgraph_nl.sim.robot`: the robot disc and ``achieve_state``.
 - :mod:`~factorgraph_nl.sim.simulation`: the stepped simulation state.
 - :mod:`~factorgraph_nl.sim.trace`: the trace file (schema ``factorgraph_nl/trace@1``).
-- :mod:`~factorgraph_nl.sim.judge`: whether a run obeyed its command (DESIGN.md §6).
+- :mod:`~factorgraph_nl.sim.judge`: whether a run obeyed its command (docs/judge.md).
 
 Submodules are imported on demand; this package imports nothing heavy.
 """

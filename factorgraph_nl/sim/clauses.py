@@ -4,7 +4,7 @@
   ``walk`` -> go, see :func:`normalise_verb`); a missing verb is ``go``.
 - A clause without a verb whose relation is a destination (to, into, in, at, ...) right
   after a follow/meet/avoid/bring clause is that clause's ``to L``/``at L``: "Follow the
-  person | to the kitchen" is one clause, as DESIGN.md §6 writes it.
+  person | to the kitchen" is one clause, as the judge's rules (docs/judge.md) write it.
 
 The rules that judge each clause are :mod:`factorgraph_nl.sim.judge`'s.
 """

@@ -1,6 +1,6 @@
 """Simulated people: a disc of radius 0.25 m walking the roadmap under one behaviour.
 
-Behaviours (a scenario's ``behavior: {kind: ...}``, DESIGN.md §5):
+Behaviours (a scenario's ``behavior: {kind: ...}``, docs/formats.md):
 
 - ``stay``: stands still (done at once).
 - ``walk_to``: waits ``delay`` s, then walks to ``goal`` at ``speed``; done on arrival.

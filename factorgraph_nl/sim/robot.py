@@ -1,4 +1,4 @@
-"""The simulated robot: a disc of radius 0.3 m with a top speed of 1.2 m/s (DESIGN.md §5).
+"""The simulated robot: a disc of radius 0.3 m with a top speed of 1.2 m/s (docs/formats.md).
 
 :meth:`Robot.achieve_state` is the paper's ``achieve_state`` (Alg. 2): it moves the robot
 one fixed simulation step along a route, at up to its top speed, and never through

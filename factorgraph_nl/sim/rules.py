@@ -1,4 +1,4 @@
-"""The judge's rules, one function per relation and per person verb (DESIGN.md §6).
+"""The judge's rules, one function per relation and per person verb (docs/judge.md).
 
 Every rule looks at one *segment* of the run: the steps from the clause's start step ``s``
 to the end of the trace. It returns a :class:`Check` whose ``holds[j]`` says whether the
@@ -7,7 +7,7 @@ clause is satisfied if the segment is taken to end at local step ``j`` (global s
 takes "first satisfied" as the first ``j`` where ``holds`` is true, and the verdict of the
 last clause from ``holds[-1]`` (the real end of the run).
 
-Relations beyond DESIGN §6 (documented in :data:`RELATION_RULES`):
+Relations beyond the judge's core rules (documented in :data:`RELATION_RULES`):
 
 - ``into``, ``in``, ``at``, ``inside``, ``onto`` and a missing relation with a landmark:
   like ``to``.

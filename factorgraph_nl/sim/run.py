@@ -3,7 +3,7 @@
 :func:`run_scenario` is what ``fgnl run`` and ``fgnl demo`` call: it parses the command
 (the scenario's, or the one given), sets up the :class:`~factorgraph_nl.sim.Simulation`,
 runs the :class:`~factorgraph_nl.control.controller.Controller` to a status, turns the run into a
-trace (DESIGN.md §5) and asks the judge (§6) for the verdict. The judge only ever sees the
+trace (docs/formats.md) and asks the judge (§6) for the verdict. The judge only ever sees the
 finished trace; the controller decides by its own costs when it is done.
 """
 

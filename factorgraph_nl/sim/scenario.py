@@ -1,4 +1,4 @@
-"""Scenario files (DESIGN.md §5, schema ``factorgraph_nl/scenario@1``): load and validate.
+"""Scenario files (docs/formats.md, schema ``factorgraph_nl/scenario@1``): load and validate.
 
 ::
 

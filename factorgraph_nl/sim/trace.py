@@ -1,4 +1,4 @@
-"""The trace file a closed-loop run writes (DESIGN.md §5, schema ``factorgraph_nl/trace@1``).
+"""The trace file a closed-loop run writes (docs/formats.md, schema ``factorgraph_nl/trace@1``).
 
 A trace is everything the judge needs to decide whether a run obeyed its command: the
 command and its SDCs (as ``fgnl parse --json`` prints them), the map, the fixed simulation
@@ -80,7 +80,7 @@ class TraceStep:
     plan_cost: float | None = None
 
     def to_json(self) -> dict[str, Any]:
-        """The step as the JSON object of DESIGN.md §5.
+        """The step as the JSON object of the trace format (docs/formats.md).
 
         A non-finite plan cost (no plan) is written as ``None``, since JSON has no infinity.
 
@@ -117,7 +117,7 @@ class Grounding:
     name: str
 
     def to_json(self) -> dict[str, Any]:
-        """The grounding as the JSON object of DESIGN.md §5.
+        """The grounding as the JSON object of the trace format (docs/formats.md).
 
         Examples
         --------
@@ -216,7 +216,7 @@ class Trace:
         return {name: self.person_xy(name) for name in self.person_names()}
 
     def to_json(self) -> dict[str, Any]:
-        """The whole trace as the JSON object of DESIGN.md §5.
+        """The whole trace as the JSON object of the trace format (docs/formats.md).
 
         Examples
         --------

@@ -1,6 +1,6 @@
 """The hand-labelled semantic map: named places (polygons or discs) and detected objects.
 
-File format (DESIGN.md §5, schema ``factorgraph_nl/places@1``)::
+File format (docs/formats.md, schema ``factorgraph_nl/places@1``)::
 
     schema: factorgraph_nl/places@1
     places:

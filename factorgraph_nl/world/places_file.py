@@ -361,6 +361,6 @@ def load_places(path: str | Path, occupancy_map: object = None) -> Places:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}" if mark is not None else ""
         raise _fail(
-            f"malformed places YAML{where}", source, fix="fix the YAML syntax (see DESIGN.md §5)"
+            f"malformed places YAML{where}", source, fix="fix the YAML syntax (docs/formats.md)"
         ) from None
     return parse_places(data, source=source, occupancy_map=occupancy_map)

@@ -15,8 +15,8 @@ mid-pathlet, a person who stands, approaches or walks ahead), generates the robo
 candidates exactly as the grounding graph does (with a goal-directed candidate to the
 person), pairs each with the person's path (a "bring" person comes along once reached,
 :func:`factorgraph_nl.candidates.comes_along.comes_along_states`), and labels every pair with the
-rule
-of DESIGN.md §6 for the verb (:data:`OBEYS`). A balanced sample of each situation's
+rule of the judge (docs/judge.md) for the verb (:data:`OBEYS`).
+A balanced sample of each situation's
 candidates is kept. Everything is drawn from the given seeded generator.
 """
 

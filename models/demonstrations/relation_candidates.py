@@ -12,7 +12,7 @@ the distance" from "closed a fifth of it": nothing it saw differed that way.
 ends inside a landmark region, on its edge, near it or far from it), generates the robot's
 candidates exactly as the grounding graph does (with the goal-directed candidates a place
 gets: to its free point and to its nearest point well inside), and labels every piece with
-the judge's rule of each relation (:data:`PIECE_RULES`, DESIGN.md §6 and
+the judge's rule of each relation (:data:`PIECE_RULES`, the judge's rules (docs/judge.md) and
 :mod:`factorgraph_nl.sim.rules`) with the margins of :data:`MARGINS`, the same margins the
 geometric families use (``to`` wants the end 0.25 m inside, ``towards`` a little past
 halfway): a piece the judge would pass by a hair is a negative. A balanced sample per

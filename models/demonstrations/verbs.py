@@ -232,7 +232,7 @@ def follow(rng, episode: Episode, mode: str = "behind"):
     figure = wobble(rng, at_arc(route, own), 0.15)
     gap = np.linalg.norm(figure - person, axis=1)
     if mode == "behind" and not (np.mean(gap <= 4.0) >= 0.75 and gap[-1] <= 3.0):
-        return None  # a demonstrator that lost the person is not a positive (DESIGN §6)
+        return None  # a demonstrator that lost the person is not a positive (the judge's rules)
     return figure, person
 
 

@@ -2,7 +2,7 @@
 
 Each scores a path, resampled to K points by arc length, against a landmark
 :class:`~factorgraph_nl.world.entities.Region`, returning one log-score per path. They are
-simple geometric stand-ins, written to agree with the judge's definitions (DESIGN.md §6),
+simple geometric stand-ins, written to agree with the judge's definitions (docs/judge.md),
 until learned relation models replace them behind the same names.
 
 Every relation the parser's lexicon can emit is handled: a modelled family, an alias of one

@@ -1,6 +1,6 @@
 """Per verb, on Willow and on the AWS small house: the closed loop obeys, as judged.
 
-The runs use ``fgnl run``'s defaults; the judge (DESIGN.md §6) decides, never the
+The runs use ``fgnl run``'s defaults; the judge (docs/judge.md) decides, never the
 controller. A known miss is cut to 60 simulated seconds to keep the folder fast.
 """
 

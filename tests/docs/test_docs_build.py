@@ -81,7 +81,7 @@ Go to the kitchen.
 """
     html, warnings, source = _build(tmp_path, page)
     assert "WARNING" not in warnings, warnings
-    # what fgnl parse printed (DESIGN §4's JSON), not what the page said
+    # what fgnl parse printed (the parse --json form), not what the page said
     assert "&quot;relation&quot;: &quot;to&quot;" in html or '"relation": "to"' in html
     assert "WRITTEN BY THE BUILD" in html
     assert "<table" in html and "<td><p>2</p></td>" in html

@@ -90,7 +90,7 @@ def test_speeds_delays_seed_and_time_limit_within_their_ranges(perturbed):
                 kind = old.behavior.kind
                 assert new.behavior.kind == kind and new.behavior.goal == old.behavior.goal
                 if kind in ("walk_to", "waypoints", "approach_robot", "wander"):
-                    base = old.behavior.speed or 0.8  # DESIGN.md: the default person speed
+                    base = old.behavior.speed or 0.8  # the default person speed
                     assert 0.85 * base - 1e-9 <= new.behavior.speed <= min(1.15 * base, 1.0)
                 else:
                     assert new.behavior.speed == old.behavior.speed

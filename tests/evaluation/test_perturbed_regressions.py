@@ -1,7 +1,7 @@
 """Perturbed copies that once failed, each for a reason since fixed, stay obeyed.
 
 Each copy is (scenario, perturb seed, copy index) from ``fgnl evaluate --perturb``; the
-judge (DESIGN.md §6), not this code, says whether the run obeyed. docs/evaluation.md
+judge (docs/judge.md), not this code, says whether the run obeyed. docs/evaluation.md
 tells what each one did wrong before its fix.
 """
 

@@ -86,7 +86,7 @@ def test_pgmpy_columns_on_a_small_graph_reach_enumerations_optimum() -> None:
 
 
 def test_the_registered_backends_route_is_a_sense_of_its_own() -> None:
-    # belief propagation is what the registered pgmpy backend runs (DESIGN.md §3)
+    # belief propagation is what the registered pgmpy backend runs (docs/inference.md)
     rows = [
         {**_row(1, 999, 1.2, 8.0, 4.0), "pgmpy_bp_over_enumerate_search": 20.0},
         {**_row(2, 999, 1.3, 9.0, 5.0), "pgmpy_bp_over_enumerate_search": 70.0},

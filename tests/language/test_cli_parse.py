@@ -1,4 +1,4 @@
-"""``fgnl parse`` and ``fgnl train`` from the command line (DESIGN.md §4)."""
+"""``fgnl parse`` and ``fgnl train`` from the command line (docs/formats.md)."""
 
 from __future__ import annotations
 

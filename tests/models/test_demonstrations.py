@@ -1,4 +1,4 @@
-"""Demonstrations do what their verb or relation means (checked with DESIGN §6's geometry),
+"""Demonstrations do what their verb or relation means (checked with the judge's geometry),
 the corpus is deterministic and big enough, and training twice gives the same bytes."""
 
 import json

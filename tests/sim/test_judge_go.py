@@ -1,4 +1,4 @@
-"""The judge's go rules (DESIGN §6 and the documented extra relations), on hand-made tracks.
+"""The judge's go rules (docs/judge.md and the documented extra relations), on hand-made tracks.
 
 Layout (see _sim_helpers.world_places): kitchen [10,12]x[-1,1], lounge [-12,-10]x[-1,1],
 hall [0,20]x[9,11], column disc (10,3) r=1. Expected outcomes are worked out by hand from

@@ -1,7 +1,7 @@
 """The judge's follow / meet / avoid / bring rules and compound commands, on hand-made tracks.
 
 Every track is built leg by leg (_sim_helpers.path, steps of 0.5 s); the expected verdicts
-follow from DESIGN §6's numbers worked out by hand in the comments.
+follow from the judge's numbers (docs/judge.md) worked out by hand in the comments.
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """A saved trace is judged with the places its run used (``judge(..., places=...)``).
 
-The trace (DESIGN §5) records only the map, so a run whose scenario has its own places file
+The trace (docs/formats.md) records only the map, so a run whose scenario has its own places file
 (here: willow with its kitchen renamed "galley") must be judged with that file; with the
 map's own places the verdict says that the landmark is not among them, and how to fix it.
 The galley polygon is the willow kitchen's, [34.9, 42.3] x [10.1, 16.0]; the robot walks

@@ -1,4 +1,4 @@
-"""The trace file: exact JSON layout of DESIGN §5, round trip, one-line validation errors."""
+"""The trace file: exact JSON layout (docs/formats.md), round trip, one-line validation errors."""
 
 from __future__ import annotations
 
