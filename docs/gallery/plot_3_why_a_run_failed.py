@@ -1,6 +1,6 @@
 """
 Why a run failed, and ``when_reached: follow_robot``
-===================================================
+====================================================
 
 "Bring the nurse to the bedroom" can only be obeyed if the nurse walks with the robot. In a
 scenario a person does that only when their behaviour says so: ``when_reached:
