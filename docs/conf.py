@@ -67,7 +67,7 @@ html_theme_options = {
     "show_toc_level": 2,
     "navbar_align": "left",
     "header_links_before_dropdown": 4,
-    "navbar_persistent": ["search-button"],  # a search icon; the wide field pushed links onto 3 rows
+    "navbar_persistent": ["search-button"],  # an icon: the wide field wrapped the links
     "secondary_sidebar_items": ["page-toc"],
     "footer_start": ["copyright"],
     "footer_end": ["sphinx-version"],
