@@ -421,11 +421,23 @@ def animate_run(
         people = trace.people_xy()
         (robot_trail,) = ax.plot([], [], "-", color="#31688e", lw=2, zorder=4)
         (robot_dot,) = ax.plot([], [], "o", ms=10, mfc="#fde725", mec="black", zorder=6)
+        from matplotlib import patheffects
+
+        halo = [patheffects.withStroke(linewidth=2.5, foreground="white")]
         person_art = {
             name: (
                 ax.plot([], [], "-", color=person_colour(k), lw=1.5, zorder=4)[0],
                 ax.plot([], [], "o", ms=8, mfc=person_colour(k), mec="black", zorder=6)[0],
-                ax.text(0, 0, name, fontsize=7, color=person_colour(k), weight="bold", zorder=7),
+                ax.text(
+                    0,
+                    0,
+                    name,
+                    fontsize=7,
+                    color=person_colour(k),
+                    weight="bold",
+                    zorder=7,
+                    path_effects=halo,
+                ),
             )
             for k, name in enumerate(people)
         }
