@@ -13,17 +13,9 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["COLUMNS", "PERTURBED_COLUMNS", "evaluate_corpus", "evaluate_entry"]
+from factorgraph_nl.evaluation.columns import COLUMNS, PERTURBED_COLUMNS, approach_columns
 
-COLUMNS: tuple[str, ...] = (
-    "scenario", "command", "category", "verbs", "map", "condition", "backend", "success",
-    "status", "reason", "verdict", "parse_matches", "sim_time", "wall_seconds", "cpu_seconds",
-    "replans", "fallback_replans",
-    "replan_mean_seconds", "demo_a_obeyed", "demo_b_obeyed", "edit_robot_a", "edit_robot_b",
-    "edit_a_b", "objects", "detected_objects",
-)  # fmt: skip
-#: The rows of perturbed runs (``evaluate_entry(..., perturbation=k)``) add the copy's index.
-PERTURBED_COLUMNS: tuple[str, ...] = (*COLUMNS, "variant")
+__all__ = ["COLUMNS", "PERTURBED_COLUMNS", "approach_columns", "evaluate_corpus", "evaluate_entry"]
 
 
 def _parse_matches(sdcs: Sequence[Any], expected: Sequence[Any]) -> bool:
@@ -50,11 +42,18 @@ def evaluate_entry(
     runs_dir: str | None = None,
     perturbation: int | None = None,
     perturb_seed: int = 0,
+    robot: str = "planner",
+    *,
+    bags: bool = False,
 ) -> dict[str, Any]:
     """Run one corpus entry with the controller and judge it against the gold clauses.
 
+    ``robot`` other than ``"planner"`` runs that null robot instead
+    (:mod:`factorgraph_nl.evaluation.null_robots`; no demonstrators, no perturbation).
+
     With ``runs_dir``, the run's trace (the parser's SDCs and the robot's groundings) goes to
-    ``<runs_dir>/<id>.json`` and, for a failed run, its picture to ``<id>.png``.
+    ``<runs_dir>/<id>.json`` and, for a failed run, its picture to ``<id>.png``; with
+    ``bags``, a rosbag2 of the run to the folder ``<id>.bag``.
 
     With ``perturbation=k`` the run is of the k-th perturbed copy of the scenario
     (:mod:`factorgraph_nl.evaluation.perturb`, drawn from ``perturb_seed``); its files are
@@ -76,6 +75,10 @@ def evaluate_entry(
     from factorgraph_nl.sim.judge import judge
     from factorgraph_nl.sim.simulation import Simulation
 
+    if robot != "planner":
+        from factorgraph_nl.evaluation.baselines import evaluate_null_entry
+
+        return evaluate_null_entry(entry, robot, condition, runs_dir)
     started, cpu_started = time.perf_counter(), time.process_time()
     scenario = entry.load()
     world = scenario.load_world()
@@ -124,6 +127,7 @@ def evaluate_entry(
             controller,
             world,
             None if verdict.ok else verdict,
+            verdict.summary if bags else None,
         )
     row: dict[str, Any] = {
         "scenario": entry.id,
@@ -145,6 +149,8 @@ def evaluate_entry(
         "replan_mean_seconds": float(np.mean([r.seconds for r in replans])) if replans else 0.0,
         "objects": len(world.places.objects),
         "detected_objects": len(run_world.places.objects),
+        "robot": "planner",
+        **approach_columns(verdict),
     }
     if demonstrators:
         robot = pathlet_sequence(world.roadmap, sim.robot_history())
@@ -165,7 +171,9 @@ def evaluate_entry(
     return {column: row.get(column) for column in PERTURBED_COLUMNS}
 
 
-def _write_run(runs_dir, name, sim, parsed, sdcs, status, scenario, controller, world, failed):
+def _write_run(
+    runs_dir, name, sim, parsed, sdcs, status, scenario, controller, world, failed, bag_verdict
+):
     from pathlib import Path
 
     from factorgraph_nl.sim.trace import Grounding, write_trace
@@ -179,6 +187,10 @@ def _write_run(runs_dir, name, sim, parsed, sdcs, status, scenario, controller, 
         switches = tuple(controller.switches)
     trace = sim.to_trace(parsed.command, sdcs, status, map_name=scenario.map, groundings=groundings)
     write_trace(Path(runs_dir) / f"{name}.json", trace)
+    if bag_verdict is not None:
+        from factorgraph_nl.ros.bag import write_bag
+
+        write_bag(Path(runs_dir) / f"{name}.bag", trace, world, verdict=bag_verdict, replace=True)
     if failed is not None:
         from factorgraph_nl.render.run_picture import draw_run
 
@@ -195,11 +207,16 @@ def evaluate_corpus(
     runs_dir: str | None = None,
     perturb: int = 0,
     perturb_seed: int = 0,
+    robots: Sequence[str] = ("planner",),
+    bags: bool = False,
 ) -> Any:
     """Evaluate every entry (joblib over ``n_jobs`` processes); a pandas DataFrame of rows.
 
+    With ``bags`` (and ``runs_dir``) every run is also written as a rosbag2 folder.
+
     With ``perturb=N`` (N > 0) every entry runs as its N perturbed copies instead (rows in
-    entry order, then copy order, with :data:`PERTURBED_COLUMNS`).
+    entry order, then copy order, with :data:`PERTURBED_COLUMNS`). ``robots`` adds rows of
+    null robots (``stay``, ``straight``, ``lead``, ``chase``) after the planner's.
 
     Examples
     --------
@@ -214,16 +231,28 @@ def evaluate_corpus(
 
     if perturb > 0:
         jobs = (
-            delayed(evaluate_entry)(e, condition, backend, demonstrators, runs_dir, k, perturb_seed)
+            delayed(evaluate_entry)(
+                e, condition, backend, demonstrators, runs_dir, k, perturb_seed, bags=bags
+            )
             for e in entries
             for k in range(perturb)
         )
         total, unit, columns = len(entries) * perturb, "run", PERTURBED_COLUMNS
     else:
         jobs = (
-            delayed(evaluate_entry)(e, condition, backend, demonstrators, runs_dir) for e in entries
+            delayed(evaluate_entry)(
+                e,
+                condition,
+                backend,
+                demonstrators and r == "planner",
+                runs_dir,
+                robot=r,
+                bags=bags,
+            )
+            for r in robots
+            for e in entries
         )
-        total, unit, columns = len(entries), "scenario", COLUMNS
+        total, unit, columns = len(entries) * len(robots), "run", COLUMNS
     parallel = Parallel(n_jobs=n_jobs, return_as="generator", batch_size=1)
     rows = []
     with tqdm(

@@ -19,7 +19,7 @@ __all__ = ["CORE", "DRIVERS", "Module", "folder_graph", "module_graph", "read_mo
 #: Folders of the core: what plans. They never import a driver.
 CORE = ("language", "world", "candidates", "graph", "models", "inference", "control")
 #: What drives, shows or tests the core.
-DRIVERS = ("sim", "evaluation", "render", "_cli", "testing", "cli")
+DRIVERS = ("sim", "ros", "evaluation", "render", "_cli", "testing", "cli")
 
 _ROOT = Path(__file__).resolve().parents[2]
 _SOURCES = {"factorgraph_nl": "factorgraph_nl", "factorgraph_nl.models": "models",
