@@ -209,7 +209,7 @@ def draw_run(
     from matplotlib.lines import Line2D
     from matplotlib.transforms import offset_copy
 
-    from factorgraph_nl.sim.report import clause_span, failure_point, sdc_label
+    from factorgraph_nl.sim.report import clause_span, failure_points, sdc_label
 
     places = _landmark_places(world, trace)
     xmin, xmax, ymin, ymax = _crop(world, trace, places)
@@ -304,12 +304,11 @@ def draw_run(
                         label="planner finished an SDC",
                     )
                 )
-        failure = failure_point(verdict, t)
-        if failure is not None:
-            step, words = failure
-            at = robot[step]
-            ax.plot(*at, "X", ms=16, mfc=_FAILED, mec="white", mew=1.5, zorder=8)
-            placer.block(at, 12)
+        failures = failure_points(verdict, t)
+        for step, _ in failures:
+            ax.plot(*robot[step], "X", ms=16, mfc=_FAILED, mec="white", mew=1.5, zorder=8)
+            placer.block(robot[step], 12)
+        if failures:
             handles.append(
                 Line2D(
                     [],
@@ -342,8 +341,7 @@ def draw_run(
                 fontsize=7.5,
                 bbox={"boxstyle": "round,pad=0.2", "fc": "white", "ec": "#888888", "alpha": 0.9},
             )
-        if failure is not None:
-            step, words = failure
+        for step, words in failures:
             placer.place(
                 _wrap(f"t={t[step]:.0f} s: not obeyed: {words}"),
                 robot[step],

@@ -22,6 +22,7 @@ __all__ = [
     "clause_number",
     "clause_span",
     "failure_point",
+    "failure_points",
     "sdc_label",
     "stop_words",
     "switch_words",
@@ -160,10 +161,10 @@ def _result_label(result: Any) -> str:
     return sdc_label(sdcs) if sdcs else f"SDC {clause_number(result.index)}"
 
 
-def failure_point(verdict: Any, times: Sequence[float]) -> tuple[int, str] | None:
-    """The step at which the judge's rule broke, and the rule's words; ``None`` if none did.
+def failure_points(verdict: Any, times: Sequence[float]) -> list[tuple[int, str]]:
+    """Every step at which a judge's rule broke, with the rule's words; empty if none did.
 
-    A contact (the robot within reach of someone) comes first; else the first clause that
+    A contact (the robot within reach of someone) comes first; then each clause that
     failed: at its ``failed_step`` when the judge gives one, else at the time its reason
     names ("came within 1.2 m at t=14.0 s"), else at the end of the run (a clause whose end
     condition never held broke when the run ended).
@@ -180,27 +181,43 @@ def failure_point(verdict: Any, times: Sequence[float]) -> tuple[int, str] | Non
     >>> from types import SimpleNamespace as S
     >>> bad = S(index=1, sdcs=(1,), ok=False, reason="came within 1.2 m at t=1.0 s",
     ...         start_step=0, satisfied_step=None, describe=lambda: "avoid 'bob'")
-    >>> failure_point(S(ok=False, clauses=(bad,)), [0.0, 0.5, 1.0, 1.5])
-    (2, "SDC 2 avoid 'bob': came within 1.2 m at t=1.0 s")
+    >>> failure_points(S(ok=False, clauses=(bad,)), [0.0, 0.5, 1.0, 1.5])
+    [(2, "SDC 2 avoid 'bob': came within 1.2 m at t=1.0 s")]
     """
     if verdict is None or verdict.ok is not False or not len(times):
-        return None
+        return []
     last = len(times) - 1
-    contact = getattr(verdict, "contact", None)  # the judge's contact verdict, when it has one
+    found = []
+    contact = getattr(verdict, "contact", None)  # the judge's contact verdict
     if contact is not None:
-        return min(int(contact.step), last), f"touched {contact.person} ({contact.distance:.2f} m)"
+        found.append(
+            (min(int(contact.step), last), f"touched {contact.person} ({contact.distance:.2f} m)")
+        )
     for result in verdict.clauses:
         if result.ok is not False:
             continue
         words = f"{_result_label(result)} {result.describe()}: {result.reason}"
-        step = getattr(result, "failed_step", None)  # bridge: judges without failed_step
+        step = getattr(result, "failed_step", None)  # older judges have no failed_step
         if step is None:
             named = _AT_TIME.search(result.reason or "")
             if named is not None:
                 t = float(named.group(1))
                 step = min(range(len(times)), key=lambda k: abs(times[k] - t))
-        return (last if step is None else min(int(step), last)), words
-    return None
+        found.append(((last if step is None else min(int(step), last)), words))
+    return found
+
+
+def failure_point(verdict: Any, times: Sequence[float]) -> tuple[int, str] | None:
+    """The first of :func:`failure_points` (the contact, else the first failed clause).
+
+    Examples
+    --------
+    >>> from types import SimpleNamespace as S
+    >>> failure_point(S(ok=True, clauses=()), [0.0]) is None
+    True
+    """
+    found = failure_points(verdict, times)
+    return found[0] if found else None
 
 
 def verdict_lines(verdict: Any, times: Sequence[float]) -> list[str]:
