@@ -371,9 +371,12 @@ def current_variant() -> str:
     return str(_state["variant"])
 
 
-#: The variant used when FGNL_MODELS is unset: the models learned from demonstrations, as in
-#: the paper (docs/evaluation.md measures every variant against the geometric baseline).
-DEFAULT_VARIANT = "learned"
+#: The variant used when FGNL_MODELS is unset. The models learned from demonstrations alone
+#: (``learned``) are not yet as good in closed loop as the hand-written geometric families,
+#: whose margins are the planner's own (docs/margins.md): 49/60, 14/18 and 12/18 obeyed on
+#: the evaluation, TU Wien and beyond corpora against 60/60, 18/18 and 17/18
+#: (docs/models.md). ``FGNL_MODELS=learned`` selects them.
+DEFAULT_VARIANT = "geometric"
 
 use_models(
     os.environ.get("FGNL_MODELS", DEFAULT_VARIANT).strip().lower() or DEFAULT_VARIANT,
