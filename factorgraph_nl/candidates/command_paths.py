@@ -10,7 +10,9 @@ read here through its fields only), the robot's history and the people seen:
   it; for a person the robot keeps away from who walks at it, one that pursues it
   (:mod:`factorgraph_nl.candidates.comes_along`, :mod:`factorgraph_nl.candidates.pursuit`);
 - for a person a follow clause follows, the robot's trail behind them
-  (:mod:`factorgraph_nl.candidates.trail`).
+  (:mod:`factorgraph_nl.candidates.trail`);
+- for everyone observed, named or not, their predicted states and the margin the plan
+  keeps from them (:mod:`factorgraph_nl.candidates.personal_spaces`).
 
 The couplings of the last two say how their states follow from the other mover's paths;
 the graph scores them without knowing how they were made.
@@ -34,6 +36,7 @@ from factorgraph_nl.candidates.comes_along import (
     with_comes_along,
 )
 from factorgraph_nl.candidates.goals import landmark_goals
+from factorgraph_nl.candidates.personal_spaces import invited_people, personal_spaces
 from factorgraph_nl.candidates.prediction import align_track
 from factorgraph_nl.candidates.pursuit import PURSUES, approaches_robot
 from factorgraph_nl.candidates.trail import TrailCoupling, trail_candidate
@@ -68,6 +71,7 @@ class CommandCandidates:
     goals: list[Any] = field(default_factory=list)
     person_couplings: Mapping[str, Any] = field(default_factory=dict)
     trail_couplings: Mapping[str, Any] = field(default_factory=dict)
+    personal_spaces: Mapping[str, Any] = field(default_factory=dict)
 
 
 def landmark_people(structure: Any, verb_test: Callable[[str | None], bool]) -> list[str]:
@@ -205,4 +209,7 @@ def command_candidates(
         elif label is not None:
             person_couplings[f"person_path[{name}]"] = ComesAlongCoupling(label, config.robot_speed)
     robot, trail_couplings = _with_trails(robot, structure, tracks, person_paths, config, world)
-    return CommandCandidates(robot, person_paths, goals, person_couplings, trail_couplings)
+    own = {name: person_candidates(world.roadmap, tracks[name], config) for name in tracks}
+    invited = invited_people(structure, landmark_people)
+    spaces = personal_spaces(structure, history, observed, own, invited)
+    return CommandCandidates(robot, person_paths, goals, person_couplings, trail_couplings, spaces)

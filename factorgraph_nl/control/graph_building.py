@@ -51,6 +51,7 @@ def observe(structure: GraphStructure, history: Any, people: Any) -> Evidence:
         found.goals,
         MappingProxyType(dict(found.person_couplings)),
         MappingProxyType(dict(found.trail_couplings)),
+        MappingProxyType(dict(found.personal_spaces)),
     )
 
 

@@ -19,6 +19,7 @@ import numpy as np
 from factorgraph_nl.errors import GraphError
 from factorgraph_nl.world.entities import PersonObservation
 from factorgraph_nl.world.paths import PathSet
+from factorgraph_nl.world.personal_space import PersonalSpace
 
 __all__ = ["Coupling", "Evidence", "history_array"]
 
@@ -55,7 +56,8 @@ class Evidence:
     ``goals`` are the goal points the robot's goal-directed candidates were cut at (a
     backend growing its own paths adds the same variants); ``person_couplings`` and
     ``trail_couplings`` map a person's state variable to the :class:`Coupling` of its
-    robot-dependent column and of the robot's trail row behind that person.
+    robot-dependent column and of the robot's trail row behind that person;
+    ``personal_spaces`` holds every observed person's predicted states and margin.
 
     Examples
     --------
@@ -72,6 +74,9 @@ class Evidence:
     goals: Sequence[Any] = ()
     person_couplings: Mapping[str, Coupling] = field(default_factory=dict)
     trail_couplings: Mapping[str, Coupling] = field(default_factory=dict)
+    #: Everyone observed, named by the command or not: their predicted states and the
+    #: margin the plan keeps from them (:mod:`factorgraph_nl.graph.clearance`).
+    personal_spaces: Mapping[str, PersonalSpace] = field(default_factory=dict)
 
     def with_paths(
         self, robot: PathSet | None = None, people: Mapping[str, PathSet] | None = None
@@ -95,6 +100,7 @@ class Evidence:
             self.goals,
             self.person_couplings,
             self.trail_couplings,
+            self.personal_spaces,
         )
 
 

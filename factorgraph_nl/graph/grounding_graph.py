@@ -181,8 +181,8 @@ class GroundingGraph(GraphScoring):
         >>> from factorgraph_nl.testing import example_graph
         >>> first = example_graph().subgraph([0])
         >>> [f.name for f in first.factors]  # doctest: +NORMALIZE_WHITESPACE
-        ['sdc0.figure', 'sdc0.verb', 'sdc0.landmark', 'prior.robot_path',
-         'prior.person_path[person]']
+        ['sdc0.figure', 'sdc0.verb', 'sdc0.landmark', 'clearance.robot_path',
+         'prior.robot_path', 'prior.person_path[person]']
         """
         keep = set(sdcs)
         factors = [f for f in self._factors if f.sdc in keep]
@@ -437,7 +437,7 @@ class GroundingGraph(GraphScoring):
         --------
         >>> from factorgraph_nl.testing import example_graph
         >>> len(example_graph().to_pgmpy().get_factors())
-        9
+        10
         """
         from factorgraph_nl.graph.pgmpy_export import to_pgmpy
 

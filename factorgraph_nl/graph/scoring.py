@@ -70,7 +70,7 @@ class GraphScoring:
         --------
         >>> from factorgraph_nl.testing import example_graph
         >>> len(example_graph().tables())
-        9
+        10
         """
         return {f.name: self.log_table(f) for f in self._factors}
 

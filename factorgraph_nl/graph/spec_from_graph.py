@@ -43,8 +43,9 @@ def to_spec(graph: GroundingGraph) -> GraphSpec:
     ...     history=[2.0, 1.0], candidates=CandidateConfig(max_paths=10, horizon_seconds=5))
     >>> spec = g.to_spec().validate()
     >>> [(n.id, n.label) for n in spec.factors]  # doctest: +NORMALIZE_WHITESPACE
-    [('prior.robot_path', 'prior'), ('sdc0.figure', 'you'), ('sdc0.verb', 'go'),
-     ('sdc0.relation', 'to'), ('sdc0.landmark', 'the kitchen')]
+    [('clearance.robot_path', 'personal space'), ('prior.robot_path', 'prior'),
+     ('sdc0.figure', 'you'), ('sdc0.verb', 'go'), ('sdc0.relation', 'to'),
+     ('sdc0.landmark', 'the kitchen')]
     >>> spec.sdc_words(0)
     '(you) go to the kitchen'
     """
@@ -58,7 +59,9 @@ def to_spec(graph: GroundingGraph) -> GraphSpec:
         )
     edges = []
     for factor in graph.factors:
-        if factor.kind == "prior":
+        if factor.family == "clearance":
+            label, symbol = "personal space", "clear(s, people)"
+        elif factor.kind == "prior":
             who = factor.variables[0]
             label = "prior" if who == "robot_path" else f"prior ({who[len('person_path[') : -1]})"
             symbol = "p(s_1..s_T)"

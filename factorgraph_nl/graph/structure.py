@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from factorgraph_nl.errors import GraphError, LanguageError, UnknownNameError
+from factorgraph_nl.graph.clearance import ClearanceFactor
 from factorgraph_nl.graph.factors import (
     Factor,
     FigureFactor,
@@ -271,7 +272,8 @@ def plan_structure(
     ...           landmark=Phrase("the kitchen", 6, 17), verb_name="go", relation_name="to")
     >>> s = plan_structure([sdc], {"you": robot, "kitchen": kitchen}, CandidateConfig())
     >>> [f.name for f in s.factors]
-    ['sdc0.figure', 'sdc0.verb', 'sdc0.relation', 'sdc0.landmark', 'prior.robot_path']
+    ['sdc0.figure', 'sdc0.verb', 'sdc0.relation', 'sdc0.landmark', 'clearance.robot_path',
+     'prior.robot_path']
     >>> s.domains
     {'figure[0]': ('you',), 'landmark[0]': ('kitchen',)}
     """
@@ -400,6 +402,10 @@ def plan_structure(
                 )
             )
         used.update(state)
+    # Everyone observed, named or not, is room the robot's path leaves (graph/clearance.py).
+    plan.factors.append(
+        ClearanceFactor("clearance.robot_path", "prior", None, ("robot_path",), "clearance")
+    )
     plan.factors.append(PriorFactor("prior.robot_path", "prior", None, ("robot_path",), "robot"))
     for name in people:
         if person_path(name) in used:

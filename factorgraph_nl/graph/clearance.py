@@ -1,0 +1,130 @@
+"""Personal space in the plan: the robot's path keeps clear of everyone it observes.
+
+One factor on ``robot_path`` scores every candidate against every person the robot sees,
+named by the command or not, moving as predicted
+(:class:`~factorgraph_nl.world.personal_space.PersonalSpace`, given as data in the
+graph's evidence). Between two planned states both movers go in a straight line, so the
+distance is the closest they come during each step, not only at its ends. Per planned
+step of ``dt`` seconds:
+
+- **contact** (closer than :data:`~factorgraph_nl.world.personal_space.CONTACT_DISTANCE`,
+  the robot's radius plus a person's body): :data:`CONTACT_COST` nats, more than any
+  command's factors can win back, so a plan through a person loses to any plan around
+  them. It is a very large finite cost, not ``-inf``: when a person is predicted to walk
+  into every path, the plan still exists and the controller's execution rule
+  (:mod:`factorgraph_nl.control.personal_space`) keeps the robot clear. Someone already
+  closer than contact now counts only where the path brings the robot closer still.
+- **crowding** (inside the person's soft margin, Hall's personal zone for a bystander):
+  :data:`CROWDING_COST` nats per second at contact, falling quadratically to 0 at the
+  margin.
+
+Examples
+--------
+>>> import numpy as np
+>>> from factorgraph_nl.world.personal_space import PersonalSpace
+>>> robot = np.array([[[0.0, 0.0], [2.0, 0.0], [4.0, 0.0]],     # through the bystander
+...                   [[0.0, 0.0], [2.0, 1.5], [4.0, 0.0]]])    # around them
+>>> costs = clearance_costs(robot, {"kim": PersonalSpace(np.tile([2.0, 0.0], (3, 1)))}, dt=1.0)
+>>> bool(costs[0] >= CONTACT_COST > costs[1] >= 0.0)
+True
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from factorgraph_nl.graph.factors import Factor
+from factorgraph_nl.world.personal_space import CONTACT_DISTANCE, PersonalSpace
+
+if TYPE_CHECKING:
+    from factorgraph_nl.graph.grounding_graph import GroundingGraph
+
+__all__ = ["CONTACT_COST", "CROWDING_COST", "ClearanceFactor", "clearance_costs"]
+
+#: Nats per planned step in contact with someone: far above the range of every other
+#: factor (a verb or relation scores a few nats), so no command outweighs touching.
+CONTACT_COST = 100.0
+#: Nats per second spent at contact distance inside someone's margin (quadratic to 0 at
+#: the margin's edge): about what a verb pays for a clearly worse example, so the plan
+#: gives way where it can and crowds where the command needs it to.
+CROWDING_COST = 2.0
+
+
+def _closest_during_steps(robot: np.ndarray, person: np.ndarray) -> np.ndarray:
+    """(N, F - 1) closest distance during each step, both moving straight at constant speed."""
+    relative = robot - person[None]
+    start, change = relative[:, :-1], np.diff(relative, axis=1)
+    moved = np.einsum("ntd,ntd->nt", change, change)
+    along = -np.einsum("ntd,ntd->nt", start, change) / np.where(moved > 0, moved, 1.0)
+    along = np.clip(np.where(moved > 0, along, 0.0), 0.0, 1.0)
+    return np.linalg.norm(start + along[..., None] * change, axis=-1)
+
+
+def _aligned(states: np.ndarray, steps: int) -> np.ndarray:
+    """``states`` cut or padded (standing at the last one) to ``steps`` rows."""
+    states = np.asarray(states, dtype=float).reshape(-1, 2)
+    if len(states) >= steps:
+        return states[:steps]
+    return np.vstack([states, np.repeat(states[-1:], steps - len(states), axis=0)])
+
+
+def clearance_costs(
+    robot: np.ndarray, spaces: Mapping[str, PersonalSpace], *, dt: float
+) -> np.ndarray:
+    """The contact and crowding cost (nats, >= 0) of each robot future (N, F, 2).
+
+    ``robot[:, 0]`` is the robot's current state; each person's ``states`` start at the
+    same step.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.world.personal_space import PersonalSpace
+    >>> still = np.zeros((1, 3, 2))
+    >>> walker = PersonalSpace(np.array([[3.0, 0.0], [1.5, 0.0], [0.0, 0.0]]))
+    >>> bool(clearance_costs(still, {"a": walker}, dt=1.0)[0] >= CONTACT_COST)  # walked into
+    True
+    >>> clearance_costs(still, {"a": PersonalSpace(np.full((3, 2), 9.0))}, dt=1.0).tolist()
+    [0.0]
+    """
+    robot = np.asarray(robot, dtype=float)
+    n, steps = robot.shape[:2]
+    total = np.zeros(n)
+    if steps < 2:
+        return total
+    for space in spaces.values():
+        person = _aligned(space.states, steps)
+        if not np.isfinite(person).all():
+            continue
+        during = _closest_during_steps(robot, person)  # (N, F - 1)
+        now = np.linalg.norm(robot[:, 0] - person[0], axis=-1)  # (N,)
+        # Someone already within contact: only coming closer still is contact.
+        limit = np.minimum(CONTACT_DISTANCE, now - 1e-6)[:, None]
+        total += CONTACT_COST * (during < limit).sum(axis=1)
+        margin = max(float(space.soft_margin), CONTACT_DISTANCE + 1e-6)
+        depth = (margin - np.clip(during, CONTACT_DISTANCE, margin)) / (margin - CONTACT_DISTANCE)
+        total += CROWDING_COST * dt * (depth**2).sum(axis=1)
+    return total
+
+
+@dataclass(frozen=True)
+class ClearanceFactor(Factor):
+    """The robot's path against everyone observed: minus :func:`clearance_costs`.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import example_graph
+    >>> g = example_graph()
+    >>> clearance = next(f for f in g.factors if f.name == "clearance.robot_path")
+    >>> clearance.kind, g.log_table(clearance).shape == (len(g.evidence.robot),)
+    ('prior', True)
+    """
+
+    def compute(self, graph: GroundingGraph) -> np.ndarray:
+        paths = graph.paths(self.variables[0])
+        spaces = getattr(graph.evidence, "personal_spaces", {}) or {}
+        future = paths.states[:, paths.history_steps - 1 :]
+        return 0.0 - clearance_costs(future, spaces, dt=paths.dt)
