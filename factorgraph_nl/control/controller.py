@@ -101,6 +101,7 @@ from factorgraph_nl.control.controller_config import (
 from factorgraph_nl.control.expected_futures import expected_futures
 from factorgraph_nl.control.graph_building import build_graph, with_observations
 from factorgraph_nl.control.observations import Action, Observation, ObservationLog
+from factorgraph_nl.control.personal_space import VELOCITY_SECONDS, KeepClear, person_velocities
 from factorgraph_nl.control.planning import FALLBACK_BACKEND, solve_or_fallback
 from factorgraph_nl.control.replanning import (
     _continues,
@@ -184,6 +185,9 @@ class Controller(ClauseRules):
         self._checked: set[tuple[int, str, str]] = set()
         self._pieces: tuple[str, ...] | None = None  # pathlets of the plan being driven
         self._yielder = Yielder(self.config.max_horizon)  # letting an avoided person pass
+        #: The execution rule that keeps people clear between re-plans (None: drive the
+        #: plan as it is).
+        self.keep_clear: KeepClear | None = KeepClear(world.roadmap.is_free)
 
     # ----------------------------------------------------------------- the loop
     def tick(self, observation: Observation, *, time_up: bool = False) -> Action | None:
@@ -232,7 +236,16 @@ class Controller(ClauseRules):
         if observation.blocked and self.route is not None:
             self.route = self._detour(self.route)
         cost = self.plan.cost if self.plan is not None else None
-        return Action(self.route, self.active, cost)
+        return Action(self._kept_clear(self.route), self.active, cost)
+
+    def _kept_clear(self, route: np.ndarray | None) -> np.ndarray | None:
+        # The execution rule (control/personal_space.py): the planned route is driven only
+        # as far and as fast as keeps everyone seen now clear of the robot.
+        if self.keep_clear is None:
+            return route
+        steps = max(1, round(VELOCITY_SECONDS / self.log.dt)) + 1
+        people = person_velocities(self.log.recent_tracks(steps), self.log.dt)
+        return self.keep_clear.route(route, self.log.robot_xy, people, dt=self.log.dt)
 
     def _detour(self, route: np.ndarray) -> np.ndarray:
         # The plan's path is drawn through resampled pathlets and may clip a corner; when

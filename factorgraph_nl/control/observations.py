@@ -183,6 +183,19 @@ class ObservationLog:
         """
         return {name: self.person_history(name) for name in self._people}
 
+    def recent_tracks(self, steps: int) -> dict[str, np.ndarray]:
+        """Every person's last ``steps`` positions (fewer early on), NaN where not seen.
+
+        Examples
+        --------
+        >>> log = ObservationLog(dt=1.0)
+        >>> for t in range(3):
+        ...     log.record(Observation(float(t), (0.0, 0.0), {"bob": (float(t), 1.0)}))
+        >>> log.recent_tracks(2)["bob"].tolist()
+        [[1.0, 1.0], [2.0, 1.0]]
+        """
+        return {name: np.array(track[-steps:]) for name, track in self._people.items()}
+
     def sees(self, name: str) -> bool:
         """Whether ``name`` is seen in the latest observation.
 

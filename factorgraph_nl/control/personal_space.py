@@ -1,0 +1,226 @@
+"""Execution safety: between re-plans the robot never drives into anyone.
+
+The plan keeps clear of people as they were predicted a second ago
+(:mod:`factorgraph_nl.graph.clearance`); people do not always do what was predicted. So at
+every observation step, before the robot moves, :class:`KeepClear` checks the route it is
+about to drive against every person it sees now, each assumed to keep the velocity they
+were last seen walking at:
+
+1. **drive** at the highest of a few speeds (top speed down to a crawl) at which, over the
+   next :attr:`~KeepClear.brake_seconds`, the robot stays at least
+   :attr:`~KeepClear.keep_out` from everyone (or, from someone already closer, does not
+   come closer still). It slows down behind someone slower, and stops short of someone
+   standing in its way.
+2. **wait** where it is when no speed is safe, unless someone is about to walk into it.
+3. **step aside or back off** when even standing still someone would come within
+   :attr:`~KeepClear.dodge_distance` in the next :attr:`~KeepClear.dodge_seconds`: of a
+   ring of moves at top speed over free space, the one that keeps the most room.
+
+Every margin is the controller's own (see the "Margins" docs page): contact is the
+robot's radius plus a person's body; ``keep_out`` is the end of the close phase of Hall's
+personal zone, where a stranger feels crowded; the dodge rule adds to contact the distance
+the two close in one observation step.
+
+Examples
+--------
+A person stands on the route 2 m ahead: the robot stops short of them.
+
+>>> import numpy as np
+>>> clear = KeepClear(lambda points: np.ones(len(points), bool))
+>>> route = np.array([[0.0, 0.0], [5.0, 0.0]])
+>>> here = np.array([1.1, 0.0])
+>>> people = {"kim": (np.array([2.0, 0.0]), np.zeros(2))}
+>>> clear.route(route, here, people, dt=0.1)[-1].round(2).tolist()
+[1.1, 0.0]
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+from factorgraph_nl.world.personal_space import CONTACT_DISTANCE, PERSONAL_CLOSE
+
+__all__ = ["KeepClear", "person_velocities"]
+
+#: The robot's top speed (m/s): the fastest the controller ever asks it to drive.
+TOP_SPEED = 1.2
+#: Seconds of track a person's velocity is estimated from.
+VELOCITY_SECONDS = 0.5
+
+
+def _along(route: np.ndarray, here: np.ndarray) -> np.ndarray:
+    """The rest of ``route`` from the point nearest ``here`` (starting at ``here``)."""
+    route = np.asarray(route, dtype=float).reshape(-1, 2)
+    if len(route) == 1:
+        return np.vstack([here, route])
+    a, b = route[:-1], route[1:]
+    ab = b - a
+    length2 = np.einsum("ij,ij->i", ab, ab)
+    t = np.clip(np.einsum("ij,ij->i", here - a, ab) / np.where(length2 > 0, length2, 1.0), 0, 1)
+    feet = a + t[:, None] * ab
+    best = int(np.argmin(np.linalg.norm(feet - here, axis=1)))
+    return np.vstack([here, feet[best], route[best + 1 :]])
+
+
+def _walk(path: np.ndarray, distances: np.ndarray) -> np.ndarray:
+    """Points at arc lengths ``distances`` along ``path`` (held at its end)."""
+    steps = np.linalg.norm(np.diff(path, axis=0), axis=1)
+    arc = np.concatenate([[0.0], np.cumsum(steps)])
+    if arc[-1] <= 1e-9:
+        return np.repeat(path[:1], len(distances), axis=0)
+    d = np.clip(distances, 0.0, arc[-1])
+    return np.column_stack([np.interp(d, arc, path[:, 0]), np.interp(d, arc, path[:, 1])])
+
+
+def person_velocities(
+    tracks: Mapping[str, np.ndarray], dt: float, seconds: float = VELOCITY_SECONDS
+) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """Each person seen now: (position, velocity from their last ``seconds`` of track).
+
+    ``tracks`` are (T, 2) positions at ``dt``, NaN where the person was not seen; someone
+    not seen now is left out, someone seen only now stands still.
+
+    Examples
+    --------
+    >>> tracks = {"kim": np.array([[0.0, 0.0], [0.1, 0.0], [0.2, 0.0]]),
+    ...           "gone": np.array([[1.0, 1.0], [np.nan, np.nan], [np.nan, np.nan]])}
+    >>> seen = person_velocities(tracks, 0.1)
+    >>> {k: (p.tolist(), v.round(2).tolist()) for k, (p, v) in seen.items()}
+    {'kim': ([0.2, 0.0], [1.0, 0.0])}
+    """
+    back = max(1, round(seconds / dt))
+    found = {}
+    for name, track in tracks.items():
+        track = np.asarray(track, dtype=float)
+        if not len(track) or np.isnan(track[-1]).any():
+            continue
+        then = track[max(0, len(track) - 1 - back) :]
+        seen = then[~np.isnan(then[:, 0])]
+        span = (len(then) - 1) * dt if len(seen) == len(then) else 0.0
+        velocity = (seen[-1] - seen[0]) / span if span > 0 else np.zeros(2)
+        found[name] = (track[-1].copy(), velocity)
+    return found
+
+
+@dataclass
+class KeepClear:
+    """The controller's execution rule: drive, wait, or get out of the way.
+
+    ``is_free`` says which points the robot's centre may occupy (the roadmap's inflated
+    free space).
+
+    Examples
+    --------
+    Someone walks straight at a robot standing in open space: it moves away.
+
+    >>> clear = KeepClear(lambda points: np.ones(len(points), bool))
+    >>> here = np.zeros(2)
+    >>> people = {"kim": (np.array([0.8, 0.0]), np.array([-0.8, 0.0]))}
+    >>> step = clear.route(np.array([[0.0, 0.0]]), here, people, dt=0.1)
+    >>> bool(np.linalg.norm(step[-1] - [0.8, 0.0]) > 0.8)
+    True
+    """
+
+    is_free: Callable[[np.ndarray], np.ndarray]
+    #: The robot never drives itself closer than this (m) to anyone: the end of the close
+    #: phase of Hall's personal zone.
+    keep_out: float = PERSONAL_CLOSE
+    #: Seconds ahead a drive must stay clear (time to notice and stop, with room to spare).
+    brake_seconds: float = 1.0
+    #: Speeds tried, as fractions of the top speed, fastest first.
+    speeds: tuple[float, ...] = (1.0, 0.75, 0.5, 0.25)
+    #: Closer than this (m), even standing, is being walked into: contact plus what a
+    #: brisk walker and the robot close in one 0.1 s step.
+    dodge_distance: float = CONTACT_DISTANCE + 0.15
+    #: Seconds ahead the dodge rule looks (a reaction, not a plan: a person who stops
+    #: a metre away, as a follower does, is no threat).
+    dodge_seconds: float = 0.3
+    #: Headings tried when dodging.
+    headings: int = 16
+    top_speed: float = TOP_SPEED
+    #: What the rule did at the last step: "drive", "slow", "wait" or "dodge".
+    last: str = "drive"
+
+    def _clearance(self, robot: np.ndarray, people, times: np.ndarray) -> np.ndarray:
+        """(len(times),) smallest distance to anyone, robot at ``robot`` (K, 2) per time."""
+        if not people:
+            return np.full(len(times), np.inf)
+        gaps = [
+            np.linalg.norm(robot - (p[None] + times[:, None] * v[None]), axis=1)
+            for p, v in people.values()
+        ]
+        return np.min(gaps, axis=0)
+
+    def _safe(self, robot: np.ndarray, people, times: np.ndarray, limit: float) -> bool:
+        now = self._clearance(robot[:1], people, times[:1])[0]
+        if now < limit:  # already close: only not coming closer is allowed
+            return bool(self._clearance(robot, people, times).min() >= now - 1e-6)
+        return bool(self._clearance(robot, people, times).min() >= limit)
+
+    def route(
+        self,
+        route: np.ndarray | None,
+        here: np.ndarray,
+        people: Mapping[str, tuple[np.ndarray, np.ndarray]],
+        *,
+        dt: float,
+    ) -> np.ndarray | None:
+        """The route to drive this step: ``route`` itself when it is safe at top speed, else
+        a shorter one (slower, or stopping here), or a dodge.
+
+        ``people`` maps a name to (position, velocity) now (:func:`person_velocities`).
+
+        Examples
+        --------
+        Nobody near: the route is unchanged.
+
+        >>> clear = KeepClear(lambda points: np.ones(len(points), bool))
+        >>> route = np.array([[0.0, 0.0], [5.0, 0.0]])
+        >>> clear.route(route, np.zeros(2), {}, dt=0.1) is route
+        True
+        """
+        here = np.asarray(here, dtype=float)
+        near = {
+            k: (p, v)
+            for k, (p, v) in people.items()
+            if np.linalg.norm(p - here) < self.keep_out + (self.top_speed + 2.0) * 2.0
+        }
+        if not near:
+            self.last = "drive"
+            return route
+        times = np.linspace(0.0, self.brake_seconds, max(2, round(self.brake_seconds / dt) + 1))
+        ahead = _along(route, here) if route is not None else here.reshape(1, 2)
+        for fraction in self.speeds:
+            speed = fraction * self.top_speed
+            robot = _walk(ahead, speed * times)
+            if self._safe(robot, near, times, self.keep_out):
+                self.last = "drive" if fraction == self.speeds[0] else "slow"
+                if fraction == self.speeds[0]:
+                    return route
+                return np.vstack([here, _walk(ahead, np.array([speed * dt]))])
+        soon = times[times <= self.dodge_seconds + 1e-9]
+        standing = np.repeat(here.reshape(1, 2), len(soon), axis=0)
+        if self._safe(standing, near, soon, self.dodge_distance):
+            self.last = "wait"
+            return here.reshape(1, 2).copy()
+        return self._dodge(here, near, times, dt)
+
+    def _dodge(self, here: np.ndarray, people, times: np.ndarray, dt: float) -> np.ndarray:
+        best, best_room = (
+            here.reshape(1, 2).copy(),
+            self._clearance(np.repeat(here.reshape(1, 2), len(times), axis=0), people, times).min(),
+        )
+        for k in range(self.headings):
+            angle = 2 * np.pi * k / self.headings
+            direction = np.array([np.cos(angle), np.sin(angle)])
+            robot = here + np.minimum(times, 0.5)[:, None] * self.top_speed * direction
+            if not bool(np.all(self.is_free(robot))):
+                continue
+            room = self._clearance(robot, people, times).min()
+            if room > best_room + 1e-9:
+                best, best_room = np.vstack([here, here + self.top_speed * dt * direction]), room
+        self.last = "dodge" if len(best) > 1 else "wait"
+        return best
