@@ -29,6 +29,7 @@ from factorgraph_nl.candidates.pursuit import PURSUES, pursuit_states
 from factorgraph_nl.models.prior import person_path_log_prior
 from factorgraph_nl.models.verb_roles import COLLECTING_VERBS, collects_landmark, evades_landmark
 from factorgraph_nl.world.paths import PathSet
+from factorgraph_nl.world.personal_space import PERSONAL
 
 __all__ = [
     "CATCH_RADIUS",
@@ -48,8 +49,9 @@ __all__ = [
 COMES_ALONG = "comes along"
 #: The labels of the candidates whose states depend on the robot's path (one per person).
 ROBOT_DEPENDENT = (COMES_ALONG, PURSUES)
-#: Metres: the robot collects the person when it first comes this close (the simulator's 1.5 m).
-CATCH_RADIUS = 1.5
+#: Metres: the robot collects the person when it first comes this close: within their
+#: personal zone (Hall's 1.2 m), the distance at which people are together.
+CATCH_RADIUS = PERSONAL
 #: Metres the person keeps behind the robot once collected.
 FOLLOW_GAP = 1.0
 

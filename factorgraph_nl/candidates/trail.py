@@ -36,6 +36,7 @@ from factorgraph_nl.world.paths import (
     resample_polylines,
     with_future,
 )
+from factorgraph_nl.world.personal_space import PERSONAL
 
 __all__ = [
     "FOLLOWING_VERBS",
@@ -47,8 +48,9 @@ __all__ = [
     "trail_walk",
 ]
 
-#: Metres the trail keeps behind the person (inside the follow verb's 2.5 m end distance).
-TRAIL_GAP = 1.5
+#: Metres the trail keeps behind the person: just outside their personal zone (Hall's
+#: 1.2 m), close enough to be with them, not so close as to crowd them.
+TRAIL_GAP = PERSONAL
 TRAIL_PREFIX = "trail@"
 _TRACK_SECONDS = 30.0  # how far back along the person's track the robot may join it
 
@@ -139,7 +141,7 @@ def follow_states(
     >>> walk = np.array([[0.0, 0.0], [3.0, 0.0]])
     >>> ahead = np.array([[[3.5, 0.0], [4.0, 0.0], [4.5, 0.0]], [[3.0, 0.0]] * 3])
     >>> follow_states(walk, ahead, dt=1.0, robot_speed=1.2)[:, :, 0].round(1).tolist()
-    [[1.2, 2.4, 3.0], [1.2, 1.5, 1.5]]
+    [[1.2, 2.4, 3.3], [1.2, 1.8, 1.8]]
     """
     walk = np.asarray(walk, dtype=float).reshape(-1, 2)
     ahead = np.asarray(continuations, dtype=float)
@@ -186,8 +188,8 @@ def trail_candidate(
     ...     segment_is_free=lambda a, b: True)
     >>> ps.labels, ps.future[0, :, 0].round(1).tolist()
     (('trail@bob',), [0.7, 1.9, 3.1, 4.3])
-    >>> ps.segments[0, 0, -1].round(1).tolist()  # 1.5 m behind where the person will be
-    [3.3, 0.0]
+    >>> ps.segments[0, 0, -1].round(1).tolist()  # 1.2 m behind where the person will be
+    [3.6, 0.0]
     """
     robot = np.asarray(robot_history, dtype=float).reshape(-1, 2)
     here = robot[-1]

@@ -47,6 +47,7 @@ from factorgraph_nl.world.paths import (
     resample_polylines,
     with_future,
 )
+from factorgraph_nl.world.personal_space import PERSONAL, SOCIAL
 
 __all__ = [
     "DRIVE_AHEAD",
@@ -62,11 +63,12 @@ __all__ = [
 
 ONCOMING = "oncoming"
 YIELD_PREFIX = "yield@"
-#: Metres kept from the oncoming person's predicted states (the judge's 2.5 m, plus margin
-#: for the prediction's timing).
-SAFE_DISTANCE = 4.0
-#: Metres: how far from the reference route an oncoming person may walk.
-ON_ROUTE = 1.5
+#: Metres kept from the oncoming person's predicted states: outside their social zone
+#: (Hall's 3.6 m), beyond which people are not dealing with each other at all.
+SAFE_DISTANCE = SOCIAL
+#: Metres: how far from the reference route an oncoming person may walk and still be on
+#: it: within the personal zone (Hall's 1.2 m) of someone driving it.
+ON_ROUTE = PERSONAL
 #: Metres of a yield candidate's route the robot drives per plan (re-plans come first).
 DRIVE_AHEAD = 8.0
 #: Seconds of the person's track that show them walking against the route.

@@ -36,11 +36,11 @@ status ``completed``), when
   living room" once the speaker has walked on), so the run moves on rather than circling.
 
 * **met**: a ``meet`` clause is over once the robot has come within ``MEET_RADIUS``
-  (1.4 m) of its person, inside the meeting place when the command names one ("meet me |
-  in the living room"), even though the person walks on: a meeting is an event, and
-  waiting for them to stop would turn it into following them. It is checked every
-  observation step, so the clause ends as they meet. Until then no other rule but
-  **stalled** ends a meet clause: a robot that waits at the meeting place for someone
+  (Hall's personal zone, 1.2 m) of its person, inside the meeting place when the command
+  names one ("meet me | in the living room"), even though the person walks on: a
+  meeting is an event, and waiting for them to stop would turn it into following them.
+  It is checked every observation step, so the clause ends as they meet. Until then no
+  other rule but **stalled** ends a meet clause: a robot that waits at the meeting place for someone
   still on their way has not met them, however settled its plan looks.
 
 The first two rules also ask that the history has converged: the cost of *staying put from now

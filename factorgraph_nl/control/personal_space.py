@@ -131,7 +131,7 @@ class KeepClear:
     #: Seconds ahead a drive must stay clear (time to notice and stop, with room to spare).
     brake_seconds: float = 1.0
     #: Speeds tried, as fractions of the top speed, fastest first.
-    speeds: tuple[float, ...] = (1.0, 0.75, 0.5, 0.25)
+    speeds: tuple[float, ...] = (1.0, 0.75, 0.5, 0.25, 0.1)
     #: Closer than this (m), even standing, is being walked into: contact plus what a
     #: brisk walker and the robot close in one 0.1 s step.
     dodge_distance: float = CONTACT_DISTANCE + 0.15

@@ -16,6 +16,7 @@ import numpy as np
 from factorgraph_nl.candidates.breadth_first import CandidateConfig
 from factorgraph_nl.errors import FgnlError
 from factorgraph_nl.graph.grounding_graph import GroundingGraph
+from factorgraph_nl.world.personal_space import PERSONAL
 
 
 def _horizon_for(graph: GroundingGraph, roadmap: Any, longest: float) -> CandidateConfig | None:
@@ -119,10 +120,9 @@ def _route(here: np.ndarray, plan: Any) -> np.ndarray:
 
 
 #: How close the robot must come to the person it is to meet for the meeting to have
-#: happened: a little inside the judge's 1.5 m. The controller checks it every simulation
-#: step and ends the clause on that step, so the distance at the clause's end is this one.
-#: (The meet verb itself asks for 1.2 m: the plan aims closer than the rule needs.)
-MEET_RADIUS = 1.4
+#: happened: within their personal zone (Hall's 1.2 m), the distance of a conversation.
+#: The controller checks it every simulation step and ends the clause on that step.
+MEET_RADIUS = PERSONAL
 
 
 def met_in_history(robot: np.ndarray, person: np.ndarray, places: Sequence[Any] = ()) -> bool:

@@ -6,17 +6,21 @@ import numpy as np
 
 from factorgraph_nl.models.registry import verb
 from factorgraph_nl.models.verbs._common import gap, soft_at_least, soft_at_most
+from factorgraph_nl.world.personal_space import PERSONAL_CLOSE, SOCIAL, SOCIAL_CLOSE
 
 
 @verb("follow")
 def follow(figure: np.ndarray, landmark: np.ndarray | None, *, history_steps: int) -> np.ndarray:
-    """The figure stays within a few metres of the landmark (a person) without touching.
+    """The figure stays near the landmark (a person) without crowding them.
 
     With d_t the figure-landmark distance over the plan (the current state onwards):
-    mean_t log sigmoid((4 m - d_t) / 0.5 m) + mean_t log sigmoid((d_t - 0.6 m) / 0.2 m)
-    + log sigmoid((2.5 m - d_T) / 0.5 m): near on most steps (the judge's 4 m), never
-    colliding, and within 2.5 m at the end (half a metre inside the judge's 3 m: a follower
-    closes up when the person stops). Without a landmark: 0 (uninformative).
+    mean_t log sigmoid((3.6 m - d_t) / 0.5 m) + mean_t log sigmoid((d_t - 0.75 m) / 0.2 m)
+    + log sigmoid((2.1 m - d_T) / 0.5 m). The margins are Hall's proxemic zones
+    (:mod:`factorgraph_nl.world.personal_space`): a follower is with the person, inside
+    their social zone (3.6 m) on most steps; never inside the close phase of their
+    personal zone (0.75 m), which would crowd them; and at the end within the close phase
+    of the social zone (2.1 m), where people who are together stand when one stops.
+    Without a landmark: 0 (uninformative).
 
     Examples
     --------
@@ -31,7 +35,7 @@ def follow(figure: np.ndarray, landmark: np.ndarray | None, *, history_steps: in
         return np.zeros(len(figure))
     d = gap(figure, landmark)[:, history_steps - 1 :]
     return (
-        soft_at_most(d, 4.0, 0.5).mean(axis=1)
-        + soft_at_least(d, 0.6, 0.2).mean(axis=1)
-        + soft_at_most(d[:, -1], 2.5, 0.5)
+        soft_at_most(d, SOCIAL, 0.5).mean(axis=1)
+        + soft_at_least(d, PERSONAL_CLOSE, 0.2).mean(axis=1)
+        + soft_at_most(d[:, -1], SOCIAL_CLOSE, 0.5)
     )

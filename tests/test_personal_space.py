@@ -1,0 +1,133 @@
+"""Personal space: the plan keeps clear of everyone observed, and so does the controller."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from factorgraph_nl.control import build_graph
+from factorgraph_nl.control.personal_space import KeepClear, person_velocities
+from factorgraph_nl.graph.clearance import CONTACT_COST, clearance_costs
+from factorgraph_nl.testing import corridor_world, sdc
+from factorgraph_nl.world.path_config import CandidateConfig
+from factorgraph_nl.world.paths import PathSet
+from factorgraph_nl.world.personal_space import CONTACT_DISTANCE, PERSONAL, PersonalSpace
+
+CONFIG = CandidateConfig(depth=2, max_paths=20, horizon_seconds=8)
+
+
+def _two_ways(history: np.ndarray) -> np.ndarray:
+    """Two robot futures down the corridor: straight along y = 1, or bending to y = 1.7."""
+    x = 2.0 + np.arange(1, 9) * 1.0
+    straight = np.column_stack([x, np.full_like(x, 1.0)])
+    around = straight.copy()
+    around[1:5, 1] = 1.7  # x = 4..7: the side of the corridor
+    return np.stack([straight, around])
+
+
+def _graph(people):
+    return build_graph(
+        [sdc("go", "to", "kitchen")],
+        corridor_world(),
+        history=[2.0, 1.0],
+        people=people,
+        candidates=CONFIG,
+    )
+
+
+def _best(graph) -> str:
+    history = graph.evidence.history
+    paths = PathSet.from_states(
+        history, _two_ways(history), dt=1.0, depth=graph.evidence.robot.depth
+    )
+    return graph.with_candidates(robot=paths).best_plan_exhaustive().assignment["robot_path"]
+
+
+def test_a_bystander_the_command_never_names_is_in_the_evidence():
+    graph = _graph({"kim": [[5.0, 1.0]]})
+    assert set(graph.evidence.personal_spaces) == {"kim"}
+    assert graph.evidence.personal_spaces["kim"].soft_margin == PERSONAL
+    assert "kim" not in graph.structure.people_used  # the command is not about kim
+
+
+def test_a_plan_through_a_standing_bystander_loses_to_one_around_them():
+    assert _best(_graph(None)) == "path 0"  # nobody there: straight is the better way
+    assert _best(_graph({"kim": [[5.0, 1.0]]})) == "path 1"  # kim stands on it: go round
+
+
+def test_the_clearance_factor_charges_contact_and_not_a_clear_path():
+    graph = _graph({"kim": [[5.0, 1.0]]})
+    factor = next(f for f in graph.factors if f.name == "clearance.robot_path")
+    history = graph.evidence.history
+    paths = PathSet.from_states(
+        history, _two_ways(history), dt=1.0, depth=graph.evidence.robot.depth
+    )
+    table = graph.with_candidates(robot=paths).log_table(factor)
+    assert -table[0] >= CONTACT_COST
+    assert 0.0 <= -table[1] < 5.0
+
+
+def test_a_walker_predicted_into_a_standing_robot_makes_standing_cost_contact():
+    still = np.zeros((1, 4, 2))
+    walker = PersonalSpace(np.array([[3.0, 0.0], [2.0, 0.0], [1.0, 0.0], [0.0, 0.0]]))
+    away = np.array([[[0.0, 0.0], [-1.0, 0.0], [-2.0, 0.0], [-3.0, 1.0]]])
+    assert clearance_costs(still, {"w": walker}, dt=1.0)[0] >= CONTACT_COST
+    assert clearance_costs(away, {"w": walker}, dt=1.0)[0] < CONTACT_COST
+
+
+def test_someone_already_touching_counts_only_if_the_robot_comes_closer():
+    person = PersonalSpace(np.tile([0.2, 0.0], (3, 1)))
+    stay = np.zeros((1, 3, 2))
+    closer = np.array([[[0.0, 0.0], [0.1, 0.0], [0.15, 0.0]]])
+    assert clearance_costs(stay, {"p": person}, dt=1.0)[0] < CONTACT_COST
+    assert clearance_costs(closer, {"p": person}, dt=1.0)[0] >= CONTACT_COST
+
+
+FREE = KeepClear(lambda points: np.ones(len(points), bool))
+
+
+def test_the_controller_stops_short_of_someone_standing_in_its_way():
+    rule = KeepClear(lambda points: np.ones(len(points), bool))
+    route = np.array([[0.0, 0.0], [6.0, 0.0]])
+    here, kim = np.zeros(2), np.array([3.0, 0.0])
+    for _ in range(60):
+        step = rule.route(route, here, {"kim": (kim, np.zeros(2))}, dt=0.1)
+        ahead = step[-1] - here
+        here = here + ahead * min(1.0, 0.12 / max(np.linalg.norm(ahead), 1e-9))
+    assert CONTACT_DISTANCE < np.linalg.norm(here - kim) < 1.0
+    assert rule.last == "wait"
+
+
+def test_the_controller_drives_the_route_unchanged_when_nobody_is_near():
+    route = np.array([[0.0, 0.0], [6.0, 0.0]])
+    far = {"kim": (np.array([0.0, 30.0]), np.zeros(2))}
+    assert FREE.route(route, np.zeros(2), far, dt=0.1) is route
+
+
+@pytest.mark.parametrize("wall_behind", [False, True])
+def test_someone_walking_at_the_robot_never_touches_it(wall_behind):
+    # The walker keeps walking straight through where the robot stands.
+    if wall_behind:  # only x >= -0.2 is free: it cannot simply back off
+        rule = KeepClear(lambda points: np.asarray(points)[:, 0] >= -0.2)
+    else:
+        rule = KeepClear(lambda points: np.ones(len(points), bool))
+    here = np.zeros(2)
+    walker, velocity = np.array([4.0, 0.0]), np.array([-0.8, 0.0])
+    track = [walker.copy()]
+    closest = np.inf
+    for _ in range(100):
+        seen = person_velocities({"w": np.array(track[-6:])}, 0.1)
+        step = rule.route(here.reshape(1, 2), here, seen, dt=0.1)
+        ahead = step[-1] - here
+        here = here + ahead * min(1.0, 0.12 / max(np.linalg.norm(ahead), 1e-9))
+        walker = walker + velocity * 0.1
+        track.append(walker.copy())
+        closest = min(closest, float(np.linalg.norm(here - walker)))
+    assert closest >= CONTACT_DISTANCE
+
+
+def test_a_person_who_stops_a_metre_away_is_no_reason_to_move():
+    here = np.zeros(2)
+    seen = {"f": (np.array([1.0, 0.0]), np.array([-0.8, 0.0]))}  # still walking, at 1 m
+    step = FREE.route(here.reshape(1, 2), here, seen, dt=0.1)
+    assert np.allclose(step[-1], here) and FREE.last == "wait"
