@@ -203,9 +203,13 @@ def goal_routes(
                 end = foot[n] + (target - foot[n]) * (keep / spur) if spur > 0 else foot[n]
                 spur = keep
             poly = np.vstack([padded[n, : index[n] + 1], foot[n], end])
-            kept = [e for e in piece_ends[n] if e < arc[n]]
+            length = float(arc[n]) + spur
+            if goal.standoff > 0 and np.linalg.norm(end - target) < goal.standoff - 1e-6:
+                # The roadmap runs (nearly) through the person: stop short along the path.
+                poly, length = _short_of(poly, target, goal.standoff)
+            kept = [e for e in piece_ends[n] if e < min(arc[n], length)]
             ids = list(pieces[n][: len(kept) + 1])
-            ends = [*kept, float(arc[n]) + spur][: len(ids) or 1]
+            ends = [*kept, length][: len(ids) or 1]
             base = ",".join(labels[n].split(",")[: len(ids)]) if ids else ""
             label = f"{base}@{goal.label.replace(',', ';')}"
             if label in seen:
@@ -241,6 +245,17 @@ def _add_route(new, seen, goal: Goal, target, start, reach: float, route: Any) -
     new[1].append(poly)
     new[2].append([length])
     new[3].append([-1])  # no roadmap pathlet: one piece of its own
+
+
+def _short_of(poly: np.ndarray, target: np.ndarray, standoff: float) -> tuple[np.ndarray, float]:
+    """``poly`` up to where it first comes within ``standoff`` of ``target``, and its length."""
+    step = np.linalg.norm(np.diff(poly, axis=0), axis=-1)
+    cum = np.concatenate([[0.0], np.cumsum(step)])
+    samples = np.linspace(0.0, cum[-1], max(2, int(cum[-1] / 0.05) + 1))
+    xy = np.column_stack([np.interp(samples, cum, poly[:, 0]), np.interp(samples, cum, poly[:, 1])])
+    inside = np.flatnonzero(np.linalg.norm(xy - target, axis=-1) < standoff)
+    stop = float(samples[max(int(inside[0]) - 1, 0)]) if len(inside) else float(cum[-1])
+    return _stop_short(poly, float(cum[-1]) - stop), stop
 
 
 def _stop_short(poly: np.ndarray, standoff: float) -> np.ndarray:
