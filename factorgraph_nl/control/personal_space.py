@@ -17,9 +17,8 @@ were last seen walking at:
    ring of moves at top speed over free space, the one that keeps the most room.
 
 Every margin is the controller's own (see the "Margins" docs page): contact is the
-robot's radius plus a person's body; ``keep_out`` is the end of the close phase of Hall's
-personal zone, where a stranger feels crowded; the dodge rule adds to contact the distance
-the two close in one observation step.
+robot's radius plus a person's body, and both ``keep_out`` and the dodge rule add to it
+the distance a brisk walker and the robot close in one observation step.
 
 Examples
 --------
@@ -28,10 +27,10 @@ A person stands on the route 2 m ahead: the robot stops short of them.
 >>> import numpy as np
 >>> clear = KeepClear(lambda points: np.ones(len(points), bool))
 >>> route = np.array([[0.0, 0.0], [5.0, 0.0]])
->>> here = np.array([1.1, 0.0])
+>>> here = np.array([1.35, 0.0])
 >>> people = {"kim": (np.array([2.0, 0.0]), np.zeros(2))}
->>> clear.route(route, here, people, dt=0.1)[-1].round(2).tolist()
-[1.1, 0.0]
+>>> clear.route(route, here, people, dt=0.1)[-1].round(2).tolist(), clear.last
+([1.35, 0.0], 'wait')
 """
 
 from __future__ import annotations
@@ -41,7 +40,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from factorgraph_nl.world.personal_space import CONTACT_DISTANCE, PERSONAL_CLOSE
+from factorgraph_nl.world.personal_space import CONTACT_DISTANCE
 
 __all__ = ["KeepClear", "person_velocities"]
 
@@ -125,9 +124,11 @@ class KeepClear:
     """
 
     is_free: Callable[[np.ndarray], np.ndarray]
-    #: The robot never drives itself closer than this (m) to anyone: the end of the close
-    #: phase of Hall's personal zone.
-    keep_out: float = PERSONAL_CLOSE
+    #: The robot never drives itself closer than this (m) to anyone: contact plus what a
+    #: brisk walker and the robot close in one 0.1 s step. It lies inside the close phase
+    #: of Hall's personal zone, where people pass one another in a corridor: a robot that
+    #: kept 0.75 m could not pass the person it brings in a narrow house.
+    keep_out: float = CONTACT_DISTANCE + 0.15
     #: Seconds ahead a drive must stay clear (time to notice and stop, with room to spare).
     brake_seconds: float = 1.0
     #: Speeds tried, as fractions of the top speed, fastest first.
