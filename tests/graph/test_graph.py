@@ -57,6 +57,7 @@ def test_structure_follows_eq_4(follow_graph) -> None:
         "sdc1.figure",
         "sdc1.relation",
         "sdc1.landmark",
+        "clearance.robot_path",
         "prior.robot_path",
         "prior.person_path[person]",
     ]
@@ -169,7 +170,8 @@ def test_unmatched_landmark_warns_and_grounds_with_low_probability(world) -> Non
         g = build(world, [sdc("go", "to", "the moon")])
     assert any("the moon" in w for w in g.warnings)
     assert g.variables["landmark[0]"].size == 4  # everything, each equally unlikely
-    assert np.all(g.log_table(g.factors[-2]) == math.log(1e-4))
+    landmark = next(f for f in g.factors if f.name == "sdc0.landmark")
+    assert np.all(g.log_table(landmark) == math.log(1e-4))
 
 
 def test_speaker_and_pronouns_ground_to_people(world) -> None:
@@ -211,7 +213,7 @@ def test_assignment_errors_name_the_problem(follow_graph) -> None:
 def test_summary_and_repr(follow_graph) -> None:
     text = follow_graph.summary()
     assert "robot_path" in text and 'verb "follow"' in text
-    assert repr(follow_graph).startswith("<GroundingGraph 8 factors")
+    assert repr(follow_graph).startswith("<GroundingGraph 9 factors")
 
 
 def test_to_spec_mirrors_the_graph(follow_graph) -> None:
@@ -242,6 +244,7 @@ def test_subgraph_keeps_some_sdcs_and_their_costs(follow_graph) -> None:
         "sdc0.figure",
         "sdc0.verb",
         "sdc0.landmark",
+        "clearance.robot_path",
         "prior.robot_path",
         "prior.person_path[person]",
     ]

@@ -106,9 +106,9 @@ def test_the_follower_keeps_the_gap_and_its_speed_and_never_backs_up():
         assert (np.diff(path[:, 0]) >= -1e-9).all()  # along the corridor, never back
         # never closer than the gap behind the person, measured along the way (here x)
         assert (person[:, 0] - robot[:, 0] >= TRAIL_GAP - 1e-9).all()
-    # by hand: 1.2 m a step while free; behind the stopped person it waits at 5.0 - 1.5
+    # by hand: 1.2 m a step while free; behind the stopped person it waits at 5.0 - 1.2
     np.testing.assert_allclose(states[0, :, 0], 1.2 * np.arange(1, 9))
-    np.testing.assert_allclose(states[1, :, 0], [1.2, 2.4, 3.5, 3.5, 3.5, 3.5, 3.5, 3.5])
+    np.testing.assert_allclose(states[1, :, 0], [1.2, 2.4, 3.6, 3.8, 3.8, 3.8, 3.8, 3.8])
 
 
 @pytest.fixture(scope="module")

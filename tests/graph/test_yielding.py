@@ -212,9 +212,13 @@ def test_the_robot_steps_into_the_side_room_lets_the_person_pass_and_goes_on(mon
     assert any(r.robot_path.startswith(YIELD_PREFIX) for r in controller.replans)
 
 
-def test_without_yielding_the_robot_meets_the_person_in_the_corridor(monkeypatch):
-    _, closest, inside, _ = _run(False, monkeypatch)
-    assert inside and closest < 2.5  # the run the mechanism mends
+def test_without_yielding_the_robot_still_keeps_clear_of_the_person(monkeypatch):
+    # Before the avoid verb kept people out of their social zone (3.6 m) and the plan
+    # and the controller kept personal space, this run met the person in the corridor
+    # (closest < 2.5 m); now even without the yield candidates nobody comes near.
+    _, closest, inside, controller = _run(False, monkeypatch)
+    assert inside and closest >= 2.5
+    assert not any(r.robot_path.startswith(YIELD_PREFIX) for r in controller.replans)
 
 
 def test_a_wait_beyond_the_horizon_asks_for_a_longer_one_and_fits_in_it():
