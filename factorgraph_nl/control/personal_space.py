@@ -129,6 +129,9 @@ class KeepClear:
     #: of Hall's personal zone, where people pass one another in a corridor: a robot that
     #: kept 0.75 m could not pass the person it brings in a narrow house.
     keep_out: float = CONTACT_DISTANCE + 0.15
+    #: A brisk walk (m/s): with a slower driver than 0.1 s a step, ``dodge_distance``
+    #: grows by what such a walker covers in one step beyond 0.1 s.
+    brisk_walk: float = 1.5
     #: Seconds ahead a drive must stay clear (time to notice and stop, with room to spare).
     brake_seconds: float = 1.0
     #: Speeds tried, as fractions of the top speed, fastest first.
@@ -193,6 +196,7 @@ class KeepClear:
             self.last = "drive"
             return route
         times = np.linspace(0.0, self.brake_seconds, max(2, round(self.brake_seconds / dt) + 1))
+        slower = self.brisk_walk * max(dt - 0.1, 0.0)  # a driver stepping less often
         ahead = _along(route, here) if route is not None else here.reshape(1, 2)
         for fraction in self.speeds:
             speed = fraction * self.top_speed
@@ -202,9 +206,9 @@ class KeepClear:
                 if fraction == self.speeds[0]:
                     return route
                 return np.vstack([here, _walk(ahead, np.array([speed * dt]))])
-        soon = times[times <= self.dodge_seconds + 1e-9]
+        soon = times[times <= max(self.dodge_seconds, dt) + 1e-9]
         standing = np.repeat(here.reshape(1, 2), len(soon), axis=0)
-        if self._safe(standing, near, soon, self.dodge_distance):
+        if self._safe(standing, near, soon, self.dodge_distance + slower):
             self.last = "wait"
             return here.reshape(1, 2).copy()
         return self._dodge(here, near, times, dt)
