@@ -16,7 +16,7 @@ the robot can still go there, and a clause about them ends instead of hanging.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Collection, Mapping
 
 import numpy as np
 
@@ -88,10 +88,12 @@ def observe_people(
     *,
     speaker: str | None = None,
     aliases: Mapping[str, tuple[str, ...]] | None = None,
+    nameless: Collection[str] = (),
 ) -> dict[str, PersonObservation]:
     """Each person seen so far, observed on the planner's grid (see :func:`subsample`).
 
-    People never seen are left out; a vanished person stays where last seen.
+    People never seen are left out; a vanished person stays where last seen. People in
+    ``nameless`` are marked so (no phrase grounds to them; the plan keeps clear of them).
 
     Examples
     --------
@@ -111,6 +113,7 @@ def observe_people(
             subsample(filled, every, start),
             speaker=name == speaker,
             aliases=tuple((aliases or {}).get(name, ())),
+            nameless=name in nameless,
         )
     return found
 

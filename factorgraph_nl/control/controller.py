@@ -310,6 +310,7 @@ class Controller(ClauseRules):
             start,
             speaker=self.speaker,
             aliases=self.aliases,
+            nameless=self.log.unnamed,
         )
         return history, people
 

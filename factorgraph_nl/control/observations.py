@@ -22,7 +22,9 @@ class Observation:
     """One step's observation: time, the robot's position, the people seen now.
 
     ``people`` maps a name to its position, or to None for a known person not seen now;
-    ``blocked`` says the robot's last move was stopped by an obstacle.
+    ``blocked`` says the robot's last move was stopped by an obstacle; ``unnamed`` names the
+    people the robot sees whom no command can name (a crowd's bystanders, a tracker's
+    anonymous tracks): the plan keeps clear of them, but no phrase grounds to them.
 
     Examples
     --------
@@ -34,6 +36,7 @@ class Observation:
     robot: tuple[float, float]
     people: Mapping[str, tuple[float, float] | None] = field(default_factory=dict)
     blocked: bool = False
+    unnamed: frozenset[str] = frozenset()
 
 
 @dataclass(frozen=True)
@@ -73,6 +76,7 @@ class ObservationLog:
         self._times: list[float] = []
         self._robot: list[np.ndarray] = []
         self._people: dict[str, list[np.ndarray]] = {}
+        self.unnamed: set[str] = set()  # people seen whom no command can name
 
     def record(self, observation: Observation) -> None:
         """Append one step's observation (a person first seen now is NaN before).
@@ -86,6 +90,7 @@ class ObservationLog:
         [nan, 5.0]
         """
         steps = len(self._robot)
+        self.unnamed |= set(observation.unnamed)
         self._times.append(float(observation.t))
         self._robot.append(np.asarray(observation.robot, dtype=float).reshape(2).copy())
         for name in observation.people:

@@ -98,8 +98,12 @@ def ground_command(
     config = config or CandidateConfig()
     observed = normalise_people(people)
     entities: dict[str, Entity] = {"you": Entity("you", "robot", "you")}
+    # People no command can name (bystanders) are in the evidence, to keep clear of, but
+    # never an entity a phrase grounds to.
     found = [
-        Entity(p.name, "person", p.name, p.aliases, speaker=p.speaker) for p in observed.values()
+        Entity(p.name, "person", p.name, p.aliases, speaker=p.speaker)
+        for p in observed.values()
+        if not p.nameless
     ]
     for entity in found + world_entities(world):
         label = entity.label

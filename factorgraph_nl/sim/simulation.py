@@ -105,6 +105,8 @@ class Simulation:
         self._costs: list[float | None] = [None]
         self._plans: list[tuple[float, np.ndarray]] = []
         self.last_move: Move | None = None
+        #: People the robot sees whom no command names (a crowd's bystanders).
+        self.unnamed: frozenset[str] = frozenset()
         self.local_motion = local_motion
         self.perception = perception
         self._observations: list[Sighting] = []
@@ -162,7 +164,7 @@ class Simulation:
 
             walls = wall_polygons(world.map, world.roadmap)
             motion = LocalMotion(walls, dt=scenario.limits.dt, pooled=True)
-        return cls(
+        sim = cls(
             robot,
             people,
             dt=scenario.limits.dt,
@@ -175,6 +177,9 @@ class Simulation:
                 scenario.perception, world.visibility, dt=scenario.limits.dt, seed=scenario.seed
             ),
         )
+        # A crowd's bystanders are seen, and kept clear of, but no command names them.
+        sim.unnamed = frozenset(spec.name for spec in scenario.people if spec.crowd)
+        return sim
 
     @property
     def time(self) -> float:
@@ -332,7 +337,10 @@ class Simulation:
             people[name] = None if np.isnan(xy[0]) else (float(xy[0]), float(xy[1]))
         robot = self._robot[-1]
         blocked = self.last_move is not None and bool(self.last_move.blocked)
-        return Observation(self.time, (float(robot[0]), float(robot[1])), people, blocked)
+        unnamed = self.unnamed & people.keys()
+        return Observation(
+            self.time, (float(robot[0]), float(robot[1])), people, blocked, frozenset(unnamed)
+        )
 
     def times(self) -> np.ndarray:
         """Times of the recorded states, shape (T,).

@@ -207,6 +207,9 @@ class PersonObservation:
         Whether "me" refers to this person.
     aliases : tuple of str
         Other ways to refer to them (role nouns).
+    nameless : bool
+        No command can name them (a bystander the robot only sees): they are kept clear of
+        but never ground a phrase, not even "the person".
 
     Examples
     --------
@@ -219,6 +222,7 @@ class PersonObservation:
     observed: np.ndarray
     speaker: bool = False
     aliases: tuple[str, ...] = ()
+    nameless: bool = False
 
     def __post_init__(self) -> None:
         observed = np.asarray(self.observed, dtype=float)
