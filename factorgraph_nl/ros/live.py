@@ -49,7 +49,11 @@ def _check_phrases(
 
     seen = SimpleNamespace(
         robot_at=robot,
-        people=[SimpleNamespace(name=n, at=xy, speaker=n == speaker) for n, xy in people.items()],
+        people=[
+            SimpleNamespace(name=n, at=xy, speaker=n == speaker, description=())
+            for n, xy in people.items()
+        ],
+        speaker=speaker,
         resolve=lambda at, _world: np.asarray(at, dtype=float),
     )
     try:

@@ -52,6 +52,7 @@ def scenario_graph(parsed: Any, scenario: Any, world: Any = None) -> Any:
             scenario.resolve(person.at, world),
             person.speaker,
             aliases=person.description,  # "the woman in the red shirt" names her
+            nameless=getattr(person, "crowd", False),
         )
         for person in scenario.people
     }

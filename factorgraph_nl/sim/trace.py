@@ -176,11 +176,11 @@ class Trace:
     status: str
     steps: tuple[TraceStep, ...]
     groundings: tuple[Grounding, ...] = ()
-    #: The routes the robot was given, in order (in memory only: not written to the file).
-    plans: tuple[PlannedRoute, ...] = field(default=(), compare=False, repr=False)
     #: Each re-plan (optional): ``{"t", "seconds", "deadline_met"}``, its simulated time,
     #: its wall time and whether it ended within the controller's deadline.
     replans: tuple[Mapping[str, Any], ...] = ()
+    #: The routes the robot was given, in order (in memory only: not written to the file).
+    plans: tuple[PlannedRoute, ...] = field(default=(), compare=False, repr=False)
 
     def times(self) -> np.ndarray:
         """The step times, shape (T,).

@@ -111,15 +111,18 @@ def test_solve_network_reads_named_states_back_as_indices() -> None:
 
 def test_integer_export_keeps_the_rescaled_tables() -> None:
     graph = example_graph()
-    for named, plain in zip(
-        to_pgmpy(graph).get_factors(), to_pgmpy(graph, state_names=False).get_factors(), strict=True
+    # Two factors may share a scope (the robot's prior and its clearance from people), so
+    # the exported factors are matched to the graph's by order, which the export keeps.
+    for factor, named, plain in zip(
+        graph.factors,
+        to_pgmpy(graph).get_factors(),
+        to_pgmpy(graph, state_names=False).get_factors(),
+        strict=True,
     ):
         assert np.array_equal(named.values, plain.values)
-        assert named.scope() == plain.scope()
+        assert named.scope() == plain.scope() == list(factor.variables)
         assert plain.state_names[plain.scope()[0]][0] == 0
-        table = graph.log_table(
-            next(f for f in graph.factors if list(f.variables) == named.scope())
-        )
+        table = graph.log_table(factor)
         assert math.isclose(float(plain.values.max()), 1.0)
         with np.errstate(divide="ignore"):  # exp(-inf) exported as 0
             assert np.allclose(np.log(plain.values), table - table.max())
