@@ -2,7 +2,7 @@
 
 The annotated corpora (:mod:`factorgraph_nl.language.corpus`) mark fields inline and get
 their gold SDCs through the parser's own segmentation rules, so they cannot test those
-rules. A file read here writes each expected SDC out in full, independently of the code:
+rules. A file read here writes each expected SDC out in full, independently of the code::
 
     #@ category=ellipsis
     Go to the bathroom and then the study.

@@ -4,10 +4,13 @@
 and returns the examples. The training maps get the training families; the held-out map
 gets every family, so that a model can be measured on a hand and a building it never saw
 (Fig. 3). Verb families: *steady* (:mod:`.steady`) and *reactive* (:mod:`.reactive`).
-Relation families: *route* (:mod:`.relations` as drawn) and *corner-cutting* (the same
-intents drawn by a hand that cuts corners and drifts, :func:`cut_corners`). Each demonstration
-of a person verb is also spoiled into negatives (:mod:`.corruptions`). Labels come from the
-demonstrator's intent (:mod:`.labels`). Each (map, family, kind) draws from its own seeded
+Relation families: *route*
+(:mod:`~factorgraph_nl.models.demonstrations.relations` as drawn) and *corner-cutting*
+(the same intents drawn by a hand that cuts corners and drifts, :func:`cut_corners`). Each
+demonstration of a person verb is also spoiled into negatives (:mod:`.corruptions`).
+Labels come from the demonstrator's intent
+(:mod:`~factorgraph_nl.models.demonstrations.labels`). Each (map, family, kind) draws from
+its own seeded
 stream, so the corpus is deterministic and adding a kind does not change the others.
 """
 

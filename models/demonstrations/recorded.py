@@ -4,8 +4,10 @@ A demonstration file is a trace (the ``factorgraph_nl/trace@1`` fields: ``comman
 ``map``, ``dt``, ``steps`` with the robot's and the people's positions) with the schema
 ``factorgraph_nl/demonstration@1`` and two more fields: ``verb`` (the verb shown, lower
 case) and ``person`` (the name of the person the verb is about, or null). Each file becomes
-one :class:`~.corpus.VerbExample` of family ``"recorded"``: a positive of its verb and a
-negative of the others (:mod:`.labels`); it is also spoiled into negatives of its own verb
+one :class:`~factorgraph_nl.models.demonstrations.corpus.VerbExample` of family
+``"recorded"``: a positive of its verb and a negative of the others
+(:mod:`~factorgraph_nl.models.demonstrations.labels`); it is also spoiled into negatives of
+its own verb
 (played backwards, stopped early, shifted in time: :mod:`.corruptions`), seeded by the
 file's contents.
 """

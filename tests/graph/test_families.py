@@ -64,8 +64,9 @@ def test_follow_prefers_staying_a_little_behind() -> None:
     touching = person.copy()
     scores = follow(np.stack([behind, far, touching]), np.stack([person] * 3), history_steps=1)
     assert scores[0] > scores[2] and scores[0] > scores[1]
-    # behind: d = 1.5 everywhere
-    expected = log_sigmoid(2.5 / 0.5) + log_sigmoid(0.9 / 0.2) + log_sigmoid(1.0 / 0.5)
+    # behind: d = 1.5 everywhere; Hall's social zone 3.6 m, close personal phase 0.75 m,
+    # close social phase 2.1 m (world/personal_space.py)
+    expected = log_sigmoid(2.1 / 0.5) + log_sigmoid(0.75 / 0.2) + log_sigmoid(0.6 / 0.5)
     assert scores[0] == pytest.approx(expected)
 
 
@@ -75,25 +76,25 @@ def test_meet_needs_apart_then_together() -> None:
     approach = line([6, 3, 1])
     together_all_along = line([0.5, 0.5, 0.5])
     scores = meet(np.stack([approach, together_all_along]), np.stack([person, person]))
-    # start (6 - 3) / 0.5; end 2 x (1.2 - 1) / 0.5; 0.1 x the mean closeness over d = 6, 3, 1
+    # start (6 - 2.1) / 0.5; end 2 x (1.2 - 1) / 0.5; 0.1 x the mean closeness over d = 6, 3, 1
     sooner = (log_sigmoid(-9.6) + log_sigmoid(-3.6) + log_sigmoid(0.4)) / 3
-    assert scores[0] == pytest.approx(log_sigmoid(6.0) + 2 * log_sigmoid(0.4) + 0.1 * sooner)
+    assert scores[0] == pytest.approx(log_sigmoid(7.8) + 2 * log_sigmoid(0.4) + 0.1 * sooner)
     assert scores[0] > scores[1]
 
 
 def test_meet_ends_no_better_closer_than_together_and_prefers_sooner() -> None:
     meet = lookup("verb", "meet")
     person = line([0, 0, 0, 0])
-    at_arms_length = line([6, 3, 0.8, 0.8])
-    bumping = line([6, 3, 0.8, 0.2])
-    late = line([6, 6, 6, 0.8])
+    at_arms_length = line([6, 3, 0.75, 0.75])
+    bumping = line([6, 3, 0.75, 0.2])
+    late = line([6, 6, 6, 0.75])
     scores = meet(np.stack([at_arms_length, bumping, late]), np.stack([person] * 3))
-    # Ending at 0.2 m rather than 0.8 m is no better: the end term stops at 0.8 m, and the
-    # mean closeness differs by 0.1 x (ls(2) - ls(0.8)) / 4 only.
-    difference = 0.1 * (log_sigmoid(2.0) - log_sigmoid(0.8)) / 4
+    # Ending at 0.2 m rather than 0.75 m is no better: the end term stops at 0.75 m (the
+    # close personal phase), and the mean closeness differs by 0.1 x (ls(2) - ls(0.9)) / 4.
+    difference = 0.1 * (log_sigmoid(2.0) - log_sigmoid(0.9)) / 4
     assert scores[1] - scores[0] == pytest.approx(difference)
-    # Staying at 6 m for steps 1 and 2 instead of closing in to 3 m and 0.8 m costs more.
-    later = (log_sigmoid(-3.6) - log_sigmoid(-9.6)) + (log_sigmoid(0.8) - log_sigmoid(-9.6))
+    # Staying at 6 m for steps 1 and 2 instead of closing in to 3 m and 0.75 m costs more.
+    later = (log_sigmoid(-3.6) - log_sigmoid(-9.6)) + (log_sigmoid(0.9) - log_sigmoid(-9.6))
     assert scores[0] - scores[2] == pytest.approx(0.1 * later / 4)
 
 
@@ -103,7 +104,8 @@ def test_avoid_keeps_the_distance() -> None:
     clear = person + np.array([0, 5.0])
     close = person + np.array([0, 1.0])
     scores = avoid(np.stack([clear, close]), np.stack([person, person]), history_steps=1)
-    assert scores[0] == pytest.approx(log_sigmoid(2.5 / 0.3) + log_sigmoid(2.5 / 0.5))
+    # 5 m clear of someone whose social zone ends at 3.6 m
+    assert scores[0] == pytest.approx(log_sigmoid(1.4 / 0.3) + log_sigmoid(1.4 / 0.5))
     assert scores[1] < -4
 
 
@@ -113,17 +115,17 @@ def test_avoid_sees_a_head_on_pass_between_states() -> None:
     avoid = lookup("verb", "avoid")
     walker = line([-1.0, 0.0, 1.0])
     passing = line([2.0, 0.0, -2.0], y=1.0)[[0, 2, 2]]  # 4 m in the first step, then stays
-    wide = passing + np.array([0, 2.0])  # the same pass 3 m to the side
+    wide = passing + np.array([0, 4.0])  # the same pass 5 m to the side
     assert np.linalg.norm(passing - walker, axis=1).min() > 2.2
     scores = avoid(np.stack([passing, wide]), np.stack([walker, walker]), history_steps=1)
     states_only = np.linalg.norm(passing - walker, axis=1)
-    at_states = log_sigmoid((states_only.min() - 2.5) / 0.3)
-    passing_at_1m = log_sigmoid((1.0 - 2.5) / 0.3)
+    at_states = log_sigmoid((states_only.min() - 3.6) / 0.3)
+    passing_at_1m = log_sigmoid((1.0 - 3.6) / 0.3)
     assert scores[0] < at_states - 3  # charged at the pass, not at the states
     assert scores[0] == pytest.approx(
-        passing_at_1m + np.mean([log_sigmoid((d - 2.5) / 0.5) for d in states_only])
+        passing_at_1m + np.mean([log_sigmoid((d - 3.6) / 0.5) for d in states_only])
     )
-    assert scores[1] > -1.0  # 3 m at the pass: clear
+    assert scores[1] > -1.0  # 5 m at the pass: clear
 
 
 def test_bring_collects_then_stays_close() -> None:

@@ -7,6 +7,6 @@ robot: {xy: [-33.0, 22.0]}
 people:
 - name: student
   xy: [-40.0, 22.0]
-  behavior: {kind: walk_to, goal: library, speed: 0.8, delay: 2}
+  behavior: {kind: walk_to, goal: library, speed: 0.8, delay: 8}
 limits: {max_time: 120}
 seed: 3101
