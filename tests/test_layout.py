@@ -25,9 +25,7 @@ from factorgraph_nl.testing.layout import (
 
 #: Import circles known when the layout moved, each waiting on the open work that removes
 #: it. This list may only shrink: a circle that is gone must be taken off it.
-KNOWN_MODULE_CIRCLES = {
-    frozenset({"factorgraph_nl.sim._scenario_parse", "factorgraph_nl.sim.scenario"}),
-}
+KNOWN_MODULE_CIRCLES: set[frozenset[str]] = set()
 #: Folder cycles known when the layout moved: models/demonstrations call the planner's own
 #: candidate generators (the learned-verbs work removes that). May only shrink.
 KNOWN_FOLDER_CIRCLES: set[frozenset[str]] = set()

@@ -6,9 +6,9 @@ Used by :mod:`factorgraph_nl.sim.scenario`; see there for the format.
 from __future__ import annotations
 
 import numbers
-from dataclasses import fields
+from dataclasses import dataclass, fields
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
@@ -19,9 +19,6 @@ from factorgraph_nl.sim.people import BEHAVIOR_KINDS, BehaviorSpec
 from factorgraph_nl.sim.perception import PerceptionSpec
 from factorgraph_nl.sim.rules import Thresholds
 from factorgraph_nl.sim.simulation import DEFAULT_DT
-
-if TYPE_CHECKING:
-    from factorgraph_nl.sim.scenario import Scenario
 
 SCHEMA = "factorgraph_nl/scenario@1"
 Location = str | tuple[float, float]
@@ -46,21 +43,75 @@ _BEHAVIOR_KEYS = ("kind", "goal", "via", "speed", "delay", "when_reached")
 _MAX_SPEED = 3.0  # m/s: faster than any walker; catches unit mistakes
 
 
-def parse_scenario(data: Any, base: Path, source: str) -> Scenario:
-    """Check a decoded scenario mapping and build the Scenario (no world needed).
+@dataclass(frozen=True)
+class Limits:
+    """Run limits: ``max_time`` (simulated s) and the fixed simulation step ``dt`` (s).
+
+    Both must be positive, finite numbers (a YAML file's ``limits:``, and ``run_scenario``'s
+    ``max_time=``, are checked here).
+
+    Examples
+    --------
+    >>> Limits()
+    Limits(max_time=240.0, dt=0.1)
+    >>> Limits(max_time=0)
+    Traceback (most recent call last):
+    ...
+    factorgraph_nl.errors.ScenarioError: max_time must be a positive number of seconds 0; ...
+    """
+
+    max_time: float = 240.0
+    dt: float = DEFAULT_DT
+
+    def __post_init__(self) -> None:
+        for name in ("max_time", "dt"):
+            value = getattr(self, name)
+            ok = isinstance(value, int | float) and not isinstance(value, bool)
+            if not (ok and 0 < value < float("inf")):
+                raise ScenarioError(
+                    f"{name} must be a positive number of seconds",
+                    value=value,
+                    fix=f"give {name} > 0 (the scenario's limits: {name}:)",
+                )
+            object.__setattr__(self, name, float(value))  # (frozen: set once, as a float)
+
+
+@dataclass(frozen=True)
+class PersonSpec:
+    """One person of a scenario; ``crowd`` marks the bystanders a ``crowd:`` adds.
+
+    Examples
+    --------
+    >>> PersonSpec("bob", "lounge", BehaviorSpec("stay")).speaker
+    False
+    >>> PersonSpec("ann", "lobby", BehaviorSpec("stay"), description=("woman in red",)).description
+    ('woman in red',)
+    """
+
+    name: str
+    at: Location
+    behavior: BehaviorSpec
+    speaker: bool = False
+    vanish_at: float | None = None
+    crowd: bool = False
+    #: How people may describe them instead of naming them ("woman in the red shirt").
+    description: tuple[str, ...] = ()
+
+
+def scenario_fields(data: Any, base: Path, source: str) -> dict[str, Any]:
+    """Check a decoded scenario mapping; the fields of its Scenario (no world needed).
 
     Examples
     --------
     >>> data = {"schema": SCHEMA, "robot": {"at": "lounge"}, "limits": {"max_time": 60}}
-    >>> scenario = parse_scenario(data, Path("."), "")
-    >>> scenario.map, scenario.robot_at, scenario.people, scenario.limits.max_time
+    >>> found = scenario_fields(data, Path("."), "")
+    >>> found["map"], found["robot_at"], found["people"], found["limits"].max_time
     ('willow', 'lounge', (), 60.0)
-    >>> parse_scenario({**data, "robot": {}}, Path("."), "")  # doctest: +ELLIPSIS
+    >>> scenario_fields({**data, "robot": {}}, Path("."), "")  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
     factorgraph_nl.errors.ScenarioError: robot start needs exactly one of 'at' (a place) or ...
     """
-    from factorgraph_nl.sim.scenario import Limits, PersonSpec, Scenario  # (circular at import)
 
     src = source or None
 
@@ -268,7 +319,7 @@ def parse_scenario(data: Any, base: Path, source: str) -> Scenario:
                 sensor_seed, source=src, fix="give perception.seed as a whole number, 0 or more"
             ),
         )
-    return Scenario(
+    return dict(
         map=map_ref,
         robot_at=robot,
         command=command,

@@ -36,12 +36,18 @@ import numpy as np
 import yaml
 
 from factorgraph_nl.errors import FgnlError, ScenarioError, UnknownNameError
-from factorgraph_nl.sim._scenario_parse import SCHEMA, Location, check_seed, parse_scenario
+from factorgraph_nl.sim._scenario_parse import (
+    SCHEMA,
+    Limits,
+    Location,
+    PersonSpec,
+    check_seed,
+    scenario_fields,
+)
 from factorgraph_nl.sim.crowd import CROWD_PREFIX, CrowdSpec, crowd_starts
 from factorgraph_nl.sim.people import BehaviorSpec
 from factorgraph_nl.sim.perception import PerceptionSpec
 from factorgraph_nl.sim.rules import Thresholds
-from factorgraph_nl.sim.simulation import DEFAULT_DT
 
 __all__ = [
     "DEFAULT_SCENARIO",
@@ -54,66 +60,12 @@ __all__ = [
     "check_seed",
     "default_scenario",
     "load_scenario",
+    "parse_scenario",
 ]
 
 #: The shipped scenario ``default_scenario`` starts from.
 DEFAULT_SCENARIO = "willow_default"
 _SCENARIO_DIR = Path(__file__).resolve().parent.parent / "data" / "scenarios"
-
-
-@dataclass(frozen=True)
-class Limits:
-    """Run limits: ``max_time`` (simulated s) and the fixed simulation step ``dt`` (s).
-
-    Both must be positive, finite numbers (a YAML file's ``limits:``, and ``run_scenario``'s
-    ``max_time=``, are checked here).
-
-    Examples
-    --------
-    >>> Limits()
-    Limits(max_time=240.0, dt=0.1)
-    >>> Limits(max_time=0)
-    Traceback (most recent call last):
-    ...
-    factorgraph_nl.errors.ScenarioError: max_time must be a positive number of seconds 0; ...
-    """
-
-    max_time: float = 240.0
-    dt: float = DEFAULT_DT
-
-    def __post_init__(self) -> None:
-        for name in ("max_time", "dt"):
-            value = getattr(self, name)
-            ok = isinstance(value, int | float) and not isinstance(value, bool)
-            if not (ok and 0 < value < float("inf")):
-                raise ScenarioError(
-                    f"{name} must be a positive number of seconds",
-                    value=value,
-                    fix=f"give {name} > 0 (the scenario's limits: {name}:)",
-                )
-            object.__setattr__(self, name, float(value))  # (frozen: set once, as a float)
-
-
-@dataclass(frozen=True)
-class PersonSpec:
-    """One person of a scenario; ``crowd`` marks the bystanders a ``crowd:`` adds.
-
-    Examples
-    --------
-    >>> PersonSpec("bob", "lounge", BehaviorSpec("stay")).speaker
-    False
-    >>> PersonSpec("ann", "lobby", BehaviorSpec("stay"), description=("woman in red",)).description
-    ('woman in red',)
-    """
-
-    name: str
-    at: Location
-    behavior: BehaviorSpec
-    speaker: bool = False
-    vanish_at: float | None = None
-    crowd: bool = False
-    #: How people may describe them instead of naming them ("woman in the red shirt").
-    description: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -340,6 +292,19 @@ class Scenario:
                     source=self.source or None,
                 ) from None
             here = there
+
+
+def parse_scenario(data: Any, base: Path, source: str) -> Scenario:
+    """Check a decoded scenario mapping and build the Scenario (no world needed).
+
+    Examples
+    --------
+    >>> data = {"schema": SCHEMA, "robot": {"at": "lounge"}, "limits": {"max_time": 60}}
+    >>> scenario = parse_scenario(data, Path("."), "")
+    >>> scenario.map, scenario.robot_at, scenario.people, scenario.limits.max_time
+    ('willow', 'lounge', (), 60.0)
+    """
+    return Scenario(**scenario_fields(data, base, source))
 
 
 def load_scenario(path: str | Path, *, world: Any = None, check_world: bool = True) -> Scenario:
