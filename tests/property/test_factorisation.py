@@ -185,6 +185,11 @@ def test_adding_an_sdc_adds_exactly_its_factors(picked, seed) -> None:
         old_costs = before.factor_costs(shared)
         new_costs = after.factor_costs(labels)
         for name, cost in old_costs.items():
+            # The robot's clearance from people is the one factor of the whole command: its
+            # margin for a person shrinks when some clause approaches them (meet, bring), so
+            # an added clause may change it. Every other factor keeps its cost exactly.
+            if name.startswith("clearance."):
+                continue
             assert new_costs[name] == cost
 
 
