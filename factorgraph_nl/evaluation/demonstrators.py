@@ -95,6 +95,47 @@ def _clauses(expected: Sequence[Mapping[str, Any]]) -> list[_Clause]:
     return clauses
 
 
+def step_towards(driver: Any, goal: np.ndarray | None, stop_short: float = 0.0) -> None:
+    """One step of ``driver.sim`` towards ``goal`` (None: stay) along the roadmap.
+
+    The route is worked out anew every second (:data:`_REPLAN_STEPS`) or when the goal moves
+    by more than 0.5 m, and ends ``stop_short`` metres before the goal; an unreachable goal
+    is a stand-still. ``driver`` keeps the route between steps (``_route``, ``_route_goal``,
+    ``_since``); the scripted demonstrators and the null robots drive this way.
+
+    Examples
+    --------
+    >>> from types import SimpleNamespace
+    >>> from factorgraph_nl.sim.scenario import default_scenario
+    >>> from factorgraph_nl.sim.simulation import Simulation
+    >>> scenario = default_scenario("Go to the kitchen.")
+    >>> world = scenario.load_world()
+    >>> sim = Simulation.from_scenario(scenario, world, steer_people=False)
+    >>> driver = SimpleNamespace(sim=sim, world=world, _route=None, _route_goal=None, _since=0)
+    >>> step_towards(driver, world.places.place("kitchen").centroid)
+    >>> sim.step_count, driver._route is not None
+    (1, True)
+    """
+    sim = driver.sim
+    if goal is None:
+        driver._route = None
+        sim.step(robot_route=None)
+        return
+    goal = np.asarray(goal, float)
+    stale = driver._route is None or driver._since >= _REPLAN_STEPS
+    moved_goal = driver._route_goal is None or np.linalg.norm(goal - driver._route_goal) > 0.5
+    if stale or moved_goal:
+        try:
+            route = driver.world.roadmap.route(sim.robot.xy, goal)
+        except Exception:  # unreachable: stand still
+            route = None
+        if route is not None and stop_short > 0:
+            route = _cut_short(route, stop_short)
+        driver._route, driver._route_goal, driver._since = route, goal, 0
+    driver._since += 1
+    sim.step(robot_route=driver._route)
+
+
 class _Driver:
     """Drives the simulation's robot for one demonstrator."""
 
@@ -160,24 +201,7 @@ class _Driver:
     # --- motion ---------------------------------------------------------------------------
     def drive_to(self, goal: np.ndarray | None, stop_short: float = 0.0) -> None:
         """One simulation step towards ``goal`` (None: stay), re-routing every second."""
-        sim = self.sim
-        if goal is None:
-            self._route = None
-            sim.step(robot_route=None)
-            return
-        goal = np.asarray(goal, float)
-        stale = self._route is None or self._since >= _REPLAN_STEPS
-        moved_goal = self._route_goal is None or np.linalg.norm(goal - self._route_goal) > 0.5
-        if stale or moved_goal:
-            try:
-                route = self.world.roadmap.route(sim.robot.xy, goal)
-            except Exception:
-                route = None
-            if route is not None and stop_short > 0:
-                route = _cut_short(route, stop_short)
-            self._route, self._route_goal, self._since = route, goal, 0
-        self._since += 1
-        sim.step(robot_route=self._route)
+        step_towards(self, goal, stop_short)
 
     def distance_to(self, person: Any) -> float:
         return float(np.linalg.norm(self.sim.robot.xy - person.xy))

@@ -43,7 +43,6 @@ __all__ = [
     "run_null_robot",
 ]
 
-_REROUTE_STEPS = 10  # a new roadmap route every second at dt = 0.1 s
 _STILL_SECONDS = 10.0
 _MIN_SECONDS = 15.0
 LEAD_SECONDS = 2.0  # the lead robot drives where the person will be this much later
@@ -209,26 +208,9 @@ class NullRun:
         >>> run.drive_to(None); run.sim.step_count
         1
         """
-        from factorgraph_nl.evaluation.demonstrators import _cut_short
+        from factorgraph_nl.evaluation.demonstrators import step_towards
 
-        sim = self.sim
-        if goal is None:
-            self._route = None
-            sim.step(robot_route=None)
-            return
-        goal = np.asarray(goal, float)
-        stale = self._route is None or self._since >= _REROUTE_STEPS
-        moved = self._route_goal is None or np.linalg.norm(goal - self._route_goal) > 0.5
-        if stale or moved:
-            try:
-                route = self.world.roadmap.route(sim.robot.xy, goal)
-            except Exception:  # unreachable: stand still
-                route = None
-            if route is not None and stop_short > 0:
-                route = _cut_short(route, stop_short)
-            self._route, self._route_goal, self._since = route, goal, 0
-        self._since += 1
-        sim.step(robot_route=self._route)
+        step_towards(self, goal, stop_short)
 
     def everyone_still(self) -> bool:
         """Whether every person has moved less than 0.2 m over the last 10 s (and 15 s have
