@@ -75,6 +75,17 @@ def test_a_walker_predicted_into_a_standing_robot_makes_standing_cost_contact():
     assert clearance_costs(away, {"w": walker}, dt=1.0)[0] < CONTACT_COST
 
 
+def test_someone_who_moves_with_the_robot_is_scored_on_each_robot_future():
+    # Rows (N, F, 2): the person being brought stops a metre behind wherever the robot
+    # stops. Their independent forecast (walking on through the robot's stop) would make
+    # every stop a contact.
+    stop = np.array([[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [2.0, 0.0]]])
+    behind = PersonalSpace(np.array([[[-1.0, 0.0], [0.0, 0.0], [1.0, 0.0], [1.0, 0.0]]]))
+    walks_on = PersonalSpace(np.array([[-1.0, 0.0], [0.0, 0.0], [1.0, 0.0], [2.0, 0.0]]))
+    assert clearance_costs(stop, {"guest": behind}, dt=1.0)[0] < CONTACT_COST
+    assert clearance_costs(stop, {"guest": walks_on}, dt=1.0)[0] >= CONTACT_COST
+
+
 def test_someone_already_touching_counts_only_if_the_robot_comes_closer():
     person = PersonalSpace(np.tile([0.2, 0.0], (3, 1)))
     stay = np.zeros((1, 3, 2))

@@ -134,7 +134,8 @@ def follow_states(
 
     The robot drives ``walk`` (which ends where the person is) and then the person's own
     continuation, at up to ``robot_speed``, never within :data:`TRAIL_GAP` behind them
-    along that way, and never back.
+    along that way nor in a straight line (where the way doubles back it waits), and
+    never back.
 
     Examples
     --------
@@ -142,6 +143,9 @@ def follow_states(
     >>> ahead = np.array([[[3.5, 0.0], [4.0, 0.0], [4.5, 0.0]], [[3.0, 0.0]] * 3])
     >>> follow_states(walk, ahead, dt=1.0, robot_speed=1.2)[:, :, 0].round(1).tolist()
     [[1.2, 2.4, 3.3], [1.2, 1.8, 1.8]]
+    >>> hairpin = np.array([[[3.0, 1.0], [2.0, 1.0], [1.0, 1.0]]])  # they turn back
+    >>> follow_states(walk, hairpin, dt=1.0, robot_speed=1.2).round(1).tolist()
+    [[[1.2, 0.0], [1.2, 0.0], [2.4, 0.0]]]
     """
     walk = np.asarray(walk, dtype=float).reshape(-1, 2)
     ahead = np.asarray(continuations, dtype=float)
@@ -149,9 +153,20 @@ def follow_states(
     rollout = np.concatenate([np.broadcast_to(walk, (count, *walk.shape)), ahead], axis=1)
     cum = arc_lengths(rollout)
     person_arc = cum[:, len(walk) :]  # where the person is along it at each future step
-    reach = robot_speed * dt * np.arange(1, steps + 1)
-    robot_arc = np.clip(np.minimum(reach, person_arc - TRAIL_GAP), 0.0, None)
-    robot_arc = np.maximum.accumulate(robot_arc, axis=1)  # never back along the trail
+    step_length = robot_speed * dt
+    # Step by step, so that a robot held back (by the gap, or waiting at a hairpin) catches
+    # up at its own speed, not in one jump. The gap along the way is not the gap between
+    # them where the way doubles back (round a desk): there it waits where it is until the
+    # person is TRAIL_GAP away in a straight line too.
+    robot_arc = np.zeros((count, steps))
+    arc = np.zeros(count)
+    for step in range(steps):
+        limit = np.minimum(arc + step_length, person_arc[:, step] - TRAIL_GAP)
+        trial = np.maximum(arc, limit)  # never back along the trail
+        point = resample_polylines(rollout, cum, trial[:, None])[:, 0]
+        close = np.linalg.norm(point - ahead[:, step], axis=-1) < TRAIL_GAP - 1e-9
+        arc = np.where(close & (trial > arc), arc, trial)
+        robot_arc[:, step] = arc
     return resample_polylines(rollout, cum, robot_arc)
 
 

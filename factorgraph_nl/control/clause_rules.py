@@ -19,7 +19,7 @@ from factorgraph_nl.control.controller_config import LEADING_VERBS, Outcome, Rep
 from factorgraph_nl.control.replanning import met_in_history
 from factorgraph_nl.graph.structure import MEETING_PLACE_RELATIONS
 from factorgraph_nl.models.registry import in_families
-from factorgraph_nl.models.verb_roles import collects_landmark, modelled_verb
+from factorgraph_nl.models.verb_roles import collects_landmark, evades_landmark, modelled_verb
 
 __all__ = ["ClauseRules"]
 
@@ -91,6 +91,23 @@ class ClauseRules:
             return False
         return met_in_history(self.log.robot_xy[None], self.log.person_xy(name)[None], places)
 
+    def _reached_under_standing_order(self) -> bool:
+        # "Avoid Maria on your way to the copy room": the avoid says how to get there, not
+        # when the trip ends. Once inside the place, the trip is over, though the avoided
+        # person walks on (towards the place, perhaps: then the best plan would leave it
+        # again, and the robot would wait about until they caught it up).
+        start = self._group_start(self.active)
+        if not any(evades_landmark(modelled_verb(self.sdcs[k])) for k in range(start, self.active)):
+            return False
+        last = self.sdcs[self.active]
+        where = self.groundings.get(self.active)
+        if last.verb is not None or (last.relation_name or "") not in MEETING_PLACE_RELATIONS:
+            return False  # ("towards L", "past L": not a place to end inside)
+        if not where or where["kind"] != "place":
+            return False
+        place = self.world.places.place(where["name"])
+        return bool(np.asarray(place.contains(self.log.robot_xy[None]), dtype=bool)[0])
+
     def _still(self, plan: Any, graph: Any) -> bool:
         # Every clause in the graph counts: "follow the person | to the lounge" is one task,
         # and it is not over while the person walks on to their spot in the lounge.
@@ -153,9 +170,11 @@ class ClauseRules:
         met = self._met()
         if met is False and not stalled:
             return  # a meeting that has not happened is not done, however still it looks
+        reached = self._reached_under_standing_order()
+        arrived = arrived or reached
         if not ((converged and (rising or flat)) or arrived or stalled or met):
             return
-        if not met and not self._still(plan, graph):
+        if not (met or reached) and not self._still(plan, graph):
             return
         reason = (
             "met"

@@ -35,6 +35,12 @@ status ``completed``), when
   the robot does gets it further (a conjunct that can no longer hold, "meet me | in the
   living room" once the speaker has walked on), so the run moves on rather than circling.
 
+* **reached**: a destination under a standing order ("avoid Maria | on your way to the
+  copy room") is done once the robot is inside the place (relations that end inside it:
+  to, into, in, at, inside). The avoid says how to get there, not when the trip ends; the
+  plan, which keeps scoring the avoid over its whole horizon, would otherwise leave the
+  place again as the avoided person walks towards it, and wait about until caught up.
+
 * **met**: a ``meet`` clause is over once the robot has come within ``MEET_RADIUS``
   (Hall's personal zone, 1.2 m) of its person, inside the meeting place when the command
   names one ("meet me | in the living room"), even though the person walks on: a
@@ -70,7 +76,9 @@ to pass and go on (:mod:`factorgraph_nl.candidates.yield_paths`).
 
 Between re-plans the robot drives the plan it committed to: a new best plan replaces it
 only when it is more than ``hysteresis`` nats better than the best continuation of the
-current one (otherwise near-equal plans take turns and the robot dithers).
+current one (otherwise near-equal plans take turns and the robot dithers). Near ties
+(within ``tolerance``) go to staying put over moving, and to going on over waiting for
+someone to pass (:mod:`factorgraph_nl.control.plan_choice`).
 
 The robot never sees the judge; these two rules, on the model's own costs, decide. An
 ``avoid`` clause without a destination is a standing order: at ``max_time`` it counts as
@@ -102,9 +110,9 @@ from factorgraph_nl.control.expected_futures import expected_futures
 from factorgraph_nl.control.graph_building import build_graph, with_observations
 from factorgraph_nl.control.observations import Action, Observation, ObservationLog
 from factorgraph_nl.control.personal_space import VELOCITY_SECONDS, KeepClear, person_velocities
-from factorgraph_nl.control.planning import FALLBACK_BACKEND, solve_or_fallback
+from factorgraph_nl.control.plan_choice import PlanChoice
+from factorgraph_nl.control.planning import solve_or_fallback
 from factorgraph_nl.control.replanning import (
-    _continues,
     _horizon_for,
     _likely_continuations,
     _pieces,
@@ -122,7 +130,7 @@ from factorgraph_nl.sdc import SDC
 __all__ = ["Controller"]
 
 
-class Controller(ClauseRules):
+class Controller(ClauseRules, PlanChoice):
     """Algorithm 2 on one run: observations in (:meth:`tick`), routes to drive out.
 
     A driver calls :meth:`tick` once per step of ``dt`` seconds with what the robot sees
@@ -436,42 +444,6 @@ class Controller(ClauseRules):
         return Budget(
             max_seconds=left, max_candidates=None if budget is None else budget.max_candidates
         )
-
-    def _score_candidates(self, graph: GroundingGraph) -> Any:
-        # The best of the graph's own candidates. Beam and max_product grow paths of their
-        # own, so asked for the cost of "stay" they would return their best plan instead.
-        backend = self.config.backend
-        if backend not in ("exact", "enumerate", "pgmpy"):
-            backend = FALLBACK_BACKEND
-        return solve_or_fallback(graph, backend, self.config.budget)[0]
-
-    def _commit(self, graph: GroundingGraph, best: Any, stay: Any) -> Any:
-        """The plan to execute: the previous one continued, unless the best beats it.
-
-        Re-planning every second from a new position, near-equal plans (every path whose
-        piece ends in the kitchen scores alike) would take turns and the robot would dither.
-        The continuations of the previous plan's pathlets are planned on their own; the
-        best of them is kept while it costs at most ``hysteresis`` nats more than the best.
-        Staying put wins every near tie (within ``tolerance``): when no motion is a better
-        example of the command than stopping, moving on only invents new work (a brought
-        person keeps walking after a robot that keeps driving).
-        """
-        if stay.cost <= best.cost + self.config.tolerance:
-            return stay
-        # Plans are compared by label: a backend that grows its own paths (beam,
-        # max_product) returns a plan whose indices refer to its own candidates.
-        if self.config.hysteresis <= 0 or self._pieces is None:
-            return best
-        if _continues(self._pieces, _pieces(best.assignment["robot_path"])):
-            return best
-        labels = graph.evidence.robot.labels
-        keep = [i for i, label in enumerate(labels) if _continues(self._pieces, _pieces(label))]
-        if not keep:
-            return best
-        continued = self._score_candidates(_restricted(graph, keep))
-        if continued.cost <= best.cost + self.config.hysteresis:
-            return continued
-        return best
 
     def _check_reachable(self, graph: GroundingGraph, plan: Any, first: int) -> None:
         roadmap = self.world.roadmap

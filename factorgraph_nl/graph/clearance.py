@@ -37,6 +37,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from factorgraph_nl.graph.couplings import robot_dependent_column
 from factorgraph_nl.graph.factors import Factor
 from factorgraph_nl.world.personal_space import CONTACT_DISTANCE, PersonalSpace
 
@@ -55,8 +56,9 @@ CROWDING_COST = 2.0
 
 
 def _closest_during_steps(robot: np.ndarray, person: np.ndarray) -> np.ndarray:
-    """(N, F - 1) closest distance during each step, both moving straight at constant speed."""
-    relative = robot - person[None]
+    """(N, F - 1) closest distance during each step, both (N, F, 2) moving straight at
+    constant speed."""
+    relative = robot - person
     start, change = relative[:, :-1], np.diff(relative, axis=1)
     moved = np.einsum("ntd,ntd->nt", change, change)
     along = -np.einsum("ntd,ntd->nt", start, change) / np.where(moved > 0, moved, 1.0)
@@ -65,11 +67,14 @@ def _closest_during_steps(robot: np.ndarray, person: np.ndarray) -> np.ndarray:
 
 
 def _aligned(states: np.ndarray, steps: int) -> np.ndarray:
-    """``states`` cut or padded (standing at the last one) to ``steps`` rows."""
-    states = np.asarray(states, dtype=float).reshape(-1, 2)
-    if len(states) >= steps:
-        return states[:steps]
-    return np.vstack([states, np.repeat(states[-1:], steps - len(states), axis=0)])
+    """``states`` (F, 2) or (N, F, 2) cut or padded (standing at the last) to ``steps``."""
+    states = np.asarray(states, dtype=float)
+    if states.ndim == 2:
+        states = states.reshape(-1, 2)
+    if states.shape[-2] >= steps:
+        return states[..., :steps, :]
+    pad = np.repeat(states[..., -1:, :], steps - states.shape[-2], axis=-2)
+    return np.concatenate([states, pad], axis=-2)
 
 
 def clearance_costs(
@@ -78,7 +83,8 @@ def clearance_costs(
     """The contact and crowding cost (nats, >= 0) of each robot future (N, F, 2).
 
     ``robot[:, 0]`` is the robot's current state; each person's ``states`` start at the
-    same step.
+    same step, (F, 2), or (N, F, 2) for someone whose motion depends on the robot's (one
+    row per robot future: a person who comes along behind it, or pursues it).
 
     Examples
     --------
@@ -99,8 +105,9 @@ def clearance_costs(
         person = _aligned(space.states, steps)
         if not np.isfinite(person).all():
             continue
+        person = np.broadcast_to(person, robot.shape)
         during = _closest_during_steps(robot, person)  # (N, F - 1)
-        now = np.linalg.norm(robot[:, 0] - person[0], axis=-1)  # (N,)
+        now = np.linalg.norm(robot[:, 0] - person[:, 0], axis=-1)  # (N,)
         # Someone already within contact: only coming closer still is contact.
         limit = np.minimum(CONTACT_DISTANCE, now - 1e-6)[:, None]
         total += CONTACT_COST * (during < limit).sum(axis=1)
@@ -125,6 +132,14 @@ class ClearanceFactor(Factor):
 
     def compute(self, graph: GroundingGraph) -> np.ndarray:
         paths = graph.paths(self.variables[0])
-        spaces = getattr(graph.evidence, "personal_spaces", {}) or {}
+        spaces = dict(getattr(graph.evidence, "personal_spaces", {}) or {})
+        for name, space in spaces.items():
+            # Someone who comes along behind the robot, or pursues it, moves with each robot
+            # path: against their independent forecast, every stop in front of a person
+            # being brought would count as being walked into.
+            coupled = robot_dependent_column(graph, f"person_path[{name}]")
+            if coupled is not None:
+                states = coupled[1][:, paths.history_steps - 1 :]
+                spaces[name] = PersonalSpace(states, space.soft_margin)
         future = paths.states[:, paths.history_steps - 1 :]
         return 0.0 - clearance_costs(future, spaces, dt=paths.dt)

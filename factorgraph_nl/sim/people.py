@@ -67,7 +67,7 @@ _REJOIN_REACH = 2.0  # m of the route ahead in which the nearest point is looked
 _LOOKAHEAD = 0.5  # m: they head for the route this far beyond the nearest point on it
 _OFF_ROUTE = 1.5  # m: pushed farther than this from the route, they route again
 _STALL_NEAR = 1.0  # m: this close to the end of a walk ...
-_STALL_SPEED = 0.1  # m/s: ... barely moving ...
+_STALL_SPEED = 0.1  # m/s: ... barely getting nearer it ...
 _STALL_SECONDS = 2.0  # s: ... for this long (someone stands there), they count as arrived
 
 
@@ -432,8 +432,14 @@ class Person:
         if hop > 1e-9:
             self.heading = float(np.arctan2(xy[1] - self.xy[1], xy[0] - self.xy[0]))
         wanted = self.target is not None and np.linalg.norm(self.target - self.xy) > 1e-9
-        stalling = self.steered and wanted and hop < _STALL_SPEED * dt
-        if stalling and self._route is not None and self._route_left() < _STALL_NEAR:
+        # Progress is measured towards the walk's end, not as speed: someone circling a
+        # spot another stands on (local motion slides them round) gets no nearer either.
+        stalling = False
+        if self.steered and wanted and self._route is not None:
+            end = self._route[-1]
+            progress = float(np.linalg.norm(self.xy - end) - np.linalg.norm(xy - end))
+            stalling = progress < _STALL_SPEED * dt
+        if stalling and self._route_left() < _STALL_NEAR:
             self._stalled += dt  # someone stands where they want to be
         else:
             self._stalled = 0.0

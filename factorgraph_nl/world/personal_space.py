@@ -64,10 +64,11 @@ class PersonalSpace:
     """A person's predicted motion and the margin a plan keeps from it.
 
     ``states`` (F, 2) are where the person is predicted to be from now on, at the
-    planner's step; ``soft_margin`` (m) is the distance inside which the plan pays for
-    crowding them (:data:`PERSONAL` for a bystander, :data:`PERSONAL_CLOSE` for someone
-    the command asks the robot to approach). Closer than :data:`CONTACT_DISTANCE` is
-    contact, whatever the margin.
+    planner's step ((N, F, 2), one row per robot path, for someone who moves with the
+    robot: they come along behind it, or pursue it); ``soft_margin`` (m) is the distance
+    inside which the plan pays for crowding them (:data:`PERSONAL` for a bystander,
+    :data:`PERSONAL_CLOSE` for someone the command asks the robot to approach). Closer
+    than :data:`CONTACT_DISTANCE` is contact, whatever the margin.
 
     Examples
     --------

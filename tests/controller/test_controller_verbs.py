@@ -33,7 +33,6 @@ KNOWN_MISSES: dict[str, str] = {}
 #: stepped round it, and no longer does (marked expected failures until fixed; may only
 #: shrink): reported in the release note with their reasons.
 REGRESSED: dict[str, str] = {
-    "aws_follow": "stops short of the person at the bedroom's edge and ends outside it",
     "willow_avoid": "passes the person who walks at it at 2.4 m (the judge asks 2.5 m)",
 }
 

@@ -19,12 +19,10 @@ from factorgraph_nl.sim.scenario import Scenario, default_scenario, load_scenari
 
 DATA = Path(__file__).resolve().parents[2] / "factorgraph_nl" / "data"
 CORPORA = ("evaluation", "evaluation_beyond", "evaluation_tuw")
-#: Scenarios that steered people made unfair and that are not fixed yet: a straight (and a
-#: leading) robot parks in the doorway of the destination first, the person, who now steps
-#: round the robot instead of through it, stops short of it, and the follow rule holds
-#: because the person hardly walked after the robot got ahead. Strict: a fixed one fails
-#: here until it is taken off. May only shrink.
-KNOWN_UNFAIR = {"evaluation:follow_man_robot_lab", "evaluation:follow_aws_nurse_bedroom"}
+#: Scenarios a null robot still passes (strict xfail: a fixed one fails here until it is
+#: taken off). May only shrink; empty since people who cannot get nearer the end of their
+#: walk (someone stands on it) count as arrived instead of circling it.
+KNOWN_UNFAIR: set[str] = set()
 
 
 def _corpus_cases():

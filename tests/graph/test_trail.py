@@ -111,6 +111,20 @@ def test_the_follower_keeps_the_gap_and_its_speed_and_never_backs_up():
     np.testing.assert_allclose(states[1, :, 0], [1.2, 2.4, 3.6, 3.8, 3.8, 3.8, 3.8, 3.8])
 
 
+def test_where_the_way_doubles_back_the_follower_waits_for_a_straight_line_gap():
+    # The person walks on round a hairpin (east along y = 1, back west along y = 2): a gap
+    # kept only along the way would put the robot 1 m from them across the bend.
+    walk = _line([0.0, 2.0, 4.0])
+    back = np.array([[4.8, 1.0], [5.2, 1.5], [4.8, 2.0], [4.0, 2.0], [3.2, 2.0], [2.4, 2.0]])
+    held = _line([4.4, 4.6, 4.6, 4.6, 8.0, 11.0])  # stands, then walks off briskly
+    for person in (back, held):
+        robot = follow_states(walk, person[None], dt=1.0, robot_speed=1.2)[0]
+        path = np.vstack([[0.0, 1.0], robot])
+        assert (np.linalg.norm(robot - person, axis=-1) >= TRAIL_GAP - 1e-9).all()
+        # it catches up at its own speed after waiting, never in one jump
+        assert np.linalg.norm(np.diff(path, axis=0), axis=-1).max() <= 1.2 + 1e-9
+
+
 @pytest.fixture(scope="module")
 def follow_graph():
     walked = _line(np.linspace(3.0, 7.8, 7))  # 0.8 m/s east, robot behind at x = 1.5

@@ -98,6 +98,27 @@ def test_a_person_walking_at_a_standing_robot_steps_round_it(roadmap, walls) -> 
     assert np.abs(track[:, 1] - 8.5).max() > 0.4  # by stepping aside
 
 
+def test_a_walker_whose_spot_the_robot_stands_on_stops_next_to_it(roadmap, walls) -> None:
+    # ORCA slides someone whose goal is taken round it; counted by speed, they circled the
+    # robot for the rest of the run. Counted by getting nearer, they stop beside it.
+    goal = np.array([6.0, 8.5])
+    walker = Person(
+        "bob",
+        (3.0, 8.5),
+        BehaviorSpec("walk_to", speed=0.8),
+        Navigator.from_roadmap(roadmap),
+        goals=[goal.copy()],
+    )
+    sim = steered(goal, [walker], roadmap, walls)  # the robot stands on the walker's goal
+    for _ in range(200):
+        sim.step(robot_route=goal)
+    track = sim.person_history("bob")
+    distance = np.linalg.norm(track - goal, axis=1)
+    assert walker.done  # counts as arrived
+    assert distance.min() > 0.45 and distance[-1] < 1.0  # next to the robot, not on it
+    assert np.linalg.norm(track[-1] - track[-40]) < 0.05  # and stands there (last 4 s)
+
+
 def test_the_same_seed_gives_the_same_run(roadmap, walls) -> None:
     def run(seed):
         navigator = Navigator.from_roadmap(roadmap)
