@@ -96,6 +96,7 @@ from typing import Any
 
 import numpy as np
 
+from factorgraph_nl.candidates.pursuit import PURSUES
 from factorgraph_nl.control.clause_rules import ClauseRules
 from factorgraph_nl.control.controller_config import (
     DESTINATION_VERBS,
@@ -363,6 +364,18 @@ class Controller(ClauseRules, PlanChoice):
         self._key = key
         return graph
 
+    def _stretched_for_pursuit(self, graph: GroundingGraph) -> GroundingGraph:
+        # Against a pursuer the horizon decides what is a trap: over 20 s a dead end ahead
+        # looks safe, because the pursuer reaches it later (willow_avoid: cornered at 90 s).
+        # Stretched once; the graph is kept, and re-instantiated, for the rest of the phase.
+        longest = min(self.config.pursuit_horizon, self.config.max_horizon)
+        if graph.config.horizon_seconds >= longest:
+            return graph
+        couplings = graph.evidence.person_couplings.values()
+        if not any(coupling.label == PURSUES for coupling in couplings):
+            return graph
+        return stretched(graph, longest)
+
     def _check_phrases(self, graph: GroundingGraph, first: int) -> None:
         for factor in graph.factors:
             if factor.kind != "landmark" or factor.sdc is None:
@@ -378,6 +391,7 @@ class Controller(ClauseRules, PlanChoice):
         try:
             history, people = self._evidence()
             graph = self._graph_for(history, people)
+            graph = self._stretched_for_pursuit(graph)
             phase = {"key": (self._first(), self._last()), "driving": self._pieces or ()}
             graph = self._yielder.augment(graph, **phase)
             if self._yielder.wanted and self._yielder.wanted > graph.config.horizon_seconds:

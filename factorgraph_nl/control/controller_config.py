@@ -87,6 +87,9 @@ class ControllerConfig:
     hysteresis: float = 1.0
     futures: str = "expected"
     max_horizon: float = 60.0
+    #: Seconds planned ahead once someone the robot keeps away from walks after it: a dead
+    #: end 20 s ahead is a trap only a pursuer arriving later springs (module docstring).
+    pursuit_horizon: float = 40.0
     stall_replans: int = 30
     budget: Any = None
 

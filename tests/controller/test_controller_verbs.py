@@ -32,9 +32,7 @@ KNOWN_MISSES: dict[str, str] = {}
 #: Shipped scenarios the planner obeyed before the robot kept clear of people and people
 #: stepped round it, and no longer does (marked expected failures until fixed; may only
 #: shrink): reported in the release note with their reasons.
-REGRESSED: dict[str, str] = {
-    "willow_avoid": "passes the person who walks at it at 2.4 m (the judge asks 2.5 m)",
-}
+REGRESSED: dict[str, str] = {}
 
 
 @cache
