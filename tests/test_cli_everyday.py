@@ -34,7 +34,7 @@ def test_a_misspelt_object_word_gets_a_did_you_mean(capsys, tmp_path) -> None:
 @pytest.mark.parametrize(
     ("command", "expected"),
     [
-        ("Turn left at the kitchen.", "clause 0 ('Turn left') has a verb the planner cannot plan"),
+        ("Turn left at the kitchen.", "clause 1 ('Turn left') has a verb the planner cannot plan"),
         ("Go right.", "has a relation the planner cannot plan 'right'"),
     ],
 )

@@ -34,16 +34,17 @@ def clause_text(command: str, sdc: SDC) -> str:
 
 
 def clause_place(command: str, k: int, sdc: SDC) -> str:
-    """How messages name clause ``k``: its number and its words.
+    """How messages name clause ``k`` (from 0): its number as a user counts (from 1), and
+    its words.
 
     Examples
     --------
     >>> from factorgraph_nl.language import parse_command
     >>> parsed = parse_command("Go to the kitchen")
     >>> clause_place(parsed.command, 0, parsed.sdcs[0])
-    "clause 0 ('Go to the kitchen')"
+    "clause 1 ('Go to the kitchen')"
     """
-    return f"clause {k} ({clause_text(command, sdc)!r})"
+    return f"clause {k + 1} ({clause_text(command, sdc)!r})"
 
 
 def check_plannable(command: str, sdcs: Sequence[SDC]) -> None:
@@ -56,7 +57,7 @@ def check_plannable(command: str, sdcs: Sequence[SDC]) -> None:
     >>> check_plannable(parsed.command, parsed.sdcs)
     Traceback (most recent call last):
     ...
-    factorgraph_nl.errors.UnknownNameError: clause 1 ('turn left') has a verb the planner \
+    factorgraph_nl.errors.UnknownNameError: clause 2 ('turn left') has a verb the planner \
 cannot plan 'turn'; valid choices: ...
     """
     from factorgraph_nl.models.registry import names

@@ -109,8 +109,8 @@ def _check_reachable(graph: Any, world: Any, robot: Any) -> None:
             break
         else:
             raise GraphError(
-                f"clause {k}'s landmark cannot be reached on the roadmap from the robot's start "
-                f"({'; '.join(problems)})",
+                f"clause {k + 1}'s landmark cannot be reached on the roadmap from the robot's "
+                f"start ({'; '.join(problems)})",
                 value=sdc.landmark_text,
                 fix="name a place the robot can drive to, or start the robot where it can",
             )

@@ -219,7 +219,7 @@ def judge(
     >>> verdict.ok, verdict.clauses[0].satisfied_step
     (True, 8)
     >>> verdict.summary
-    "obeyed: clause 0 go to 'the kitchen' held from step 8 (t=8.0 s)"
+    "obeyed: clause 1 go to 'the kitchen' held from step 8 (t=8.0 s)"
 
     Someone standing on the way is touched, whatever the command says:
 
@@ -246,7 +246,7 @@ def judge(
     >>> steps = tuple(TraceStep(0.1 * k, (30.0 + k, 13.0)) for k in range(10))
     >>> run = Trace("Go to the galley.", to_galley, "willow", 0.1, "completed", steps)
     >>> judge(run, places=galley).summary
-    "obeyed: clause 0 go to 'the galley' held from step 7 (t=0.7 s)"
+    "obeyed: clause 1 go to 'the galley' held from step 7 (t=0.7 s)"
     >>> judge(run).summary  # doctest: +ELLIPSIS
     "not obeyed: ... names no place, object or person in the places of map 'willow' (...); fix: ..."
     >>> shutil.rmtree(folder)
@@ -367,16 +367,17 @@ def _verdict(
         return done(False, "not obeyed: no clauses to judge")
     bad = next((r for r in results if r.ok is False), None)
     if bad is not None:
-        return done(False, f"not obeyed: clause {bad.index} {bad.describe()}: {bad.reason}")
+        return done(False, f"not obeyed: clause {bad.index + 1} {bad.describe()}: {bad.reason}")
     unjudged = next((r for r in results if r.ok is None), None)
     if unjudged is not None:
         return done(
-            None, f"not judged: clause {unjudged.index} {unjudged.describe()}: {unjudged.reason}"
+            None,
+            f"not judged: clause {unjudged.index + 1} {unjudged.describe()}: {unjudged.reason}",
         )
     parts = []
     for r in results:
         step = r.satisfied_step if r.satisfied_step is not None else r.start_step or 0
         parts.append(
-            f"clause {r.index} {r.describe()} held from step {step} (t={motion.t[step]:.1f} s)"
+            f"clause {r.index + 1} {r.describe()} held from step {step} (t={motion.t[step]:.1f} s)"
         )
     return done(True, "obeyed: " + "; ".join(parts))

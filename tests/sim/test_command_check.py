@@ -28,12 +28,12 @@ def test_an_unplannable_verb_names_the_clause_and_the_verbs() -> None:
     with pytest.raises(UnknownNameError) as caught:
         _check("Go to the kitchen, then dance")
     message = str(caught.value)
-    assert "clause 1 ('dance')" in message and "'dance'" in message
+    assert "clause 2 ('dance')" in message and "'dance'" in message
     assert "follow" in message and "fix:" in message and "\n" not in message
 
 
 def test_an_unplannable_relation_is_refused() -> None:
-    with pytest.raises(UnknownNameError, match=r"clause 0 \('Go right'\) has a relation"):
+    with pytest.raises(UnknownNameError, match=r"clause 1 \('Go right'\) has a relation"):
         _check("Go right.")
 
 
@@ -118,6 +118,6 @@ def test_a_landmark_the_roadmap_cannot_reach_is_refused() -> None:
         variables={"landmark[0]": None},
         domain_entities=lambda variable: [vault],
     )
-    with pytest.raises(GraphError, match="clause 0's landmark cannot be reached") as caught:
+    with pytest.raises(GraphError, match="clause 1's landmark cannot be reached") as caught:
         _check_reachable(graph, SimpleNamespace(roadmap=Roadmap()), (0.0, 0.0))
     assert "place 'vault'" in str(caught.value) and "fix:" in str(caught.value)

@@ -34,7 +34,7 @@ def test_go_to_fails_short_of_the_place(relation: str) -> None:
     verdict = run(path((8, 0, 8)), sdc("go", relation, "the kitchen"))
     assert not verdict.ok
     assert "2.0 m outside 'kitchen'" in verdict.clauses[0].reason
-    assert verdict.summary.startswith("not obeyed: clause 0 go")
+    assert verdict.summary.startswith("not obeyed: clause 1 go")
 
 
 def test_go_to_fails_when_it_passes_through_and_leaves() -> None:

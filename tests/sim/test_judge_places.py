@@ -66,7 +66,7 @@ def test_judged_with_the_scenarios_places_the_run_is_obeyed(
     verdict = judge(read_trace(saved_trace), places=places)
     assert verdict.ok, verdict.summary
     assert verdict.clauses[0].satisfied_step == 5
-    assert verdict.summary == "obeyed: clause 0 go to 'the galley' held from step 5 (t=0.5 s)"
+    assert verdict.summary == "obeyed: clause 1 go to 'the galley' held from step 5 (t=0.5 s)"
 
 
 def test_a_grounding_to_the_galley_is_judged_the_same_way(

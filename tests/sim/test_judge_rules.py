@@ -221,7 +221,7 @@ def test_come_back_ends_near_the_start_or_the_speaker():
 def test_a_verb_with_no_rule_is_not_judged_never_obeyed_or_not():
     verdict = run(path((11, 0, 11)), {}, sdc("retreat", "from", "the kitchen"))
     assert verdict.ok is None and verdict.status == "not judged"
-    assert verdict.summary.startswith("not judged: clause 0 retreat")
+    assert verdict.summary.startswith("not judged: clause 1 retreat")
     # a failing clause beside it still makes the run not obeyed
     verdict = run(path((1, 0, 1)), {}, sdc("go", "to", "the lounge"), sdc("retreat", None, None))
     assert verdict.ok is False

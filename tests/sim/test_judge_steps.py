@@ -29,8 +29,9 @@ def judged(robot: np.ndarray, *sdcs: dict, people: dict | None = None):
     return judge(motion, list(sdcs), PLACES)
 
 
-def held(index: int, clause: str, step: int) -> str:
-    return f"clause {index} {clause} held from step {step} (t={step * DT:.1f} s)"
+def held(number: int, clause: str, step: int) -> str:
+    """The summary's words for clause ``number`` (counted from 1, as users read it)."""
+    return f"clause {number} {clause} held from step {step} (t={step * DT:.1f} s)"
 
 
 def test_two_clauses_report_steps_of_the_run() -> None:
@@ -43,7 +44,7 @@ def test_two_clauses_report_steps_of_the_run() -> None:
     assert (first.start_step, first.satisfied_step) == (0, 30)
     assert (second.start_step, second.satisfied_step) == (30, 100)
     assert verdict.summary == "obeyed: " + "; ".join(
-        [held(0, "go to 'the kitchen'", 30), held(1, "go to 'the lounge'", 100)]
+        [held(1, "go to 'the kitchen'", 30), held(2, "go to 'the lounge'", 100)]
     )
 
 
@@ -60,9 +61,9 @@ def test_three_clauses_report_steps_of_the_run() -> None:
     assert steps == [(0, 10), (10, 30), (30, 50)]
     assert verdict.summary == "obeyed: " + "; ".join(
         [
-            held(0, "go to 'the kitchen'", 10),
-            held(1, "go to 'the lounge'", 30),
-            held(2, "go to 'the kitchen'", 50),
+            held(1, "go to 'the kitchen'", 10),
+            held(2, "go to 'the lounge'", 30),
+            held(3, "go to 'the kitchen'", 50),
         ]
     )
 
@@ -76,7 +77,7 @@ def test_the_last_clause_seen_only_before_its_start_fails() -> None:
         (True, 0, 20),
         (False, 20, None),
     ]
-    assert verdict.summary.startswith("not obeyed: clause 1 go to 'the lounge': ")
+    assert verdict.summary.startswith("not obeyed: clause 2 go to 'the lounge': ")
 
 
 def test_a_final_meet_reports_the_step_of_the_run() -> None:
@@ -89,7 +90,7 @@ def test_a_final_meet_reports_the_step_of_the_run() -> None:
     assert verdict.ok, verdict.summary
     assert [(c.start_step, c.satisfied_step) for c in verdict.clauses] == [(0, 10), (10, 30)]
     assert verdict.summary == "obeyed: " + "; ".join(
-        [held(0, "go to 'the kitchen'", 10), held(1, "meet 'bob'", 30)]
+        [held(1, "go to 'the kitchen'", 10), held(2, "meet 'bob'", 30)]
     )
 
 
@@ -102,7 +103,7 @@ def test_a_standing_avoid_holds_from_its_start_and_the_next_clause_starts_there(
     assert verdict.ok, verdict.summary
     assert [(c.start_step, c.satisfied_step) for c in verdict.clauses] == [(0, 0), (0, 25)]
     assert verdict.summary == "obeyed: " + "; ".join(
-        [held(0, "avoid 'bob'", 0), held(1, "go to 'the lounge'", 25)]
+        [held(1, "avoid 'bob'", 0), held(2, "go to 'the lounge'", 25)]
     )
 
 
@@ -113,4 +114,4 @@ def test_a_broken_standing_avoid_has_no_satisfied_step() -> None:
     verdict = judged(robot, sdc("avoid", None, "bob"), TO_LOUNGE, people={"bob": bob})
     assert not verdict.ok
     assert (verdict.clauses[0].ok, verdict.clauses[0].satisfied_step) == (False, None)
-    assert verdict.summary.startswith("not obeyed: clause 0 avoid 'bob': ")
+    assert verdict.summary.startswith("not obeyed: clause 1 avoid 'bob': ")
