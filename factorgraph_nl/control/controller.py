@@ -120,6 +120,7 @@ from factorgraph_nl.control.replanning import (
     _restricted,
     _route,
 )
+from factorgraph_nl.control.unseen_people import UnseenPeople, UnseenWaiting
 from factorgraph_nl.control.yield_to_oncoming import Yielder, stretched
 from factorgraph_nl.errors import FgnlError
 from factorgraph_nl.graph.grounding_graph import GroundingGraph
@@ -131,7 +132,7 @@ from factorgraph_nl.sdc import SDC
 __all__ = ["Controller"]
 
 
-class Controller(ClauseRules, PlanChoice):
+class Controller(ClauseRules, PlanChoice, UnseenWaiting):
     """Algorithm 2 on one run: observations in (:meth:`tick`), routes to drive out.
 
     A driver calls :meth:`tick` once per step of ``dt`` seconds with what the robot sees
@@ -152,6 +153,10 @@ class Controller(ClauseRules, PlanChoice):
     aliases : {name: (str, ...)}, optional
         Other ways to refer to each person: how a command may describe them ("woman in
         the red shirt").
+    known_people : sequence of str, optional
+        People the robot was told of (the speaker included), who may be out of view when
+        a clause names them: the robot waits for them rather than failing at once
+        (:mod:`factorgraph_nl.control.unseen_people`).
 
     Examples
     --------
@@ -177,6 +182,7 @@ class Controller(ClauseRules, PlanChoice):
         command: str = "",
         speaker: str | None = None,
         aliases: Mapping[str, tuple[str, ...]] | None = None,
+        known_people: Sequence[str] = (),
     ) -> None:
         self.sdcs = tuple(sdcs)
         self.aliases = dict(aliases or {})
@@ -204,6 +210,7 @@ class Controller(ClauseRules, PlanChoice):
         #: The execution rule that keeps people clear between re-plans (None: drive the
         #: plan as it is).
         self.keep_clear: KeepClear | None = KeepClear(world.roadmap.is_free)
+        self._unseen = UnseenPeople(tuple(known_people))  # told of, not seen yet
 
     # ----------------------------------------------------------------- the loop
     def tick(self, observation: Observation, *, time_up: bool = False) -> Action | None:
@@ -408,10 +415,12 @@ class Controller(ClauseRules, PlanChoice):
             stay = self._score_candidates(_restricted(graph, [0]))
             chosen = self._commit(graph, plan, stay)
         except RunFailureError as failure:
-            self.outcome = Outcome("failed", str(failure))
+            if not self._wait_for_unseen(str(failure)):
+                self.outcome = Outcome("failed", str(failure))
             return
         except FgnlError as err:
-            self.outcome = Outcome("failed", f"cannot ground the command: {err}")
+            if not self._wait_for_unseen(str(err)):
+                self.outcome = Outcome("failed", f"cannot ground the command: {err}")
             return
         self._graph, self.plan = graph, chosen
         first = self._first()

@@ -116,6 +116,8 @@ def evaluate_entry(
             dt=sim.dt,
             command=parsed.command,
             speaker=scenario.speaker,
+            aliases={p.name: p.description for p in scenario.people if p.description},
+            known_people=[p.name for p in scenario.people if not p.crowd],
         )
         outcome = run_closed_loop(controller, sim)
         status, reason = outcome.status, getattr(outcome, "reason", "") or ""

@@ -192,6 +192,7 @@ def run_scenario(
         command=parsed.command,
         speaker=scenario.speaker,
         aliases={p.name: p.description for p in scenario.people if p.description},
+        known_people=[p.name for p in scenario.people if not p.crowd],
     )
     outcome = run_closed_loop(controller, sim, progress)
     sdcs = [s.to_json() for s in parsed.sdcs]
