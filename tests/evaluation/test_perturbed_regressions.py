@@ -34,11 +34,22 @@ FIXED = {
 }
 
 
-#: Pinned copies that no longer obey since the copies carry crowds (0-20 bystanders) and
+#: Pinned copies that fail again since the copies carry crowds (0-20 bystanders) and
 #: perception, the people steer round the robot, and the judge asks for no contact and for
-#: following from behind: these copies are not the situations they were pinned for, and
-#: must be drawn again (the release note lists them). May only shrink.
-REDRAW = set(FIXED) | {("meet_doctor", 4, 0)}
+#: following from behind: they are no longer the situations they were pinned for, and fail
+#: for reasons of their own (listed; docs/evaluation.md). Strict: a copy that obeys again
+#: fails here until it is taken off. May only shrink.
+KNOWN_FAILING = {
+    ("bring_aws_guest_study", 2, 7): "the robot and the guest end outside the study",
+    ("bring_lead_tom_lounge", 1, 5): "never comes within 1.5 m of Tom",
+    ("compound_aws_meet_follow_me", 2, 0): "falls behind the speaker it follows",
+    ("follow_doctor_go_after", 1, 4): "leads the doctor on half his walking steps",
+    ("follow_doctor_go_after", 1, 9): "ends 3.5 m from the doctor",
+}
+KNOWN_FAILING_BEAM = {
+    ("meet_doctor", 4, 0): "ends 8 m from the doctor",
+    ("follow_maria_copy_room", 4, 0): "within 4 m of Maria on 73% of the steps",
+}
 
 
 @pytest.fixture(scope="module")
@@ -51,9 +62,11 @@ def test_a_copy_that_failed_before_its_fix_is_obeyed(entries, scenario, seed, co
     row = evaluate_entry(
         entries[scenario], demonstrators=False, perturbation=copy, perturb_seed=seed
     )
-    if (scenario, seed, copy) in REDRAW and not row["success"]:
-        pytest.xfail(f"to be drawn again: {row['verdict']}")
-    assert row["success"], f"{FIXED[scenario, seed, copy]}: {row['verdict']}"
+    key = (scenario, seed, copy)
+    if key in KNOWN_FAILING:
+        assert not row["success"], f"obeys again: take {key} off KNOWN_FAILING"
+        pytest.xfail(f"{KNOWN_FAILING[key]}: {row['verdict']}")
+    assert row["success"], f"{FIXED[key]}: {row['verdict']}"
 
 
 #: The same for the beam backend, which grows its own paths.
@@ -74,6 +87,8 @@ def test_a_beam_copy_that_failed_before_its_fix_is_obeyed(entries, scenario, see
         perturbation=copy,
         perturb_seed=seed,
     )
-    if (scenario, seed, copy) in REDRAW and not row["success"]:
-        pytest.xfail(f"to be drawn again: {row['verdict']}")
-    assert row["success"], f"{FIXED_BEAM[scenario, seed, copy]}: {row['verdict']}"
+    key = (scenario, seed, copy)
+    if key in KNOWN_FAILING_BEAM:
+        assert not row["success"], f"obeys again: take {key} off KNOWN_FAILING_BEAM"
+        pytest.xfail(f"{KNOWN_FAILING_BEAM[key]}: {row['verdict']}")
+    assert row["success"], f"{FIXED_BEAM[key]}: {row['verdict']}"
