@@ -6,8 +6,9 @@ nobody in the scene, and grounding it fails. :class:`UnseenPeople` turns that fa
 a wait while someone the robot knows of (``known``: the people its operator named, the
 speaker included) has not been seen yet: the robot drives to the place the active clauses
 name, when they name one ("meet me | in the kitchen"), and otherwise stands, re-planning as
-usual, until they come into view. After :attr:`UnseenPeople.patience` seconds without them
-the run fails, saying whom it never saw.
+usual, until they come into view (for a clause that brings them, the place is where they
+are to go, not where they are: the robot stands). After :attr:`UnseenPeople.patience`
+seconds without them the run fails, saying whom it never saw.
 
 Examples
 --------
@@ -27,6 +28,7 @@ import numpy as np
 
 from factorgraph_nl.control.controller_config import Outcome
 from factorgraph_nl.errors import FgnlError
+from factorgraph_nl.models.verb_roles import collects_landmark, modelled_verb
 
 __all__ = ["UnseenPeople", "UnseenWaiting"]
 
@@ -100,6 +102,9 @@ class UnseenWaiting:
             return True
         here = self.log.robot_xy
         self.route = here.reshape(1, 2).copy()
+        start = self._group_start(self.active)
+        if collects_landmark(modelled_verb(self.sdcs[start])):
+            return True  # "bring Tom | to the lounge": the lounge is where he goes, not he is
         for k in range(self._first(), self._group_end(self.active) + 1):
             text = self.sdcs[k].landmark_text if self.sdcs[k].verb is None else None
             try:
