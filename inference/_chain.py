@@ -20,6 +20,7 @@ cheapest prefix decides; a costlier but shorter prefix into the same state is dr
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -182,8 +183,46 @@ class ChainResult:
         )
 
 
-def solve_chain(graph: GroundingGraph, sdcs: list[int], *, horizon: int) -> ChainResult:
+_MOVES: weakref.WeakKeyDictionary[Any, tuple] = weakref.WeakKeyDictionary()
+
+
+def _moves(roadmap: Any, points: int) -> tuple:
+    """Per roadmap: every directed pathlet, its polyline, length, start and end node, piece."""
+    known = _MOVES.get(roadmap)
+    if known is None or known[0] != points:
+        moves = [(p.id, fwd) for p in roadmap.pathlets for fwd in (True, False)]
+        polys = [np.asarray(roadmap.pathlets[pid].polyline, float) for pid, _ in moves]
+        polys = [poly if fwd else poly[::-1] for poly, (_, fwd) in zip(polys, moves, strict=True)]
+        lengths = np.array(
+            [float(np.linalg.norm(np.diff(p, axis=0), axis=-1).sum()) for p in polys]
+        )
+        starts = np.array(
+            [int(roadmap.pathlets[pid].u if fwd else roadmap.pathlets[pid].v) for pid, fwd in moves]
+        )
+        ends = np.array(
+            [int(roadmap.pathlets[pid].v if fwd else roadmap.pathlets[pid].u) for pid, fwd in moves]
+        )
+        known = (points, moves, polys, lengths, starts, ends, _pieces(polys, points))
+        _MOVES[roadmap] = known
+    return known[1:]
+
+
+def solve_chain(
+    graph: GroundingGraph,
+    sdcs: list[int],
+    *,
+    horizon: int,
+    roots: list[Any] | None = None,
+    root_costs: Any = None,
+    cache: dict | None = None,
+) -> ChainResult:
     """Max-sum over the pathlet chain of ``graph``'s robot for the SDCs ``sdcs``.
+
+    ``roots`` (default: the robot's first moves, :func:`~factorgraph_nl.inference.
+    _pathlets.roots`) are where the chain starts; a root of several pieces (a path found
+    already, to be continued) grounds nothing on its own pieces. ``cache`` keeps the SDCs'
+    grounding costs on every directed pathlet between calls on the same graph; ``root_costs``
+    (one per root, default 0) is what starting from each root already costs.
 
     Examples
     --------
@@ -195,37 +234,38 @@ def solve_chain(graph: GroundingGraph, sdcs: list[int], *, horizon: int) -> Chai
     roadmap = graph.world.roadmap
     points = graph.config.segment_points
     limit = _pathlets.reach(graph)
-    roots = _pathlets.roots(graph)
-    moves = [(p.id, fwd) for p in roadmap.pathlets for fwd in (True, False)]
-    polys = [np.asarray(roadmap.pathlets[pid].polyline, float) for pid, _ in moves]
-    polys = [poly if fwd else poly[::-1] for poly, (_, fwd) in zip(polys, moves, strict=True)]
-    lengths = np.array([float(np.linalg.norm(np.diff(p, axis=0), axis=-1).sum()) for p in polys])
-    starts = np.array(
-        [int(roadmap.pathlets[pid].u if fwd else roadmap.pathlets[pid].v) for pid, fwd in moves]
-    )
-    ends = np.array(
-        [int(roadmap.pathlets[pid].v if fwd else roadmap.pathlets[pid].u) for pid, fwd in moves]
-    )
+    roots = _pathlets.roots(graph) if roots is None else list(roots)
+    moves, polys, lengths, starts, ends, move_pieces = _moves(roadmap, points)
     n_roots, n_moves = len(roots), len(moves)
     # States: roots first, then directed pathlets. A root's piece is the graph's piece 0.
-    root_set = _pathlets.to_path_set(graph, [r for r in roots if r.pieces], 1)
+    single = [r for r in roots if len(r.pieces) == 1]
+    root_set = _pathlets.to_path_set(graph, single, 1) if single else None
     root_pieces, j = [], 1
     for root in roots:
-        if root.pieces:
+        if len(root.pieces) == 1:
             root_pieces.append(root_set.segments[j, 0])
             j += 1
-        else:  # at a node already: nothing travelled yet, nothing to ground on
-            root_pieces.append(np.repeat(root.parts[0][-1:], points, axis=0))
-    pieces = np.concatenate([np.stack(root_pieces), _pieces(polys, points)])
-    ground = _grounding_costs(graph, sdcs, pieces) if sdcs else np.zeros((0, len(pieces)))
+        else:  # at a node already, or a path to continue: nothing new to ground on
+            root_pieces.append(np.repeat(root.parts[-1][-1:], points, axis=0))
+    key = ("chain grounding", tuple(sdcs), points)
+    if cache is not None and key in cache:
+        on_moves = cache[key]
+    else:
+        on_moves = _grounding_costs(graph, sdcs, move_pieces) if sdcs else np.zeros((0, n_moves))
+        if cache is not None:
+            cache[key] = on_moves
+    on_roots = (
+        _grounding_costs(graph, sdcs, np.stack(root_pieces)) if sdcs else np.zeros((0, n_roots))
+    )
+    ground = np.concatenate([on_roots, on_moves], axis=1)
     for i, root in enumerate(roots):
-        if not root.pieces:
+        if len(root.pieces) != 1:
             ground[:, i] = np.inf
     masks = 1 << len(sdcs)
     full = masks - 1
     # Every (mask, subset to ground now) pair and the cost of that subset on each piece.
     pairs = [(m, s) for m in range(masks) for s in range(masks) if not m & s]
-    subset_cost = np.zeros((masks, len(pieces)))
+    subset_cost = np.zeros((masks, n_roots + n_moves))
     for s in range(masks):
         for bit, _ in enumerate(sdcs):
             if s >> bit & 1:
@@ -261,7 +301,7 @@ def solve_chain(graph: GroundingGraph, sdcs: list[int], *, horizon: int) -> Chai
         return cost, from_mask, length
 
     start = np.full((size, masks), np.inf)
-    start[:n_roots, 0] = 0.0
+    start[:n_roots, 0] = 0.0 if root_costs is None else np.asarray(root_costs, float)
     start_len = np.zeros((size, masks))
     start_len[:n_roots] = state_len[:n_roots, None]
     cost, _, length = ground_step(start, start_len)

@@ -105,12 +105,14 @@ def to_path_set(
     *,
     with_goals: bool = False,
     groups: list[int] | None = None,
+    route: Any = None,
 ) -> PathSet:
     """ "stay" plus ``paths`` as the robot's candidates, with ``depth`` pathlet slots.
 
     ``with_goals`` adds the goal-directed variants of ``paths`` after them (``graph.goals``);
     ``groups`` (sizes of consecutive runs of ``paths``) makes them per run, the same
-    variants as one set per run would have.
+    variants as one set per run would have. ``route`` replaces the roadmap's route to a goal
+    no path passes near (e.g. by one that remembers its answers).
 
     Examples
     --------
@@ -132,7 +134,7 @@ def to_path_set(
         config,
         goals=goals,
         segment_is_free=graph.world.roadmap.segment_is_free if goals else None,
-        route=graph.world.roadmap.route if goals else None,
+        route=(route or graph.world.roadmap.route) if goals else None,
         groups=groups,
     )
 

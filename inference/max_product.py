@@ -38,6 +38,7 @@ import numpy as np
 from factorgraph_nl.errors import BackendError
 from factorgraph_nl.inference import _pathlets
 from factorgraph_nl.inference._chain import decomposable_sdcs, solve_chain
+from factorgraph_nl.inference._refine import PathPool
 from factorgraph_nl.inference._scoring import state_costs
 from factorgraph_nl.inference.enumerate import has_paths, person_pairs
 from factorgraph_nl.inference.registry import UNLIMITED, Budget, backend, report
@@ -62,6 +63,14 @@ class MaxProduct:
         Chain paths re-scored exactly with every factor.
     max_table : int
         Largest intermediate table variable elimination may build.
+    refine_width : int
+        Cheapest paths whose pathlet neighbours each refinement round scores.
+    refine_rounds : int
+        Most refinement rounds.
+    refine_cuts : int
+        Cut points per path from which a refinement round continues it by the chain.
+    refine_gain : float
+        Refinement stops after a round that lowers the best cost by less (nats).
 
     Examples
     --------
@@ -77,28 +86,26 @@ class MaxProduct:
     horizon: int = 30
     rescore: int = 64
     max_table: int = 10**7
+    refine_width: int = 8
+    refine_rounds: int = 8
+    refine_cuts: int = 8
+    refine_gain: float = 1e-3
 
     def can_run(self, graph: GroundingGraph) -> bool | str:
-        """True, or why max-sum would not be exact enough (or too big) here.
+        """True, or why variable elimination would be too big here (built graphs: always True).
 
         Examples
         --------
         >>> from factorgraph_nl.testing import corridor_world, sdc
-        >>> from factorgraph_nl.graph.grounding_graph import GroundingGraph
         >>> from factorgraph_nl.control import build_graph
         >>> from factorgraph_nl.candidates.breadth_first import CandidateConfig
         >>> g = build_graph([sdc("follow", None, "the person")], corridor_world(),
         ...     history=[2.0, 1.0], people={"person": [[5.0, 1.0]]},
         ...     candidates=CandidateConfig(depth=2, max_paths=10, horizon_seconds=8))
-        >>> MaxProduct().can_run(g)
-        'max_product: no SDC decomposes over pathlets (verb factors score whole ...'
+        >>> MaxProduct().can_run(g)  # no SDC decomposes, and it still plans
+        True
         """
         if has_paths(graph):
-            if not decomposable_sdcs(graph):
-                return (
-                    "max_product: no SDC decomposes over pathlets (verb factors score whole "
-                    "person paths); use enumerate or beam"
-                )
             return True
         biggest = _elimination_order(graph)[1]
         if biggest > self.max_table:
@@ -124,33 +131,56 @@ class MaxProduct:
             report(candidates=0, note="exact variable elimination")
             return graph.plan(assignment, backend=self.name)
         clock = budget.start()
+        pool = PathPool(graph, clock, person_pairs(graph))
+        # 1. The graph's own candidates, exactly as enumerate scores them: nothing
+        #    enumeration would find is missed.
+        pool.score_set(graph.paths("robot_path"), view=graph)
+        # The first moves again, with the goal-directed variants of each (graph.goals).
+        pool.score_set(_pathlets.to_path_set(graph, _pathlets.roots(graph), 1, with_goals=True))
+        # 2. The chain's best paths for the SDCs that decompose over pathlets.
         sdcs = decomposable_sdcs(graph)
-        chain = solve_chain(graph, sdcs, horizon=self.horizon)
-        pairs = person_pairs(graph)
-        count = self.rescore
-        left = clock.remaining_candidates()
-        if left is not None:
-            count = max(1, min(count, left // pairs - 1))
-        paths, seen = [], set()
-        for depth, state, mask in chain.best_states(4 * count):
-            if len(paths) >= count or (budget.max_seconds and clock.exhausted()):
+        chained = 0
+        if sdcs and not clock.exhausted():
+            chain = solve_chain(graph, sdcs, horizon=self.horizon)
+            count = self.rescore
+            left = clock.remaining_candidates()
+            if left is not None:
+                count = max(1, min(count, left // pool.pairs - 1))
+            paths, seen = [], set()
+            for depth, state, mask in chain.best_states(4 * count):
+                if len(paths) >= count:
+                    break
+                path = chain.path(graph, depth, state, mask)
+                if path.pieces and path.pieces not in seen:
+                    seen.add(path.pieces)
+                    paths.append(path)
+            chained = len(paths)
+            pool.score_prefixes(paths)
+        # 3. Around the cheapest paths: the chain's continuations of each of their
+        #    prefixes, and every pathlet sequence one step away, until neither is cheaper.
+        rounds = 0
+        for _ in range(self.refine_rounds):
+            if clock.exhausted():
                 break
-            path = chain.path(graph, depth, state, mask)
-            if path.pieces and path.pieces not in seen:
-                seen.add(path.pieces)
-                paths.append(path)
-        slots = max([len(p.pieces) for p in paths] + [1])
-        # The re-scored paths also get their goal-directed variants (graph.goals).
-        candidates = _pathlets.to_path_set(graph, paths, slots, with_goals=True)
-        view = _pathlets.with_robot_paths(graph, candidates)
-        scored = state_costs(view)
-        clock.charge(len(view.variables["robot_path"].labels) * pairs)
+            before = pool.best_cost
+            if sdcs:
+                pool.complete(sdcs, width=self.refine_width, cuts=self.refine_cuts)
+            pool.refine(self.refine_width, 1)
+            rounds += 1
+            if not pool.best_cost < before - self.refine_gain:
+                break
         report(
             candidates=clock.candidates,
-            note=f"chain of {len(chain.cost) - 1} pathlets, SDCs {sdcs} exact; "
-            f"{len(paths)} paths re-scored with every factor",
+            note=f"{pool.scored} robot paths scored with every factor (the graph's own, "
+            f"{chained} chain paths for SDCs {sdcs}, {rounds} rounds of refinement)",
         )
-        return view.plan(scored.argmin(), backend=self.name)
+        row = pool.best_row
+        depth = max(row.depth, 1)
+        base = _pathlets.to_path_set(graph, [], depth)
+        row = row.with_depth(depth)
+        candidates = row if row.labels[0] == "stay" else base.concat(row)
+        view = _pathlets.with_robot_paths(graph, candidates)
+        return view.plan(state_costs(view).argmin(), backend=self.name)
 
 
 def _elimination_order(graph: GroundingGraph) -> tuple[list[str], int]:

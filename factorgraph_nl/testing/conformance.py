@@ -200,3 +200,123 @@ def check_backend(backend: Any, *, n_graphs: int = 20, seed: int = 0) -> Conform
             f"backend {name!r} refused every conformance graph: {report.skipped[:3]}"
         )
     return report
+
+
+#: Clauses the built conformance graphs draw from: every verb, with and without relations.
+BUILT_CLAUSES: tuple[tuple[str, str | None, str], ...] = (
+    ("go", "to", "the kitchen"),
+    ("go", "to", "the lounge"),
+    ("go", "past", "the lounge"),
+    ("go", "away from", "the office"),
+    ("follow", None, "the person"),
+    ("meet", None, "the person"),
+    ("avoid", None, "the person"),
+    ("bring", "to", "the kitchen"),
+)
+
+
+def built_graphs(n_graphs: int = 12, seed: int = 0) -> list[GroundingGraph]:
+    """Small graphs built from commands, with verb factors, on the corridor world.
+
+    One or two clauses of :data:`BUILT_CLAUSES`, a random start, a person walking or
+    standing somewhere else, a horizon of 5-9 s, and shallow breadth-first candidates (one
+    pathlet, at most four paths): the best plan is usually a deeper path, which a search
+    must find itself.
+
+    Examples
+    --------
+    >>> [len(g.paths("robot_path")) > 1 for g in built_graphs(2)]
+    [True, True]
+    """
+    from factorgraph_nl.candidates.breadth_first import CandidateConfig
+    from factorgraph_nl.control import build_graph
+    from factorgraph_nl.testing.graphs import corridor_world, sdc
+
+    rng = np.random.default_rng(seed)
+    world = corridor_world()
+    graphs = []
+    for _ in range(n_graphs):
+        count = int(rng.integers(1, 3))
+        clauses = [sdc(*BUILT_CLAUSES[j]) for j in rng.choice(len(BUILT_CLAUSES), count, False)]
+        start = [rng.uniform(1.0, 19.0), 1.0]
+        person = np.array([rng.uniform(1.0, 19.0), 1.0])
+        config = CandidateConfig(
+            depth=1, max_paths=4, horizon_seconds=float(rng.integers(5, 10)), max_person_paths=3
+        )
+        walked = person + np.array([rng.uniform(-1.0, 1.0), 0.0])
+        people = {"person": [person, walked]}
+        graphs.append(
+            build_graph(clauses, world, history=[start], people=people, candidates=config)
+        )
+    return graphs
+
+
+def every_path_optimum(graph: GroundingGraph) -> float:
+    """The least cost over the graph's candidates and every pathlet sequence it can plan.
+
+    The graph's own candidates (breadth-first, built and goal-directed) and every pathlet
+    sequence from the robot's first moves that starts within the horizon's reach, all
+    scored exactly with every factor (every person path, Φ minimised): the optimum a
+    search that grows its own paths must reach. (Goal-directed variants are made per
+    candidate set, one per goal, so they are not part of this reference: a search may
+    find a cheaper one.) Only for small roadmaps (it enumerates every sequence).
+
+    Examples
+    --------
+    >>> g = built_graphs(1)[0]
+    >>> from factorgraph_nl.inference.enumerate import Enumerate
+    >>> every_path_optimum(g) <= Enumerate().plan(g).cost
+    True
+    """
+    from factorgraph_nl.inference import _pathlets
+    from factorgraph_nl.inference._scoring import state_costs
+
+    reach = _pathlets.reach(graph)
+    frontier, paths = _pathlets.roots(graph), []
+    while frontier:
+        paths += [p for p in frontier if p.pieces]
+        frontier = [
+            child
+            for p in frontier
+            if p.pieces and _pathlets.path_length(p) < reach
+            for child in _pathlets.extend(graph, p)
+        ]
+    own = graph.paths("robot_path")
+    grown = _pathlets.to_path_set(graph, paths, max(len(p.pieces) for p in paths))
+    depth = max(own.depth, grown.depth)
+    fresh = [i for i, label in enumerate(grown.labels) if label not in own.labels]
+    robot = own.with_depth(depth).concat(grown.with_depth(depth).select(fresh))
+    view = _pathlets.with_robot_paths(graph, robot)
+    return float(state_costs(view).per_robot_path().min())
+
+
+def check_built_graphs(backend: Any, *, n_graphs: int = 12, seed: int = 0) -> ConformanceReport:
+    """Check ``backend`` on :func:`built_graphs` (verb factors included).
+
+    Its plan may cost no more (to 1e-9) than the least cost over the graph's candidates and
+    every pathlet sequence (:func:`every_path_optimum`), hence never more than
+    enumeration's; its cost must be the sum of its factors' costs. Raises AssertionError
+    naming the graph.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.inference.registry import get_backend
+    >>> check_built_graphs(get_backend("max_product"), n_graphs=2).ran
+    2
+    """
+    from factorgraph_nl.inference.registry import Budget, run_backend
+
+    name = getattr(backend, "name", type(backend).__name__)
+    report = ConformanceReport(name)
+    for i, graph in enumerate(built_graphs(n_graphs, seed)):
+        where = f"backend {name!r}, built graph {i} (seed {seed}): {graph!r}"
+        plan = run_backend(backend, graph, Budget())
+        total = math.fsum(plan.factor_costs.values())
+        if not abs(plan.cost - total) <= 1e-9:
+            raise AssertionError(f"{where}: cost {plan.cost} != sum of factor costs {total}")
+        best = every_path_optimum(graph)
+        if not plan.cost <= best + 1e-9:
+            raise AssertionError(f"{where}: cost {plan.cost!r}, optimum over every path {best!r}")
+        report.ran += 1
+        report.max_error = max(report.max_error, plan.cost - best)
+    return report

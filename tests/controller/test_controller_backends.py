@@ -73,16 +73,16 @@ def _walker():
     return Person("person", (6.0, 1.0), behavior, navigator, goals=[np.array([18.0, 1.0])])
 
 
-def test_a_graph_max_product_refuses_is_planned_by_enumerate_and_noted():
+def test_a_graph_the_backend_refuses_is_planned_by_enumerate_and_noted(refusing_backend):
     # "follow the person": only a verb factor, which scores whole person paths, so
-    # max_product's can_run refuses every graph of this command.
+    # the "picky" test backend's can_run refuses every graph of this command.
     sim = _sim([_walker()], max_time=30.0)
-    config = ControllerConfig(backend="max_product", candidates=CANDIDATES)
+    config = ControllerConfig(backend=refusing_backend, candidates=CANDIDATES)
     controller = Controller([sdc("follow", None, "the person")], _world(), config, dt=sim.dt)
     outcome = run_closed_loop(controller, sim)
     assert outcome.status in {"completed", "timeout"}  # not "failed": the run went on
     notes = [r.note for r in controller.replans]
-    assert notes and all("max_product refused" in n and "enumerate" in n for n in notes)
+    assert notes and all("picky refused" in n and "enumerate" in n for n in notes)
     assert float(np.linalg.norm(sim.robot.xy - np.asarray(START))) > 2.0  # it followed
 
 
@@ -90,5 +90,14 @@ def test_a_graph_the_backend_can_plan_has_no_note():
     config = ControllerConfig(backend="max_product", candidates=CANDIDATES)
     sim = _sim()
     controller = Controller([sdc("go", "to", "kitchen")], _world(), config, dt=sim.dt)
+    run_closed_loop(controller, sim)
+    assert controller.replans and all(r.note == "" for r in controller.replans)
+
+
+def test_max_product_plans_a_person_verb_with_no_fallback():
+    # What max_product refused before: a command whose only factor scores person paths.
+    sim = _sim([_walker()], max_time=20.0)
+    config = ControllerConfig(backend="max_product", candidates=CANDIDATES)
+    controller = Controller([sdc("follow", None, "the person")], _world(), config, dt=sim.dt)
     run_closed_loop(controller, sim)
     assert controller.replans and all(r.note == "" for r in controller.replans)

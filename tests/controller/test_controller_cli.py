@@ -127,14 +127,17 @@ def test_run_numbers_clauses_from_one_throughout(scenario, capsys):
     assert lines[verdict + 1].strip().startswith("SDC 1 ")
 
 
-def test_run_says_when_the_chosen_backend_was_replaced(scenario, capsys):
-    # A person-path verb: max_product refuses every re-plan, enumerate plans them.
-    main(["run", "Go to the person.", "--scenario", str(scenario), "--backend", "max_product"])
+def test_run_says_when_the_chosen_backend_was_replaced(scenario, capsys, refusing_backend):
+    # A person-path verb: the "picky" backend refuses every re-plan, enumerate plans them.
+    main(["run", "Go to the person.", "--scenario", str(scenario), "--backend", refusing_backend])
     out = capsys.readouterr().out
-    main(["run", "Go to the copy room.", "--scenario", str(scenario), "--backend", "max_product"])
+    main(["run", "Go to the copy room.", "--scenario", str(scenario), "--backend", "picky"])
     plain = capsys.readouterr().out
+    main(["run", "Go to the person.", "--scenario", str(scenario), "--backend", "max_product"])
+    planned = capsys.readouterr().out
     note = next((line for line in out.splitlines() if line.startswith("note:")), "")
     replans = int(out.split("re-plans ")[1].split(",")[0])
-    assert note.startswith(f"note: {replans} of {replans} re-plans: max_product refused")
+    assert note.startswith(f"note: {replans} of {replans} re-plans: picky refused")
     assert "planned with enumerate" in note
-    assert "note:" not in plain  # "go to the copy room" decomposes: max_product planned it
+    assert "note:" not in plain  # "go to the copy room" decomposes: picky planned it
+    assert "note:" not in planned  # max_product plans every graph

@@ -17,10 +17,13 @@ def test_compare_prints_one_row_per_backend(capsys) -> None:
     assert "kitchen" in lines[2]
 
 
-def test_compare_shows_refusals(capsys) -> None:
-    status = main(["compare", "Follow the person.", "--backends", "max_product"])
+def test_compare_shows_refusals(capsys, refusing_backend) -> None:
+    status = main(
+        ["compare", "Follow the person.", "--backends", f"max_product,{refusing_backend}"]
+    )
     out = capsys.readouterr().out
-    assert status == 0 and "refused: max_product: no SDC decomposes" in out
+    assert status == 0 and "refused: picky: no SDC decomposes" in out
+    assert "refused: max_product" not in out  # it plans every built graph
 
 
 def test_compare_unknown_backend_exits_2_with_the_names(capsys) -> None:

@@ -118,16 +118,18 @@ def test_plans_over_own_candidates_are_consistent(follow_graph) -> None:
         assert plan.robot_states.shape == follow_graph.paths("robot_path").future.shape[1:]
 
 
-def test_max_product_refuses_when_nothing_decomposes() -> None:
+def test_max_product_plans_when_nothing_decomposes() -> None:
     g = build_graph(
         [sdc("follow", None, "the person")],
         corridor_world(),
         history=[3.0, 1.0],
-        people={"person": [[6.0, 1.0]]},
+        people={"person": [[6.0, 1.0], [7.0, 1.0], [8.0, 1.0]]},
         candidates=CandidateConfig(depth=2, max_paths=10, horizon_seconds=8),
     )
-    reason = MaxProduct().can_run(g)
-    assert isinstance(reason, str) and "decomposes" in reason
+    assert not decomposable_sdcs(g) and MaxProduct().can_run(g) is True
+    plan = MaxProduct().plan(g)
+    assert plan.cost <= Enumerate().plan(g).cost + 1e-9
+    assert plan.cost == pytest.approx(sum(plan.factor_costs.values()))
 
 
 def _chain_objective(graph, path, sdcs) -> float:
