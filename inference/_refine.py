@@ -236,8 +236,9 @@ class PathPool:
                 out += _pathlets.extend(self.graph, parent)
         return [p for p in out if p.pieces != pieces]
 
-    def refine(self, width: int, rounds: int) -> int:
-        """Local search around the ``width`` cheapest grown paths; the rounds that ran.
+    def refine(self, width: int, rounds: int, per_length: int = 0) -> int:
+        """Local search around the ``width`` cheapest grown paths, and the ``per_length``
+        cheapest of each number of pathlets; the rounds that ran.
 
         Examples
         --------
@@ -254,8 +255,16 @@ class PathPool:
         for _ in range(rounds):
             if self.clock.exhausted():
                 break
-            ranked = sorted(self.cost_of, key=lambda k: (self.cost_of[k], len(k), k))[:width]
-            starts = [k for k in ranked if k not in expanded]
+            ranked = sorted(self.cost_of, key=lambda k: (self.cost_of[k], len(k), k))
+            # The cheapest overall, and the cheapest of each number of pathlets (a short
+            # path that the verbs favour grows even when longer ones are cheaper now).
+            shortest: dict[int, int] = {}
+            starts = []
+            for k in ranked:
+                if len(starts) < width or shortest.get(len(k), 0) < per_length:
+                    shortest[len(k)] = shortest.get(len(k), 0) + 1
+                    if k not in expanded:
+                        starts.append(k)
             if not starts:  # the `width` cheapest paths have all been expanded
                 break
             expanded.update(starts)

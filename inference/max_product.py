@@ -1,27 +1,30 @@
-"""Max-product in log space (max-sum): exact where the factors decompose.
+"""Max-product in log space (max-sum) over pathlets, and exact scoring of what it finds.
 
-On a graph built from a command (``max_product``'s reason to exist), the robot's path is
-a chain of pathlet variables, solved exactly by :func:`~factorgraph_nl.inference._chain.
-solve_chain` with "which SDCs are grounded so far" as part of the chain state.
+On a graph built from a command the robot's path is a chain of pathlet variables, and
+every plan is scored exactly, with every factor of the graph, as enumeration scores
+candidates (every person path, Φ minimised per SDC). A plan comes from, in order:
 
-What is exact, and what is approximated
-----------------------------------------
-*Exact* (max-sum over the chain, any horizon in pathlets): the relation factors of SDCs
-whose figure is the robot and whose landmark is a place, an object or absent, each
-grounded on one pathlet of the path (segment ``pathlet d``), minimised over the
-landmark with the landmark phrase's cost, plus the dead-end reversal cost of the prior.
+1. the graph's own candidates (breadth-first, built, goal-directed): it never returns a
+   plan enumeration would beat;
+2. max-sum over the chain (:func:`~factorgraph_nl.inference._chain.solve_chain`, "which
+   SDCs are grounded so far" in the state): the ``rescore`` cheapest chain paths for the
+   SDCs whose relation decomposes over pathlets (figure the robot, landmark a place, an
+   object or absent, grounded on one pathlet), exact for those factors and the dead-end
+   reversals of the prior;
+3. refinement around the cheapest paths found: each cut short after some of its
+   pathlets and continued by the chain's cheapest continuation
+   (:mod:`~factorgraph_nl.inference._completion`, backward max-sum over the pathlets
+   with the distance left), and every sequence one pathlet longer, shorter or beside it,
+   round after round until a round gains less than ``refine_gain`` nats.
 
-*Not decomposable*: verb factors (they score the whole robot path against a whole
-person path), relations grounded on the ``whole`` path or on a person, the rest of the
-prior on timed states, and where the time horizon cuts the last pathlet. ``can_run``
-refuses a graph in which no SDC decomposes (e.g. "follow the person": nothing to
-maximise over pathlets). Otherwise the approximation is **exact re-scoring of the chain's
-best paths**: the ``rescore`` cheapest chain states (all decomposable SDCs grounded
-first) give their Viterbi paths, and those paths are scored with every factor of the
-graph, exactly as enumeration scores candidates (every person path, Φ minimised).
-The plan is the best of them, over ``graph.with_candidates(robot=...)``. The error is
-zero when the non-decomposable factors do not change the ranking of the chain's best
-paths; tests bound it on small graphs against enumeration of every path.
+Every factor that does not decompose (the verb factors, which score a whole robot path
+against a whole person path; relations on the whole path or on a person; the clearance
+factor against every observed person; the timed prior) is part of the exact score of
+every path of steps 1-3, with the person paths minimised exactly: it ranks the paths, it
+does not propose them. So the plan is exact over the paths it scores, which include
+every one enumeration scores; it is not exact over every pathlet sequence (docs/
+inference.md says which it leaves out, and why). It plans every built graph
+(``can_run`` is True).
 
 On a graph of plain tables (no paths) it is exact variable elimination (min-sum with
 back-pointers, greedy smallest-table order), refused when a table would exceed
@@ -58,9 +61,10 @@ class MaxProduct:
     Parameters
     ----------
     horizon : int
-        Pathlets in the chain after the first move.
+        Pathlets in the forward chain after the first move (continuations are bounded by
+        the distance the robot can drive in the graph's horizon instead).
     rescore : int
-        Chain paths re-scored exactly with every factor.
+        Chain paths scored exactly with every factor.
     max_table : int
         Largest intermediate table variable elimination may build.
     refine_width : int
@@ -70,7 +74,11 @@ class MaxProduct:
     refine_cuts : int
         Cut points per path from which a refinement round continues it by the chain.
     refine_gain : float
-        Refinement stops after a round that lowers the best cost by less (nats).
+        A refinement round that lowers the best cost by less (nats) gains nothing.
+    refine_per_length : int
+        Also the cheapest paths of each number of pathlets that refinement expands.
+    refine_patience : int
+        Refinement stops after this many rounds in a row that gain nothing.
 
     Examples
     --------
@@ -90,6 +98,8 @@ class MaxProduct:
     refine_rounds: int = 8
     refine_cuts: int = 8
     refine_gain: float = 1e-3
+    refine_per_length: int = 2
+    refine_patience: int = 3
 
     def can_run(self, graph: GroundingGraph) -> bool | str:
         """True, or why variable elimination would be too big here (built graphs: always True).
@@ -158,16 +168,17 @@ class MaxProduct:
             pool.score_prefixes(paths)
         # 3. Around the cheapest paths: the chain's continuations of each of their
         #    prefixes, and every pathlet sequence one step away, until neither is cheaper.
-        rounds = 0
+        rounds = idle = 0
         for _ in range(self.refine_rounds):
-            if clock.exhausted():
+            if clock.exhausted() or idle >= self.refine_patience:
                 break
             before = pool.best_cost
             if sdcs:
                 pool.complete(sdcs, width=self.refine_width, cuts=self.refine_cuts)
-            pool.refine(self.refine_width, 1)
+            expanded = pool.refine(self.refine_width, 1, per_length=self.refine_per_length)
             rounds += 1
-            if not pool.best_cost < before - self.refine_gain:
+            idle = 0 if pool.best_cost < before - self.refine_gain else idle + 1
+            if not expanded:
                 break
         report(
             candidates=clock.candidates,

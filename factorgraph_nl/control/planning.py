@@ -6,8 +6,7 @@ optimum with each SDC's correspondence variables eliminated first
 (:func:`factorgraph_nl.testing.exact_argmin`). The default is ``enumerate`` (the paper's
 Alg. 1 over every candidate path pair): on the controller's graphs it finds the same
 optimum as ``exact`` and was the fastest measured (40 ms against 66 ms mean per re-plan
-on the demo; ``beam`` re-generates its own paths and took 1.6 s; ``max_product`` refuses
-graphs whose verbs score whole person paths).
+on the demo; ``beam`` re-generates its own paths and took 1.6 s).
 """
 
 from __future__ import annotations
@@ -108,22 +107,22 @@ def solve_or_fallback(
     """:func:`solve`, or :data:`FALLBACK_BACKEND` when ``backend`` refuses ``graph``; and why.
 
     The second value is empty when ``backend`` planned, else a note naming the refusal
-    (``max_product`` refuses graphs in which no SDC decomposes over pathlets, e.g. "follow
-    the person"), so one re-plan falls back instead of the whole run failing.
+    (``pgmpy`` refuses graphs of more than 12 variables, for one), so one re-plan falls
+    back instead of the whole run failing.
 
     Examples
     --------
     >>> from factorgraph_nl.testing import corridor_world, sdc
-    >>> from factorgraph_nl.graph.grounding_graph import GroundingGraph
     >>> from factorgraph_nl.control import build_graph
     >>> from factorgraph_nl.candidates.breadth_first import CandidateConfig
-    >>> g = build_graph([sdc("follow", None, "the person")], corridor_world(),
-    ...     history=[2.0, 1.0], people={"person": [[5.0, 1.0]]},
-    ...     candidates=CandidateConfig(depth=2, max_paths=10, horizon_seconds=8))
-    >>> plan, note = solve_or_fallback(g, "max_product")
-    >>> plan.backend, note[:40]
-    ('enumerate', 'max_product refused the graph (max_produ')
-    >>> solve_or_fallback(g, "enumerate")[1]
+    >>> places = ("the kitchen", "the lounge", "the office", "the kitchen")
+    >>> config = CandidateConfig(depth=2, max_paths=10, horizon_seconds=8)
+    >>> g = build_graph([sdc("go", "to", p) for p in places], corridor_world(),
+    ...     history=[2.0, 1.0], candidates=config)
+    >>> plan, note = solve_or_fallback(g, "pgmpy")
+    >>> plan.backend, note[:34]
+    ('enumerate', 'pgmpy refused the graph (pgmpy: 13')
+    >>> solve_or_fallback(g, "max_product")[1]
     ''
     """
     registry = _registry()

@@ -106,10 +106,10 @@ def fallback_note(frame: Any) -> str:
     Examples
     --------
     >>> import pandas as pd
-    >>> frame = pd.DataFrame({"backend": "max_product", "replans": [10, 30],
+    >>> frame = pd.DataFrame({"backend": "pgmpy", "replans": [10, 30],
     ...                       "fallback_replans": [10, 5]})
     >>> fallback_note(frame)
-    'max_product refused 15 of 40 re-plans (38%) in 2 of 2 runs; enumerate planned those'
+    'pgmpy refused 15 of 40 re-plans (38%) in 2 of 2 runs; enumerate planned those'
     """
     from factorgraph_nl.control.planning import FALLBACK_BACKEND
 

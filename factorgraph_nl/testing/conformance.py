@@ -272,13 +272,15 @@ def every_path_optimum(graph: GroundingGraph) -> float:
     from factorgraph_nl.inference._scoring import state_costs
 
     reach = _pathlets.reach(graph)
-    frontier, paths = _pathlets.roots(graph), []
+    frontier, paths, seen = _pathlets.roots(graph), [], set()
     while frontier:
-        paths += [p for p in frontier if p.pieces]
+        fresh = [p for p in frontier if p.pieces and p.pieces not in seen]
+        seen.update(p.pieces for p in fresh)
+        paths += fresh
         frontier = [
             child
-            for p in frontier
-            if p.pieces and _pathlets.path_length(p) < reach
+            for p in fresh + [p for p in frontier if not p.pieces]  # (a root at a node)
+            if _pathlets.path_length(p) < reach
             for child in _pathlets.extend(graph, p)
         ]
     own = graph.paths("robot_path")
