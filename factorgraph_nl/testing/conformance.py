@@ -215,13 +215,30 @@ BUILT_CLAUSES: tuple[tuple[str, str | None, str], ...] = (
 )
 
 
-def built_graphs(n_graphs: int = 12, seed: int = 0) -> list[GroundingGraph]:
-    """Small graphs built from commands, with verb factors, on the corridor world.
+#: The same on the built-in Willow map (its places).
+WILLOW_CLAUSES: tuple[tuple[str, str | None, str], ...] = (
+    ("go", "to", "the kitchen"),
+    ("go", "to", "the lobby"),
+    ("go", "past", "the kitchen"),
+    ("go", "away from", "the lobby"),
+    ("follow", None, "the person"),
+    ("meet", None, "the person"),
+    ("avoid", None, "the person"),
+    ("bring", "to", "the kitchen"),
+)
 
-    One or two clauses of :data:`BUILT_CLAUSES`, a random start, a person walking or
-    standing somewhere else, a horizon of 5-9 s, and shallow breadth-first candidates (one
-    pathlet, at most four paths): the best plan is usually a deeper path, which a search
-    must find itself.
+
+def built_graphs(
+    n_graphs: int = 12, seed: int = 0, *, world: str = "corridor"
+) -> list[GroundingGraph]:
+    """Graphs built from commands, with verb factors, on a small world or on Willow.
+
+    One or two clauses (:data:`BUILT_CLAUSES`, or :data:`WILLOW_CLAUSES` with
+    ``world="willow"``), a random start, a person walking or standing somewhere else, and
+    shallow breadth-first candidates (one pathlet, at most four paths), so the best plan
+    is usually a deeper path, which a search must find itself. The horizon is 5-9 s on
+    the corridor world (3 to 8 pathlet sequences) and 14-21 s on Willow (about 100 to
+    2,000), the person within 8 m there.
 
     Examples
     --------
@@ -233,20 +250,35 @@ def built_graphs(n_graphs: int = 12, seed: int = 0) -> list[GroundingGraph]:
     from factorgraph_nl.testing.graphs import corridor_world, sdc
 
     rng = np.random.default_rng(seed)
-    world = corridor_world()
+    if world == "willow":
+        from factorgraph_nl.world import load_world
+
+        place, clauses_from, seconds = load_world("willow"), WILLOW_CLAUSES, (14, 22)
+    else:
+        place, clauses_from, seconds = corridor_world(), BUILT_CLAUSES, (5, 10)
+    pathlets = place.roadmap.pathlets
     graphs = []
     for _ in range(n_graphs):
         count = int(rng.integers(1, 3))
-        clauses = [sdc(*BUILT_CLAUSES[j]) for j in rng.choice(len(BUILT_CLAUSES), count, False)]
-        start = [rng.uniform(1.0, 19.0), 1.0]
-        person = np.array([rng.uniform(1.0, 19.0), 1.0])
+        clauses = [sdc(*clauses_from[j]) for j in rng.choice(len(clauses_from), count, False)]
+        if world == "willow":
+            line = np.asarray(pathlets[int(rng.integers(len(pathlets)))].polyline, float)
+            start = line[len(line) // 2]
+            near = [p for p in pathlets if np.linalg.norm(np.asarray(p.polyline)[0] - start) < 8]
+            person = np.asarray(near[int(rng.integers(len(near)))].polyline, float)[0]
+        else:
+            start = np.array([rng.uniform(1.0, 19.0), 1.0])
+            person = np.array([rng.uniform(1.0, 19.0), 1.0])
         config = CandidateConfig(
-            depth=1, max_paths=4, horizon_seconds=float(rng.integers(5, 10)), max_person_paths=3
+            depth=1,
+            max_paths=4,
+            horizon_seconds=float(rng.integers(*seconds)),
+            max_person_paths=3,
         )
         walked = person + np.array([rng.uniform(-1.0, 1.0), 0.0])
         people = {"person": [person, walked]}
         graphs.append(
-            build_graph(clauses, world, history=[start], people=people, candidates=config)
+            build_graph(clauses, place, history=[start], people=people, candidates=config)
         )
     return graphs
 
@@ -292,7 +324,9 @@ def every_path_optimum(graph: GroundingGraph) -> float:
     return float(state_costs(view).per_robot_path().min())
 
 
-def check_built_graphs(backend: Any, *, n_graphs: int = 12, seed: int = 0) -> ConformanceReport:
+def check_built_graphs(
+    backend: Any, *, n_graphs: int = 12, seed: int = 0, world: str = "corridor"
+) -> ConformanceReport:
     """Check ``backend`` on :func:`built_graphs` (verb factors included).
 
     Its plan may cost no more (to 1e-9) than the least cost over the graph's candidates and
@@ -310,8 +344,8 @@ def check_built_graphs(backend: Any, *, n_graphs: int = 12, seed: int = 0) -> Co
 
     name = getattr(backend, "name", type(backend).__name__)
     report = ConformanceReport(name)
-    for i, graph in enumerate(built_graphs(n_graphs, seed)):
-        where = f"backend {name!r}, built graph {i} (seed {seed}): {graph!r}"
+    for i, graph in enumerate(built_graphs(n_graphs, seed, world=world)):
+        where = f"backend {name!r}, built graph {i} on {world} (seed {seed}): {graph!r}"
         plan = run_backend(backend, graph, Budget())
         total = math.fsum(plan.factor_costs.values())
         if not abs(plan.cost - total) <= 1e-9:

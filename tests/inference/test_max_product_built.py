@@ -46,3 +46,13 @@ def test_the_graphs_have_verb_factors_about_a_person() -> None:
     verbs = {f.family for g in graphs for f in g.factors if f.kind == "verb"}
     assert {"follow", "meet", "avoid"} & verbs
     assert any("person_path[person]" in f.variables for g in graphs for f in g.factors)
+
+
+def test_on_willow_never_costlier_than_enumerate() -> None:
+    # Willow graphs hold 100-2,000 pathlet sequences; max_product is not exact over them
+    # all (docs/inference.md), but it scores every candidate enumeration does.
+    use_models("learned")
+    for i, graph in enumerate(built_graphs(4, seed=0, world="willow")):
+        product = MaxProduct().plan(graph)
+        assert product.cost <= Enumerate().plan(graph).cost + 1e-9, f"graph {i}"
+        assert product.cost == pytest.approx(sum(product.factor_costs.values()))
