@@ -98,8 +98,8 @@ class MaxProduct:
     refine_rounds: int = 8
     refine_cuts: int = 8
     refine_gain: float = 1e-3
-    refine_per_length: int = 2
-    refine_patience: int = 3
+    refine_per_length: int = 0
+    refine_patience: int = 1
 
     def can_run(self, graph: GroundingGraph) -> bool | str:
         """True, or why variable elimination would be too big here (built graphs: always True).
@@ -175,11 +175,9 @@ class MaxProduct:
             before = pool.best_cost
             if sdcs:
                 pool.complete(sdcs, width=self.refine_width, cuts=self.refine_cuts)
-            expanded = pool.refine(self.refine_width, 1, per_length=self.refine_per_length)
+            pool.refine(self.refine_width, 1, per_length=self.refine_per_length)
             rounds += 1
             idle = 0 if pool.best_cost < before - self.refine_gain else idle + 1
-            if not expanded:
-                break
         report(
             candidates=clock.candidates,
             note=f"{pool.scored} robot paths scored with every factor (the graph's own, "
