@@ -184,6 +184,8 @@ class MaxProduct:
             f"{chained} chain paths for SDCs {sdcs}, {rounds} rounds of refinement)",
         )
         row = pool.best_row
+        if row is None:  # every path impossible: the graph's own plan, at infinite cost
+            return graph.plan(state_costs(graph).argmin(), backend=self.name)
         depth = max(row.depth, 1)
         base = _pathlets.to_path_set(graph, [], depth)
         row = row.with_depth(depth)
