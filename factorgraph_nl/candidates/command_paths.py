@@ -12,7 +12,9 @@ read here through its fields only), the robot's history and the people seen:
 - for a person a follow clause follows, the robot's trail behind them
   (:mod:`factorgraph_nl.candidates.trail`);
 - for everyone observed, named or not, their predicted states and the margin the plan
-  keeps from them (:mod:`factorgraph_nl.candidates.personal_spaces`).
+  keeps from them (:mod:`factorgraph_nl.candidates.personal_spaces`);
+- for every route clause (a turn, an ordinal door, the hall), its grounding and scores, and
+  goal-directed candidates that do what it asks (:mod:`factorgraph_nl.candidates.routes`).
 
 The couplings of the last two say how their states follow from the other mover's paths;
 the graph scores them without knowing how they were made.
@@ -39,6 +41,7 @@ from factorgraph_nl.candidates.goals import landmark_goals
 from factorgraph_nl.candidates.personal_spaces import invited_people, personal_spaces
 from factorgraph_nl.candidates.prediction import align_track
 from factorgraph_nl.candidates.pursuit import PURSUES, approaches_robot
+from factorgraph_nl.candidates.routes import route_goals, route_scores
 from factorgraph_nl.candidates.trail import TrailCoupling, trail_candidate
 from factorgraph_nl.models.prior import occupancy_by_step
 from factorgraph_nl.models.verb_roles import (
@@ -72,6 +75,7 @@ class CommandCandidates:
     person_couplings: Mapping[str, Any] = field(default_factory=dict)
     trail_couplings: Mapping[str, Any] = field(default_factory=dict)
     personal_spaces: Mapping[str, Any] = field(default_factory=dict)
+    routes: Mapping[int, Any] = field(default_factory=dict)
 
 
 def landmark_people(structure: Any, verb_test: Callable[[str | None], bool]) -> list[str]:
@@ -173,6 +177,8 @@ def command_candidates(
     """
     config, world = structure.config, structure.world
     goals = robot_goals(structure, observed, history[-1])
+    routes = route_scores(structure, history, world)  # turns, doors, halls
+    goals = [*goals, *route_goals(routes, world.roadmap)]
     robot = robot_candidates(world.roadmap, history, config, goals=goals)
     tracks = {
         name: align_track(observed[name].observed, len(history)) for name in structure.people_used
@@ -212,4 +218,6 @@ def command_candidates(
     own = {name: person_candidates(world.roadmap, tracks[name], config) for name in tracks}
     invited = invited_people(structure, landmark_people)
     spaces = personal_spaces(structure, history, observed, own, invited)
-    return CommandCandidates(robot, person_paths, goals, person_couplings, trail_couplings, spaces)
+    return CommandCandidates(
+        robot, person_paths, goals, person_couplings, trail_couplings, spaces, routes
+    )

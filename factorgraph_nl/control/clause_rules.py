@@ -18,6 +18,7 @@ from factorgraph_nl.candidates.prediction import moved_within
 from factorgraph_nl.control.controller_config import LEADING_VERBS, Outcome, Replan, Switch
 from factorgraph_nl.control.replanning import met_in_history
 from factorgraph_nl.graph.structure import MEETING_PLACE_RELATIONS
+from factorgraph_nl.language.routes import route_of
 from factorgraph_nl.models.registry import in_families
 from factorgraph_nl.models.verb_roles import collects_landmark, modelled_verb
 
@@ -97,7 +98,8 @@ class ClauseRules:
         steps = max(2, round(self.config.still_seconds / self.log.dt) + 1)
         first = self._first()
         for k, sdc in enumerate(graph.sdcs):
-            collects = collects_landmark(modelled_verb(sdc))
+            # "Take the second door": a route, though "take" can bring someone.
+            collects = collects_landmark(modelled_verb(sdc)) and route_of(sdc) is None
             if collects and not self._collected(first + k):
                 return False  # nobody has been brought yet
             # A brought person may have been collected a step from the destination: having

@@ -111,6 +111,7 @@ from factorgraph_nl.control.replanning import (
     _restricted,
     _route,
 )
+from factorgraph_nl.control.route_window import window_start
 from factorgraph_nl.control.yield_to_oncoming import Yielder, stretched
 from factorgraph_nl.errors import FgnlError
 from factorgraph_nl.graph.grounding_graph import GroundingGraph
@@ -297,7 +298,7 @@ class Controller(ClauseRules):
         return k
 
     def _window(self) -> int:
-        return self._started[self._first()]
+        return window_start(self.sdcs, self._started, self._first())
 
     def _evidence(self) -> tuple[np.ndarray, dict]:
         from factorgraph_nl.candidates.prediction import observe_people, subsample

@@ -52,6 +52,7 @@ def observe(structure: GraphStructure, history: Any, people: Any) -> Evidence:
         MappingProxyType(dict(found.person_couplings)),
         MappingProxyType(dict(found.trail_couplings)),
         MappingProxyType(dict(found.personal_spaces)),
+        MappingProxyType(dict(found.routes)),
     )
 
 

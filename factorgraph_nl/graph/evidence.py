@@ -89,6 +89,9 @@ class Evidence:
     #: Everyone observed, named by the command or not: their predicted states and the
     #: margin the plan keeps from them (:mod:`factorgraph_nl.graph.clearance`).
     personal_spaces: Mapping[str, PersonalSpace] = field(default_factory=dict)
+    #: Route clauses grounded for this step, by SDC index: each has ``scores(robot)``, one
+    #: log-score per robot path (:mod:`factorgraph_nl.graph.routes`).
+    routes: Mapping[int, Any] = field(default_factory=dict)
 
     def with_paths(
         self, robot: PathSet | None = None, people: Mapping[str, PathSet] | None = None
@@ -113,6 +116,7 @@ class Evidence:
             self.person_couplings,
             self.trail_couplings,
             self.personal_spaces,
+            self.routes,
         )
 
 

@@ -23,7 +23,9 @@ from factorgraph_nl.graph.factors import (
     RelationFactor,
     VerbFactor,
 )
+from factorgraph_nl.graph.routes import RouteFactor
 from factorgraph_nl.graph.variables import person_path
+from factorgraph_nl.language.routes import route_steps
 from factorgraph_nl.models.landmarks import UNMATCHED, score_entities
 from factorgraph_nl.models.registry import in_families, lookup, names
 from factorgraph_nl.models.verb_roles import collects_landmark, modelled_verb
@@ -237,8 +239,11 @@ def check_something_to_ground(sdcs: Sequence[SDC]) -> None:
                 fix="say what the robot should do instead (e.g. 'avoid the nurse', "
                 "'stay here', 'go to the lounge')",
             )
+    routes = route_steps(sdcs)
     empty = [
-        s for s in sdcs if _unmodelled_verb(s) and s.landmark is None and _relation_name(s) is None
+        s
+        for s, route in zip(sdcs, routes, strict=True)
+        if _unmodelled_verb(s) and s.landmark is None and _relation_name(s) is None and not route
     ]
     if sdcs and len(empty) == len(sdcs):
         lookup("verb", _unmodelled_verb(empty[0]))  # raises UnknownNameError listing verbs
@@ -313,6 +318,7 @@ def plan_structure(
     used: set[str] = set()
     bringing: tuple[str, list[str]] | None = None  # the open bring clause: its landmark, people
     meeting: tuple[str, list[str]] | None = None  # the open meet clause: its landmark, people
+    routes = route_steps(sdcs)
     for k, sdc in enumerate(sdcs):
         fig = f"figure[{k}]"
         figure_text = sdc.figure.lower if sdc.figure is not None else None
@@ -337,6 +343,16 @@ def plan_structure(
                 query=figure_text,
             )
         )
+        if routes[k] is not None:  # a turn, a door, the hall: scored as data (graph/routes.py)
+            words = [p.text for p in (sdc.verb, sdc.relation, sdc.landmark) if p is not None]
+            plan.factors.append(
+                RouteFactor(
+                    f"sdc{k}.route", "relation", k, ("robot_path",), "route", " ".join(words)
+                )
+            )
+            used.add("robot_path")
+            bringing = meeting = None
+            continue
         landmark = None
         if sdc.landmark is not None:
             landmark = f"landmark[{k}]"

@@ -19,6 +19,7 @@ from factorgraph_nl.language.lexicon import (
 )
 from factorgraph_nl.language.model import load_tagger
 from factorgraph_nl.language.repair import blank_quotes, repair_tags
+from factorgraph_nl.language.routes import route_sdcs
 from factorgraph_nl.language.segment import build_sdcs
 from factorgraph_nl.language.spelling import fuzzy_relation, fuzzy_verb
 from factorgraph_nl.language.tokens import Token, lemmatise, tokenise
@@ -189,7 +190,7 @@ def parse_command(text: str, *, model_dir: str | Path | None = None) -> ParseRes
         raise LanguageError("command has no words", value=text, fix=_FIX)
     vocabulary = load_tagger(model_dir).vocabulary
     tags = repair_tags(tokens, tags)
-    sdcs = build_sdcs(plain, tokens, tags)
+    sdcs = route_sdcs(plain, build_sdcs(plain, tokens, tags))
     if plain != text:
         sdcs = tuple(_unquoted(s) for s in sdcs)
     # Words of a verb phrase read as a modelled verb ("keep your distance from") are understood.

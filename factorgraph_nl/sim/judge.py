@@ -66,6 +66,7 @@ from factorgraph_nl.sim.clauses import (
 from factorgraph_nl.sim.contact import Approach, closest_approach, first_contact
 from factorgraph_nl.sim.judge_rules import ClauseContext, JudgeRule, lookup_rule, rule_names
 from factorgraph_nl.sim.landmarks import Landmarks
+from factorgraph_nl.sim.route_rules import clause_routes, route_context, route_rule
 from factorgraph_nl.sim.rules import Check, Segment, Thresholds
 from factorgraph_nl.sim.trace import Grounding, Trace
 from factorgraph_nl.sim.verdict import ClauseResult, Motion, Verdict
@@ -267,12 +268,13 @@ def judge(
         motion = trace
     landmarks = Landmarks(motion, places, groundings or (), speaker)
     clauses = group_clauses(sdcs or ())
+    routes = clause_routes(sdcs or (), clauses)  # turns, ordinal doors, the hall
     results: list[ClauseResult] = []
     start: int | None = 0
     for number, clause in enumerate(clauses):
         final = number == len(clauses) - 1
         named = landmarks.person(clause.sdcs[0], clause.landmark) is not None
-        rule = rule_for(clause.lemma, clause.relation, named)
+        rule = route_rule(routes[number]) or rule_for(clause.lemma, clause.relation, named)
         verb = rule.name if rule is not None else " ".join((clause.lemma or "").lower().split())
         destination = None
         if clause.destination is not None:
@@ -298,7 +300,9 @@ def judge(
         if standing and results and results[-1].start_step is not None:
             begin = results[-1].start_step  # "go to L while avoiding P"
         seg = Segment(begin, motion.t[begin:], motion.robot[begin:], th)
-        check = _run_rule(rule, _context(clause, rule, seg, landmarks, motion, unknown), seg)
+        context = _context(clause, rule, seg, landmarks, motion, unknown)
+        context = route_context(context, routes, number, clauses, trace, landmarks, begin)
+        check = _run_rule(rule, context, seg)
         first = check.first()
         if standing or final:
             j = seg.size - 1

@@ -13,9 +13,9 @@ which make no spatial sense for a path against a landmark: the grounding graph g
 neutral factor (no relation factor: log 1 = 0) and a warning in ``graph.warnings``.
 """
 
-from factorgraph_nl.models.relations import goal, route, source
+from factorgraph_nl.models.relations import goal, route, sides, source
 
-__all__ = ["UNMODELLED_RELATIONS", "goal", "route", "source"]
+__all__ = ["UNMODELLED_RELATIONS", "goal", "route", "sides", "source"]
 
 #: Relation words the parser emits that no family models, with the reason the graph reports.
 UNMODELLED_RELATIONS: dict[str, str] = {
