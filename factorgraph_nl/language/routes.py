@@ -75,6 +75,9 @@ _NOUN = r"(?P<noun>" + "|".join(sorted({*_DOORS, *_JUNCTIONS}, key=len, reverse=
 _ORDINAL_PHRASE = re.compile(rf"^(?:the\s+)?{_ORDINAL}\s+(?:\w+\s+)?{_NOUN}$")
 _SIDE_AFTER = re.compile(r"^[\s,]*(?:on|to)\s+(?:your|the)\s+(?P<side>left|right)\b", re.I)
 _SIDE_WORD = re.compile(r"^(?:a\s+|the\s+|your\s+)?(?P<side>left|right)$")
+_TAKE_A_SIDE = re.compile(
+    r"\b(?P<verb>make|take|hang|do)\s+(?P<side>(?:a|the)\s+(?:left|right))\b", re.I
+)
 _HALL = re.compile(r"^(?:the|this|that)\s+(?:" + "|".join(_HALLS) + r")$")
 _HALL_END = re.compile(r"^the\s+end\s+of\s+(?:the|this|that)\s+(?:" + "|".join(_HALLS) + r")$")
 
@@ -190,6 +193,30 @@ def _rewrite(text: str, sdc: SDC) -> SDC:
     return sdc
 
 
+def _missed_turns(text: str, sdcs: tuple[SDC, ...]) -> tuple[SDC, ...]:
+    """Turns the tagger read no clause in at all ("Make a right.", "Hang a left"): added,
+    as it reads "make a left at the lounge" when it does (verb ``take``, read as a turn)."""
+    added = []
+    for found in _TAKE_A_SIDE.finditer(text):
+        start, end = found.span()
+        covered = any(
+            p is not None and p.start < end and start < p.end
+            for s in sdcs
+            for p in (s.verb, s.relation, s.landmark)
+        )
+        if not covered:
+            verb = Phrase(found["verb"], found.start("verb"), found.end("verb"))
+            side = Phrase(found["side"], found.start("side"), found.end("side"))
+            added.append(SDC(verb=verb, landmark=side, verb_lemma="take", verb_name="turn"))
+    if not added:
+        return sdcs
+    return tuple(sorted((*sdcs, *added), key=_start))
+
+
+def _start(sdc: SDC) -> int:
+    return min(p.start for p in (sdc.figure, sdc.verb, sdc.relation, sdc.landmark) if p)
+
+
 def _within(sdc: SDC, span: tuple[int, int]) -> bool:
     phrases = [p for p in (sdc.relation, sdc.landmark) if p is not None]
     return bool(phrases) and all(span[0] <= p.start and p.end <= span[1] for p in phrases)
@@ -210,7 +237,13 @@ def route_sdcs(text: str, sdcs: tuple[SDC, ...]) -> tuple[SDC, ...]:
     >>> [s.to_json() for s in route_sdcs(text, (door,))]
     ... # doctest: +NORMALIZE_WHITESPACE
     [{'figure': 'you', 'verb': 'take', 'relation': 'on your left', 'landmark': 'the first door'}]
+
+    A turn the tagger read nothing in is added:
+
+    >>> [s.to_json() for s in route_sdcs("Make a right.", ())]
+    [{'figure': 'you', 'verb': 'take', 'relation': None, 'landmark': 'a right'}]
     """
+    sdcs = _missed_turns(text, tuple(sdcs))
     out: list[SDC] = []
     taken: tuple[int, int] | None = None  # the span of a side phrase read into a clause
     for sdc in sdcs:
