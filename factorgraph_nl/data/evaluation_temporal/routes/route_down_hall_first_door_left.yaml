@@ -4,7 +4,7 @@
 schema: factorgraph_nl/scenario@1
 map: willow
 command: Go down the hall and take the first door on the left.
-robot: {xy: [7.6, 45.0]}
+robot: {xy: [7.3, 45.0]}
 people: []
 limits: {max_time: 90}
 seed: 2106

@@ -3,7 +3,7 @@
 schema: factorgraph_nl/scenario@1
 map: willow
 command: Go down the hall.
-robot: {xy: [7.6, 44.0]}
+robot: {xy: [7.3, 44.0]}
 people: []
 limits: {max_time: 60}
 seed: 2104

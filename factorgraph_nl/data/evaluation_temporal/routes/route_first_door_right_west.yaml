@@ -4,7 +4,7 @@
 schema: factorgraph_nl/scenario@1
 map: willow
 command: Please take the first door on the right.
-robot: {xy: [7.6, 43.6]}
+robot: {xy: [7.3, 43.6]}
 people: []
 limits: {max_time: 60}
 seed: 2103

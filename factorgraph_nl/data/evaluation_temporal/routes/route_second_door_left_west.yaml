@@ -4,7 +4,7 @@
 schema: factorgraph_nl/scenario@1
 map: willow
 command: Take the second door on your left.
-robot: {xy: [7.5, 42.5]}
+robot: {xy: [7.3, 42.5]}
 people: []
 limits: {max_time: 60}
 seed: 2102

@@ -5,7 +5,7 @@ schema: factorgraph_nl/scenario@1
 map: willow-2010
 places: willow-2010.places.yaml
 command: Take the first door on your right.
-robot: {xy: [30.0, 54.0]}
+robot: {xy: [30.0, 53.5]}
 people: []
 limits: {max_time: 60}
 seed: 2112
