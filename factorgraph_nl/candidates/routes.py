@@ -70,14 +70,18 @@ DOOR_ACROSS = 0.7
 TURN_AHEAD = 15.0
 #: Metres beyond a door (into the room) the path must end, and the goal point lies.
 DOOR_BEYOND = 1.2
-#: Metres to either side of a door's centre line the path may end, beyond it.
+#: Metres to either side of a door's centre line the path may end, beyond it, and how deep.
 DOOR_FRONT = 2.0
+DOOR_DEPTH = 4.0
 #: Metres along the hall "go down the hall" covers; the largest sideways drift allowed.
 HALL_PROGRESS = 5.0
 HALL_DRIFT = 1.5
 #: Metres short of the far wall the end of a hall is; how near it the path must end.
 HALL_END_BACKOFF = 0.8
 HALL_END_REACH = 1.5
+#: Log-score of standing still at the start of "to the end of the hall" (it falls linearly to
+#: 0 at the end).
+HALL_END_SLOPE = 8.0
 #: Log-score of a path that does not do what the route asks.
 MISSED = -12.0
 
@@ -186,6 +190,8 @@ class RouteScore:
     end: np.ndarray | None = None
     way: np.ndarray | None = None
     reason: str = ""
+    #: ``sees(a, b)``: whether the straight line from a to b crosses no wall (for a door).
+    sees: Any = None
 
     def scores(self, robot: PathSet) -> np.ndarray:
         """Log-score of each of ``robot``'s whole paths (history and future), (N,).
@@ -235,16 +241,18 @@ class RouteScore:
         return max(best, MISSED)
 
     def _door(self, path: np.ndarray) -> float:
-        # Where the path ends says it all: beyond the opening, in front of it, on the room's
-        # side (walls make the opening the way there); the history may no longer hold the
-        # moment it went through.
+        # Where the path ends says it all: in the room, seen through the opening (the walls
+        # make the opening the way there), not too deep in and in front of it; the history
+        # may no longer hold the moment it went through.
         if self.door is None or self.room is None:
             return MISSED
         rel = path[-1] - self.door.xy
         beyond = float(rel @ self.room)
         aside = abs(float(self.room[0] * rel[1] - self.room[1] * rel[0]))
         short = max(0.0, DOOR_BEYOND - 0.2 - beyond)
-        wide = max(0.0, aside - DOOR_FRONT)
+        wide = max(0.0, aside - DOOR_FRONT) + max(0.0, beyond - DOOR_DEPTH)
+        if self.sees is not None and beyond > 0 and not self.sees(self.door.xy, path[-1]):
+            return MISSED  # beyond the door's line, but behind a wall: another room
         return max(MISSED, -0.5 * (short / 0.3) ** 2 - 0.5 * (wide / 0.3) ** 2)
 
     def _hall(self, path: np.ndarray) -> float:
@@ -256,9 +264,12 @@ class RouteScore:
         along, drift, _, _ = _on_way(path, way)
         off = max(0.0, float(drift.max()) - HALL_DRIFT)
         if self.kind == "hall end" and self.end is not None:
+            # Linear in the distance still to go, so that a path part of the way there (the
+            # end may lie beyond the planning horizon) beats standing still.
             miss = max(0.0, float(np.linalg.norm(path[-1] - self.end)) - HALL_END_REACH)
-        else:
-            miss = max(0.0, HALL_PROGRESS - float(along[-1] - along[0]))
+            far = max(float(np.linalg.norm(self.end - self.origin)), 1.0)
+            return max(MISSED, -HALL_END_SLOPE * miss / far - 0.5 * (off / 0.5) ** 2)
+        miss = max(0.0, HALL_PROGRESS - float(along[-1] - along[0]))
         return max(MISSED, -0.5 * (miss / 0.5) ** 2 - 0.5 * (off / 0.5) ** 2)
 
     def describe(self) -> str:
@@ -356,7 +367,20 @@ def _door_score(step: RouteStep, origin, heading, way: np.ndarray, roadmap) -> R
     inner = door.sides[int(np.argmax(sign * sides))]
     room = inner - door.xy
     room = room / max(float(np.linalg.norm(room)), 1e-9)
-    return RouteScore("door", origin, heading, side=step.side, door=door, room=room, way=way)
+    return RouteScore(
+        "door", origin, heading, side=step.side, door=door, room=room, way=way, sees=_sees(roadmap)
+    )
+
+
+def _sees(roadmap: Any):
+    """Whether the straight line between two points crosses no wall of the map."""
+
+    def sees(a: np.ndarray, b: np.ndarray) -> bool:
+        steps = max(2, int(np.linalg.norm(b - a) / 0.05) + 1)
+        points = np.linspace(a, b, steps)[1:]
+        return bool(np.all(roadmap.map.is_free(points)))
+
+    return sees
 
 
 def route_scores(structure: Any, history: np.ndarray, world: Any) -> dict[int, RouteScore]:

@@ -23,6 +23,7 @@ from __future__ import annotations
 import itertools
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from types import SimpleNamespace
 from typing import Any
 
 import numpy as np
@@ -279,6 +280,11 @@ def _still(track: list[np.ndarray], seconds_steps: int = 20) -> bool:
 
 def _run_clause(driver: _Driver, clause: _Clause, last: bool = True) -> None:
     """Step the simulation until the clause is done (or time is up)."""
+    from factorgraph_nl.sim.route_rules import clause_routes
+
+    row = {"verb": clause.verb, "relation": clause.relation, "landmark": clause.landmark}
+    if clause_routes([row], [SimpleNamespace(sdcs=[0])])[0] is not None:
+        return  # the scripted demonstrators read no route directions: they skip the clause
     sim, verb = driver.sim, clause.verb
     track: list[np.ndarray] = []
     started = sim.time

@@ -22,7 +22,8 @@ run's map, with the judge's numbers below (not the planner's):
   makes at least :data:`DOOR_ANGLE` with the robot's direction), within
   :data:`DOOR_LATERAL` of its path and ahead of where the clause began, were passed before
   it. The robot's way at an opening
-  is its direction over the stretch from :data:`WAY_BACK` to 1 m before its nearest point.
+  is its direction over the stretch from :data:`WAY_BACK` to :data:`WAY_NEAR` before its
+  nearest point.
 - **go down the hall / go straight** holds once the robot has got :data:`HALL_PROGRESS`
   metres along its heading from where the clause began, never more than
   :data:`HALL_DRIFT` to the side of that line; **to the end of the hall** once it is within
@@ -66,8 +67,9 @@ DOOR_LATERAL = 3.5
 #: The smallest angle (degrees) between an opening's passage and the robot's way for the
 #: opening to lead off it (narrowings along the corridor are not doors).
 DOOR_ANGLE = 40.0
-#: Metres of path before an opening whose direction is the way the robot came up to it.
-WAY_BACK = 4.0
+#: The stretch of path before an opening (metres before its nearest point) whose direction
+#: is the way the robot came up to it: not the last metres, where it may be turning in.
+WAY_BACK, WAY_NEAR = 5.0, 2.0
 #: Metres along the heading "down the hall" asks for, and the largest sideways drift.
 HALL_PROGRESS, HALL_DRIFT = 4.0, 3.0
 #: Metres from the far end of the free space ahead that count as its end.
@@ -129,7 +131,8 @@ def _route(clause: ClauseContext) -> tuple[RouteStep, Any, np.ndarray, int] | st
     step, name = extra.get("route"), extra.get("map")
     if step is None or not name or extra.get("robot") is None:
         return "a route clause is judged on the run's map, which this run does not name"
-    return step, _map(str(name)), np.asarray(extra["robot"], float), int(extra.get("begin", 0))
+    world = name if hasattr(name, "roadmap") else _map(str(name))  # a World, or a map's name
+    return step, world, np.asarray(extra["robot"], float), int(extra.get("begin", 0))
 
 
 def _heading(robot: np.ndarray, begin: int) -> np.ndarray | None:
@@ -241,8 +244,8 @@ def _crossings(path: np.ndarray, door: Any) -> list[tuple[int, np.ndarray]]:
     side = rel @ door.axis
     found = []
     for i in range(len(path) - 1):
-        if side[i] == 0 or np.sign(side[i]) == np.sign(side[i + 1]):
-            continue
+        if not (side[i] <= 0 < side[i + 1] or side[i] >= 0 > side[i + 1]):
+            continue  # not across the line here
         f = side[i] / (side[i] - side[i + 1])
         where = (rel[i] + f * (rel[i + 1] - rel[i])) @ across
         if abs(where) <= door.width / 2 + DOOR_SLACK:
@@ -276,17 +279,17 @@ def take_door(clause: ClauseContext) -> Check:
     if heading is None or not openings:
         return clause.fail("the robot did not move" if heading is None else "no openings")
     # Where the robot was going as it came up to each opening: its direction over the
-    # stretch WAY_BACK .. 1 m before its nearest point (not the last metre, where it may
-    # already be turning in), and the side of that line the opening lies on.
+    # stretch WAY_BACK .. WAY_NEAR before its nearest point (not the last metres, where it
+    # may already be turning in), and the side of that line the opening lies on.
     arc = _arc(path)
     cos_limit = np.cos(np.radians(DOOR_ANGLE))
     side_doors = []  # (step nearest it, opening) for openings that lead off on that side
     for door in openings:
         gap = np.linalg.norm(path - door.xy, axis=1)
-        i = int(np.argmin(gap))
+        i = int(np.flatnonzero(gap <= gap.min() + 0.3)[0])  # first came up to it
         if gap[i] > DOOR_LATERAL or (door.xy - path[0]) @ heading <= 0:
             continue  # too far aside, or behind where the clause began
-        near = _at(arc, path, max(arc[i] - 1.0, 0.0))
+        near = _at(arc, path, max(arc[i] - WAY_NEAR, 0.0))
         back = _at(arc, path, max(arc[i] - WAY_BACK, 0.0))
         d = near - back
         d = d / np.linalg.norm(d) if np.linalg.norm(d) > 0.5 else heading

@@ -166,7 +166,7 @@ def junctions(roadmap) -> np.ndarray:
 
 
 #: The smallest cosine between the way so far and the pathlet it goes on along.
-STRAIGHT_ON = 0.7
+STRAIGHT_ON = 0.8
 
 
 def _arc(line: np.ndarray) -> np.ndarray:
@@ -184,7 +184,7 @@ def way_ahead(roadmap, origin, heading, length: float = 40.0) -> np.ndarray:
     """The roadmap's way on from ``origin`` along ``heading``: a polyline (P, 2).
 
     From the nearest pathlet, in the direction nearer ``heading``, it goes on at each node
-    along the pathlet that turns least, while that one turns by less than about 45 degrees
+    along the pathlet that turns least, while that one turns by less than about 37 degrees
     (cosine :data:`STRAIGHT_ON`), for at most ``length`` metres: the corridor ahead.
 
     Examples

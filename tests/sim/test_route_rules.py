@@ -1,0 +1,94 @@
+"""The judge's route rules on made-up runs through a hall with offices off it.
+
+The robot's paths are written by hand (through a door, past it, turning the other way);
+the offices' doors are where the map has them (factorgraph_nl.testing.routes).
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pytest
+
+from factorgraph_nl.language.routes import RouteStep
+from factorgraph_nl.sim.judge_rules import ClauseContext
+from factorgraph_nl.sim.route_rules import hall, take_door, turn
+from factorgraph_nl.sim.rules import Segment, Thresholds
+from factorgraph_nl.testing.routes import NORTH_DOORS, SOUTH_DOORS, offices_world
+
+
+@pytest.fixture(scope="module")
+def world():
+    return offices_world()
+
+
+def _run(*corners: tuple[float, float], step: float = 0.1) -> np.ndarray:
+    """The robot's positions along straight legs between ``corners``, every ``step`` m."""
+    points = [np.array(corners[0], float)]
+    for a, b in itertools.pairwise(corners):
+        a, b = np.array(a, float), np.array(b, float)
+        n = max(1, int(np.ceil(np.linalg.norm(b - a) / step)))
+        points += [a + (b - a) * k / n for k in range(1, n + 1)]
+    return np.array(points)
+
+
+def _judge(rule, step: RouteStep, robot: np.ndarray, world) -> bool:
+    seg = Segment(0, np.arange(len(robot)) * 0.1, robot, Thresholds())
+    extra = {"route": step, "map": world, "robot": robot, "begin": 0}
+    clause = ClauseContext(rule.__name__, None, None, None, seg, extra=extra)
+    return bool(rule(clause).holds[-1])
+
+
+NORTH_2 = NORTH_DOORS[1]
+
+
+def test_through_the_second_door_on_the_left_holds(world):
+    robot = _run((1.5, 6.0), (NORTH_2, 6.0), (NORTH_2, 9.0))
+    assert _judge(take_door, RouteStep("door", "left", 2, "door"), robot, world)
+
+
+def test_through_the_first_door_is_not_the_second(world):
+    robot = _run((1.5, 6.0), (NORTH_DOORS[0], 6.0), (NORTH_DOORS[0], 9.0))
+    assert not _judge(take_door, RouteStep("door", "left", 2, "door"), robot, world)
+
+
+def test_the_right_side_door_is_not_on_the_left(world):
+    robot = _run((1.5, 6.0), (SOUTH_DOORS[0], 6.0), (SOUTH_DOORS[0], 3.0))
+    assert not _judge(take_door, RouteStep("door", "left", 1, "door"), robot, world)
+    assert _judge(take_door, RouteStep("door", "right", 1, "door"), robot, world)
+
+
+def test_stopping_in_the_doorway_is_not_through(world):
+    robot = _run((1.5, 6.0), (NORTH_2, 6.0), (NORTH_2, 7.1))
+    assert not _judge(take_door, RouteStep("door", "left", 2, "door"), robot, world)
+
+
+def test_sides_swap_when_the_robot_goes_the_other_way(world):
+    robot = _run((19.0, 6.0), (SOUTH_DOORS[1], 6.0), (SOUTH_DOORS[1], 3.0))
+    assert _judge(take_door, RouteStep("door", "left", 1, "door"), robot, world)
+
+
+def test_a_left_turn_at_a_junction_holds_and_a_right_one_does_not(world):
+    left = _run((1.5, 6.0), (NORTH_DOORS[0], 6.0), (NORTH_DOORS[0], 9.0))
+    right = _run((1.5, 6.0), (SOUTH_DOORS[0], 6.0), (SOUTH_DOORS[0], 3.0))
+    assert _judge(turn, RouteStep("turn", "left"), left, world)
+    assert not _judge(turn, RouteStep("turn", "left"), right, world)
+    assert _judge(turn, RouteStep("turn", "right"), right, world)
+
+
+def test_going_straight_on_is_no_turn(world):
+    robot = _run((1.5, 6.0), (18.0, 6.0))
+    assert not _judge(turn, RouteStep("turn", "left"), robot, world)
+    assert _judge(hall, RouteStep("hall"), robot, world)
+
+
+def test_down_the_hall_needs_some_way_along_it(world):
+    robot = _run((1.5, 6.0), (3.5, 6.0))
+    assert not _judge(hall, RouteStep("hall"), robot, world)
+
+
+def test_a_route_clause_without_the_map_fails_with_a_reason():
+    seg = Segment(0, np.arange(2.0), np.zeros((2, 2)), Thresholds())
+    check = take_door(ClauseContext("take door", "take", "on your right", None, seg))
+    assert not check.holds.any() and "map" in check.explain(1)
