@@ -34,7 +34,9 @@ def _parse_matches(sdcs: Sequence[Any], expected: Sequence[Any]) -> bool:
         verb = (
             normalise_verb(got["verb"], relation=got.get("relation")) if got.get("verb") else None
         )
-        if verb != want.get("verb") or got.get("relation") != want.get("relation"):
+        wanted = want.get("verb")  # the gold is normalised already, but for route verbs
+        wanted = normalise_verb(wanted, relation=want.get("relation")) if wanted else None
+        if verb != wanted or got.get("relation") != want.get("relation"):
             return False
         if (got.get("landmark") or "").lower() != (want.get("landmark") or "").lower():
             return False

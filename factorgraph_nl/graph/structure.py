@@ -231,7 +231,8 @@ def check_something_to_ground(sdcs: Sequence[SDC]) -> None:
     """
     for sdc in sdcs:
         if sdc.negated:
-            words = [p.text for p in (sdc.verb, sdc.relation, sdc.landmark) if p is not None]
+            parts = [p for p in (sdc.verb, sdc.relation, sdc.landmark) if p is not None]
+            words = [p.text for p in sorted(parts, key=lambda p: p.start)]  # as said
             said = " ".join(words)
             raise LanguageError(
                 "a negated clause cannot be planned",
@@ -344,7 +345,8 @@ def plan_structure(
             )
         )
         if routes[k] is not None:  # a turn, a door, the hall: scored as data (graph/routes.py)
-            words = [p.text for p in (sdc.verb, sdc.relation, sdc.landmark) if p is not None]
+            parts = [p for p in (sdc.verb, sdc.relation, sdc.landmark) if p is not None]
+            words = [p.text for p in sorted(parts, key=lambda p: p.start)]  # as said
             plan.factors.append(
                 RouteFactor(
                     f"sdc{k}.route", "relation", k, ("robot_path",), "route", " ".join(words)
