@@ -76,7 +76,7 @@ _ORDINAL_PHRASE = re.compile(rf"^(?:the\s+)?{_ORDINAL}\s+(?:\w+\s+)?{_NOUN}$")
 _SIDE_AFTER = re.compile(r"^[\s,]*(?:on|to)\s+(?:your|the)\s+(?P<side>left|right)\b", re.I)
 _SIDE_WORD = re.compile(r"^(?:a\s+|the\s+|your\s+)?(?P<side>left|right)$")
 _TAKE_A_SIDE = re.compile(
-    r"\b(?P<verb>make|take|hang|do)\s+(?P<side>(?:a|the)\s+(?:left|right))\b", re.I
+    r"\b(?P<verb>make|take|hang)\s+(?P<side>(?:a|the)\s+(?:left|right))\b", re.I
 )
 _HALL = re.compile(r"^(?:the|this|that)\s+(?:" + "|".join(_HALLS) + r")$")
 _HALL_END = re.compile(r"^the\s+end\s+of\s+(?:the|this|that)\s+(?:" + "|".join(_HALLS) + r")$")

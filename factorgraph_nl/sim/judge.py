@@ -267,8 +267,8 @@ def judge(
     else:
         motion = trace
     landmarks = Landmarks(motion, places, groundings or (), speaker)
+    routes = clause_routes(sdcs or (), group_clauses(sdcs or ()), landmarks, th)  # turns, doors
     clauses = group_clauses(sdcs or ())
-    routes = clause_routes(sdcs or (), clauses)  # turns, ordinal doors, the hall
     results: list[ClauseResult] = []
     start: int | None = 0
     for number, clause in enumerate(clauses):

@@ -90,8 +90,17 @@ def _sdc(row: Mapping[str, Any]) -> SDC:
     )
 
 
-def clause_routes(sdcs: Sequence[Mapping[str, Any]], clauses: Sequence[Any]) -> list:
+def clause_routes(
+    sdcs: Sequence[Mapping[str, Any]],
+    clauses: Sequence[Any],
+    landmarks: Any = None,
+    thresholds: Any = None,
+) -> list:
     """Per judged clause, its route step (or None), read from the SDCs as parse prints them.
+
+    A hall the run's places name ("go down the hall" on a map with a place ``hall``) is that
+    place, judged by the verb's own rule; pass ``landmarks`` (and the ``thresholds``) to
+    look the landmark up.
 
     Examples
     --------
@@ -102,7 +111,19 @@ def clause_routes(sdcs: Sequence[Mapping[str, Any]], clauses: Sequence[Any]) -> 
     ['turn', 'turn place']
     """
     steps = route_steps([_sdc(row) for row in sdcs])
-    return [steps[clause.sdcs[0]] for clause in clauses]
+    found = []
+    for clause in clauses:
+        step = steps[clause.sdcs[0]]
+        if (
+            step is not None
+            and step.kind in ("hall", "hall end")
+            and landmarks is not None
+            and clause.landmark
+            and landmarks.region(clause.sdcs[0], clause.landmark, thresholds) is not None
+        ):
+            step = None  # a place of that name
+        found.append(step)
+    return found
 
 
 def route_rule(step: RouteStep | None):

@@ -121,11 +121,18 @@ def test_a_clause_with_each_relation_builds_and_scores(name: str) -> None:
     assert [f.kind for f in graph.factors if f.sdc == 0][-1] == "landmark"
 
 
-@pytest.mark.parametrize("name", sorted(UNMODELLED))
+@pytest.mark.parametrize("name", sorted(set(UNMODELLED) - {"forward"}))
 def test_an_unmodelled_relation_without_landmark_still_grounds_the_verb(name: str) -> None:
     graph, notes = _build(sdc("go", name, None))
     assert [f.kind for f in graph.factors if f.sdc == 0] == ["figure", "verb"]
     assert notes
+
+
+def test_go_forward_without_a_landmark_is_a_route() -> None:
+    # "Go straight" / "go forward": straight on along the corridor (graph/routes.py).
+    graph, notes = _build(sdc("go", "forward", None))
+    assert [f.name for f in graph.factors if f.sdc == 0] == ["sdc0.figure", "sdc0.route"]
+    assert not notes
 
 
 def test_every_verb_synonym_grounds_its_modelled_verb() -> None:
