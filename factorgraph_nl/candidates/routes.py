@@ -386,9 +386,8 @@ def _sees(roadmap: Any):
 def route_scores(structure: Any, history: np.ndarray, world: Any) -> dict[int, RouteScore]:
     """The :class:`RouteScore` of every route clause of ``structure``, by SDC index.
 
-    Only the clauses the structure gives a route factor are grounded (a hall the map names
-    as a place is that place). A route clause is grounded once, where the robot is when its
-    grounded command is first
+    Only the clauses the structure gives a route factor are grounded. A route clause is
+    grounded once, where the robot is when its grounded command is first
     planned (the clause's start: the controller grounds a command anew for each phase), and
     kept for the later planning steps of the same grounded command: the second door on the
     right is counted from where the clause began, not from wherever the robot has got to.

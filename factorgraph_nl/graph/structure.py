@@ -204,18 +204,6 @@ def _unmodelled_verb(sdc: SDC) -> str | None:
     return (sdc.verb_name or sdc.verb_lemma) if has_verb and modelled_verb(sdc) is None else None
 
 
-def _names_a_place(step: Any, sdc: SDC, entities: Mapping[str, Entity]) -> bool:
-    """Whether a hall clause's landmark is a place's name ("the hall" on a map with a place
-    called hall): that place, then, not the corridor ahead."""
-    if step.kind not in ("hall", "hall end") or not sdc.landmark_text:
-        return False
-    text = sdc.landmark_text.removeprefix("the ").strip()
-    return any(
-        e.kind == "place" and text in {e.name.lower(), *(a.lower() for a in e.aliases)}
-        for e in entities.values()
-    )
-
-
 def check_something_to_ground(sdcs: Sequence[SDC]) -> None:
     """Raise when the command cannot be planned: a negated clause, or nothing but unknown verbs.
 
@@ -331,10 +319,7 @@ def plan_structure(
     used: set[str] = set()
     bringing: tuple[str, list[str]] | None = None  # the open bring clause: its landmark, people
     meeting: tuple[str, list[str]] | None = None  # the open meet clause: its landmark, people
-    routes = [
-        None if step is not None and _names_a_place(step, sdc, entities) else step
-        for step, sdc in zip(route_steps(sdcs), sdcs, strict=True)
-    ]
+    routes = route_steps(sdcs)
     for k, sdc in enumerate(sdcs):
         fig = f"figure[{k}]"
         figure_text = sdc.figure.lower if sdc.figure is not None else None

@@ -267,7 +267,8 @@ def judge(
     else:
         motion = trace
     landmarks = Landmarks(motion, places, groundings or (), speaker)
-    routes = clause_routes(sdcs or (), group_clauses(sdcs or ()), landmarks, th)  # turns, doors
+    mapped = isinstance(trace, Trace)  # route clauses are judged on the run's map
+    routes = clause_routes(sdcs or (), group_clauses(sdcs or ()), landmarks, th, mapped)
     clauses = group_clauses(sdcs or ())
     results: list[ClauseResult] = []
     start: int | None = 0

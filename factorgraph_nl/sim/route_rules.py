@@ -95,12 +95,14 @@ def clause_routes(
     clauses: Sequence[Any],
     landmarks: Any = None,
     thresholds: Any = None,
+    map_known: bool = True,
 ) -> list:
     """Per judged clause, its route step (or None), read from the SDCs as parse prints them.
 
-    A hall the run's places name ("go down the hall" on a map with a place ``hall``) is that
-    place, judged by the verb's own rule; pass ``landmarks`` (and the ``thresholds``) to
-    look the landmark up.
+    "Down the hall" is the corridor the robot is in, judged on the run's map; a run judged
+    without a map (plain arrays, ``map_known`` false) reads a hall its places name ("the
+    hall" with a place ``hall``) as that place, by the verb's own rule: pass ``landmarks``
+    (and the ``thresholds``) to look it up.
 
     Examples
     --------
@@ -117,11 +119,12 @@ def clause_routes(
         if (
             step is not None
             and step.kind in ("hall", "hall end")
+            and not map_known
             and landmarks is not None
             and clause.landmark
             and landmarks.region(clause.sdcs[0], clause.landmark, thresholds) is not None
         ):
-            step = None  # a place of that name
+            step = None  # no map to find the corridor on: the place of that name
         found.append(step)
     return found
 
