@@ -18,7 +18,7 @@ from factorgraph_nl.evaluation.null_robots import must_fail, run_null_robot
 from factorgraph_nl.sim.scenario import Scenario, default_scenario, load_scenario
 
 DATA = Path(__file__).resolve().parents[2] / "factorgraph_nl" / "data"
-CORPORA = ("evaluation", "evaluation_beyond", "evaluation_tuw")
+CORPORA = ("evaluation", "evaluation_beyond", "evaluation_tuw", "evaluation_temporal")
 #: Scenarios a null robot still passes (strict xfail: a fixed one fails here until it is
 #: taken off). May only shrink; empty since people who cannot get nearer the end of their
 #: walk (someone stands on it) count as arrived instead of circling it.
