@@ -10,10 +10,12 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-__all__ = ["MODELLED_VERBS", "SDC", "Phrase"]
+__all__ = ["CONDITION_KINDS", "MODELLED_VERBS", "SDC", "Condition", "Phrase"]
 
 #: The five verbs of motion the paper models; other verbs are kept and flagged.
 MODELLED_VERBS: tuple[str, ...] = ("go", "follow", "meet", "avoid", "bring")
+#: The kinds of condition a clause may carry ("wait until Tom arrives", "when you see her").
+CONDITION_KINDS: tuple[str, ...] = ("until", "when", "once", "as soon as", "after", "before")
 
 
 @dataclass(frozen=True)
@@ -69,6 +71,8 @@ class SDC:
     negated : bool
         The verb is negated ("don't follow the nurse"). No factor models negation: a
         planner should refuse such an SDC rather than obey its positive reading.
+    condition : Condition or None
+        When the clause starts or ends: "wait at the elevators | until Tom arrives".
 
     Examples
     --------
@@ -91,6 +95,7 @@ class SDC:
     landmark_refers_to: str | None = None
     notes: tuple[str, ...] = field(default=(), compare=False)
     negated: bool = False
+    condition: Condition | None = None
 
     @property
     def verb_modelled(self) -> bool:
@@ -133,9 +138,65 @@ class SDC:
         >>> clause.to_json()
         {'figure': 'tom', 'verb': 'escort', 'relation': None, 'landmark': 'the nurse'}
         """
-        return {
+        data: dict[str, Any] = {
             "figure": self.figure.lower if self.figure is not None else "you",
             "verb": self.verb_lemma,
             "relation": self.relation_name,
             "landmark": self.landmark_text,
         }
+        if self.condition is not None:  # optional: readers that do not know it keep working
+            data["condition"] = self.condition.to_json()
+        return data
+
+
+@dataclass(frozen=True)
+class Condition:
+    """When a clause holds: a kind (:data:`CONDITION_KINDS`) and a clause of its own.
+
+    ``until``: the clause it belongs to lasts until the condition first holds, and the next
+    clause starts then. ``when``, ``once``, ``as soon as``, ``after``: the clause starts only
+    once the condition has held. ``before``: the clause is done before the condition holds.
+    The condition's clause is an SDC whose figure is who does it ("Tom arrives"; ``None``:
+    the robot, "you reach the kitchen") and whose verb is the event's lemma (``arrive``,
+    ``reach``, ``see``, ``stop``, ``start``, ``leave``).
+
+    Parameters
+    ----------
+    kind : str
+        One of :data:`CONDITION_KINDS`.
+    sdc : SDC
+        The condition's own clause.
+    span : Phrase
+        The words of the condition as written, marker included ("until Tom arrives").
+    refers_to : str or None
+        For a pronoun ("until she stops"), the phrase it stands for ("maria").
+
+    Examples
+    --------
+    >>> tom = SDC(figure=Phrase("Tom", 6, 9), verb=Phrase("arrives", 10, 17),
+    ...           verb_lemma="arrive", verb_name="arrive")
+    >>> Condition("until", tom, Phrase("until Tom arrives", 0, 17)).to_json()
+    ... # doctest: +NORMALIZE_WHITESPACE
+    {'kind': 'until',
+     'sdc': {'figure': 'tom', 'verb': 'arrive', 'relation': None, 'landmark': None}}
+    """
+
+    kind: str
+    sdc: SDC
+    span: Phrase
+    refers_to: str | None = None
+
+    def to_json(self) -> dict[str, Any]:
+        """``{"kind": ..., "sdc": {...}}``, plus ``"refers_to"`` for a pronoun.
+
+        Examples
+        --------
+        >>> she = SDC(figure=Phrase("she", 0, 3), verb=Phrase("stops", 4, 9), verb_lemma="stop")
+        >>> until = Condition("until", she, Phrase("until she stops", 0, 15), "maria")
+        >>> until.to_json()["refers_to"]
+        'maria'
+        """
+        data: dict[str, Any] = {"kind": self.kind, "sdc": self.sdc.to_json()}
+        if self.refers_to is not None:
+            data["refers_to"] = self.refers_to
+        return data

@@ -133,6 +133,8 @@ class ClauseRules:
     def _advance(self, record: Replan, plan: Any, graph: Any, first: int) -> None:
         config = self.config
         self._costs.append((record.cost, record.stay_cost))
+        if self._until_pending():
+            return  # "wait until Tom arrives": the event ends it (control/conditions.py)
         k = max(2, config.inflection_k)
         best = [c for c, _ in self._costs[-k:]]
         stay = [s for _, s in self._costs[-k:]]

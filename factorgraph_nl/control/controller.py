@@ -89,6 +89,7 @@ from typing import Any
 import numpy as np
 
 from factorgraph_nl.control.clause_rules import ClauseRules
+from factorgraph_nl.control.conditions import ConditionRules
 from factorgraph_nl.control.controller_config import (
     DESTINATION_VERBS,
     ControllerConfig,
@@ -103,6 +104,7 @@ from factorgraph_nl.control.graph_building import build_graph, with_observations
 from factorgraph_nl.control.observations import Action, Observation, ObservationLog
 from factorgraph_nl.control.personal_space import VELOCITY_SECONDS, KeepClear, person_velocities
 from factorgraph_nl.control.planning import FALLBACK_BACKEND, solve_or_fallback
+from factorgraph_nl.control.reachability import Reachability
 from factorgraph_nl.control.replanning import (
     _continues,
     _horizon_for,
@@ -122,7 +124,7 @@ from factorgraph_nl.sdc import SDC
 __all__ = ["Controller"]
 
 
-class Controller(ClauseRules):
+class Controller(ClauseRules, ConditionRules, Reachability):
     """Algorithm 2 on one run: observations in (:meth:`tick`), routes to drive out.
 
     A driver calls :meth:`tick` once per step of ``dt`` seconds with what the robot sees
@@ -195,6 +197,7 @@ class Controller(ClauseRules):
         #: The execution rule that keeps people clear between re-plans (None: drive the
         #: plan as it is).
         self.keep_clear: KeepClear | None = KeepClear(world.roadmap.is_free)
+        self._setup_conditions()  # conditions: control/conditions.py
 
     # ----------------------------------------------------------------- the loop
     def tick(self, observation: Observation, *, time_up: bool = False) -> Action | None:
@@ -226,6 +229,14 @@ class Controller(ClauseRules):
         self.log.record(observation)
         if not self.sdcs:
             self.outcome = Outcome("failed", "the command has no clauses")
+            return None
+        self._ground_returns()
+        if self._waiting_for_condition():  # a gated clause: stand still until its event
+            if time_up:
+                self.outcome = Outcome("timeout", f"clause {self.active}: condition not met")
+                return None
+            return Action(None, self.active, None)
+        if self.outcome is not None:
             return None
         due = self.log.step_count % self._replan_steps == 0 or self.route is None
         if due or self._meeting_now():
@@ -472,28 +483,3 @@ class Controller(ClauseRules):
         if continued.cost <= best.cost + self.config.hysteresis:
             return continued
         return best
-
-    def _check_reachable(self, graph: GroundingGraph, plan: Any, first: int) -> None:
-        roadmap = self.world.roadmap
-        for k in range(len(graph.sdcs)):
-            label = plan.assignment.get(f"landmark[{k}]")
-            if label is None:
-                continue
-            entity = graph.entities[label]
-            key = (first + k, entity.kind, entity.name)
-            if key in self._checked:
-                continue
-            self._checked.add(key)
-            if entity.kind == "person":
-                goal = graph.evidence.people[entity.name].position
-            elif entity.kind == "place":
-                goal = roadmap.free_point_in(self.world.places.place(entity.name))
-            else:
-                goal = entity.region.centroid
-            try:
-                roadmap.route(self.log.robot_xy, goal)
-            except FgnlError:
-                raise RunFailureError(
-                    f"{entity.kind} {entity.name!r} (for {graph.sdcs[k].landmark_text!r}) "
-                    "cannot be reached from the robot"
-                ) from None

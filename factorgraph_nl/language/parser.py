@@ -8,6 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from factorgraph_nl.errors import LanguageError
+from factorgraph_nl.language.conditions import attach_conditions, cut_conditions
 from factorgraph_nl.language.features import command_features
 from factorgraph_nl.language.lexicon import (
     KNOWN_VERBS,
@@ -183,6 +184,8 @@ def parse_command(text: str, *, model_dir: str | Path | None = None) -> ParseRes
     text = unicodedata.normalize("NFC", _check_text(text))
     # Quotes and brackets are blanked (same length, so every span stays put) before tagging.
     plain = blank_quotes(text)
+    # Conditions ("until Tom arrives") are parsed by rule and blanked before tagging.
+    plain, conditions = cut_conditions(plain)
     tokens, tags = tag_command(plain, model_dir)
     words = [t for t in tokens if _is_word(t)]
     if not words:
@@ -192,6 +195,8 @@ def parse_command(text: str, *, model_dir: str | Path | None = None) -> ParseRes
     sdcs = build_sdcs(plain, tokens, tags)
     if plain != text:
         sdcs = tuple(_unquoted(s) for s in sdcs)
+    if conditions:
+        sdcs = attach_conditions(sdcs, conditions)
     # Words of a verb phrase read as a modelled verb ("keep your distance from") are understood.
     phrases = [(s.verb.start, s.verb.end) for s in sdcs if s.verb is not None and s.verb_modelled]
     unknown = tuple(

@@ -63,6 +63,7 @@ from factorgraph_nl.sim.clauses import (
     group_clauses,
     normalise_verb,
 )
+from factorgraph_nl.sim.conditions import gate_for
 from factorgraph_nl.sim.contact import Approach, closest_approach, first_contact
 from factorgraph_nl.sim.judge_rules import ClauseContext, JudgeRule, lookup_rule, rule_names
 from factorgraph_nl.sim.landmarks import Landmarks
@@ -297,24 +298,50 @@ def judge(
         begin = start
         if standing and results and results[-1].start_step is not None:
             begin = results[-1].start_step  # "go to L while avoiding P"
-        seg = Segment(begin, motion.t[begin:], motion.robot[begin:], th)
-        check = _run_rule(rule, _context(clause, rule, seg, landmarks, motion, unknown), seg)
+        # A condition ("until Tom arrives", "when you see her"): sim/conditions.py.
+        gated = landmarks.person(clause.sdcs[0], clause.landmark)
+        gate = gate_for(
+            (sdcs or ())[clause.sdcs[0]].get("condition"),
+            begin,
+            motion,
+            landmarks,
+            places,
+            th,
+            gated or (landmarks.sole_person() if rule.person else None),
+        )
+        if gate.failure is not None:
+            results.append(
+                ClauseResult(
+                    *words, False, gate.failure, begin, None, destination, gate.failed_step
+                )
+            )
+            start = None
+            continue
+        begin, until = gate.begin, gate.end is not None
+        seen = motion if not until else motion.until(gate.end)
+        seg = Segment(begin, seen.t[begin:], seen.robot[begin:], th)
+        check = _run_rule(rule, _context(clause, rule, seg, landmarks, seen, unknown), seg)
         first = check.first()
-        if standing or final:
+        if standing or final or until:
             j = seg.size - 1
             ok = bool(check.holds[j])
             at = None if first is None else begin + first
             next_start = start if standing and not final else None
+            if until:
+                at = next_start = gate.event
         else:
             ok = first is not None
             j = first if first is not None else seg.size - 1
             at = next_start = None if first is None else begin + first
+        explained = check.explain(j)
+        if gate.before and gate.event is not None and ok and (at is None or at > gate.event):
+            ok, explained = False, f"{explained}; but only after its condition held"
         broke = check.broken_at(j)
         results.append(
             ClauseResult(
                 *words,
                 ok,
-                check.explain(j),
+                explained,
                 begin,
                 at if ok else None,
                 destination,

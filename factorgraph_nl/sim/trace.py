@@ -50,6 +50,14 @@ GROUNDING_KINDS: tuple[str, ...] = ("place", "object", "person")
 _SDC_KEYS = ("figure", "verb", "relation", "landmark")
 
 
+def _sdc_fields(sdc: Any) -> dict[str, Any]:
+    # The four fields, and the optional condition ("until Tom arrives") when there is one.
+    fields = {key: sdc.get(key) for key in _SDC_KEYS}
+    if sdc.get("condition"):
+        fields["condition"] = sdc["condition"]
+    return fields
+
+
 class TraceError(FgnlError):
     """A trace file that breaks the ``factorgraph_nl/trace@1`` schema.
 
@@ -259,7 +267,7 @@ class Trace:
         return {
             "schema": SCHEMA,
             "command": self.command,
-            "sdcs": [{key: sdc.get(key) for key in _SDC_KEYS} for sdc in self.sdcs],
+            "sdcs": [_sdc_fields(sdc) for sdc in self.sdcs],
             "map": self.map,
             "dt": float(self.dt),
             "status": self.status,
@@ -343,7 +351,7 @@ def trace_from_dict(data: Any, *, source: str = "<trace>") -> Trace:
         Grounding(int(g["sdc"]), g["landmark"]["kind"], g["landmark"]["name"])
         for g in data.get("groundings", [])
     )
-    sdcs = tuple({key: sdc.get(key) for key in _SDC_KEYS} for sdc in data["sdcs"])
+    sdcs = tuple(_sdc_fields(sdc) for sdc in data["sdcs"])
     replans = tuple(
         {"t": float(r["t"]), "seconds": float(r["seconds"]), "deadline_met": r["deadline_met"]}
         for r in data.get("replans", [])

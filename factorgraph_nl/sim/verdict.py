@@ -46,6 +46,17 @@ class Motion:
         """
         return cls(trace.times(), trace.robot_xy(), trace.people_xy())
 
+    def until(self, end: int) -> Motion:
+        """The run's first ``end`` steps.
+
+        Examples
+        --------
+        >>> Motion(np.arange(3.0), np.zeros((3, 2)), {"bob": np.ones((3, 2))}).until(2).size
+        2
+        """
+        people = {name: track[:end] for name, track in self.people.items()}
+        return Motion(self.t[:end], self.robot[:end], people)
+
     @property
     def size(self) -> int:
         """The number of steps.
