@@ -94,6 +94,9 @@ class Enumerate:
 
     name: str = "enumerate"
     max_joint_states: int = 2 * 10**6
+    #: Honours event variables: a clause held back by its condition stays put
+    #: (:mod:`factorgraph_nl.graph.events`).
+    plans_events: bool = True
 
     def can_run(self, graph: GroundingGraph) -> bool | str:
         """True, or why the joint state space is too large.

@@ -386,6 +386,12 @@ def run_backend(backend_: Any, graph: GroundingGraph, budget: Budget | None = No
     from factorgraph_nl.errors import FgnlError
     from factorgraph_nl.graph.plan import Plan
 
+    if getattr(backend_, "plans_events", False):
+        from factorgraph_nl.graph.events import gated_waiting
+
+        if gated_waiting(graph):  # a clause held back by its condition: it must not start
+            graph = graph.with_candidates(robot=graph.evidence.robot.select([0]))
+
     def call() -> Plan:
         return backend_.plan(graph) if budget is None else backend_.plan(graph, budget=budget)
 
@@ -420,6 +426,12 @@ def can_run(backend_: Any, graph: GroundingGraph) -> tuple[bool, str]:
     >>> can_run(get_backend("enumerate"), example_graph())
     (True, '')
     """
+    if not getattr(backend_, "plans_events", False):
+        from factorgraph_nl.graph.events import event_refusal
+
+        refusal = event_refusal(graph, getattr(backend_, "name", type(backend_).__name__))
+        if refusal:
+            return False, refusal
     check = getattr(backend_, "can_run", None)
     if check is None:
         return True, ""

@@ -216,6 +216,14 @@ class ConditionRules:
             return float(np.asarray(place.distance(xy[None]))[0]) > LEAVE_MARGIN
         return False
 
+    def _graph_sdcs(self, first: int, last: int) -> tuple[SDC, ...]:
+        """The clauses ``first..last`` to plan; a condition that has held is no longer a
+        variable (its event is in the past), so it is left out."""
+        return tuple(
+            dataclasses.replace(s, condition=None) if k in self._events else s
+            for k, s in enumerate(self.sdcs[first : last + 1], start=first)
+        )
+
     def _head(self) -> int:
         return self._group_start(self.active)
 

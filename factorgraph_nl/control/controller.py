@@ -345,7 +345,7 @@ class Controller(ClauseRules, ConditionRules, Reachability):
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")  # unmatched phrases are checked below
             graph = build_graph(
-                self.sdcs[first : last + 1],
+                self._graph_sdcs(first, last),
                 self.world,
                 history=history,
                 people=people,
@@ -356,7 +356,7 @@ class Controller(ClauseRules, ConditionRules, Reachability):
             longer = _horizon_for(graph, self.world.roadmap, self.config.max_horizon)
             if longer is not None:  # the landmark is farther than the horizon reaches
                 graph = build_graph(
-                    self.sdcs[first : last + 1],
+                    self._graph_sdcs(first, last),
                     self.world,
                     history=history,
                     people=people,

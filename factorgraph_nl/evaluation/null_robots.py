@@ -11,6 +11,10 @@ judge that passes a robot doing the obvious wrong thing says nothing about the p
   at their speed; it must fail follow.
 - *chase* drives to the named person's current position and stops 1 m short, to the end;
   it must fail avoid, bring and go.
+- *at once* obeys the clauses in order as the scripted demonstrators do, but ignores their
+  conditions ("until Tom arrives", "when you see the nurse"): it starts every clause at
+  once. It must fail every scenario with a condition that holds a clause back (its corpus
+  entry lists ``condition`` among its verbs).
 
 (*straight* may rightly meet a person who walks to the meeting place, and *chase* may rightly
 meet or follow, so those are not asked of them.) A compound scenario must be failed by every
@@ -331,6 +335,49 @@ def _chase(run: NullRun) -> None:
             or float(np.linalg.norm(run.sim.robot.xy - person.xy)) <= CHASE_GAP + 0.3
         ):
             break
+
+
+def _start_at_once(run: NullRun) -> None:
+    from factorgraph_nl.evaluation.demonstrators import (
+        DEMONSTRATOR_STYLES,
+        _Clause,
+        _Driver,
+        _run_clause,
+    )
+
+    driver = _Driver(run.scenario, run.world, DEMONSTRATOR_STYLES["A"])
+    run.sim = driver.sim
+    start = driver.sim.robot.xy.copy()
+    clauses = []
+    for sdc in run.expected:  # the conditions are dropped: every clause starts at once
+        verb, landmark, relation = sdc.get("verb"), sdc.get("landmark"), sdc.get("relation")
+        if verb is None and clauses and clauses[-1].verb != "go":
+            clauses[-1].destination = landmark
+            continue
+        if verb in ("wait", "stay", "stop"):
+            if landmark is None or relation not in ("at", "in", "by", "near"):
+                continue  # waiting, without its condition, is over at once
+            verb = "go"
+        clauses.append(_Clause(verb or "go", landmark, relation, None))
+    for k, clause in enumerate(clauses):
+        if clause.verb == "return":
+            speaker = run.sim.people.get(run.scenario.speaker) if run.scenario.speaker else None
+            while not run.sim.timed_out:
+                goal = speaker.xy.copy() if speaker is not None else start
+                if float(np.linalg.norm(run.sim.robot.xy - goal)) < 0.5:
+                    break
+                driver.drive_to(goal, stop_short=0.8 if speaker is not None else 0.0)
+            continue
+        _run_clause(driver, clause, last=k == len(clauses) - 1)
+    run._route = None
+    run.finish()
+
+
+null_robot(
+    "at once",
+    must_fail=("condition",),
+    description="obeys the clauses in order but ignores their conditions: starts each at once",
+)(_start_at_once)
 
 
 def run_null_robot(

@@ -14,6 +14,7 @@ from types import MappingProxyType
 from typing import Any
 
 from factorgraph_nl.errors import GraphError
+from factorgraph_nl.graph.events import EventVariable, event_variables
 from factorgraph_nl.graph.factors import Factor
 from factorgraph_nl.graph.structure import normalise_people, plan_structure, world_entities
 from factorgraph_nl.sdc import SDC
@@ -44,6 +45,8 @@ class GraphStructure:
     warnings: tuple[str, ...] = field(default=())
     command: str = ""
     factors: tuple[Factor, ...] = field(default=())
+    #: One event variable per clause condition (:mod:`factorgraph_nl.graph.events`).
+    events: tuple[EventVariable, ...] = field(default=())
 
     def landmark_labels(self) -> list[str]:
         """Every entity label some landmark of the command may ground to, in order, once.
@@ -130,6 +133,7 @@ def ground_command(
         tuple(planned.warnings),
         command,
         tuple(planned.factors),
+        event_variables(sdcs),
     )
 
 

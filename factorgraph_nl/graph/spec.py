@@ -38,10 +38,11 @@ __all__ = [
 SCHEMA = "factorgraph_nl/graphspec@1"
 #: The two roles of a node in a bipartite factor graph.
 ROLES: tuple[str, ...] = ("variable", "factor")
-#: Variable kinds: state sequences (robot, people) and correspondence variables (Φ).
-VARIABLE_KINDS: tuple[str, ...] = ("state", "correspondence")
-#: Factor kinds, in the order of Eq. 4, then the prior of Eq. 3.
-FACTOR_KINDS: tuple[str, ...] = ("figure", "verb", "relation", "landmark", "prior")
+#: Variable kinds: state sequences (robot, people), correspondence variables (Φ), and the
+#: events of clause conditions (:mod:`factorgraph_nl.graph.events`).
+VARIABLE_KINDS: tuple[str, ...] = ("state", "correspondence", "event")
+#: Factor kinds, in the order of Eq. 4, then the prior of Eq. 3, then a clause's condition.
+FACTOR_KINDS: tuple[str, ...] = ("figure", "verb", "relation", "landmark", "prior", "condition")
 
 _KINDS_BY_ROLE = {"variable": VARIABLE_KINDS, "factor": FACTOR_KINDS}
 _NODE_FIELDS = ("id", "role", "kind", "label", "symbol", "sdc")

@@ -71,4 +71,7 @@ def to_spec(graph: GroundingGraph) -> GraphSpec:
             symbol = _FACTOR_SYMBOLS.get(factor.kind, "").format(k=k)
         nodes.append(SpecNode(factor.name, "factor", factor.kind, label, symbol, factor.sdc))
         edges.extend(SpecEdge(factor.name, v) for v in factor.variables)
-    return GraphSpec(graph.title, tuple(nodes), tuple(edges))
+    from factorgraph_nl.graph.events import events_spec
+
+    event_nodes, event_edges = events_spec(graph)  # clause conditions: their event variables
+    return GraphSpec(graph.title, tuple(nodes + event_nodes), tuple(edges + event_edges))

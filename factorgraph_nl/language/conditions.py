@@ -170,6 +170,8 @@ def _parse_event(text: str, match: re.Match[str]) -> tuple[SDC, int] | None:
         lemma = "reach" if you else "arrive"
     if lemma == "arrive" and you:
         lemma = "reach"
+    if lemma == "reach" and not you:
+        lemma = "arrive"  # "when Sam reaches the copy room": Sam arrives there
     if words:
         if words[0][0].lower() in _DONE_WORDS:
             return None

@@ -52,6 +52,8 @@ _KIND_NAMES = {
     "prior": "prior  p(s_1..s_T)",
     "state": "state sequence",
     "correspondence": "correspondence Φ",
+    "condition": "condition  gate(t_e, s_φk)",
+    "event": "event t_e",
 }
 
 

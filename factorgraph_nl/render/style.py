@@ -35,6 +35,7 @@ FACTOR_COLOURS: dict[str, str] = {
     "relation": "#8fd6bf",
     "landmark": "#f3ea8c",
     "prior": "#d9d9d9",
+    "condition": "#f5c6d8",
 }
 #: Outline (and edge line) colour of each factor kind: the full-strength palette colours.
 FACTOR_EDGE_COLOURS: dict[str, str] = {
@@ -43,9 +44,14 @@ FACTOR_EDGE_COLOURS: dict[str, str] = {
     "relation": "#00795a",
     "landmark": "#a89a00",
     "prior": "#666666",
+    "condition": "#cc3377",
 }
 #: Fill colour of each variable kind.
-VARIABLE_COLOURS: dict[str, str] = {"state": "#ffffff", "correspondence": "#eadcf5"}
+VARIABLE_COLOURS: dict[str, str] = {
+    "state": "#ffffff",
+    "correspondence": "#eadcf5",
+    "event": "#fde0ea",
+}
 #: Outline colour of variables.
 VARIABLE_EDGE_COLOUR = "#333333"
 #: Fill and outline of the SDC clusters.

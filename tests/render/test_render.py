@@ -55,7 +55,11 @@ def test_matplotlib_png_is_drawn_with_the_kind_colours(tmp_path, three_sdc_spec,
     pixels = matplotlib.image.imread(tmp_path / "g.png")[..., :3]
     height, width = pixels.shape[:2]
     assert width > height  # three SDC blocks side by side
+    present = {node.kind for node in three_sdc_spec.factors}
+    assert present >= {"figure", "verb", "relation", "landmark", "prior"}
     for kind, colour in FACTOR_COLOURS.items():
+        if kind not in present:
+            continue  # a condition factor only where a clause has a condition
         rgb = np.array([int(colour[i : i + 2], 16) for i in (1, 3, 5)]) / 255
         close = np.all(np.abs(pixels - rgb) < 2 / 255, axis=-1)
         assert close.sum() > 500, f"no {kind} factor box in the picture"

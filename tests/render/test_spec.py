@@ -93,7 +93,7 @@ F = SpecNode("f", "factor", "verb", "go", sdc=0)
         (
             [SpecNode("x", "variable", "verb", "x")],
             [],
-            "unknown variable kind 'verb'.*correspondence, state",
+            "unknown variable kind 'verb'.*correspondence, event, state",
         ),
         (
             [SpecNode("x", "factor", "state", "x")],
