@@ -130,6 +130,23 @@ class ClauseRules:
             and min(s for _, s in recent) >= min(s for _, s in earlier) - tolerance
         )
 
+    def _on_stall(self) -> None:
+        # A clause that stalls is not done: plan it afresh once (any route, the committed
+        # one forgotten); when it stalls again its goal cannot be reached and the run fails.
+        tries = getattr(self, "_stall_tries", None)
+        if tries is None:
+            tries = self._stall_tries = {}
+        k = self.active
+        if tries.get(k, 0) < self.config.stall_retries:
+            tries[k] = tries.get(k, 0) + 1
+            self._costs, self._pieces, self.route = [], None, None
+            return
+        self.outcome = Outcome(
+            "failed",
+            f"clause {k} stalled: after {tries.get(k, 0) + 1} tries no plan gets it closer "
+            "to what it asks",
+        )
+
     def _advance(self, record: Replan, plan: Any, graph: Any, first: int) -> None:
         config = self.config
         self._costs.append((record.cost, record.stay_cost))
@@ -170,6 +187,9 @@ class ClauseRules:
             if flat
             else "stalled"
         )
+        if reason == "stalled":
+            self._on_stall()
+            return
         xy = (float(self.log.robot_xy[0]), float(self.log.robot_xy[1]))
         self.switches.append(Switch(self.log.time, self.active, reason, xy))
         if self.active == len(self.sdcs) - 1:

@@ -110,7 +110,11 @@ class ConditionRules:
     """
 
     def _setup_conditions(self) -> None:
-        self.sdcs = tuple(planned_clause(s) for s in self.sdcs)
+        planned = tuple(planned_clause(s) for s in self.sdcs)
+        #: Clauses planned by other words than their own: their groundings are not reported.
+        pairs = enumerate(zip(self.sdcs, planned, strict=True))
+        self._rewritten = {k for k, (a, b) in pairs if a is not b}
+        self.sdcs = planned
         self._events: dict[int, int] = {}  # clause -> observation step of its event
         self._returns_grounded = False
 
@@ -124,6 +128,8 @@ class ConditionRules:
             return
         out = []
         for sdc in self.sdcs:
+            if _bare_return(sdc):
+                self._rewritten.add(len(out))
             if _bare_return(sdc) and self.speaker is not None:
                 sdc = dataclasses.replace(
                     sdc, landmark=Phrase("me", 0, 0), landmark_refers_to="speaker"

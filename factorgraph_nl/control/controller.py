@@ -30,17 +30,18 @@ status ``completed``), when
   ``stay_margin`` nats more than the best plan: no future path is a much better example of
   the clause than what has been done (Fig. 5's "all future paths are worse").
 
-* **stalled**: over the last ``stall_replans`` re-plans (30 s) neither the best plan nor
-  the cost of staying put got below the best this clause had reached before them: nothing
-  the robot does gets it further (a conjunct that can no longer hold, "meet me | in the
-  living room" once the speaker has walked on), so the run moves on rather than circling.
+* **stalled** is not done: when over the last ``stall_replans`` re-plans (30 s) neither the
+  best plan nor the cost of staying put got below the best this clause had reached before
+  them, the clause is planned afresh (``stall_retries`` times, the committed route
+  forgotten, so another route may win); when it stalls again, nothing the robot does gets
+  it further, and the run ends ``failed`` with the reason.
 
 * **met**: a ``meet`` clause is over once the robot has come within ``MEET_RADIUS``
   (Hall's personal zone, 1.2 m) of its person, inside the meeting place when the command
   names one ("meet me | in the living room"), even though the person walks on: a
   meeting is an event, and waiting for them to stop would turn it into following them.
   It is checked every observation step, so the clause ends as they meet. Until then no
-  other rule but **stalled** ends a meet clause: a robot that waits at the meeting place for someone
+  other rule ends a meet clause: a robot that waits at the meeting place for someone
   still on their way has not met them, however settled its plan looks.
 
 The first two rules also ask that the history has converged: the cost of *staying put from now
@@ -406,6 +407,8 @@ class Controller(ClauseRules, ConditionRules, Reachability):
         first = self._first()
         for g in chosen.groundings:
             k = first + int(g["sdc"])
+            if k in self._rewritten:
+                continue  # planned by other words than its own (control/conditions.py)
             if k == self.active or k not in self.groundings:
                 self.groundings[k] = g["landmark"]
         try:

@@ -88,6 +88,8 @@ class ControllerConfig:
     futures: str = "expected"
     max_horizon: float = 60.0
     stall_replans: int = 30
+    #: A clause that stalls is planned afresh this many times before the run fails.
+    stall_retries: int = 1
     budget: Any = None
 
     def __post_init__(self) -> None:

@@ -275,6 +275,16 @@ def attach_conditions(sdcs: Sequence[SDC], spans: Sequence[ConditionSpan]) -> tu
         ):
             gated = replace(gated, landmark_refers_to=person)
         out[target] = replace(gated, condition=condition)
+        if person is not None:  # "… until Tom arrives, then bring *him*": Tom
+            for k in range(target + 1, len(out)):
+                later = out[k]
+                if (
+                    later.landmark is not None
+                    and later.landmark.start > span.phrase.end
+                    and later.landmark.lower in THIRD_PERSON
+                    and later.landmark_refers_to is None
+                ):
+                    out[k] = replace(later, landmark_refers_to=person)
     return tuple(out)
 
 

@@ -80,7 +80,7 @@ def _stayed_inside(inside: np.ndarray) -> np.ndarray:
     return inside & ~left
 
 
-@judge_rule("wait")
+@judge_rule("wait", aliases=("stay", "remain"))
 def wait_rule(clause: ClauseContext) -> Check:
     """wait for P [at L], wait at L, or a bare wait (see the module docstring).
 

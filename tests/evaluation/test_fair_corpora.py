@@ -1,7 +1,7 @@
 """Every shipped scenario is a fair test: the null robots that misread its command fail it
 on its clauses, and the robot and the people start at least 1 m apart.
 
-Covers the three evaluation corpora (hand-written gold clauses) and the developer scenarios
+Covers the four evaluation corpora (hand-written gold clauses) and the developer scenarios
 in factorgraph_nl/data/scenarios (gold from the parser: they are in no corpus).
 """
 
@@ -18,7 +18,7 @@ from factorgraph_nl.evaluation.null_robots import must_fail, run_null_robot
 from factorgraph_nl.sim.scenario import Scenario, default_scenario, load_scenario
 
 DATA = Path(__file__).resolve().parents[2] / "factorgraph_nl" / "data"
-CORPORA = ("evaluation", "evaluation_beyond", "evaluation_tuw")
+CORPORA = ("evaluation", "evaluation_beyond", "evaluation_tuw", "evaluation_temporal")
 #: Scenarios that steered people made unfair and that are not fixed yet: a straight (and a
 #: leading) robot parks in the doorway of the destination first, the person, who now steps
 #: round the robot instead of through it, stops short of it, and the follow rule holds
