@@ -22,7 +22,8 @@ null robot that must fail any of its verbs.
 
 The robots drive :class:`~factorgraph_nl.sim.simulation.Simulation` directly (no planner, no
 controller). A run lasts until the robot's script is done and everyone has stood still for
-10 s (after at least 15 s), or the scenario's time limit. Null robots are registered with
+10 s (after at least 15 s; for a command with a condition, also at least 10 s after the last
+person's scripted delay), or the scenario's time limit. Null robots are registered with
 :func:`null_robot`, like the judge rules and the factor families.
 """
 
@@ -228,7 +229,12 @@ class NullRun:
         False
         """
         sim = self.sim
-        if sim.time < _MIN_SECONDS:
+        # With a condition to wait for, someone who has not set off yet ("the cleaner
+        # leaves after 20 s") is not done.
+        delays = [float(getattr(p.behavior, "delay", 0) or 0) for p in self.scenario.people]
+        if not any(sdc.get("condition") for sdc in self.expected):
+            delays = []
+        if sim.time < max([_MIN_SECONDS, *(d + _STILL_SECONDS for d in delays)]):
             return False
         back = round(_STILL_SECONDS / sim.dt)
         for name in sim.people:

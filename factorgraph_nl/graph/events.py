@@ -4,8 +4,9 @@ A clause with a condition (:class:`~factorgraph_nl.sdc.Condition`) adds one vari
 grounding graph, ``event[k]``: the planning step at which the condition first holds, with
 the labels ``held`` (it has held, at a step the controller observed) and ``not yet``
 (it lies beyond what has been observed: in the future, maybe beyond the horizon). A
-``condition`` factor binds it to the clause it gates: its path piece (``segment[k]``) and,
-for a condition about a person, that person's state sequence.
+``condition`` factor binds it to the clause it gates: its path piece (``segment[k]``, or the
+robot's path for a clause without one) and, for a condition about a person the clause is
+also about, that person's state sequence.
 
 The event is observed, never inferred: the robot detects it from what it sees
 (:mod:`factorgraph_nl.control.conditions`) and the controller switches clauses on it, as it
@@ -164,14 +165,17 @@ def events_spec(graph: Any) -> tuple[list[Any], list[Any]]:
     edges: list[Any] = []
     variables = getattr(graph, "variables", {})
     for e in events:
-        if f"segment[{e.clause}]" not in variables:
+        own = [f"{role}[{e.clause}]" for role in ("figure", "landmark", "segment")]
+        if not any(name in variables for name in own):
             continue  # the clause is not in this planning step's graph
         label = f"{e.words} ({e.observed})"
         nodes.append(SpecNode(e.name, "variable", "event", label, f"t_e{e.clause + 1}", e.clause))
         factor = f"sdc{e.clause}.condition"
         nodes.append(SpecNode(factor, "factor", "condition", e.kind, "gate(t_e, s_φ)", e.clause))
         edges.append(SpecEdge(factor, e.name))
-        edges.append(SpecEdge(factor, f"segment[{e.clause}]"))
+        # the piece of the robot's path the clause is grounded on (its whole path without one)
+        piece = f"segment[{e.clause}]" if f"segment[{e.clause}]" in variables else "robot_path"
+        edges.append(SpecEdge(factor, piece))
         for name in variables:
             entity = getattr(structure, "entities", {}).get(name[len("person_path[") : -1])
             if name.startswith("person_path[") and entity is not None and e.person is not None:

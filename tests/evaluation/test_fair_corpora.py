@@ -99,3 +99,50 @@ def test_the_lead_robot_fails_following_and_the_straight_one_racing_fails_follow
     for robot in ("lead", "straight"):
         _, verdict = run_null_robot(robot, scenario, world, gold)
         assert not verdict.clauses[0].ok, (robot, verdict.summary)
+
+
+def _after_the_man_leaves(delay, at="kitchen"):
+    return Scenario.from_dict(
+        {
+            "schema": "factorgraph_nl/scenario@1",
+            "map": "willow",
+            "command": "After the man leaves the kitchen, go to the kitchen.",
+            "robot": {"at": "lobby"},
+            "people": [
+                {
+                    "name": "man",
+                    "at": at,
+                    "behavior": {"kind": "walk_to", "goal": "copy room", "delay": delay},
+                }
+            ],
+            "limits": {"max_time": 90},
+        }
+    )
+
+
+_AFTER_GOLD = [
+    {
+        "verb": "go",
+        "relation": "to",
+        "landmark": "the kitchen",
+        "condition": {
+            "kind": "after",
+            "sdc": {"figure": "the man", "verb": "leave", "landmark": "the kitchen"},
+        },
+    }
+]
+
+
+def test_the_at_once_robot_must_fail_only_scenarios_with_a_held_back_clause():
+    assert must_fail("at once", ["go", "condition"]) and not must_fail("at once", ["go"])
+    scenario = _after_the_man_leaves(delay=20)
+    _, verdict = run_null_robot("at once", scenario, scenario.load_world(), _AFTER_GOLD)
+    assert verdict.clauses[0].ok is False
+    assert "started before its condition held" in verdict.clauses[0].reason
+
+
+def test_a_condition_that_holds_at_once_makes_the_at_once_robot_pass():
+    # the man is out of the kitchen from the start: ignoring the condition costs nothing
+    scenario = _after_the_man_leaves(delay=0, at="lounge")
+    problems = fairness_problems(scenario, scenario.load_world(), _AFTER_GOLD, ["go", "condition"])
+    assert any("null robot 'at once' passes" in p for p in problems), problems
