@@ -158,6 +158,11 @@ def run_and_report(
             for key in ("figure", "verb", "relation", "landmark")
             if sdc.get(key)
         )
+        condition = sdc.get("condition")
+        if condition:  # "until tom arrive"
+            inner = condition.get("sdc") or {}
+            words = [inner.get(key) for key in ("figure", "verb", "relation", "landmark")]
+            fields += f", condition={' '.join([condition['kind'], *filter(None, words)])!r}"
         click.echo(f"  SDC {clause_number(k)}: {fields}")
     for g in trace.groundings:
         click.echo(f"  grounding: SDC {clause_number(g.sdc)} landmark -> {g.kind} {g.name!r}")
