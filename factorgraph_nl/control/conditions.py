@@ -6,13 +6,13 @@ step at which the condition first holds (the event variable of the grounding gra
 :mod:`factorgraph_nl.graph.events`); the robot detects it from its own observations:
 
 - **a person arrives**: seen within ``ARRIVE_RADIUS`` (2.5 m) of the robot, or inside the
-  place the condition names ("arrives at the lobby");
+  place the robot is in, or inside the place the condition names ("arrives at the lobby");
 - **the robot reaches a place**: the robot is inside it;
 - **a person comes into view** ("you see the nurse"): the sensor reports them, within
   ``SEE_RANGE`` (10 m) and with a clear line of sight on the map;
 - **a person stops** walking: having walked ``STOP_WALKED`` (1.5 m) since the clause began,
   they moved less than ``still_distance`` over ``still_seconds`` (the controller's own
-  stillness test); **starts** walking: ``START_DISTANCE`` (1 m) from where they stood;
+  stillness test); **starts** walking: ``START_DISTANCE`` (1.5 m) from where they stood;
 - **a person leaves** a place: seen outside it, ``LEAVE_MARGIN`` (0.5 m) clear of it.
 
 These numbers are the controller's own, stricter than what an observer would accept, so the
@@ -57,7 +57,7 @@ __all__ = [
 ARRIVE_RADIUS = 2.5  # m
 SEE_RANGE = 10.0  # m
 STOP_WALKED = 1.5  # m
-START_DISTANCE = 1.0  # m
+START_DISTANCE = 1.5  # m
 LEAVE_MARGIN = 0.5  # m
 START_RADIUS = 1.0  # m: the place "where you started"
 #: The name of the place a bare "come back" returns to.
@@ -204,7 +204,10 @@ class ConditionRules:
             place = self._place(event.landmark_text)
             if place is not None:
                 return bool(np.asarray(place.contains(xy[None]))[0])
-            return float(np.linalg.norm(xy - robot)) <= ARRIVE_RADIUS
+            if float(np.linalg.norm(xy - robot)) <= ARRIVE_RADIUS:
+                return True
+            rooms = self.world.places.containing(robot)  # "shows up": where the robot waits
+            return any(bool(np.asarray(room.contains(xy[None]))[0]) for room in rooms)
         if verb == "see":
             if float(np.linalg.norm(xy - robot)) > SEE_RANGE:
                 return False

@@ -5,14 +5,16 @@ The judge finds the *event*: the first step, from the clause's start, at which t
 condition's clause holds on the run:
 
 - ``P arrives [at|in L]``: P is inside L; without a place, P is within
-  ``ARRIVE_DISTANCE`` (3 m) of the robot;
+  ``ARRIVE_DISTANCE`` (3 m) of the robot, or inside a place the robot is inside ("as soon as
+  Bob shows up": in the lobby where the robot waits);
 - ``you reach L`` (also "get to", "enter"): the robot is inside L;
 - ``you see P`` ("P comes into view"): P is within ``SEE_RANGE`` (12 m) of the robot with a
   clear line of sight on the map (distance only when the judge has no map);
-- ``P stops [walking]``: P has walked at least ``STOP_WALKED`` (1 m) since the clause began
-  and has moved less than ``STOP_SPEED`` x ``STOP_SECONDS`` (0.1 m/s over 1 s) since;
-- ``P starts walking``: P is at least ``START_DISTANCE`` (0.5 m) from where they stood when
-  the clause began;
+- ``P stops [walking]``: as the follow rule reads it, at the step after P's last walking
+  step (speed at least 0.1 m/s over a second), when P has walked at least ``STOP_WALKED``
+  (1 m) since the clause began: a pause on the way is not the stop;
+- ``P starts walking``: P is at least ``START_DISTANCE`` (1 m) from where they stood when
+  the clause began (a step aside for the robot is not setting off);
 - ``P leaves [L]``: P is outside L (without a place: ``LEAVE_DISTANCE``, 2 m, from where they
   stood).
 
@@ -56,9 +58,7 @@ __all__ = [
 ARRIVE_DISTANCE = 3.0  # m: a person this close to the robot has arrived
 SEE_RANGE = 12.0  # m, with a clear line of sight
 STOP_WALKED = 1.0  # m walked before a stop counts
-STOP_SPEED = 0.1  # m/s
-STOP_SECONDS = 1.0  # s
-START_DISTANCE = 0.5  # m
+START_DISTANCE = 1.0  # m
 LEAVE_DISTANCE = 2.0  # m
 GATE_DISTANCE = 1.0  # m: a gated clause has started once the robot is this far from its spot
 _GATING = frozenset({"when", "once", "as soon as", "after"})
@@ -122,6 +122,22 @@ def _visible(places: Any, robot: np.ndarray, track: np.ndarray) -> np.ndarray:
     return near
 
 
+def _same_room(landmarks: Any, robot: np.ndarray, track: np.ndarray) -> np.ndarray:
+    """Per step, whether the person is inside a place the robot is inside."""
+    places = getattr(landmarks.places, "places", None)
+    if places is None and isinstance(landmarks.places, Mapping):
+        places = list(landmarks.places.values())
+    same = np.zeros(len(track), dtype=bool)
+    for place in places or ():
+        inside = getattr(place, "contains", None) or getattr(place, "inside", None)
+        if inside is None:
+            continue
+        same |= np.asarray(inside(robot), dtype=bool) & np.asarray(
+            inside(np.nan_to_num(track, nan=1e9)), dtype=bool
+        )
+    return same
+
+
 def event_holds(
     condition: Mapping[str, Any],
     motion: Any,
@@ -168,7 +184,7 @@ def event_holds(
         if region is not None:
             return present & np.asarray(region.inside(np.nan_to_num(track)), dtype=bool), ""
         gap = np.linalg.norm(np.nan_to_num(track) - robot, axis=1)
-        return present & (gap <= ARRIVE_DISTANCE), ""
+        return present & ((gap <= ARRIVE_DISTANCE) | _same_room(landmarks, robot, track)), ""
     if verb == "see":
         return _visible(places, robot, track), ""
     first = track[np.argmax(present)] if present.any() else np.zeros(2)
@@ -181,13 +197,15 @@ def event_holds(
             return present & outside, ""
         return moved >= LEAVE_DISTANCE, ""
     if verb == "stop":
-        dt = float(np.median(np.diff(motion.t))) if len(motion.t) > 1 else 1.0
-        back = max(1, round(STOP_SECONDS / dt))
-        walked = np.maximum.accumulate(moved) >= STOP_WALKED
-        recent = np.full(len(track), np.inf)
-        if len(track) > back:
-            recent[back:] = np.linalg.norm(track[back:] - track[:-back], axis=1)
-        return walked & (np.nan_to_num(recent, nan=np.inf) < STOP_SPEED * STOP_SECONDS), ""
+        # As the follow rule reads it: P stops at the step after their last walking step.
+        from factorgraph_nl.sim.follow import walking
+        from factorgraph_nl.sim.rules import Segment
+
+        walks, _ = walking(Segment(start, motion.t[start:], robot, thresholds), track)
+        holds = np.zeros(len(track), dtype=bool)
+        if walks.any() and float(np.max(moved)) >= STOP_WALKED:
+            holds[int(np.flatnonzero(walks)[-1]) + 1 :] = True
+        return holds, ""
     return None, f"no event rule for the condition verb {verb!r}"
 
 
