@@ -6,7 +6,8 @@ step at which the condition first holds (the event variable of the grounding gra
 :mod:`factorgraph_nl.graph.events`); the robot detects it from its own observations:
 
 - **a person arrives**: seen within ``ARRIVE_RADIUS`` (2.5 m) of the robot, or inside the
-  place the robot is in, or inside the place the condition names ("arrives at the lobby");
+  place the robot is in, or inside the place the condition names ("arrives at the lobby"),
+  having been seen elsewhere first (someone already there has not arrived);
 - **the robot reaches a place**: the robot is inside it;
 - **a person comes into view** ("you see the nurse"): the sensor reports them, within
   ``SEE_RANGE`` (10 m) and with a clear line of sight on the map;
@@ -116,6 +117,7 @@ class ConditionRules:
         self._rewritten = {k for k, (a, b) in pairs if a is not b}
         self.sdcs = planned
         self._events: dict[int, int] = {}  # clause -> observation step of its event
+        self._away: set[int] = set()  # clauses whose arriving person has been seen elsewhere
         self._returns_grounded = False
 
     # ------------------------------------------------------------ bare "come back"
@@ -201,13 +203,10 @@ class ConditionRules:
         seen = track[~np.isnan(track).any(axis=1)]
         moved = float(np.linalg.norm(seen - seen[0], axis=1).max()) if len(seen) else 0.0
         if verb == "arrive":
-            place = self._place(event.landmark_text)
-            if place is not None:
-                return bool(np.asarray(place.contains(xy[None]))[0])
-            if float(np.linalg.norm(xy - robot)) <= ARRIVE_RADIUS:
-                return True
-            rooms = self.world.places.containing(robot)  # "shows up": where the robot waits
-            return any(bool(np.asarray(room.contains(xy[None]))[0]) for room in rooms)
+            here = self._arrived_here(event, robot, xy)
+            if not here:
+                self._away.add(k)  # an arrival is coming from elsewhere
+            return here and k in self._away
         if verb == "see":
             if float(np.linalg.norm(xy - robot)) > SEE_RANGE:
                 return False
@@ -232,6 +231,15 @@ class ConditionRules:
             dataclasses.replace(s, condition=None) if k in self._events else s
             for k, s in enumerate(self.sdcs[first : last + 1], start=first)
         )
+
+    def _arrived_here(self, event: SDC, robot: np.ndarray, xy: np.ndarray) -> bool:
+        place = self._place(event.landmark_text)
+        if place is not None:
+            return bool(np.asarray(place.contains(xy[None]))[0])
+        if float(np.linalg.norm(xy - robot)) <= ARRIVE_RADIUS:
+            return True
+        rooms = self.world.places.containing(robot)  # "shows up": where the robot waits
+        return any(bool(np.asarray(room.contains(xy[None]))[0]) for room in rooms)
 
     def _head(self) -> int:
         return self._group_start(self.active)

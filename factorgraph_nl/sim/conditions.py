@@ -6,7 +6,8 @@ condition's clause holds on the run:
 
 - ``P arrives [at|in L]``: P is inside L; without a place, P is within
   ``ARRIVE_DISTANCE`` (3 m) of the robot, or inside a place the robot is inside ("as soon as
-  Bob shows up": in the lobby where the robot waits);
+  Bob shows up": in the lobby where the robot waits); someone already there when the clause
+  begins has not arrived;
 - ``you reach L`` (also "get to", "enter"): the robot is inside L;
 - ``you see P`` ("P comes into view"): P is within ``SEE_RANGE`` (12 m) of the robot with a
   clear line of sight on the map (distance only when the judge has no map);
@@ -122,6 +123,17 @@ def _visible(places: Any, robot: np.ndarray, track: np.ndarray) -> np.ndarray:
     return near
 
 
+def _arrivals(here: np.ndarray) -> np.ndarray:
+    """``here`` without its leading run: someone already there when the clause began has
+    not arrived (a robot that walks up to Tom has not waited for him to arrive)."""
+    away = np.flatnonzero(~here)
+    if away.size == 0:
+        return np.zeros_like(here)
+    out = here.copy()
+    out[: away[0]] = False
+    return out
+
+
 def _same_room(landmarks: Any, robot: np.ndarray, track: np.ndarray) -> np.ndarray:
     """Per step, whether the person is inside a place the robot is inside."""
     places = getattr(landmarks.places, "places", None)
@@ -182,9 +194,11 @@ def event_holds(
     present = ~np.isnan(track).any(axis=1)
     if verb == "arrive":
         if region is not None:
-            return present & np.asarray(region.inside(np.nan_to_num(track)), dtype=bool), ""
-        gap = np.linalg.norm(np.nan_to_num(track) - robot, axis=1)
-        return present & ((gap <= ARRIVE_DISTANCE) | _same_room(landmarks, robot, track)), ""
+            here = present & np.asarray(region.inside(np.nan_to_num(track)), dtype=bool)
+        else:
+            gap = np.linalg.norm(np.nan_to_num(track) - robot, axis=1)
+            here = present & ((gap <= ARRIVE_DISTANCE) | _same_room(landmarks, robot, track))
+        return _arrivals(here), ""
     if verb == "see":
         return _visible(places, robot, track), ""
     first = track[np.argmax(present)] if present.any() else np.zeros(2)
