@@ -7,7 +7,8 @@ step at which the condition first holds (the event variable of the grounding gra
 
 - **a person arrives**: seen within ``ARRIVE_RADIUS`` (2.5 m) of the robot, or inside the
   place the robot is in, or inside the place the condition names ("arrives at the lobby"),
-  having been seen elsewhere first (someone already there has not arrived);
+  having been seen elsewhere first and walked ``START_DISTANCE`` since the clause began
+  (someone already there, or whom the robot walked up to, has not arrived);
 - **the robot reaches a place**: the robot is inside it;
 - **a person comes into view** ("you see the nurse"): the sensor reports them, within
   ``SEE_RANGE`` (10 m) and with a clear line of sight on the map;
@@ -206,7 +207,7 @@ class ConditionRules:
             here = self._arrived_here(event, robot, xy)
             if not here:
                 self._away.add(k)  # an arrival is coming from elsewhere
-            return here and k in self._away
+            return here and k in self._away and moved >= START_DISTANCE
         if verb == "see":
             if float(np.linalg.norm(xy - robot)) > SEE_RANGE:
                 return False

@@ -6,8 +6,9 @@ condition's clause holds on the run:
 
 - ``P arrives [at|in L]``: P is inside L; without a place, P is within
   ``ARRIVE_DISTANCE`` (3 m) of the robot, or inside a place the robot is inside ("as soon as
-  Bob shows up": in the lobby where the robot waits); someone already there when the clause
-  begins has not arrived;
+  Bob shows up": in the lobby where the robot waits), having walked at least
+  ``START_DISTANCE`` (1 m) since the clause began; someone already there when the clause
+  begins has not arrived, nor has someone the robot walked up to;
 - ``you reach L`` (also "get to", "enter"): the robot is inside L;
 - ``you see P`` ("P comes into view"): P is within ``SEE_RANGE`` (12 m) of the robot with a
   clear line of sight on the map (distance only when the judge has no map);
@@ -192,17 +193,19 @@ def event_holds(
         return None, f"its condition names no person in the run ({sorted(motion.people)})"
     track = np.asarray(motion.people[person], dtype=float)[start:]
     present = ~np.isnan(track).any(axis=1)
+    first = track[np.argmax(present)] if present.any() else np.zeros(2)
+    moved = np.linalg.norm(np.nan_to_num(track, nan=0.0) - first, axis=1) * present
     if verb == "arrive":
+        # P arrives: P came (walked at least START_DISTANCE), not the robot up to P.
+        came = np.maximum.accumulate(moved) >= START_DISTANCE
         if region is not None:
             here = present & np.asarray(region.inside(np.nan_to_num(track)), dtype=bool)
         else:
             gap = np.linalg.norm(np.nan_to_num(track) - robot, axis=1)
             here = present & ((gap <= ARRIVE_DISTANCE) | _same_room(landmarks, robot, track))
-        return _arrivals(here), ""
+        return _arrivals(here) & came, ""
     if verb == "see":
         return _visible(places, robot, track), ""
-    first = track[np.argmax(present)] if present.any() else np.zeros(2)
-    moved = np.linalg.norm(np.nan_to_num(track, nan=0.0) - first, axis=1) * present
     if verb == "start":
         return moved >= START_DISTANCE, ""
     if verb == "leave":
