@@ -30,10 +30,11 @@ status ``completed``), when
   ``stay_margin`` nats more than the best plan: no future path is a much better example of
   the clause than what has been done (Fig. 5's "all future paths are worse").
 
-* **stalled**: over the last ``stall_replans`` re-plans (30 s) neither the best plan nor
-  the cost of staying put got below the best this clause had reached before them: nothing
-  the robot does gets it further (a conjunct that can no longer hold, "meet me | in the
-  living room" once the speaker has walked on), so the run moves on rather than circling.
+* **stalled** is not done: when over the last ``stall_replans`` re-plans (30 s) neither the
+  best plan nor the cost of staying put got below the best this clause had reached before
+  them, the clause is planned afresh (``stall_retries`` times, the committed route
+  forgotten, so another route may win); when it stalls again, nothing the robot does gets
+  it further, and the run ends ``failed`` with the reason.
 
 * **reached**: a destination under a standing order ("avoid Maria | on your way to the
   copy room") is done once the robot is inside the place (relations that end inside it:
@@ -46,7 +47,7 @@ status ``completed``), when
   names one ("meet me | in the living room"), even though the person walks on: a
   meeting is an event, and waiting for them to stop would turn it into following them.
   It is checked every observation step, so the clause ends as they meet. Until then no
-  other rule but **stalled** ends a meet clause: a robot that waits at the meeting place for someone
+  other rule ends a meet clause: a robot that waits at the meeting place for someone
   still on their way has not met them, however settled its plan looks.
 
 The first two rules also ask that the history has converged: the cost of *staying put from now
@@ -98,6 +99,7 @@ import numpy as np
 
 from factorgraph_nl.candidates.pursuit import PURSUES
 from factorgraph_nl.control.clause_rules import ClauseRules
+from factorgraph_nl.control.conditions import ConditionRules
 from factorgraph_nl.control.controller_config import (
     DESTINATION_VERBS,
     ControllerConfig,
@@ -113,6 +115,7 @@ from factorgraph_nl.control.observations import Action, Observation, Observation
 from factorgraph_nl.control.personal_space import VELOCITY_SECONDS, KeepClear, person_velocities
 from factorgraph_nl.control.plan_choice import PlanChoice
 from factorgraph_nl.control.planning import solve_or_fallback
+from factorgraph_nl.control.reachability import Reachability
 from factorgraph_nl.control.replanning import (
     _horizon_for,
     _likely_continuations,
@@ -133,7 +136,7 @@ from factorgraph_nl.sdc import SDC
 __all__ = ["Controller"]
 
 
-class Controller(ClauseRules, PlanChoice, UnseenWaiting):
+class Controller(ClauseRules, ConditionRules, PlanChoice, UnseenWaiting, Reachability):
     """Algorithm 2 on one run: observations in (:meth:`tick`), routes to drive out.
 
     A driver calls :meth:`tick` once per step of ``dt`` seconds with what the robot sees
@@ -212,6 +215,7 @@ class Controller(ClauseRules, PlanChoice, UnseenWaiting):
         #: plan as it is).
         self.keep_clear: KeepClear | None = KeepClear(world.roadmap.is_free)
         self._unseen = UnseenPeople(tuple(known_people))  # told of, not seen yet
+        self._setup_conditions()  # conditions: control/conditions.py
 
     # ----------------------------------------------------------------- the loop
     def tick(self, observation: Observation, *, time_up: bool = False) -> Action | None:
@@ -243,6 +247,14 @@ class Controller(ClauseRules, PlanChoice, UnseenWaiting):
         self.log.record(observation)
         if not self.sdcs:
             self.outcome = Outcome("failed", "the command has no clauses")
+            return None
+        self._ground_returns()
+        if self._waiting_for_condition():  # a gated clause: stand still until its event
+            if time_up:
+                self.outcome = Outcome("timeout", f"clause {self.active}: condition not met")
+                return None
+            return Action(None, self.active, None)
+        if self.outcome is not None:
             return None
         due = self.log.step_count % self._replan_steps == 0 or self.route is None
         if due or self._meeting_now():
@@ -351,7 +363,7 @@ class Controller(ClauseRules, PlanChoice, UnseenWaiting):
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")  # unmatched phrases are checked below
             graph = build_graph(
-                self.sdcs[first : last + 1],
+                self._graph_sdcs(first, last),
                 self.world,
                 history=history,
                 people=people,
@@ -362,7 +374,7 @@ class Controller(ClauseRules, PlanChoice, UnseenWaiting):
             longer = _horizon_for(graph, self.world.roadmap, self.config.max_horizon)
             if longer is not None:  # the landmark is farther than the horizon reaches
                 graph = build_graph(
-                    self.sdcs[first : last + 1],
+                    self._graph_sdcs(first, last),
                     self.world,
                     history=history,
                     people=people,
@@ -427,6 +439,8 @@ class Controller(ClauseRules, PlanChoice, UnseenWaiting):
         first = self._first()
         for g in chosen.groundings:
             k = first + int(g["sdc"])
+            if k in self._rewritten:
+                continue  # planned by other words than its own (control/conditions.py)
             if k == self.active or k not in self.groundings:
                 self.groundings[k] = g["landmark"]
         try:
@@ -469,27 +483,3 @@ class Controller(ClauseRules, PlanChoice, UnseenWaiting):
             max_seconds=left, max_candidates=None if budget is None else budget.max_candidates
         )
 
-    def _check_reachable(self, graph: GroundingGraph, plan: Any, first: int) -> None:
-        roadmap = self.world.roadmap
-        for k in range(len(graph.sdcs)):
-            label = plan.assignment.get(f"landmark[{k}]")
-            if label is None:
-                continue
-            entity = graph.entities[label]
-            key = (first + k, entity.kind, entity.name)
-            if key in self._checked:
-                continue
-            self._checked.add(key)
-            if entity.kind == "person":
-                goal = graph.evidence.people[entity.name].position
-            elif entity.kind == "place":
-                goal = roadmap.free_point_in(self.world.places.place(entity.name))
-            else:
-                goal = entity.region.centroid
-            try:
-                roadmap.route(self.log.robot_xy, goal)
-            except FgnlError:
-                raise RunFailureError(
-                    f"{entity.kind} {entity.name!r} (for {graph.sdcs[k].landmark_text!r}) "
-                    "cannot be reached from the robot"
-                ) from None

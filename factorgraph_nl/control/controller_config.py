@@ -91,6 +91,8 @@ class ControllerConfig:
     #: end 20 s ahead is a trap only a pursuer arriving later springs (module docstring).
     pursuit_horizon: float = 40.0
     stall_replans: int = 30
+    #: A clause that stalls is planned afresh this many times before the run fails.
+    stall_retries: int = 1
     budget: Any = None
 
     def __post_init__(self) -> None:
