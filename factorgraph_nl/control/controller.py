@@ -482,4 +482,3 @@ class Controller(ClauseRules, ConditionRules, PlanChoice, UnseenWaiting, Reachab
         return Budget(
             max_seconds=left, max_candidates=None if budget is None else budget.max_candidates
         )
-
