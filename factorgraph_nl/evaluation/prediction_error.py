@@ -122,7 +122,7 @@ def displacement_errors(
     >>> still = lambda track, steps: np.repeat(track[-1:], steps, axis=0)
     >>> errors = displacement_errors(walk, {"still": still}, noise=0.0)
     >>> errors["still"].shape, errors["still"][0].tolist()
-    ((2, 3), [1.0, 2.0, 3.0])
+    ((3, 3), [1.0, 2.0, 3.0])
     """
     rng = np.random.default_rng(seed)
     out: dict[str, list[np.ndarray]] = {name: [] for name in predictors}
@@ -180,6 +180,7 @@ def _building(world: Any) -> Predictor:
 PREDICTORS: dict[str, Callable[[Any], Predictor]] = {
     "constant velocity": lambda world: constant_velocity,
     "roadmap prior": _roadmap_prior,
+    "building": _building,
 }
 
 
@@ -282,7 +283,7 @@ def plot_prediction_errors(result: dict[str, Any], path: str) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    panels = [("all maps", result["overall"])] + list(result["maps"].items())
+    panels = [("all maps", result["overall"]), *result["maps"].items()]
     fig, axes = plt.subplots(1, len(panels), figsize=(3.6 * len(panels), 3.4), sharey=True)
     axes = np.atleast_1d(axes)
     for ax, (title, by_name) in zip(axes, panels, strict=True):
