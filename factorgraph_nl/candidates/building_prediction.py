@@ -20,7 +20,9 @@ branch say how likely it is. This predictor makes that explicit:
    end within :data:`SAME_BRANCH` m of one another are one branch, weighted by the sum of
    the places beyond it. :meth:`BuildingPredictor.most_likely` is the heaviest branch.
 
-A walker whose track shows no walking (slower than :data:`STILL_SPEED`) stays put.
+Only the track's last :data:`TRACK_SECONDS` count (where they head now). A walker whose
+track shows no walking (slower than :data:`STILL_SPEED`) stays put; one on a floor no place
+is reached from walks straight on.
 
 This is a model of people, not of the robot's examiner: it uses no threshold of the judge.
 """
@@ -41,6 +43,7 @@ __all__ = [
     "SAME_BRANCH",
     "STILL_SPEED",
     "STRIDE",
+    "TRACK_SECONDS",
     "BuildingPredictor",
     "Prediction",
 ]
@@ -57,10 +60,12 @@ SAME_BRANCH = 1.0
 STILL_SPEED = 0.2
 #: m: how far along a walker's way its corners are cut (beyond, the grid's way is used).
 PULL_REACH = 10.0
+#: s: how much of a track the prediction reads (the latest part: where they head now).
+TRACK_SECONDS = 2.0
 #: Cells a step along a walk's far part (beyond :data:`PULL_REACH`).
 STRIDE = 4
-#: Places kept per walker, the likeliest first (the rest carry almost no weight).
-MAX_GOALS = 4
+#: Branches kept per walker, the heaviest first.
+MAX_BRANCHES = 4
 
 _CACHE: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 # The 16-neighbourhood (king and knight moves): (row, col) offsets. Shortest ways over it
@@ -140,7 +145,10 @@ class BuildingPredictor:
         goals = [world.roadmap.free_point_in(place) for place in world.places.places]
         self.goals = np.array(goals, dtype=float).reshape(-1, 2)
         sources = self._cells(self.goals)
-        fields = _walking_distances(self.free, sources[:, 0] * cols + sources[:, 1]) * self.cell
+        fields = np.zeros((0, rows, cols))
+        if len(sources):
+            flat = sources[:, 0] * cols + sources[:, 1]
+            fields = _walking_distances(self.free, flat) * self.cell
         nexts = [_downhill(field) for field in fields]
         shape = (len(self.goals), rows, cols)
         self.distance = np.array(fields).reshape(shape)  # (G, rows, cols) metres to each goal
@@ -245,29 +253,35 @@ class BuildingPredictor:
         (('stay',), (1, 3, 2))
         """
         track = np.asarray(track, dtype=float).reshape(-1, 2)
+        track = track[-(max(1, round(TRACK_SECONDS / dt)) + 1) :]
         here = track[-1]
         duration = dt * max(1, len(track) - 1)
         speed = float(np.linalg.norm(track[-1] - track[0])) / duration
-        if len(track) < 2 or speed < STILL_SPEED or not len(self.goals):
+        if len(track) < 2 or speed < STILL_SPEED:
             return Prediction(np.repeat(here[None, None], steps + 1, axis=1), np.ones(1), ("stay",))
-        weights = self.goal_weights(track)
-        if not weights.any():  # off the floor the places are reached from: walk on
+        weights = self.goal_weights(track) if len(self.goals) else np.zeros(0)
+        if not weights.any():  # no place to head for (none, or none reachable): walk on
             velocity = (track[-1] - track[0]) / duration
             future = here + velocity * dt * np.arange(steps + 1)[:, None]
             return Prediction(future[None], np.ones(1), ("straight on",))
-        order = np.argsort(-weights)[:MAX_GOALS]
+        order = np.argsort(-weights, kind="stable")
         order = order[weights[order] >= weights[order[0]] * 1e-3]
-        futures = self._walks(here, order, speed * dt, steps)
-        # one branch per bundle of futures that end together; weight: the places beyond it
-        ends = futures[:, -1]
+        step, reach = speed * dt, speed * dt * steps
+        points, near = self._chains(here, order, reach)
+        # one branch per bundle of ways that are within SAME_BRANCH m of one another at
+        # the horizon; its weight: every place beyond it
+        ends = np.array([_at_length(chain, reach) for chain in points])
         branch = -np.ones(len(order), dtype=int)
         for i in range(len(order)):
             if branch[i] < 0:
                 branch[(branch < 0) & (np.linalg.norm(ends - ends[i], axis=1) <= SAME_BRANCH)] = i
         heads = np.unique(branch)
         mass = np.array([weights[order][branch == h].sum() for h in heads])
+        keep = np.argsort(-mass, kind="stable")[:MAX_BRANCHES]
+        heads, mass = heads[keep], mass[keep]
+        futures = self._walks(here, points[heads], near, step, steps)
         labels = tuple(self.names[order[h]] for h in heads)
-        return Prediction(futures[heads], mass / mass.sum(), labels)
+        return Prediction(futures, mass / mass.sum(), labels)
 
     def most_likely(self, track: np.ndarray, *, dt: float, steps: int) -> np.ndarray:
         """The heaviest branch's future (steps + 1, 2) (see :meth:`predict`).
@@ -281,13 +295,11 @@ class BuildingPredictor:
         """
         return self.predict(track, dt=dt, steps=steps).best
 
-    def _walks(self, here: np.ndarray, goals: np.ndarray, step: float, steps: int) -> np.ndarray:
-        """(len(goals), steps + 1, 2): walking ``step`` m a step on the shortest way to each
-        goal: the field's chain of cells, its corner cut straight to the farthest point of
-        its first :data:`PULL_REACH` m in sight, and beyond that every :data:`STRIDE` th
-        cell of it.
+    def _chains(self, here: np.ndarray, goals: np.ndarray, reach: float) -> tuple:
+        """The shortest way from ``here`` to each goal, as far as ``reach`` m and more:
+        points (K, L, 2) (the field's chain of cells for the first :data:`PULL_REACH` m,
+        every :data:`STRIDE` th cell beyond), and how many points the first part has.
         """
-        reach = step * steps
         near = int(np.ceil(PULL_REACH / self.cell)) + 1
         far = max(0, int(np.ceil((reach * 1.5 / self.cell - near) / STRIDE)) + 1)
         width = self.free.shape[1]
@@ -304,18 +316,21 @@ class BuildingPredictor:
         points[:, 0] = here  # start exactly where the walker is
         row, col = np.divmod(cells, width)
         at_goal = self.distance[goals[:, None], row, col] <= 0.0  # the goal's own cell
-        points = np.where(at_goal[..., None], self.goals[goals][:, None], points)
-        # cut the corner: straight to the farthest point of the near part seen from here
+        return np.where(at_goal[..., None], self.goals[goals][:, None], points), near
+
+    def _walks(
+        self, here: np.ndarray, points: np.ndarray, near: int, step: float, steps: int
+    ) -> np.ndarray:
+        """(K, steps + 1, 2): walking ``step`` m a step along each way (:meth:`_chains`),
+        its corner cut straight to the farthest point of its first part in sight."""
         seen = self._clear_from(here, points[:, 1 : near + 1].reshape(-1, 2)).reshape(-1, near)
         blocked = np.where(seen.all(axis=1), near, np.argmin(seen, axis=1))
         cut = np.maximum(blocked, 1)  # index into points of the first point kept after here
         wanted = step * np.arange(steps + 1)
-        out = np.empty((len(goals), steps + 1, 2))
-        for k in range(len(goals)):
+        out = np.empty((len(points), steps + 1, 2))
+        for k in range(len(points)):
             path = np.vstack([here, points[k, cut[k] :]])
-            along = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
-            out[k, :, 0] = np.interp(wanted, along, path[:, 0])
-            out[k, :, 1] = np.interp(wanted, along, path[:, 1])
+            out[k] = _at_length(path, wanted)
         return out
 
     def _clear_from(self, origin: np.ndarray, targets: np.ndarray) -> np.ndarray:
@@ -326,6 +341,12 @@ class BuildingPredictor:
         along = origin + t[None, :, None] * (targets - origin)[:, None]
         cells = self._cells(along.reshape(-1, 2))
         return self.free[cells[:, 0], cells[:, 1]].reshape(len(targets), samples).all(axis=1)
+
+
+def _at_length(path: np.ndarray, lengths: Any) -> np.ndarray:
+    """The point(s) ``lengths`` m along a polyline (its end beyond it)."""
+    along = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
+    return np.stack([np.interp(lengths, along, path[:, i]) for i in range(2)], axis=-1)
 
 
 def _downhill(field: np.ndarray) -> np.ndarray:

@@ -2,9 +2,18 @@
 
 The graph's clearance factor (:mod:`factorgraph_nl.graph.clearance`) needs, for every
 person observed — named by the command or a bystander it never mentions — where they are
-predicted to be and how much room to leave them. The prediction is the planner's own: the
-continuation over the roadmap that the person prior ranks first (the same prediction the
-command's own people are planned against). The margin is Hall's personal zone
+predicted to be and how much room to leave them.
+
+- The command's own people are predicted as the graph plans against them: the
+  continuation over the roadmap that the person prior ranks first.
+- Everyone else (a crowd's bystanders, people the command does not mention) is predicted
+  by the building (:class:`~factorgraph_nl.candidates.building_prediction.BuildingPredictor`):
+  one future per branch of the way ahead, weighted by the places beyond it and by their
+  track so far, each a personal space of that weight (the plan pays the expected cost).
+  This costs about a millisecond a person, where a search of the roadmap per bystander
+  cost tens.
+
+The margin is Hall's personal zone
 (:data:`~factorgraph_nl.world.personal_space.PERSONAL`), or only its close phase
 (:data:`~factorgraph_nl.world.personal_space.PERSONAL_CLOSE`) for someone the command asks
 the robot to approach (to meet, follow or bring them): being invited into someone's
@@ -18,9 +27,8 @@ from typing import Any
 
 import numpy as np
 
-from factorgraph_nl.candidates.breadth_first import person_candidates
+from factorgraph_nl.candidates.building_prediction import BuildingPredictor
 from factorgraph_nl.candidates.comes_along import most_likely
-from factorgraph_nl.candidates.prediction import align_track
 from factorgraph_nl.models.prior import occupancy_by_step
 from factorgraph_nl.models.verb_roles import evades_landmark
 from factorgraph_nl.world.occupancy import not_occupied
@@ -35,6 +43,7 @@ def predicted_states(paths: PathSet, world: Any, speed: float) -> np.ndarray:
 
     Examples
     --------
+    >>> from factorgraph_nl.candidates.breadth_first import person_candidates
     >>> from factorgraph_nl.testing import corridor_world
     >>> from factorgraph_nl.world.path_config import CandidateConfig
     >>> world = corridor_world()
@@ -73,16 +82,34 @@ def personal_spaces(
     >>> spaces = personal_spaces(s, np.array([[2.0, 1.0]]), people, {}, [])
     >>> sorted(spaces), spaces["bob"].soft_margin, spaces["bob"].states[0].tolist()
     (['ann', 'bob'], 1.2, [9.0, 1.0])
+
+    A bystander walking down the corridor has a future per branch ahead; the heaviest
+    keeps their name, the others ``name#2``, ...
+
+    >>> walker = normalise_people({"cy": [[5.0, 1.0], [5.8, 1.0], [6.6, 1.0]]})
+    >>> spaces = personal_spaces(s, np.array([[2.0, 1.0]] * 3), walker, {}, [])
+    >>> round(sum(space.weight for space in spaces.values()), 6), spaces["cy"].weight >= 0.5
+    (1.0, True)
     """
     config, world = structure.config, structure.world
     found = {}
+    predictor = None
     for name, seen in observed.items():
+        margin = PERSONAL_CLOSE if name in invited else PERSONAL
         paths = person_paths.get(name)
-        if paths is None:
-            track = align_track(np.asarray(seen.observed, dtype=float), len(history))
-            paths = person_candidates(world.roadmap, track, config)
-        states = predicted_states(paths, world, config.person_speed)
-        found[name] = PersonalSpace(states, PERSONAL_CLOSE if name in invited else PERSONAL)
+        if paths is not None:
+            found[name] = PersonalSpace(predicted_states(paths, world, config.person_speed), margin)
+            continue
+        if predictor is None:
+            predictor = BuildingPredictor.for_world(world)
+        track = np.asarray(seen.observed, dtype=float).reshape(-1, 2)
+        prediction = predictor.predict(track, dt=config.dt, steps=config.future_steps)
+        order = np.argsort(-prediction.weights, kind="stable")
+        for rank, k in enumerate(order):
+            key = name if rank == 0 else f"{name}#{rank + 1}"
+            found[key] = PersonalSpace(
+                prediction.futures[k], margin, weight=float(prediction.weights[k])
+            )
     return found
 
 

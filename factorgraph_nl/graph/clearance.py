@@ -18,6 +18,12 @@ step of ``dt`` seconds:
   :data:`CROWDING_COST` nats per second at contact, falling quadratically to 0 at the
   margin.
 
+A person with several likely futures (one per branch of the way ahead) has one personal
+space per future, each weighted by how likely it is: the plan pays the expected cost.
+People whose predicted steps stay a margin away from everywhere a candidate can be
+during those steps are skipped without scoring the candidates one by one (their cost is
+0 exactly).
+
 Examples
 --------
 >>> import numpy as np
@@ -95,19 +101,34 @@ def clearance_costs(
     total = np.zeros(n)
     if steps < 2:
         return total
+    # Where any candidate can be during each step (the box round both ends of every
+    # candidate's step): a person whose own step stays a margin from it costs nothing.
+    low = np.minimum(robot[:, :-1], robot[:, 1:]).min(axis=0)  # (F - 1, 2)
+    high = np.maximum(robot[:, :-1], robot[:, 1:]).max(axis=0)
     for space in spaces.values():
         person = _aligned(space.states, steps)
         if not np.isfinite(person).all():
+            continue
+        margin = max(float(space.soft_margin), CONTACT_DISTANCE + 1e-6)
+        if _apart(low, high, person) >= margin:
             continue
         during = _closest_during_steps(robot, person)  # (N, F - 1)
         now = np.linalg.norm(robot[:, 0] - person[0], axis=-1)  # (N,)
         # Someone already within contact: only coming closer still is contact.
         limit = np.minimum(CONTACT_DISTANCE, now - 1e-6)[:, None]
-        total += CONTACT_COST * (during < limit).sum(axis=1)
-        margin = max(float(space.soft_margin), CONTACT_DISTANCE + 1e-6)
+        cost = CONTACT_COST * (during < limit).sum(axis=1)
         depth = (margin - np.clip(during, CONTACT_DISTANCE, margin)) / (margin - CONTACT_DISTANCE)
-        total += CROWDING_COST * dt * (depth**2).sum(axis=1)
+        cost = cost + CROWDING_COST * dt * (depth**2).sum(axis=1)
+        total += float(space.weight) * cost
     return total
+
+
+def _apart(low: np.ndarray, high: np.ndarray, person: np.ndarray) -> float:
+    """The least distance, over the steps, between the robot's box and the person's step."""
+    near = np.minimum(person[:-1], person[1:])
+    far = np.maximum(person[:-1], person[1:])
+    gap = np.maximum(0.0, np.maximum(near - high, low - far))  # (F - 1, 2) per axis
+    return float(np.hypot(gap[:, 0], gap[:, 1]).min())
 
 
 @dataclass(frozen=True)

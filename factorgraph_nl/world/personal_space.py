@@ -67,15 +67,17 @@ class PersonalSpace:
     planner's step; ``soft_margin`` (m) is the distance inside which the plan pays for
     crowding them (:data:`PERSONAL` for a bystander, :data:`PERSONAL_CLOSE` for someone
     the command asks the robot to approach). Closer than :data:`CONTACT_DISTANCE` is
-    contact, whatever the margin.
+    contact, whatever the margin. ``weight`` is how likely this future is, when a person
+    has several (one per branch of the way ahead); a plan pays that share of its cost.
 
     Examples
     --------
     >>> import numpy as np
     >>> space = PersonalSpace(np.zeros((3, 2)), PERSONAL)
-    >>> space.states.shape, space.soft_margin
-    ((3, 2), 1.2)
+    >>> space.states.shape, space.soft_margin, space.weight
+    ((3, 2), 1.2, 1.0)
     """
 
     states: np.ndarray
     soft_margin: float = PERSONAL
+    weight: float = 1.0
