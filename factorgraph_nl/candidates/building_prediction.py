@@ -30,6 +30,7 @@ This is a model of people, not of the robot's examiner: it uses no threshold of 
 from __future__ import annotations
 
 import weakref
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -252,36 +253,81 @@ class BuildingPredictor:
         >>> still.labels, still.futures.shape
         (('stay',), (1, 3, 2))
         """
-        track = np.asarray(track, dtype=float).reshape(-1, 2)
-        track = track[-(max(1, round(TRACK_SECONDS / dt)) + 1) :]
-        here = track[-1]
-        duration = dt * max(1, len(track) - 1)
-        speed = float(np.linalg.norm(track[-1] - track[0])) / duration
-        if len(track) < 2 or speed < STILL_SPEED:
-            return Prediction(np.repeat(here[None, None], steps + 1, axis=1), np.ones(1), ("stay",))
-        weights = self.goal_weights(track) if len(self.goals) else np.zeros(0)
-        if not weights.any():  # no place to head for (none, or none reachable): walk on
-            velocity = (track[-1] - track[0]) / duration
-            future = here + velocity * dt * np.arange(steps + 1)[:, None]
-            return Prediction(future[None], np.ones(1), ("straight on",))
-        order = np.argsort(-weights, kind="stable")
-        order = order[weights[order] >= weights[order[0]] * 1e-3]
-        step, reach = speed * dt, speed * dt * steps
-        points, near = self._chains(here, order, reach)
-        # one branch per bundle of ways that are within SAME_BRANCH m of one another at
-        # the horizon; its weight: every place beyond it
-        ends = np.array([_at_length(chain, reach) for chain in points])
-        branch = -np.ones(len(order), dtype=int)
-        for i in range(len(order)):
-            if branch[i] < 0:
-                branch[(branch < 0) & (np.linalg.norm(ends - ends[i], axis=1) <= SAME_BRANCH)] = i
-        heads = np.unique(branch)
-        mass = np.array([weights[order][branch == h].sum() for h in heads])
-        keep = np.argsort(-mass, kind="stable")[:MAX_BRANCHES]
-        heads, mass = heads[keep], mass[keep]
-        futures = self._walks(here, points[heads], near, step, steps)
-        labels = tuple(self.names[order[h]] for h in heads)
-        return Prediction(futures, mass / mass.sum(), labels)
+        return self.predict_many([track], dt=dt, steps=steps)[0]
+
+    def predict_many(self, tracks: Sequence[np.ndarray], *, dt: float, steps: int) -> list:
+        """:meth:`predict` for many walkers at once (one :class:`Prediction` each, in order).
+
+        Their ways are walked together, so a crowd costs little more than one walker.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.world import load_world
+        >>> predictor = BuildingPredictor.for_world(load_world("aws-small-house"))
+        >>> walking = np.array([[-2.0, 0.0], [-1.2, 0.0], [-0.4, 0.0]])
+        >>> both = predictor.predict_many([walking, walking[-1:]], dt=1.0, steps=3)
+        >>> [len(p.futures[0]) for p in both], both[1].labels
+        ([4, 4], ('stay',))
+        """
+        out: list[Prediction | None] = [None] * len(tracks)
+        walkers = []  # (index, track, speed, weights)
+        for i, track in enumerate(tracks):
+            track = np.asarray(track, dtype=float).reshape(-1, 2)
+            track = track[-(max(1, round(TRACK_SECONDS / dt)) + 1) :]
+            here, duration = track[-1], dt * max(1, len(track) - 1)
+            speed = float(np.linalg.norm(track[-1] - track[0])) / duration
+            if len(track) < 2 or speed < STILL_SPEED:
+                out[i] = Prediction(
+                    np.repeat(here[None, None], steps + 1, 1), np.ones(1), ("stay",)
+                )
+                continue
+            weights = self.goal_weights(track) if len(self.goals) else np.zeros(0)
+            if not weights.any():  # no place to head for (none, or none reachable): walk on
+                future = (
+                    here + (track[-1] - track[0]) / duration * dt * np.arange(steps + 1)[:, None]
+                )
+                out[i] = Prediction(future[None], np.ones(1), ("straight on",))
+                continue
+            walkers.append((i, track, speed, weights))
+        if not walkers:
+            return out
+        # every walker's likely places, walked all together
+        owner, goals = [], []
+        for w, (_, _, _, weights) in enumerate(walkers):
+            order = np.argsort(-weights, kind="stable")
+            order = order[weights[order] >= weights[order[0]] * 1e-3]
+            owner.extend([w] * len(order))
+            goals.extend(order.tolist())
+        owner, goals = np.array(owner), np.array(goals)
+        starts = np.array([walkers[w][1][-1] for w in owner])
+        speeds = np.array([walkers[w][2] for w in owner])
+        reach = speeds * dt * steps
+        points, near = self._chains(starts, goals, float(reach.max()))
+        ends = _at_lengths(points, reach[:, None])[:, 0]
+        # per walker: one branch per bundle of ways within SAME_BRANCH m of one another
+        # at the horizon, weighted by every place beyond it; the heaviest kept
+        chosen, masses, labels = [], [], []
+        for w, (_, _, _, weights) in enumerate(walkers):
+            mine = np.flatnonzero(owner == w)
+            branch = -np.ones(len(mine), dtype=int)
+            for j in range(len(mine)):
+                if branch[j] < 0:
+                    apart = np.linalg.norm(ends[mine] - ends[mine[j]], axis=1)
+                    branch[(branch < 0) & (apart <= SAME_BRANCH)] = j
+            heads = np.unique(branch)
+            mass = np.array([weights[goals[mine[branch == h]]].sum() for h in heads])
+            keep = np.argsort(-mass, kind="stable")[:MAX_BRANCHES]
+            chosen.append(mine[heads[keep]])
+            masses.append(mass[keep] / mass[keep].sum())
+            labels.append(tuple(self.names[goals[mine[h]]] for h in heads[keep]))
+        rows = np.concatenate(chosen)
+        futures = self._walks(points[rows], near, speeds[rows] * dt, steps)
+        first = 0
+        for w, (i, _, _, _) in enumerate(walkers):
+            count = len(chosen[w])
+            out[i] = Prediction(futures[first : first + count], masses[w], labels[w])
+            first += count
+        return out
 
     def most_likely(self, track: np.ndarray, *, dt: float, steps: int) -> np.ndarray:
         """The heaviest branch's future (steps + 1, 2) (see :meth:`predict`).
@@ -295,16 +341,17 @@ class BuildingPredictor:
         """
         return self.predict(track, dt=dt, steps=steps).best
 
-    def _chains(self, here: np.ndarray, goals: np.ndarray, reach: float) -> tuple:
-        """The shortest way from ``here`` to each goal, as far as ``reach`` m and more:
-        points (K, L, 2) (the field's chain of cells for the first :data:`PULL_REACH` m,
-        every :data:`STRIDE` th cell beyond), and how many points the first part has.
+    def _chains(self, starts: np.ndarray, goals: np.ndarray, reach: float) -> tuple:
+        """The shortest way from each start (K, 2) to its goal (K,), as far as ``reach``
+        m and more: points (K, L, 2) (the field's chain of cells for the first
+        :data:`PULL_REACH` m, every :data:`STRIDE` th cell beyond), and how many points
+        the first part has.
         """
         near = int(np.ceil(PULL_REACH / self.cell)) + 1
         far = max(0, int(np.ceil((reach * 1.5 / self.cell - near) / STRIDE)) + 1)
         width = self.free.shape[1]
-        start = self._cells(here[None])[0]
-        flat = np.full(len(goals), start[0] * width + start[1])
+        cells = self._cells(starts)
+        flat = cells[:, 0] * width + cells[:, 1]
         chain = [flat]
         for table, hops in ((self.next, near), (self.stride, far)):
             for _ in range(hops):
@@ -313,40 +360,56 @@ class BuildingPredictor:
                 chain.append(flat)
         cells = np.stack(chain, axis=1)  # (K, near + far + 1)
         points = self._centres(cells)
-        points[:, 0] = here  # start exactly where the walker is
+        points[:, 0] = starts  # start exactly where each walker is
         row, col = np.divmod(cells, width)
         at_goal = self.distance[goals[:, None], row, col] <= 0.0  # the goal's own cell
         return np.where(at_goal[..., None], self.goals[goals][:, None], points), near
 
-    def _walks(
-        self, here: np.ndarray, points: np.ndarray, near: int, step: float, steps: int
-    ) -> np.ndarray:
-        """(K, steps + 1, 2): walking ``step`` m a step along each way (:meth:`_chains`),
-        its corner cut straight to the farthest point of its first part in sight."""
-        seen = self._clear_from(here, points[:, 1 : near + 1].reshape(-1, 2)).reshape(-1, near)
-        blocked = np.where(seen.all(axis=1), near, np.argmin(seen, axis=1))
-        cut = np.maximum(blocked, 1)  # index into points of the first point kept after here
-        wanted = step * np.arange(steps + 1)
-        out = np.empty((len(points), steps + 1, 2))
-        for k in range(len(points)):
-            path = np.vstack([here, points[k, cut[k] :]])
-            out[k] = _at_length(path, wanted)
-        return out
+    def _walks(self, points: np.ndarray, near: int, step: np.ndarray, steps: int) -> np.ndarray:
+        """(K, steps + 1, 2): walking ``step`` (K,) m a step along each way
+        (:meth:`_chains`), its corner cut straight to the farthest point of its first part
+        in sight (found by bisection)."""
+        count = len(points)
+        low = np.ones(count, dtype=int)  # in sight (the next cell always counts as such)
+        high = np.full(count, near + 1)  # out of sight, or past the first part
+        rows = np.arange(count)
+        while (high - low > 1).any():
+            mid = (low + high) // 2
+            clear = self._clear_between(points[:, 0], points[rows, np.minimum(mid, near)])
+            clear &= mid <= near
+            open_ = high - low > 1
+            low = np.where(open_ & clear, mid, low)
+            high = np.where(open_ & ~clear, mid, high)
+        # the way: from the walker straight to that point, then on along the chain
+        index = np.arange(points.shape[1])
+        skipped = (index[None] > 0) & (index[None] < low[:, None])
+        path = np.where(skipped[..., None], points[:, :1], points)  # repeat the start
+        return _at_lengths(path, step[:, None] * np.arange(steps + 1)[None])
 
-    def _clear_from(self, origin: np.ndarray, targets: np.ndarray) -> np.ndarray:
-        """Whether the straight segment from ``origin`` to each target crosses only floor."""
-        reach = float(np.abs(targets - origin).max())
+    def _clear_between(self, origins: np.ndarray, targets: np.ndarray) -> np.ndarray:
+        """Whether each straight segment (origin to target, K each) crosses only floor."""
+        reach = float(np.abs(targets - origins).max(initial=0.0))
         samples = max(2, int(reach / (0.5 * self.cell)) + 2)
         t = np.arange(samples) / (samples - 1)
-        along = origin + t[None, :, None] * (targets - origin)[:, None]
+        along = origins[:, None] + t[None, :, None] * (targets - origins)[:, None]
         cells = self._cells(along.reshape(-1, 2))
         return self.free[cells[:, 0], cells[:, 1]].reshape(len(targets), samples).all(axis=1)
 
 
-def _at_length(path: np.ndarray, lengths: Any) -> np.ndarray:
-    """The point(s) ``lengths`` m along a polyline (its end beyond it)."""
-    along = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
-    return np.stack([np.interp(lengths, along, path[:, i]) for i in range(2)], axis=-1)
+def _at_lengths(paths: np.ndarray, lengths: np.ndarray) -> np.ndarray:
+    """(K, M, 2): the points ``lengths`` (K, M) m along each polyline (K, L, 2), its end
+    beyond it (repeated points are steps of length 0)."""
+    step = np.hypot(*np.moveaxis(np.diff(paths, axis=1), -1, 0))  # (K, L - 1)
+    along = np.concatenate([np.zeros((len(paths), 1)), np.cumsum(step, axis=1)], axis=1)
+    lengths = np.minimum(lengths, along[:, -1:])
+    # the segment each length falls in, and how far into it
+    index = (along[:, None, :] <= lengths[:, :, None]).sum(axis=-1) - 1
+    index = np.clip(index, 0, paths.shape[1] - 2)
+    rows = np.arange(len(paths))[:, None]
+    start, span = along[rows, index], step[rows, index]
+    fraction = np.where(span > 0, (lengths - start) / np.where(span > 0, span, 1.0), 0.0)
+    a, b = paths[rows, index], paths[rows, index + 1]
+    return a + np.clip(fraction, 0.0, 1.0)[..., None] * (b - a)
 
 
 def _downhill(field: np.ndarray) -> np.ndarray:

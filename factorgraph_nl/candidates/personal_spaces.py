@@ -92,18 +92,20 @@ def personal_spaces(
     (1.0, True)
     """
     config, world = structure.config, structure.world
-    found = {}
-    predictor = None
+    found, others = {}, []
     for name, seen in observed.items():
         margin = PERSONAL_CLOSE if name in invited else PERSONAL
         paths = person_paths.get(name)
-        if paths is not None:
-            found[name] = PersonalSpace(predicted_states(paths, world, config.person_speed), margin)
+        if paths is None:
+            others.append((name, margin, np.asarray(seen.observed, dtype=float).reshape(-1, 2)))
             continue
-        if predictor is None:
-            predictor = BuildingPredictor.for_world(world)
-        track = np.asarray(seen.observed, dtype=float).reshape(-1, 2)
-        prediction = predictor.predict(track, dt=config.dt, steps=config.future_steps)
+        found[name] = PersonalSpace(predicted_states(paths, world, config.person_speed), margin)
+    if not others:
+        return found
+    predictions = BuildingPredictor.for_world(world).predict_many(
+        [track for _, _, track in others], dt=config.dt, steps=config.future_steps
+    )
+    for (name, margin, _), prediction in zip(others, predictions, strict=True):
         order = np.argsort(-prediction.weights, kind="stable")
         for rank, k in enumerate(order):
             key = name if rank == 0 else f"{name}#{rank + 1}"
