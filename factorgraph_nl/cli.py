@@ -28,6 +28,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "map": ("map", "Draw a map with its roadmap, places and objects."),
     "places": ("places", "Make places files: suggest a map's rooms and corridors."),
     "parse": ("parse", "Print the SDCs (figure, verb, relation, landmark) of a command."),
+    "predict-error": ("predict_error", "How well people are predicted in crowds (ADE/FDE, 3 s)."),
     "run": ("run", "Follow a command in simulation; write a trace and a picture."),
     "ros": ("ros", "Follow commands on a ROS 2 robot (needs the ros extra)."),
     "roc": ("roc", "ROC curves of the verb and relation models, across demonstrators and maps."),

@@ -223,21 +223,28 @@ class BuildingPredictor:
         (True, True)
         """
         track = np.asarray(track, dtype=float).reshape(-1, 2)
-        ends = self.distances(track[[0, -1]])
+        return self._goal_weights(track[:1], track[-1:])[0]
+
+    def _goal_weights(self, firsts: np.ndarray, lasts: np.ndarray) -> np.ndarray:
+        """(P, G) goal weights of P tracks from their first and last points (P, 2) each."""
+        if not len(self.goals):
+            return np.zeros((len(firsts), 0))
+        start, end = self.distances(firsts), self.distances(lasts)  # (P, G)
         # how far they walked: the straight distance (a noisy track's own length overstates
         # it); a goal cannot be more than that nearer
-        walked = float(np.linalg.norm(track[-1] - track[0]))
+        walked = np.linalg.norm(lasts - firsts, axis=1)[:, None]
         with np.errstate(invalid="ignore"):
-            gain = ends[0] - ends[1]
+            gain = start - end
         logw = RATIONALITY * (np.minimum(gain, walked) - walked)
         # not where they are going: a place they cannot reach, or one they stand in and
         # are not walking towards
-        leaving = (ends[1] <= ARRIVED) & (gain <= 0.0)
-        logw = np.where(np.isfinite(ends[1]) & np.isfinite(gain) & ~leaving, logw, -np.inf)
-        if not np.isfinite(logw).any():
-            return np.zeros(len(self.goals))
-        weights = np.exp(logw - logw.max())
-        return weights / weights.sum()
+        leaving = (end <= ARRIVED) & (gain <= 0.0)
+        logw = np.where(np.isfinite(end) & np.isfinite(gain) & ~leaving, logw, -np.inf)
+        best = logw.max(axis=1, keepdims=True)
+        with np.errstate(invalid="ignore"):
+            weights = np.where(np.isfinite(best), np.exp(logw - best), 0.0)
+        total = weights.sum(axis=1, keepdims=True)
+        return weights / np.where(total > 0, total, 1.0)
 
     def predict(self, track: np.ndarray, *, dt: float, steps: int) -> Prediction:
         """The walker's branches over ``steps`` steps of ``dt`` s, from the track (H, 2).
@@ -270,7 +277,7 @@ class BuildingPredictor:
         ([4, 4], ('stay',))
         """
         out: list[Prediction | None] = [None] * len(tracks)
-        walkers = []  # (index, track, speed, weights)
+        moving = []  # (index, track, speed)
         for i, track in enumerate(tracks):
             track = np.asarray(track, dtype=float).reshape(-1, 2)
             track = track[-(max(1, round(TRACK_SECONDS / dt)) + 1) :]
@@ -280,15 +287,19 @@ class BuildingPredictor:
                 out[i] = Prediction(
                     np.repeat(here[None, None], steps + 1, 1), np.ones(1), ("stay",)
                 )
-                continue
-            weights = self.goal_weights(track) if len(self.goals) else np.zeros(0)
+            else:
+                moving.append((i, track, speed))
+        firsts = np.array([track[0] for _, track, _ in moving]).reshape(-1, 2)
+        lasts = np.array([track[-1] for _, track, _ in moving]).reshape(-1, 2)
+        all_weights = self._goal_weights(firsts, lasts)
+        walkers = []  # (index, track, speed, weights)
+        for (i, track, speed), weights in zip(moving, all_weights, strict=True):
             if not weights.any():  # no place to head for (none, or none reachable): walk on
-                future = (
-                    here + (track[-1] - track[0]) / duration * dt * np.arange(steps + 1)[:, None]
-                )
+                velocity = (track[-1] - track[0]) / (dt * max(1, len(track) - 1))
+                future = track[-1] + velocity * dt * np.arange(steps + 1)[:, None]
                 out[i] = Prediction(future[None], np.ones(1), ("straight on",))
-                continue
-            walkers.append((i, track, speed, weights))
+            else:
+                walkers.append((i, track, speed, weights))
         if not walkers:
             return out
         # every walker's likely places, walked all together
@@ -389,7 +400,7 @@ class BuildingPredictor:
     def _clear_between(self, origins: np.ndarray, targets: np.ndarray) -> np.ndarray:
         """Whether each straight segment (origin to target, K each) crosses only floor."""
         reach = float(np.abs(targets - origins).max(initial=0.0))
-        samples = max(2, int(reach / (0.5 * self.cell)) + 2)
+        samples = max(2, int(reach / self.cell) + 2)
         t = np.arange(samples) / (samples - 1)
         along = origins[:, None] + t[None, :, None] * (targets - origins)[:, None]
         cells = self._cells(along.reshape(-1, 2))

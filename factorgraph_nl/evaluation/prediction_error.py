@@ -18,7 +18,11 @@ The predictors side by side (:data:`PREDICTORS`):
 - ``constant velocity``: the track's last second of motion, continued;
 - ``roadmap prior``: the planner's previous prediction, the continuation over the
   roadmap that the person prior ranks first;
-- ``building``: :class:`~factorgraph_nl.candidates.building_prediction.BuildingPredictor`.
+- ``building``: :class:`~factorgraph_nl.candidates.building_prediction.BuildingPredictor`,
+  its heaviest branch;
+- ``building, mean``: the same predictor's branches averaged by their weights (the
+  position that is nearest the truth on average; the planner itself keeps clear of every
+  branch, each weighted).
 
 ``fgnl predict-error`` runs it and plots the error against the horizon.
 """
@@ -176,11 +180,24 @@ def _building(world: Any) -> Predictor:
     return predict
 
 
+def _building_expected(world: Any) -> Predictor:
+    from factorgraph_nl.candidates.building_prediction import BuildingPredictor
+
+    predictor = BuildingPredictor.for_world(world)
+
+    def predict(track: np.ndarray, steps: int) -> np.ndarray:
+        found = predictor.predict(track, dt=1.0, steps=steps)
+        return np.tensordot(found.weights, found.futures, axes=1)[1:]
+
+    return predict
+
+
 #: name -> (world -> predictor).
 PREDICTORS: dict[str, Callable[[Any], Predictor]] = {
     "constant velocity": lambda world: constant_velocity,
     "roadmap prior": _roadmap_prior,
     "building": _building,
+    "building, mean": _building_expected,
 }
 
 
