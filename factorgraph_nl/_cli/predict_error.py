@@ -23,8 +23,19 @@ import click
 @click.option("--json", "json_path", default=None, help="Write every number to FILE.json.")
 @click.option("--plot", "plot_path", default=None, help="Write error against time to FILE.png.")
 @click.option("--quick", is_flag=True, help="One crowd per map, 15 s (a smoke check).")
+@click.option(
+    "--from-json",
+    "saved_path",
+    default=None,
+    help="Report or plot a saved --json result instead of measuring.",
+)
 def command(
-    maps: str | None, seconds: float, json_path: str | None, plot_path: str | None, quick: bool
+    maps: str | None,
+    seconds: float,
+    json_path: str | None,
+    plot_path: str | None,
+    quick: bool,
+    saved_path: str | None,
 ) -> None:
     """Prediction error of people in seeded crowds: the predictors side by side."""
     from factorgraph_nl.errors import FgnlError
@@ -56,8 +67,11 @@ def command(
         check_output_path(json_path, option="--json", suffixes=[".json"])
     if plot_path is not None:
         check_output_path(plot_path, option="--plot", suffixes=[".png"])
-    crowds = CROWDS[:1] if quick else CROWDS
-    result = measure_prediction(chosen, crowds, seconds=15.0 if quick else seconds)
+    if saved_path is not None:
+        result = _load(saved_path)
+    else:
+        crowds = CROWDS[:1] if quick else CROWDS
+        result = measure_prediction(chosen, crowds, seconds=15.0 if quick else seconds)
     for line in format_prediction_errors(result):
         click.echo(line)
     if json_path is not None:
@@ -68,3 +82,22 @@ def command(
     if plot_path is not None:
         plot_prediction_errors(result, plot_path)
         click.echo(f"wrote {plot_path}")
+
+
+def _load(path: str) -> dict:
+    """A saved result, or a one-line error naming what is wrong with the file."""
+    from factorgraph_nl.errors import FgnlError
+
+    try:
+        with open(path, encoding="utf-8") as saved:
+            result = json.load(saved)
+        missing = [key for key in ("maps", "overall", "horizon_s") if key not in result]
+        if missing:
+            raise KeyError(missing[0])
+    except (OSError, ValueError, KeyError, TypeError) as err:
+        raise FgnlError(
+            f"cannot read a saved prediction result ({type(err).__name__})",
+            value=path,
+            fix="pass a file that fgnl predict-error --json wrote, unedited",
+        ) from None
+    return result
