@@ -93,7 +93,14 @@ class Prediction:
 
     @property
     def best(self) -> np.ndarray:
-        """The heaviest future (steps + 1, 2)."""
+        """The heaviest future (steps + 1, 2).
+
+        Examples
+        --------
+        >>> futures = np.array([[[0.0, 0.0], [1.0, 0.0]], [[0.0, 0.0], [0.0, 1.0]]])
+        >>> Prediction(futures, np.array([0.3, 0.7]), ("a", "b")).best.tolist()
+        [[0.0, 0.0], [0.0, 1.0]]
+        """
         return self.futures[int(np.argmax(self.weights))]
 
 
