@@ -8,6 +8,9 @@
   candidates timed by someone else's motion (a trail behind a person, a person who comes
   along or pursues, a wait while someone passes);
 - :mod:`~factorgraph_nl.candidates.prediction`: people's observations at the planner's rate;
+- :mod:`~factorgraph_nl.candidates.building_prediction`: where people the command does not
+  name are going, from the places their way may lead to, and
+  :mod:`~factorgraph_nl.candidates.personal_spaces`: everyone's predicted motion and margin;
 - :func:`command_candidates`: all of them for one command's graph.
 """
 

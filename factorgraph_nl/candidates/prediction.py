@@ -10,6 +10,10 @@ way the person was last seen moving first), each scored by the person prior
 (``models.prior.person_path_log_prior``: walking speed, agreement with the observed
 velocity, no walls, few reversals), jointly with the command's factors.
 
+People the command does not name are predicted by the building instead
+(:mod:`~factorgraph_nl.candidates.building_prediction`, used by
+:mod:`~factorgraph_nl.candidates.personal_spaces`).
+
 A person who has vanished (left the robot's view) is kept where they were last seen:
 the robot can still go there, and a clause about them ends instead of hanging.
 """
