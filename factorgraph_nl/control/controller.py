@@ -388,6 +388,8 @@ class Controller(ClauseRules, ConditionRules, PlanChoice, UnseenWaiting, Reachab
         # Against a pursuer the horizon decides what is a trap: over 20 s a dead end ahead
         # looks safe, because the pursuer reaches it later (willow_avoid: cornered at 90 s).
         # Stretched once; the graph is kept, and re-instantiated, for the rest of the phase.
+        if self.config.pursuit_horizon is None:
+            return graph
         longest = min(self.config.pursuit_horizon, self.config.max_horizon)
         if graph.config.horizon_seconds >= longest:
             return graph

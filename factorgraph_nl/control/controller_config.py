@@ -87,9 +87,11 @@ class ControllerConfig:
     hysteresis: float = 1.0
     futures: str = "expected"
     max_horizon: float = 60.0
-    #: Seconds planned ahead once someone the robot keeps away from walks after it: a dead
-    #: end 20 s ahead is a trap only a pursuer arriving later springs (module docstring).
-    pursuit_horizon: float = 40.0
+    #: Seconds planned ahead once someone the robot keeps away from walks after it (None:
+    #: the usual horizon). A dead end 20 s ahead is a trap only a pursuer arriving later
+    #: springs; 40 s kept willow_avoid clear, but made avoid_aws_try_bob dither into Bob's
+    #: way, so it is off by default (docs/closed_loop.md).
+    pursuit_horizon: float | None = None
     stall_replans: int = 30
     #: A clause that stalls is planned afresh this many times before the run fails.
     stall_retries: int = 1
