@@ -224,6 +224,18 @@ class ComesAlongCoupling:
     speed: float
     roadmap: Any = None
 
+    @property
+    def replaces_forecast(self) -> bool:
+        """Whether the person's states follow the robot's instead of their own forecast
+        (someone brought comes along), rather than only if they choose to (a pursuer).
+
+        Examples
+        --------
+        >>> ComesAlongCoupling(COMES_ALONG, 1.2).replaces_forecast
+        True
+        """
+        return self.label == COMES_ALONG
+
     def states(self, robot: PathSet, person: PathSet) -> np.ndarray:
         """The person's states (N_robot, T, 2), one row per robot candidate.
 

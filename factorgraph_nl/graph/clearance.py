@@ -90,7 +90,7 @@ def clearance_costs(
 
     ``robot[:, 0]`` is the robot's current state; each person's ``states`` start at the
     same step, (F, 2), or (N, F, 2) for someone whose motion depends on the robot's (one
-    row per robot future: a person who comes along behind it, or pursues it).
+    row per robot future: a person who comes along behind it).
 
     Examples
     --------
@@ -155,10 +155,15 @@ class ClearanceFactor(Factor):
         paths = graph.paths(self.variables[0])
         spaces = dict(getattr(graph.evidence, "personal_spaces", {}) or {})
         for name, space in spaces.items():
-            # Someone who comes along behind the robot, or pursues it, moves with each robot
-            # path: against their independent forecast, every stop in front of a person
-            # being brought would count as being walked into.
-            coupled = robot_dependent_column(graph, f"person_path[{name}]")
+            # Someone who comes along behind the robot moves with each robot path: against
+            # their independent forecast, every stop in front of a person being brought
+            # would count as being walked into. (A pursuer keeps the forecast: someone taken
+            # for one may only be walking down the corridor towards the robot.)
+            variable = f"person_path[{name}]"
+            coupling = graph.evidence.person_couplings.get(variable)
+            if not getattr(coupling, "replaces_forecast", False):
+                continue
+            coupled = robot_dependent_column(graph, variable)
             if coupled is not None:
                 states = coupled[1][:, paths.history_steps - 1 :]
                 spaces[name] = PersonalSpace(states, space.soft_margin, space.weight)

@@ -65,7 +65,7 @@ class PersonalSpace:
 
     ``states`` (F, 2) are where the person is predicted to be from now on, at the
     planner's step ((N, F, 2), one row per robot path, for someone who moves with the
-    robot: they come along behind it, or pursue it); ``soft_margin`` (m) is the distance
+    robot: they come along behind it); ``soft_margin`` (m) is the distance
     inside which the plan pays for crowding them (:data:`PERSONAL` for a bystander,
     :data:`PERSONAL_CLOSE` for someone the command asks the robot to approach). Closer
     than :data:`CONTACT_DISTANCE` is contact, whatever the margin. ``weight`` is how likely

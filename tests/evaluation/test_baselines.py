@@ -33,7 +33,7 @@ def test_every_robot_runs_every_scenario(baseline_run):
     status, _, frame = baseline_run
     assert status == 0
     counts = frame.groupby("robot")["scenario"].nunique().to_dict()
-    assert counts == {"planner": 3, "stay": 3, "straight": 3, "lead": 3, "chase": 3}
+    assert counts == {"planner": 3, "stay": 3, "straight": 3, "lead": 3, "chase": 3, "at once": 3}
     assert {"success", "closest_person_m", "closest_person", "touched"} <= set(frame.columns)
 
 
