@@ -21,6 +21,7 @@ from factorgraph_nl.graph.structure import MEETING_PLACE_RELATIONS
 from factorgraph_nl.language.routes import route_of
 from factorgraph_nl.models.registry import in_families
 from factorgraph_nl.models.verb_roles import collects_landmark, evades_landmark, modelled_verb
+from factorgraph_nl.world.personal_space import SOCIAL_CLOSE
 
 __all__ = ["ClauseRules"]
 
@@ -91,6 +92,49 @@ class ClauseRules:
         if not self.log.sees(name):
             return False
         return met_in_history(self.log.robot_xy[None], self.log.person_xy(name)[None], places)
+
+    def _awaited_person(self) -> tuple[str, int] | None:
+        # Whom the active clause waits for, and since which step: "wait for Alice" (its own
+        # landmark), or "wait there | for Alice" (the verbless "for" clause right after it).
+        k = self._group_start(self.active)
+        if not in_families("verb", modelled_verb(self.sdcs[k]), {"wait"}):
+            return None
+        last = self.active
+        while last + 1 < len(self.sdcs) and self.sdcs[last + 1].verb is None:
+            last += 1
+        if self.active != last:
+            return None  # "wait for P | at L": first get to L; the wait is its last clause
+        for j in (k, k + 1):
+            if j >= len(self.sdcs) or (j > k and self.sdcs[j].verb is not None):
+                return None
+            if j > k and (self.sdcs[j].relation_name or "") != "for":
+                return None
+            who = self.groundings.get(j)
+            if who and who["kind"] == "person":
+                return who["name"], self._started[k]
+        return None
+
+    def _awaited(self) -> bool | None:
+        # Waiting for someone is done when they have come: within the personal zone of the
+        # robot, or within social-close distance once they stop coming nearer. However long
+        # that takes, the wait is not stalled. None: not a wait for someone.
+        awaited = self._awaited_person()
+        if awaited is None:
+            return None
+        name, since = awaited
+        if name not in self.log.people or not self.log.sees(name):
+            return False
+        track = self.log.person_history(name)[since:]
+        robot = self.log.robot_history()[since:]
+        n = min(len(track), len(robot))
+        if not n:
+            return False
+        gaps = np.linalg.norm(track[:n] - robot[:n], axis=-1)
+        if np.nanmin(gaps) <= CATCH_RADIUS:
+            return True
+        steps = max(2, round(self.config.still_seconds / self.log.dt) + 1)
+        stopped = moved_within(track, steps) <= self.config.still_distance
+        return bool(gaps[-1] <= SOCIAL_CLOSE and stopped)
 
     def _reached_under_standing_order(self) -> bool:
         # "Avoid Maria on your way to the copy room": the avoid says how to get there, not
@@ -191,6 +235,8 @@ class ClauseRules:
         met = self._met()
         if met is False and not stalled:
             return  # a meeting that has not happened is not done, however still it looks
+        if self._awaited() is False:
+            return  # "wait for Alice" before she has come
         reached = self._reached_under_standing_order()
         arrived = arrived or reached
         if not ((converged and (rising or flat)) or arrived or stalled or met):

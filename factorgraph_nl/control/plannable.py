@@ -53,18 +53,23 @@ def check_plannable(command: str, sdcs: Sequence[SDC]) -> None:
     Examples
     --------
     >>> from factorgraph_nl.language import parse_command
-    >>> parsed = parse_command("Go to the kitchen, then turn left")
+    >>> parsed = parse_command("Go to the kitchen, then spin around")
     >>> check_plannable(parsed.command, parsed.sdcs)
     Traceback (most recent call last):
     ...
-    factorgraph_nl.errors.UnknownNameError: clause 2 ('turn left') has a verb the planner \
-cannot plan 'turn'; valid choices: ...
+    factorgraph_nl.errors.UnknownNameError: clause 2 ('spin around') has a verb the planner \
+cannot plan 'spin'; valid choices: ...
+    >>> turn = parse_command("Go to the kitchen, then turn left")  # a route: planned as one
+    >>> check_plannable(turn.command, turn.sdcs)
     """
+    from factorgraph_nl.language.routes import route_of
     from factorgraph_nl.models.registry import names
 
     verbs = set(names("verb"))
     relations = set(names("relation"))
     for k, sdc in enumerate(sdcs):
+        if route_of(sdc) is not None:
+            continue  # "turn left", "the second door on your right": planned as routes
         lemmas = [n for n in (sdc.verb_lemma, sdc.verb_name) if n]
         if lemmas and not any(n.lower() in verbs for n in lemmas):
             raise UnknownNameError(

@@ -101,10 +101,22 @@ class Clause:
     relation: str | None
     landmark: str | None
     destination: tuple[int, str | None, str] | None = None  # (sdc index, relation, landmark)
+    #: The SDC whose landmark is the clause's landmark, when not the first ("wait there |
+    #: for Alice": the second).
+    head: int | None = None
+
+    @property
+    def landmark_sdc(self) -> int:
+        """The index of the SDC whose landmark the clause's ``landmark`` is."""
+        return self.sdcs[0] if self.head is None else self.head
 
 
 def group_clauses(sdcs: Sequence[Mapping[str, Any]]) -> list[Clause]:
     """The clauses of a command: a verbless destination SDC joins the person clause before it.
+
+    A verbless "for P" after a wait ("wait at the elevators | for Tom", "wait there | for
+    Alice") is whom it waits for: the clause is "wait for P", with the wait's own place as
+    its destination, as "wait for Tom | at the elevators" is.
 
     Examples
     --------
@@ -112,6 +124,10 @@ def group_clauses(sdcs: Sequence[Mapping[str, Any]]) -> list[Clause]:
     ...         {"verb": None, "relation": "to", "landmark": "the kitchen"}]
     >>> [(c.sdcs, c.destination) for c in group_clauses(sdcs)]
     [([0, 1], (1, 'to', 'the kitchen'))]
+    >>> wait = [{"verb": "wait", "relation": None, "landmark": "there"},
+    ...         {"verb": None, "relation": "for", "landmark": "alice"}]
+    >>> [(c.relation, c.landmark, c.landmark_sdc, c.destination) for c in group_clauses(wait)]
+    [('for', 'alice', 1, (0, 'at', 'there'))]
     """
     clauses: list[Clause] = []
     for k, sdc in enumerate(sdcs):
@@ -126,6 +142,22 @@ def group_clauses(sdcs: Sequence[Mapping[str, Any]]) -> list[Clause]:
             and normalise_verb(previous.lemma, person_object=True) in PERSON_VERBS
         ):
             previous.destination = (k, relation, landmark)
+            previous.sdcs.append(k)
+            continue
+        if (
+            lemma is None
+            and previous is not None
+            and previous.destination is None
+            and previous.head is None
+            and relation == "for"
+            and landmark is not None
+            and normalise_verb(previous.lemma) == "wait"
+            and previous.relation != "for"
+        ):
+            if previous.landmark is not None:
+                where = previous.relation or "at"
+                previous.destination = (previous.sdcs[0], where, previous.landmark)
+            previous.relation, previous.landmark, previous.head = "for", landmark, k
             previous.sdcs.append(k)
             continue
         clauses.append(Clause([k], lemma, relation, landmark))

@@ -120,7 +120,7 @@ def _context(
     unknown: str,
 ) -> ClauseContext | str:
     """What the rule sees, or why the clause cannot be judged on this run (a reason)."""
-    th, k = seg.thresholds, clause.sdcs[0]
+    th, k = seg.thresholds, clause.landmark_sdc
     person = lm.person(k, clause.landmark)
     named = person is not None
     if rule.person and person is None:
@@ -275,7 +275,7 @@ def judge(
     start: int | None = 0
     for number, clause in enumerate(clauses):
         final = number == len(clauses) - 1
-        named = landmarks.person(clause.sdcs[0], clause.landmark) is not None
+        named = landmarks.person(clause.landmark_sdc, clause.landmark) is not None
         rule = route_rule(routes[number]) or rule_for(clause.lemma, clause.relation, named)
         verb = rule.name if rule is not None else " ".join((clause.lemma or "").lower().split())
         destination = None
@@ -302,7 +302,7 @@ def judge(
         if standing and results and results[-1].start_step is not None:
             begin = results[-1].start_step  # "go to L while avoiding P"
         # A condition ("until Tom arrives", "when you see her"): sim/conditions.py.
-        gated = landmarks.person(clause.sdcs[0], clause.landmark)
+        gated = landmarks.person(clause.landmark_sdc, clause.landmark)
         gate = gate_for(
             (sdcs or ())[clause.sdcs[0]].get("condition"),
             begin,

@@ -423,7 +423,8 @@ def route_context(
     extra = {
         "route": step,
         "map": getattr(trace, "map", None),
-        "robot": motion.robot,
+        # up to where the clause's segment ends ("down the hall until you reach L")
+        "robot": motion.robot[: begin + context.segment.size],
         "begin": begin,
         "at_region": at_region,
     }

@@ -240,11 +240,16 @@ def check_judgeable(command: str, sdcs: Sequence[SDC]) -> None:
     >>> parsed = parse_command("Go to the kitchen.")
     >>> check_judgeable(parsed.command, parsed.sdcs)
     """
-    from factorgraph_nl.sim.clauses import JUDGED_VERBS, normalise_verb
+    from factorgraph_nl.language.routes import route_of
+    from factorgraph_nl.sim.clauses import JUDGED_VERBS, group_clauses, normalise_verb
     from factorgraph_nl.sim.rules import RELATION_RULES
 
     registry = _judge_rules()
+    # "wait there | for Alice": the "for" clause is whom the wait is for (sim/clauses.py)
+    waited_for = {c.head for c in group_clauses([s.to_json() for s in sdcs])}
     for k, sdc in enumerate(sdcs):
+        if route_of(sdc) is not None or k in waited_for:
+            continue  # judged by the route rules (sim/route_rules.py), or with its wait
         lemma = sdc.verb_lemma
         judged = normalise_verb(
             lemma, person_object=sdc.landmark_refers_to is not None, relation=sdc.relation_name

@@ -121,3 +121,35 @@ def test_a_landmark_the_roadmap_cannot_reach_is_refused() -> None:
     with pytest.raises(GraphError, match="clause 1's landmark cannot be reached") as caught:
         _check_reachable(graph, SimpleNamespace(roadmap=Roadmap()), (0.0, 0.0))
     assert "place 'vault'" in str(caught.value) and "fix:" in str(caught.value)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Turn left at the corridor.",
+        "Go down the hall until you reach the kitchen, then turn left.",
+        "Take the second door on your right.",
+    ],
+)
+def test_route_directions_pass_both_checks(text: str) -> None:
+    # planned and judged as routes (graph/routes.py, sim/route_rules.py), not refused
+    # because "turn" has no verb family or "left" no relation rule
+    _check(text)
+
+
+def test_a_route_clause_cut_short_by_its_condition_is_judged_on_its_own_steps() -> None:
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from factorgraph_nl.language.routes import RouteStep
+    from factorgraph_nl.sim.judge_rules import ClauseContext
+    from factorgraph_nl.sim.route_rules import route_context
+    from factorgraph_nl.sim.rules import Segment, Thresholds
+
+    # "down the hall until you reach the kitchen": the segment ends at the event (step 6)
+    seg = Segment(2, np.arange(4.0), np.zeros((4, 2)), Thresholds())
+    context = ClauseContext("hall", "go", "down", "the hall", seg)
+    whole_run = SimpleNamespace(robot=np.zeros((10, 2)), map=None)
+    extra = route_context(context, [RouteStep("hall")], 0, [], whole_run, None, 2).extra
+    assert len(extra["robot"]) == 2 + seg.size
