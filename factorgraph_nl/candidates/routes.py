@@ -45,6 +45,7 @@ __all__ = [
     "route_goals",
     "route_score",
     "route_scores",
+    "turn_place_region",
 ]
 
 #: Metres of motion whose direction is the robot's heading.
@@ -290,8 +291,17 @@ class RouteScore:
         return f"{self.kind} {h}{end}{self.reason}"
 
 
-def _place_region(world: Any, phrase: str | None) -> Any:
-    """The places entry whose name (or an alias) the phrase contains, or None."""
+def turn_place_region(world: Any, phrase: str | None) -> Any:
+    """The places entry whose name (or an alias) the phrase contains, or None.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import corridor_world
+    >>> turn_place_region(corridor_world(), "the kitchen door").name
+    'kitchen'
+    >>> turn_place_region(corridor_world(), "the dry erase board") is None
+    True
+    """
     places = getattr(world, "places", None)
     if places is None or not phrase:
         return None
@@ -331,7 +341,7 @@ def route_score(step: RouteStep, history: np.ndarray, world: Any) -> RouteScore:
     if step.ordinal is not None:
         chosen = points[_nth(on_way, step.ordinal)]
     elif step.at is not None:
-        place = _place_region(world, step.at)
+        place = turn_place_region(world, step.at)
         if place is not None:
             chosen = np.array([p for p in points if float(place.distance(p)) <= AT_REACH])
         else:  # "at the end of the hall", or a place the map does not name: the hall's end

@@ -45,7 +45,15 @@ from dataclasses import dataclass, replace
 
 from factorgraph_nl.sdc import SDC, Phrase
 
-__all__ = ["ORDINALS", "SIDE_RELATIONS", "RouteStep", "route_of", "route_sdcs", "route_steps"]
+__all__ = [
+    "ORDINALS",
+    "SIDE_RELATIONS",
+    "RouteStep",
+    "names_a_junction",
+    "route_of",
+    "route_sdcs",
+    "route_steps",
+]
 
 #: Ordinal words and the count they give (-1: the last one).
 ORDINALS: dict[str, int] = {
@@ -112,6 +120,21 @@ class RouteStep:
     ordinal: int | None = None
     thing: str | None = None
     at: str | None = None
+
+
+def names_a_junction(text: str | None) -> bool:
+    """Whether a turn's place is a part of the corridors ("the corridor", "the next
+    junction", "the end of the hall"), found on the roadmap, rather than a named place.
+
+    Examples
+    --------
+    >>> names_a_junction("corridor"), names_a_junction("the end of the hall")
+    (True, True)
+    >>> names_a_junction("the dry erase board")
+    False
+    """
+    words = {w.rstrip("s") for w in " ".join((text or "").lower().split()).split()}
+    return bool(words & {*_JUNCTIONS, *_HALLS, "end"})
 
 
 def _ordinal(text: str | None) -> tuple[int, str] | None:

@@ -75,7 +75,41 @@ def scenario_graph(parsed: Any, scenario: Any, world: Any = None) -> Any:
                 continue  # an unmodelled verb or relation: neutral, shown as a note
             raise _unknown_landmark(match.group("phrase"), scenario, world)
     _check_reachable(graph, world, robot)
+    _check_turn_places(getattr(parsed, "sdcs", parsed), world)
     return graph
+
+
+def _check_turn_places(sdcs: Any, world: Any) -> None:
+    """Refuse a turn "at" a landmark that is neither a part of the corridors nor a place of
+    the map: the planner would turn at whichever junction comes, as if it were not said.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.language import parse_command
+    >>> from factorgraph_nl.sim.scenario import default_scenario
+    >>> world = default_scenario().load_world()
+    >>> _check_turn_places(parse_command("Turn left at the kitchen.").sdcs, world)
+    >>> _check_turn_places(parse_command("At the dry erase board turn left.").sdcs, world)
+    Traceback (most recent call last):
+    ...
+    factorgraph_nl.errors.UnknownNameError: clause 1 turns at a landmark that is no place \
+of the map 'the dry erase board'; ...
+    """
+    from factorgraph_nl.candidates.routes import turn_place_region
+    from factorgraph_nl.language.routes import names_a_junction, route_steps
+
+    for k, step in enumerate(route_steps(sdcs)):
+        if step is None or step.kind != "turn" or step.at is None:
+            continue
+        if names_a_junction(step.at) or turn_place_region(world, step.at) is not None:
+            continue
+        raise UnknownNameError(
+            f"clause {k + 1} turns at a landmark that is no place of the map",
+            value=step.at,
+            choices=dict.fromkeys(world.places.names()),
+            fix="name one of these places, a junction ('at the next junction'), "
+            "or leave the place out",
+        )
 
 
 def _check_reachable(graph: Any, world: Any, robot: Any) -> None:

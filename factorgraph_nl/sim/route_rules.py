@@ -235,15 +235,16 @@ def turn(clause: ClauseContext) -> Check:
         ):
             best = f"turned {step.side} at junction {passed.index(junction) + 1} passed"
             continue
-        if place is not None and float(place.distance(points[junction])) > AT_NEAR:
-            best = f"turned {step.side} {float(place.distance(points[junction])):.1f} m from it"
+        away = None if place is None else float(place.distance(points[junction][None])[0])
+        if away is not None and away > AT_NEAR:
+            best = f"turned {step.side} {away:.1f} m from it"
             continue
         done = int(np.searchsorted(arc, arc[j] + TURN_RUN)) + start - begin
         holds[min(max(done, 0), size - 1) :] = True
         best = f"turned {step.side} by {abs(angle):.0f} degrees at a junction"
         break
     reason = best or f"no turn {step.side} at a junction"
-    return Check(holds, lambda j: reason if holds[j] else f"not obeyed: {reason}")
+    return Check(holds, lambda j: reason)
 
 
 @judge_rule("turn place")
