@@ -15,6 +15,7 @@ import numpy as np
 
 from factorgraph_nl.candidates.comes_along import CATCH_RADIUS
 from factorgraph_nl.candidates.prediction import moved_within
+from factorgraph_nl.candidates.routes import HEADING_RUN
 from factorgraph_nl.control.controller_config import LEADING_VERBS, Outcome, Replan, Switch
 from factorgraph_nl.control.replanning import met_in_history
 from factorgraph_nl.graph.structure import MEETING_PLACE_RELATIONS
@@ -136,6 +137,18 @@ class ClauseRules:
         stopped = moved_within(track, steps) <= self.config.still_distance
         return bool(gaps[-1] <= SOCIAL_CLOSE and stopped)
 
+    def _route_unbegun(self) -> bool:
+        # A route direction (a turn, a door, the hall) asks for motion: before the robot has
+        # gone a heading's run since the clause began, it is not done. When no plan finds
+        # the door, the costs of going and of staying agree, which would read as arrived.
+        step = route_of(self.sdcs[self.active])
+        if step is None or step.kind == "turn place":
+            return False
+        since = self.log.robot_history()[self._started[self.active] :]
+        if not len(since):
+            return True
+        return float(np.linalg.norm(since - since[0], axis=-1).max()) < HEADING_RUN
+
     def _reached_under_standing_order(self) -> bool:
         # "Avoid Maria on your way to the copy room": the avoid says how to get there, not
         # when the trip ends. Once inside the place, the trip is over, though the avoided
@@ -237,6 +250,10 @@ class ClauseRules:
             return  # a meeting that has not happened is not done, however still it looks
         if self._awaited() is False:
             return  # "wait for Alice" before she has come
+        if self._route_unbegun():  # "take the second door": however still the plans look
+            if stalled:
+                self._on_stall()  # no plan gets it going: plan afresh once, then fail
+            return
         reached = self._reached_under_standing_order()
         arrived = arrived or reached
         if not ((converged and (rising or flat)) or arrived or stalled or met):
