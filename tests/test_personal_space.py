@@ -142,3 +142,38 @@ def test_a_person_who_stops_a_metre_away_is_no_reason_to_move():
     seen = {"f": (np.array([1.0, 0.0]), np.array([-0.8, 0.0]))}  # still walking, at 1 m
     step = FREE.route(here.reshape(1, 2), here, seen, dt=0.1)
     assert np.allclose(step[-1], here) and FREE.last == "wait"
+
+
+def _noisy_closest(seed: int, walking_in: bool) -> float:
+    # A sensor that sees the person with 0.1 m of noise per axis, as the simulator's
+    # perception does; the robot drives at them (or they walk into it standing).
+    rng = np.random.default_rng(seed)
+    rule = KeepClear(lambda points: np.ones(len(points), bool))
+    here = np.zeros(2)
+    route = here.reshape(1, 2) if walking_in else np.array([[0.0, 0.0], [10.0, 0.0]])
+    walker = np.array([4.0, 0.0])
+    velocity = np.array([-0.8, 0.0]) if walking_in else np.zeros(2)
+    track, closest = [], np.inf
+    for _ in range(100):
+        track.append(walker + rng.normal(0.0, 0.1, 2))
+        seen = person_velocities({"w": np.array(track[-6:])}, 0.1)
+        step = rule.route(route, here, seen, dt=0.1)
+        ahead = step[-1] - here
+        here = here + ahead * min(1.0, 0.12 / max(np.linalg.norm(ahead), 1e-9))
+        walker = walker + velocity * 0.1
+        closest = min(closest, float(np.linalg.norm(here - walker)))
+    return closest
+
+
+@pytest.mark.parametrize("walking_in", [False, True])
+def test_a_person_seen_through_sensor_noise_is_never_touched(walking_in):
+    # Without room for the noise, 4 of these 30 drives and 10 of the 30 walk-ins touched.
+    closest = [_noisy_closest(seed, walking_in) for seed in range(30)]
+    assert min(closest) >= CONTACT_DISTANCE
+
+
+def test_a_smooth_track_has_no_position_error_and_a_shaken_one_does():
+    line = {"w": np.column_stack([np.arange(6) * 0.08, np.zeros(6)])}
+    shaken = {"w": line["w"] + np.random.default_rng(1).normal(0.0, 0.1, (6, 2))}
+    assert person_velocities(line, 0.1)["w"][2] == 0.0
+    assert 0.1 <= person_velocities(shaken, 0.1)["w"][2] <= 0.4

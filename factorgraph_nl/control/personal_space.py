@@ -42,7 +42,7 @@ import numpy as np
 
 from factorgraph_nl.world.personal_space import CONTACT_DISTANCE
 
-__all__ = ["KeepClear", "person_velocities"]
+__all__ = ["EXACT_TRACK", "KeepClear", "person_velocities", "track_jitter"]
 
 #: The robot's top speed (m/s): the fastest the controller ever asks it to drive.
 TOP_SPEED = 1.2
@@ -77,18 +77,21 @@ def _walk(path: np.ndarray, distances: np.ndarray) -> np.ndarray:
 def person_velocities(
     tracks: Mapping[str, np.ndarray], dt: float, seconds: float = VELOCITY_SECONDS
 ) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-    """Each person seen now: (position, velocity from their last ``seconds`` of track).
+    """Each person seen now: (position, velocity from their last ``seconds`` of track,
+    position error).
 
     ``tracks`` are (T, 2) positions at ``dt``, NaN where the person was not seen; someone
-    not seen now is left out, someone seen only now stands still.
+    not seen now is left out, someone seen only now stands still. The position error is
+    twice the track's jitter (:func:`track_jitter`): a sensor's noise, which the robot must
+    keep clear of too. A smooth track has none.
 
     Examples
     --------
     >>> tracks = {"kim": np.array([[0.0, 0.0], [0.1, 0.0], [0.2, 0.0]]),
     ...           "gone": np.array([[1.0, 1.0], [np.nan, np.nan], [np.nan, np.nan]])}
     >>> seen = person_velocities(tracks, 0.1)
-    >>> {k: (p.tolist(), v.round(2).tolist()) for k, (p, v) in seen.items()}
-    {'kim': ([0.2, 0.0], [1.0, 0.0])}
+    >>> {k: (p.tolist(), v.round(2).tolist(), e) for k, (p, v, e) in seen.items()}
+    {'kim': ([0.2, 0.0], [1.0, 0.0], 0.0)}
     """
     back = max(1, round(seconds / dt))
     found = {}
@@ -100,8 +103,42 @@ def person_velocities(
         seen = then[~np.isnan(then[:, 0])]
         span = (len(then) - 1) * dt if len(seen) == len(then) else 0.0
         velocity = (seen[-1] - seen[0]) / span if span > 0 else np.zeros(2)
-        found[name] = (track[-1].copy(), velocity)
+        found[name] = (track[-1].copy(), velocity, 2.0 * track_jitter(then))
     return found
+
+
+#: Jitter (m) below which a track counts as exact: what smooth walking leaves in second
+#: differences over a 0.5 s window is a few millimetres.
+EXACT_TRACK = 0.02
+
+
+def track_jitter(track: np.ndarray) -> float:
+    """The noise (m, one standard deviation per axis) in a short track, from its second
+    differences: smooth walking barely bends a track in 0.1 s, a noisy sensor shakes it
+    (white noise of deviation s gives second differences of deviation s * sqrt(6)). Zero
+    below :data:`EXACT_TRACK`.
+
+    Examples
+    --------
+    >>> line = np.column_stack([np.arange(6) * 0.1, np.zeros(6)])
+    >>> track_jitter(line)
+    0.0
+    >>> shaken = line + np.random.default_rng(0).normal(0.0, 0.1, line.shape)
+    >>> 0.05 < track_jitter(shaken) < 0.2
+    True
+    """
+    seen = np.asarray(track, dtype=float)
+    seen = seen[~np.isnan(seen[:, 0])]
+    if len(seen) < 3:
+        return 0.0
+    bends = np.diff(seen, n=2, axis=0)
+    jitter = float(np.sqrt(np.mean(bends**2)) / np.sqrt(6.0))
+    return jitter if jitter >= EXACT_TRACK else 0.0
+
+
+def _entry(person: tuple) -> tuple[np.ndarray, np.ndarray, float]:
+    """(position, velocity, position error); a (position, velocity) pair has no error."""
+    return (person[0], person[1], float(person[2]) if len(person) > 2 else 0.0)
 
 
 @dataclass
@@ -153,8 +190,8 @@ class KeepClear:
         if not people:
             return np.full(len(times), np.inf)
         gaps = [
-            np.linalg.norm(robot - (p[None] + times[:, None] * v[None]), axis=1)
-            for p, v in people.values()
+            np.linalg.norm(robot - (p[None] + times[:, None] * v[None]), axis=1) - error
+            for p, v, error in (_entry(person) for person in people.values())
         ]
         return np.min(gaps, axis=0)
 
@@ -175,7 +212,8 @@ class KeepClear:
         """The route to drive this step: ``route`` itself when it is safe at top speed, else
         a shorter one (slower, or stopping here), or a dodge.
 
-        ``people`` maps a name to (position, velocity) now (:func:`person_velocities`).
+        ``people`` maps a name to (position, velocity[, position error]) now
+        (:func:`person_velocities`): the error is room kept on top of every margin.
 
         Examples
         --------
@@ -188,9 +226,9 @@ class KeepClear:
         """
         here = np.asarray(here, dtype=float)
         near = {
-            k: (p, v)
-            for k, (p, v) in people.items()
-            if np.linalg.norm(p - here) < self.keep_out + (self.top_speed + 2.0) * 2.0
+            k: person
+            for k, person in people.items()
+            if np.linalg.norm(person[0] - here) < self.keep_out + (self.top_speed + 2.0) * 2.0
         }
         if not near:
             self.last = "drive"
