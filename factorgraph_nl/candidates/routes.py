@@ -315,7 +315,8 @@ def turn_place_region(world: Any, phrase: str | None) -> Any:
 
 
 def route_score(step: RouteStep, history: np.ndarray, world: Any) -> RouteScore:
-    """Ground one route step where the robot is now (the end of ``history``).
+    """Ground one route step where the robot is now (the end of ``history``), or where
+    ``history`` begins when the robot has moved less than :data:`HEADING_RUN` since.
 
     Examples
     --------
@@ -326,6 +327,10 @@ def route_score(step: RouteStep, history: np.ndarray, world: Any) -> RouteScore:
     """
     roadmap = world.roadmap
     history = np.asarray(history, float).reshape(-1, 2)
+    if float(np.linalg.norm(history - history[0], axis=1).max()) < HEADING_RUN:
+        # Only stepped aside since the window began (out of someone's way, say): the route
+        # is grounded where the robot stood, in the corridor it was in, facing as it did.
+        history = history[:1]
     origin = history[-1]
     heading = facing(history, roadmap)
     way = way_ahead(roadmap, origin, heading, WAY_LENGTH)

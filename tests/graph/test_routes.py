@@ -85,3 +85,16 @@ def test_a_turn_scores_by_its_angle(world):
     paths = PathSet.from_states(np.array([[1.5, 6.0]]), np.array([left, right, straight]), dt=1.0)
     values = score.scores(paths)
     assert values[0] > -1.0 and values[1] < -5.0 and values[2] < -5.0
+
+
+@pytest.mark.parametrize("aside", [(0.5, 0.5), (0.4, -0.6)])
+def test_a_robot_that_only_stepped_aside_grounds_the_door_where_it_stood(world, aside):
+    # Out of someone's way, 0.7 m off where the clause's window began: the door is still
+    # the first on the left along the hall it stood in (east), not "no such door" facing
+    # back west from the spot it stepped to.
+    start = np.array([3.0, 6.0])
+    history = np.array([start, start + aside])
+    stood = route_score(RouteStep("door", "left", 1, "door"), history[:1], world)
+    stepped = route_score(RouteStep("door", "left", 1, "door"), history, world)
+    assert stepped.door is not None and stood.door is not None
+    assert stepped.door.xy.tolist() == stood.door.xy.tolist()
