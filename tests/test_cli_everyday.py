@@ -34,9 +34,18 @@ def test_a_misspelt_object_word_gets_a_did_you_mean(capsys, tmp_path) -> None:
 @pytest.mark.parametrize(
     ("command", "expected"),
     [
-        ("Turn left at the kitchen.", "clause 1 ('Turn left') has a verb the planner cannot plan"),
+        (
+            "Spin around the kitchen.",
+            "clause 1 ('Spin around the kitchen') has a verb the planner cannot plan 'spin'",
+        ),
         ("Go right.", "has a relation the planner cannot plan 'right'"),
     ],
 )
 def test_unplannable_clauses_are_refused_before_the_run(command, expected, capsys, tmp_path):
     assert expected in _refused(command, capsys, tmp_path)
+
+
+def test_a_turn_at_a_place_the_map_does_not_have_is_refused(capsys, tmp_path):
+    line = _refused("At the dry erase board turn left.", capsys, tmp_path)
+    assert "turns at a landmark that is no place of the map 'the dry erase board'" in line
+    assert "copy room" in line  # the map's places are the valid choices

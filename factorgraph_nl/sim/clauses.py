@@ -107,7 +107,13 @@ class Clause:
 
     @property
     def landmark_sdc(self) -> int:
-        """The index of the SDC whose landmark the clause's ``landmark`` is."""
+        """The index of the SDC whose landmark the clause's ``landmark`` is.
+
+        Examples
+        --------
+        >>> Clause([0, 1], "wait", "for", "alice", head=1).landmark_sdc
+        1
+        """
         return self.sdcs[0] if self.head is None else self.head
 
 
