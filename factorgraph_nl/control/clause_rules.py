@@ -149,6 +149,18 @@ class ClauseRules:
             return True
         return float(np.linalg.norm(since - since[0], axis=-1).max()) < HEADING_RUN
 
+    def _inside_to_leave(self) -> bool:
+        # "Through the lobby", "out of the kitchen": not done while the robot is still
+        # inside the place (where the plans' costs may differ from stopping by little).
+        sdc = self.sdcs[self.active]
+        if not in_families("relation", sdc.relation_name, {"through", "out of"}):
+            return False
+        where = self.groundings.get(self.active)
+        if not where or where["kind"] != "place":
+            return False
+        place = self.world.places.place(where["name"])
+        return bool(np.asarray(place.contains(self.log.robot_xy[None]), dtype=bool)[0])
+
     def _reached_under_standing_order(self) -> bool:
         # "Avoid Maria on your way to the copy room": the avoid says how to get there, not
         # when the trip ends. Once inside the place, the trip is over, though the avoided
@@ -250,7 +262,8 @@ class ClauseRules:
             return  # a meeting that has not happened is not done, however still it looks
         if self._awaited() is False:
             return  # "wait for Alice" before she has come
-        if self._route_unbegun():  # "take the second door": however still the plans look
+        if self._route_unbegun() or self._inside_to_leave():
+            # "take the second door", "through the lobby": however still the plans look
             if stalled:
                 self._on_stall()  # no plan gets it going: plan afresh once, then fail
             return

@@ -90,6 +90,24 @@ class Region:
         return Region.moving(self.name, self.centers[start:], self.radius)
 
     @property
+    def width(self) -> float:
+        """The region's narrower side (m): of a place's bounding box, or a disc's diameter.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.world.places import Place
+        >>> Region.of_place(Place.from_polygon("hall", [[0, 0], [8, 0], [8, 2], [0, 2]])).width
+        2.0
+        >>> Region.disc("plant", (0.0, 0.0), 0.5).width
+        1.0
+        """
+        polygon = getattr(self.place, "polygon", None)
+        if polygon is None:
+            return 2.0 * float(self.radius)
+        span = np.ptp(np.asarray(polygon, dtype=float).reshape(-1, 2), axis=0)
+        return float(span.min())
+
+    @property
     def is_person(self) -> bool:
         """Whether the region follows a person's track.
 

@@ -233,14 +233,29 @@ def _past(seg: Segment, region: Region) -> Check:
 
 
 def _through(seg: Segment, region: Region) -> Check:
+    # Through: in and out again on the far side. Where the robot left is at least half the
+    # region's narrower side from where it came in; back out the way it came is not through.
     inside = region.inside(seg.robot)
     entered = np.logical_or.accumulate(inside)
+    steps = np.arange(len(inside))
+    came_in = seg.robot[max(int(np.argmax(inside)) - 1, 0)]
+    last_in = np.maximum.accumulate(np.where(inside, steps, -1))
+    left_at = seg.robot[np.minimum(last_in + 1, len(inside) - 1)]
+    across = np.linalg.norm(left_at - came_in, axis=1)
+    needed = 0.5 * region.width
+    crossed = entered & ~inside & (across >= needed)
 
     def explain(j: int) -> str:
-        where = "inside" if inside[j] else "outside"
-        return f"{'entered' if entered[j] else 'never entered'} {region.name!r}, ends {where}"
+        if not entered[j]:
+            return f"never entered {region.name!r}"
+        if inside[j]:
+            return f"entered {region.name!r}, ends inside"
+        return (
+            f"entered {region.name!r} and left it {across[j]:.1f} m from where it came in "
+            f"(need >= {needed:.1f} m: across it)"
+        )
 
-    return Check(entered & ~inside, explain)
+    return Check(crossed, explain)
 
 
 def _out_of(seg: Segment, region: Region) -> Check:

@@ -34,20 +34,62 @@ def past(path: np.ndarray, landmark: Region) -> np.ndarray:
     )
 
 
+def crossing(path: np.ndarray, landmark: Region) -> np.ndarray:
+    """(N,): how far apart each path enters the landmark and last leaves it (0 for a path
+    that never enters): across it, or back out. Where it crosses the edge is taken half way
+    between the states either side (states are a second apart).
+
+    Examples
+    --------
+    >>> back = np.array([[[0.0, 0], [3, 0], [5, 0], [3, 0.5], [0, 0.5]]])
+    >>> crossing(np.concatenate([_STRAIGHT, back]), _SQUARE).round(2).tolist()
+    [2.0, 0.25]
+    """
+    inside = landmark.contains(path)
+    steps = inside.shape[1]
+    first = inside.argmax(axis=1)
+    last = steps - 1 - inside[:, ::-1].argmax(axis=1)
+    rows = np.arange(len(path))
+    before = 0.5 * (path[rows, np.maximum(first - 1, 0)] + path[rows, first])
+    after = 0.5 * (path[rows, np.minimum(last + 1, steps - 1)] + path[rows, last])
+    return np.where(inside.any(axis=1), np.linalg.norm(after - before, axis=-1), 0.0)
+
+
+def narrow_width(landmark: Region) -> float:
+    """The landmark's narrower side (m): of its bounding box, or a disc's diameter.
+
+    Examples
+    --------
+    >>> narrow_width(_SQUARE), narrow_width(Region.disc((0.0, 0.0), 0.5))
+    (2.0, 1.0)
+    """
+    if landmark.radius is not None:
+        return 2.0 * float(landmark.radius)
+    span = landmark.polygon.max(axis=0) - landmark.polygon.min(axis=0)
+    return float(span.min())
+
+
 @relation("through", aliases=("via", "between", "under"))
 def through(path: np.ndarray, landmark: Region) -> np.ndarray:
-    """The path starts outside the landmark, enters it and ends outside.
+    """The path starts outside the landmark, enters it and ends outside, having crossed it:
+    it leaves at least 0.6 of the landmark's narrower side from where it came in (into the
+    lobby and back out the same way is not through it).
 
     Examples
     --------
     >>> (through(_BOTH, _SQUARE) > -1).tolist()
     [True, False]
+    >>> back = np.array([[[0.0, 0], [3, 0], [5, 0], [3, 0.5], [0, 0.5]]])
+    >>> bool(through(back, _SQUARE)[0] < -1)
+    True
     """
     m = measure(path, landmark)
+    across = 0.6 * narrow_width(landmark)  # the planner's own margin: well across it
     return (
         soft_at_most(m.closest, 0.0, 0.1)
         + soft_at_least(m.start, 0.25, 0.25)
         + soft_at_least(m.end, 0.25, 0.25)
+        + soft_at_least(crossing(path, landmark), across, max(0.25, 0.1 * across))
     )
 
 

@@ -73,6 +73,14 @@ def test_through_enters_and_leaves() -> None:
     assert not run(path((20, 5, 20), start=(0, 5)), sdc("go", "through", "the kitchen")).ok
 
 
+def test_into_and_back_out_the_same_way_is_not_through() -> None:
+    # the kitchen is 2 m wide: leaving it less than 1 m from where it came in is not across
+    back_out = path((11, 0, 11), (0, 0.5, 11))
+    verdict = run(back_out, sdc("go", "through", "the kitchen"))
+    assert not verdict.ok
+    assert "left it 0.1 m from where it came in (need >= 1.0 m" in verdict.clauses[0].reason
+
+
 def test_out_of_starts_inside_ends_outside() -> None:
     assert run(path((20, 0, 9), start=(11, 0)), sdc("go", "out of", "the kitchen")).ok
     assert not run(path((20, 0, 20)), sdc("go", "out of", "the kitchen")).ok
