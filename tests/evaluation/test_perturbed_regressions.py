@@ -44,11 +44,9 @@ KNOWN_FAILING = {
     ("bring_lead_tom_lounge", 1, 5): "never comes within 1.5 m of Tom",
     ("compound_aws_meet_follow_me", 2, 0): "falls behind the speaker it follows",
     ("follow_doctor_go_after", 1, 4): "leads the doctor on half his walking steps",
-    ("follow_doctor_go_after", 1, 9): "ends 3.5 m from the doctor",
 }
 KNOWN_FAILING_BEAM = {
     ("meet_doctor", 4, 0): "ends 8 m from the doctor",
-    ("follow_maria_copy_room", 4, 0): "within 4 m of Maria on 73% of the steps",
 }
 
 
