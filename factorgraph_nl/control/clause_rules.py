@@ -19,7 +19,7 @@ from factorgraph_nl.candidates.routes import HEADING_RUN
 from factorgraph_nl.control.controller_config import LEADING_VERBS, Outcome, Replan, Switch
 from factorgraph_nl.control.replanning import met_in_history
 from factorgraph_nl.graph.structure import MEETING_PLACE_RELATIONS
-from factorgraph_nl.language.routes import route_of
+from factorgraph_nl.language.routes import route_of, route_steps
 from factorgraph_nl.models.registry import in_families
 from factorgraph_nl.models.verb_roles import collects_landmark, evades_landmark, modelled_verb
 from factorgraph_nl.world.personal_space import SOCIAL_CLOSE
@@ -141,7 +141,9 @@ class ClauseRules:
         # A route direction (a turn, a door, the hall) asks for motion: before the robot has
         # gone a heading's run since the clause began, it is not done. When no plan finds
         # the door, the costs of going and of staying agree, which would read as arrived.
-        step = route_of(self.sdcs[self.active])
+        # As the planner reads the command: "down the hall | to the elevators" is a going
+        # to the elevators, no route direction.
+        step = route_steps(self.sdcs)[self.active]
         if step is None or step.kind == "turn place":
             return False
         since = self.log.robot_history()[self._started[self.active] :]

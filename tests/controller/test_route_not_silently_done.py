@@ -26,3 +26,19 @@ def test_a_door_no_plan_finds_is_never_done_standing_still():
             break
     assert controller.outcome is not None
     assert controller.outcome.status == "failed" and "stalled" in controller.outcome.reason
+
+
+def test_down_the_hall_to_a_place_is_a_going_there_not_a_route_direction():
+    # As the planner reads it (language.routes.route_steps): the hall leads to the kitchen,
+    # so the clause may end however little the robot moved (a perturbed copy of "go down
+    # the hall to the elevators" stalled and failed without moving when it was held back).
+    going = Controller(
+        [sdc("go", "down", "the hall"), sdc(None, "to", "the kitchen")],
+        corridor_world(),
+        CONFIG,
+        dt=0.5,
+    )
+    going.tick(Observation(0.0, (2.0, 1.0)))
+    hall = Controller([sdc("go", "down", "the hall")], corridor_world(), CONFIG, dt=0.5)
+    hall.tick(Observation(0.0, (2.0, 1.0)))
+    assert not going._route_unbegun() and hall._route_unbegun()
