@@ -36,7 +36,7 @@ from factorgraph_nl.candidates.goals import Goal
 from factorgraph_nl.language.routes import RouteStep, route_steps
 from factorgraph_nl.models.relations.sides import SIDE_MARGIN, side_offset
 from factorgraph_nl.world.doors import Opening, find_openings, junctions, way_ahead
-from factorgraph_nl.world.paths import PathSet
+from factorgraph_nl.world.paths import PathSet, arc_lengths
 
 __all__ = [
     "HEADING_RUN",
@@ -113,7 +113,7 @@ def facing(history: np.ndarray, roadmap: Any) -> np.ndarray:
         return step / np.linalg.norm(step)
     pid, _, position = roadmap.nearest_pathlet(here)
     line = next(p for p in roadmap.pathlets if p.id == pid).polyline
-    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(line, axis=0), axis=1))])
+    arc = arc_lengths(line)
     a = np.array([np.interp(position - 0.5, arc, line[:, d]) for d in (0, 1)])
     b = np.array([np.interp(position + 0.5, arc, line[:, d]) for d in (0, 1)])
     tangent = (b - a) / max(float(np.linalg.norm(b - a)), 1e-9)
@@ -130,7 +130,7 @@ def _on_way(points: np.ndarray, way: np.ndarray):
     """Per point: arc position of its nearest point on ``way``, distance to it, and the
     signed offset (positive: left of the way's local direction), via the side relation."""
     dense = _dense(way)
-    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(dense, axis=0), axis=1))])
+    arc = arc_lengths(dense)
     points = np.asarray(points, float).reshape(-1, 2)
     gap = np.linalg.norm(points[:, None] - dense[None], axis=-1)
     nearest = np.argmin(gap, axis=1)
@@ -145,7 +145,7 @@ def _on_way(points: np.ndarray, way: np.ndarray):
 
 
 def _dense(way: np.ndarray, step: float = 0.1) -> np.ndarray:
-    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(way, axis=0), axis=1))])
+    arc = arc_lengths(way)
     if arc[-1] <= 0:
         return way[:1]
     query = np.arange(0.0, arc[-1] + 1e-9, step)
@@ -222,7 +222,7 @@ class RouteScore:
     def _turn(self, path: np.ndarray) -> float:
         if len(path) < 2 or not len(self.junctions):
             return MISSED
-        arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(path, axis=0), axis=1))])
+        arc = arc_lengths(path)
         sign = 1.0 if self.side == "left" else -1.0
         best = MISSED
         for junction in self.junctions:
@@ -481,9 +481,7 @@ def _turn_goals(k: int, score: RouteScore, roadmap: Any) -> list[Goal]:
             for ends in (line, line[::-1]):
                 if np.linalg.norm(ends[0] - junction) > 0.3:
                     continue
-                arc = np.concatenate(
-                    [[0.0], np.cumsum(np.linalg.norm(np.diff(ends, axis=0), axis=1))]
-                )
+                arc = arc_lengths(ends)
                 if arc[-1] < TURN_EXIT:
                     continue
                 point = np.array([np.interp(TURN_EXIT + 0.5, arc, ends[:, d]) for d in (0, 1)])

@@ -157,6 +157,11 @@ class ClauseRules:
         sdc = self.sdcs[self.active]
         if not in_families("relation", sdc.relation_name, {"through", "out of"}):
             return False
+        return self._inside_its_place()
+
+    def _inside_its_place(self) -> bool:
+        """Whether the robot is inside the place the active clause's landmark is grounded
+        to (False when it is grounded to no place)."""
         where = self.groundings.get(self.active)
         if not where or where["kind"] != "place":
             return False
@@ -172,13 +177,9 @@ class ClauseRules:
         if not any(evades_landmark(modelled_verb(self.sdcs[k])) for k in range(start, self.active)):
             return False
         last = self.sdcs[self.active]
-        where = self.groundings.get(self.active)
         if last.verb is not None or (last.relation_name or "") not in MEETING_PLACE_RELATIONS:
             return False  # ("towards L", "past L": not a place to end inside)
-        if not where or where["kind"] != "place":
-            return False
-        place = self.world.places.place(where["name"])
-        return bool(np.asarray(place.contains(self.log.robot_xy[None]), dtype=bool)[0])
+        return self._inside_its_place()
 
     def _still(self, plan: Any, graph: Any) -> bool:
         # Every clause in the graph counts: "follow the person | to the lounge" is one task,

@@ -49,6 +49,7 @@ from factorgraph_nl.language.routes import RouteStep, route_steps
 from factorgraph_nl.sdc import SDC, Phrase
 from factorgraph_nl.sim.judge_rules import ClauseContext, judge_rule, lookup_rule
 from factorgraph_nl.sim.rules import Check
+from factorgraph_nl.world.paths import arc_lengths
 
 __all__ = ["clause_routes", "route_rule"]
 
@@ -173,10 +174,6 @@ def _heading(robot: np.ndarray, begin: int) -> np.ndarray | None:
     return step / np.linalg.norm(step)
 
 
-def _arc(points: np.ndarray) -> np.ndarray:
-    return np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
-
-
 def _at(arc: np.ndarray, points: np.ndarray, s: float) -> np.ndarray:
     return np.array([np.interp(s, arc, points[:, d]) for d in (0, 1)])
 
@@ -202,7 +199,7 @@ def turn(clause: ClauseContext) -> Check:
     size = clause.segment.size
     start = max(0, begin - 200)
     path = robot[start:]
-    arc = _arc(path)
+    arc = arc_lengths(path)
     local0 = begin - start
     sign = 1.0 if step.side == "left" else -1.0
     place = (clause.extra or {}).get("at_region") or clause.destination
@@ -306,7 +303,7 @@ def take_door(clause: ClauseContext) -> Check:
     # Where the robot was going as it came up to each opening: its direction over the
     # stretch WAY_BACK .. WAY_NEAR before its nearest point (not the last metres, where it
     # may already be turning in), and the side of that line the opening lies on.
-    arc = _arc(path)
+    arc = arc_lengths(path)
     cos_limit = np.cos(np.radians(DOOR_ANGLE))
     side_doors = []  # (step nearest it, opening) for openings that lead off on that side
     for door in openings:

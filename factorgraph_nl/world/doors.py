@@ -36,6 +36,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from factorgraph_nl.world.paths import arc_lengths
+
 __all__ = ["Opening", "find_openings", "junctions"]
 
 #: The widest opening (m) that counts as a door; wider narrowings are corridor bends.
@@ -169,12 +171,8 @@ def junctions(roadmap) -> np.ndarray:
 STRAIGHT_ON = 0.8
 
 
-def _arc(line: np.ndarray) -> np.ndarray:
-    return np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(line, axis=0), axis=1))])
-
-
 def _direction(line: np.ndarray, run: float = 1.5) -> np.ndarray:
-    arc = _arc(line)
+    arc = arc_lengths(line)
     j = min(int(np.searchsorted(arc, run)), len(line) - 1)
     step = line[j] - line[0]
     return step / max(float(np.linalg.norm(step)), 1e-9)
@@ -205,7 +203,7 @@ def way_ahead(roadmap, origin, heading, length: float = 40.0) -> np.ndarray:
     pid, _, position = roadmap.nearest_pathlet(origin)
     pathlet = next(p for p in roadmap.pathlets if p.id == pid)
     line = np.asarray(pathlet.polyline, float)
-    arc = _arc(line)
+    arc = arc_lengths(line)
     cut = int(np.searchsorted(arc, position))
     point = np.array([np.interp(position, arc, line[:, d]) for d in (0, 1)])
     forward = np.vstack([point, line[cut:]])
@@ -216,7 +214,7 @@ def way_ahead(roadmap, origin, heading, length: float = 40.0) -> np.ndarray:
         piece, node = backward, pathlet.u
     way = [origin, *piece]
     used = {pathlet.id}
-    while float(_arc(np.array(way))[-1]) < length:
+    while float(arc_lengths(np.array(way))[-1]) < length:
         here = np.array(way[-1])
         direction = -_direction(np.array(way)[::-1])  # the way's last stretch
         best = None

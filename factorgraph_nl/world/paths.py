@@ -20,15 +20,19 @@ __all__ = ["PathSet", "arc_lengths", "distinct_pieces", "resample_polylines"]
 
 
 def arc_lengths(polylines: np.ndarray) -> np.ndarray:
-    """Cumulative arc length along each polyline (N, P, 2) -> (N, P), starting at 0.
+    """Cumulative arc length along each polyline (..., P, 2) -> (..., P), starting at 0:
+    a batch (N, P, 2) or one polyline (P, 2).
 
     Examples
     --------
     >>> arc_lengths(np.array([[[0.0, 0], [3, 4], [3, 5]]])).tolist()
     [[0.0, 5.0, 6.0]]
+    >>> arc_lengths(np.array([[0.0, 0], [3, 4], [3, 5]])).tolist()
+    [0.0, 5.0, 6.0]
     """
-    step = np.linalg.norm(np.diff(polylines, axis=1), axis=-1)
-    return np.concatenate([np.zeros((len(polylines), 1)), np.cumsum(step, axis=1)], axis=1)
+    polylines = np.asarray(polylines, dtype=float)
+    step = np.linalg.norm(np.diff(polylines, axis=-2), axis=-1)
+    return np.concatenate([np.zeros((*step.shape[:-1], 1)), np.cumsum(step, axis=-1)], axis=-1)
 
 
 def resample_polylines(polylines: np.ndarray, cum: np.ndarray, query: np.ndarray) -> np.ndarray:
