@@ -255,7 +255,7 @@ class PathPool:
         for _ in range(rounds):
             if self.clock.exhausted():
                 break
-            ranked = sorted(self.cost_of, key=lambda k: (self.cost_of[k], len(k), k))
+            ranked = self.ranked(len(self.cost_of))
             # The cheapest overall, and the cheapest of each number of pathlets (a short
             # path that the verbs favour grows even when longer ones are cheaper now).
             shortest: dict[int, int] = {}
