@@ -126,7 +126,9 @@ class SDC:
         return self.landmark.lower if self.landmark is not None else None
 
     def to_json(self) -> dict[str, Any]:
-        """The ``fgnl parse --json`` form: figure ("you" if implicit), verb, relation, landmark.
+        """The ``fgnl parse --json`` form: figure ("you" if implicit), verb, relation, landmark;
+        ``refers_to`` when the landmark is a pronoun resolved to an earlier phrase ("him":
+        "tom"), and ``condition`` when the clause has one. Readers may ignore both.
 
         The verb is the lemma as written ("escort"), not the normalised ``verb_name``.
 
@@ -144,6 +146,8 @@ class SDC:
             "relation": self.relation_name,
             "landmark": self.landmark_text,
         }
+        if self.landmark_refers_to is not None:  # optional, as the condition is
+            data["refers_to"] = self.landmark_refers_to
         if self.condition is not None:  # optional: readers that do not know it keep working
             data["condition"] = self.condition.to_json()
         return data

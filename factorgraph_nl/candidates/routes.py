@@ -35,8 +35,15 @@ import numpy as np
 from factorgraph_nl.candidates.goals import Goal
 from factorgraph_nl.language.routes import RouteStep, route_steps
 from factorgraph_nl.models.relations.sides import SIDE_MARGIN, side_offset
-from factorgraph_nl.world.doors import Opening, find_openings, junctions, way_ahead
+from factorgraph_nl.world.doors import (
+    Opening,
+    find_openings,
+    junctions,
+    straight_on_to_wall,
+    way_ahead,
+)
 from factorgraph_nl.world.paths import PathSet, arc_lengths
+from factorgraph_nl.world.places import place_named_in
 
 __all__ = [
     "HEADING_RUN",
@@ -45,7 +52,6 @@ __all__ = [
     "route_goals",
     "route_score",
     "route_scores",
-    "turn_place_region",
 ]
 
 #: Metres of motion whose direction is the robot's heading.
@@ -81,8 +87,10 @@ HALL_DRIFT = 1.5
 HALL_END_BACKOFF = 0.8
 HALL_END_REACH = 1.5
 #: Log-score of standing still at the start of "to the end of the hall" (it falls linearly to
-#: 0 at the end).
+#: 0 at the end), and per metre of the last HALL_END_CLOSE metres besides (so that a long
+#: hall's last metres are worth driving, not within the controller's "arrived" margin).
 HALL_END_SLOPE = 8.0
+HALL_END_CLOSE, HALL_END_CLOSE_SLOPE = 3.0, 1.0
 #: Log-score of a path that does not do what the route asks.
 MISSED = -12.0
 
@@ -269,7 +277,8 @@ class RouteScore:
             # end may lie beyond the planning horizon) beats standing still.
             miss = max(0.0, float(np.linalg.norm(path[-1] - self.end)) - HALL_END_REACH)
             far = max(float(np.linalg.norm(self.end - self.origin)), 1.0)
-            return max(MISSED, -HALL_END_SLOPE * miss / far - 0.5 * (off / 0.5) ** 2)
+            close = HALL_END_CLOSE_SLOPE * min(miss, HALL_END_CLOSE)
+            return max(MISSED, -HALL_END_SLOPE * miss / far - close - 0.5 * (off / 0.5) ** 2)
         miss = max(0.0, HALL_PROGRESS - float(along[-1] - along[0]))
         return max(MISSED, -0.5 * (miss / 0.5) ** 2 - 0.5 * (off / 0.5) ** 2)
 
@@ -289,29 +298,6 @@ class RouteScore:
             return f"{self.kind} {self.side} at {len(self.junctions)} junction(s), {h}"
         end = "" if self.end is None else f" to ({self.end[0]:.1f}, {self.end[1]:.1f})"
         return f"{self.kind} {h}{end}{self.reason}"
-
-
-def turn_place_region(world: Any, phrase: str | None) -> Any:
-    """The places entry whose name (or an alias) the phrase contains, or None.
-
-    Examples
-    --------
-    >>> from factorgraph_nl.testing import corridor_world
-    >>> turn_place_region(corridor_world(), "the kitchen door").name
-    'kitchen'
-    >>> turn_place_region(corridor_world(), "the dry erase board") is None
-    True
-    """
-    places = getattr(world, "places", None)
-    if places is None or not phrase:
-        return None
-    text = " ".join(phrase.lower().split())
-    best = None
-    for place in places.places:
-        for name in (place.name, *place.aliases):
-            if name.lower() in text and (best is None or len(name) > best[0]):
-                best = (len(name), place)
-    return None if best is None else best[1]
 
 
 def route_score(step: RouteStep, history: np.ndarray, world: Any) -> RouteScore:
@@ -334,6 +320,8 @@ def route_score(step: RouteStep, history: np.ndarray, world: Any) -> RouteScore:
     origin = history[-1]
     heading = facing(history, roadmap)
     way = way_ahead(roadmap, origin, heading, WAY_LENGTH)
+    if step.kind == "hall end":
+        way = straight_on_to_wall(roadmap.is_free, way, HALL_END_BACKOFF)
     if step.kind in ("hall", "straight", "hall end"):
         return RouteScore(step.kind, origin, heading, end=way[-1], way=way)
     if step.kind == "door":
@@ -346,7 +334,7 @@ def route_score(step: RouteStep, history: np.ndarray, world: Any) -> RouteScore:
     if step.ordinal is not None:
         chosen = points[_nth(on_way, step.ordinal)]
     elif step.at is not None:
-        place = turn_place_region(world, step.at)
+        place = place_named_in(world, step.at)
         if place is not None:
             chosen = np.array([p for p in points if float(place.distance(p)) <= AT_REACH])
         else:  # "at the end of the hall", or a place the map does not name: the hall's end

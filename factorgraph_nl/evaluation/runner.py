@@ -25,7 +25,25 @@ __all__ = [
 ]
 
 
+def _landmark_matches(got: Any, want: Any) -> bool:
+    """The gold names a pronoun's referent ("tom" for "him") or the words as written."""
+    wanted = (want.get("landmark") or "").lower()
+    return wanted in ((got.get("landmark") or "").lower(), (got.get("refers_to") or "").lower())
+
+
 def _parse_matches(sdcs: Sequence[Any], expected: Sequence[Any]) -> bool:
+    """Whether ``fgnl parse --json``'s SDCs are the gold's: verbs, relations, landmarks, and
+    each condition's kind, clause and referent.
+
+    Examples
+    --------
+    >>> got = [{"verb": "bring", "relation": None, "landmark": "him", "refers_to": "tom"}]
+    >>> _parse_matches(got, [{"verb": "bring", "relation": None, "landmark": "tom"}])
+    True
+    >>> _parse_matches(got, [{"verb": "bring", "relation": None, "landmark": "tom",
+    ...                       "condition": {"kind": "until", "sdc": {"verb": "arrive"}}}])
+    False
+    """
     from factorgraph_nl.sim.judge import normalise_verb
 
     if len(sdcs) != len(expected):
@@ -38,7 +56,18 @@ def _parse_matches(sdcs: Sequence[Any], expected: Sequence[Any]) -> bool:
         wanted = normalise_verb(wanted, relation=want.get("relation")) if wanted else None
         if verb != wanted or got.get("relation") != want.get("relation"):
             return False
-        if (got.get("landmark") or "").lower() != (want.get("landmark") or "").lower():
+        if not _landmark_matches(got, want):
+            return False
+        if "figure" in want and (want["figure"] or "you") != (got.get("figure") or "you"):
+            return False
+        condition, gold = got.get("condition"), want.get("condition")
+        if (condition is None) != (gold is None):
+            return False
+        if gold is not None and (
+            condition["kind"] != gold["kind"]
+            or not _parse_matches([condition["sdc"]], [gold["sdc"]])
+            or (gold.get("refers_to") or "") != (condition.get("refers_to") or "")
+        ):
             return False
     return True
 

@@ -95,13 +95,13 @@ def _check_turn_places(sdcs: Any, world: Any) -> None:
     factorgraph_nl.errors.UnknownNameError: clause 1 turns at a landmark that is no place \
 of the map 'the dry erase board'; ...
     """
-    from factorgraph_nl.candidates.routes import turn_place_region
     from factorgraph_nl.language.routes import names_a_junction, route_steps
+    from factorgraph_nl.world.places import place_named_in
 
     for k, step in enumerate(route_steps(sdcs)):
         if step is None or step.kind != "turn" or step.at is None:
             continue
-        if names_a_junction(step.at) or turn_place_region(world, step.at) is not None:
+        if names_a_junction(step.at) or place_named_in(world, step.at) is not None:
             continue
         raise UnknownNameError(
             f"clause {k + 1} turns at a landmark that is no place of the map",

@@ -27,7 +27,8 @@ run's map, with the judge's numbers below (not the planner's):
 - **go down the hall / go straight** holds once the robot has got :data:`HALL_PROGRESS`
   metres along its heading from where the clause began, never more than
   :data:`HALL_DRIFT` to the side of that line; **to the end of the hall** once it is within
-  :data:`HALL_END_NEAR` of the far end of the free space straight ahead.
+  :data:`HALL_END_NEAR` of the far end of the free space straight ahead (points at least
+  :data:`HALL_BODY` from every wall: space a robot fits in).
 - the place clause of a turn ("turn left | at the kitchen") is judged with the turn; it
   holds once the turn has.
 
@@ -75,6 +76,9 @@ WAY_BACK, WAY_NEAR = 5.0, 2.0
 HALL_PROGRESS, HALL_DRIFT = 4.0, 3.0
 #: Metres from the far end of the free space ahead that count as its end.
 HALL_END_NEAR = 3.0
+#: Metres from the nearest wall a point straight ahead needs to count as free space: the
+#: simulated robot's radius (a gap it cannot pass does not lengthen the hall).
+HALL_BODY = 0.3
 
 
 def _sdc(row: Mapping[str, Any]) -> SDC:
@@ -347,7 +351,8 @@ def _ray_end(world: Any, start: np.ndarray, heading: np.ndarray) -> np.ndarray:
             ]
         )
         steps = np.arange(0.1, 60.0, 0.1)
-        free = np.asarray(world.map.is_free(start + steps[:, None] * d), bool)
+        # free for the robot's body: a sliver of free cells past a wall is not hall
+        free = world.roadmap.clearance_at(start + steps[:, None] * d) >= HALL_BODY
         blocked = np.flatnonzero(~free)
         end = start + (steps[blocked[0]] if len(blocked) else steps[-1]) * d
         if np.linalg.norm(end - start) > np.linalg.norm(best - start):

@@ -38,7 +38,7 @@ import numpy as np
 
 from factorgraph_nl.world.paths import arc_lengths
 
-__all__ = ["Opening", "find_openings", "junctions"]
+__all__ = ["Opening", "find_openings", "junctions", "straight_on_to_wall", "way_ahead"]
 
 #: The widest opening (m) that counts as a door; wider narrowings are corridor bends.
 DOOR_WIDTH = 1.6
@@ -233,3 +233,49 @@ def way_ahead(roadmap, origin, heading, length: float = 40.0) -> np.ndarray:
         used.add(key)
         way.extend(nxt[1:])
     return np.array(way, float)
+
+
+def straight_on_to_wall(
+    is_free,
+    way: np.ndarray,
+    backoff: float = 0.8,
+    run: float = 10.0,
+    fan: float = 20.0,
+    reach: float = 30.0,
+) -> np.ndarray:
+    """``way`` carried on past the roadmap's last node to ``backoff`` metres short of the
+    farthest wall straight ahead: the longest free ray within ``fan`` degrees of the way's
+    direction over its last ``run`` metres (at most ``reach`` metres).
+
+    The roadmap's skeleton stops short of a corridor's far wall, and where pathlets fork
+    round clutter at the end no single one goes straight on: the free space says where the
+    hall ends. ``is_free`` maps points (N, 2) to booleans (``Roadmap.is_free``: where the
+    robot's disc fits, so that a sliver of free cells beyond the wall does not count).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> def free(xy):  # a corridor 2 m wide, its far wall at x = 10
+    ...     xy = np.asarray(xy)
+    ...     return (xy[:, 0] < 10.0) & (np.abs(xy[:, 1]) < 1.0)
+    >>> straight_on_to_wall(free, np.array([[0.0, 0.0], [4.0, 0.0]]))[-1].round(1).tolist()
+    [9.2, 0.0]
+    """
+    way = np.asarray(way, float)
+    chord = -_direction(way[::-1], run)
+    steps = np.arange(0.1, reach, 0.1)
+    best, longest = None, backoff + 0.1
+    for degrees in np.linspace(-fan, fan, 9):
+        turn = np.radians(degrees)
+        direction = np.array(
+            [
+                chord[0] * np.cos(turn) - chord[1] * np.sin(turn),
+                chord[0] * np.sin(turn) + chord[1] * np.cos(turn),
+            ]
+        )
+        blocked = np.flatnonzero(~np.asarray(is_free(way[-1] + steps[:, None] * direction)))
+        length = steps[blocked[0]] if len(blocked) else steps[-1] + backoff
+        # nearest the way's own direction among rays as long (to within a step)
+        if length > longest + 0.1 or (abs(length - longest) <= 0.1 and degrees == 0.0):
+            best, longest = way[-1] + (length - backoff) * direction, length
+    return way if best is None else np.vstack([way, best])

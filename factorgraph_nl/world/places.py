@@ -23,6 +23,7 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -35,6 +36,7 @@ __all__ = [
     "SceneObject",
     "builtin_places_path",
     "normalise_name",
+    "place_named_in",
 ]
 
 SCHEMA = "factorgraph_nl/places@1"
@@ -339,3 +341,27 @@ def builtin_places_path(map_name: str) -> Path:
     'willow.places.yaml'
     """
     return _BUILTIN_ROOT / map_name / f"{map_name}.places.yaml"
+
+
+def place_named_in(world: Any, phrase: str | None) -> Place | None:
+    """The place of ``world`` whose name (or an alias) the phrase contains (the longest
+    such name: "the kitchen door" is the kitchen), or None ("turn left at the kitchen").
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import corridor_world
+    >>> place_named_in(corridor_world(), "the kitchen door").name
+    'kitchen'
+    >>> place_named_in(corridor_world(), "the dry erase board") is None
+    True
+    """
+    places = getattr(world, "places", None)
+    if places is None or not phrase:
+        return None
+    text = " ".join(phrase.lower().split())
+    best = None
+    for place in places.places:
+        for name in (place.name, *place.aliases):
+            if name.lower() in text and (best is None or len(name) > best[0]):
+                best = (len(name), place)
+    return None if best is None else best[1]

@@ -19,11 +19,11 @@ PLACES = CORPUS / "conditions" / "willow-2010.places.yaml"
 CONDITIONS = [e for e in load_corpus(CORPUS) if e.path.parent.name == "conditions"]
 
 
-def test_the_conditions_part_has_twenty_scenarios_on_two_maps():
-    assert len(CONDITIONS) == 20
+def test_the_conditions_part_has_twenty_one_scenarios_on_two_maps():
+    assert len(CONDITIONS) == 21
     maps = {e.map for e in CONDITIONS}
     assert maps == {"willow-2010", "willow"}
-    assert sum(e.map == "willow-2010" for e in CONDITIONS) == 10
+    assert sum(e.map == "willow-2010" for e in CONDITIONS) == 11
 
 
 def test_the_willow_2010_places_are_floor_and_apart():
@@ -79,6 +79,7 @@ def test_the_parser_gives_the_gold_clauses(entry):
         "When you see the nurse, follow her.",
         "Follow Maria until she stops, then come back.",
         "Go down the hall until you reach the kitchen.",
+        "Go down the hall until you reach the kitchen, then turn left.",
         "Go to the copy room and then return.",
     ],
 )

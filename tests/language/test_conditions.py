@@ -96,3 +96,12 @@ def test_a_condition_keeps_every_span_in_place():
                 assert text[phrase.start : phrase.end] == phrase.text
     span = parsed.sdcs[0].condition.span
     assert text[span.start : span.end] == span.text == "until you see Alice"
+
+
+def test_parse_json_names_whom_a_pronoun_means_and_only_then():
+    sdcs = parse_command(
+        "Wait at the elevators until Tom arrives, then bring him to the lounge."
+    ).sdcs
+    assert sdcs[1].to_json()["landmark"] == "him"
+    assert sdcs[1].to_json()["refers_to"] == "tom"
+    assert "refers_to" not in sdcs[0].to_json()

@@ -92,3 +92,23 @@ def test_a_route_clause_without_the_map_fails_with_a_reason():
     seg = Segment(0, np.arange(2.0), np.zeros((2, 2)), Thresholds())
     check = take_door(ClauseContext("take door", "take", "on your right", None, seg))
     assert not check.holds.any() and "map" in check.explain(1)
+
+
+def _hall_with_a_slot():
+    """A hall 2 m wide ending at x = 15, with a slot 0.3 m wide (narrower than any robot)
+    going on 7 m beyond its far wall: a laser map's sliver between two walls."""
+    from factorgraph_nl.world import world_from_map
+    from factorgraph_nl.world.maps import OccupancyMap
+
+    grid = np.full((40, 240), 100, dtype=np.int8)
+    grid[10:30, 5:150] = 0  # the hall, y 1-3
+    grid[19:22, 150:220] = 0  # the slot, 0.3 m wide
+    return world_from_map(OccupancyMap.from_array(grid, resolution=0.1, name="slot"))
+
+
+def test_the_end_of_the_hall_is_where_the_robot_could_get_to():
+    world = _hall_with_a_slot()
+    robot = _run((1.5, 2.0), (13.8, 2.0))  # stopped 1.2 m short of the far wall
+    assert _judge(hall, RouteStep("hall end"), robot, world)
+    short = _run((1.5, 2.0), (9.0, 2.0))  # 6 m short
+    assert not _judge(hall, RouteStep("hall end"), short, world)

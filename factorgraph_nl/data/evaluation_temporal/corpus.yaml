@@ -32,6 +32,19 @@ scenarios:
     condition:
       kind: until
       sdc: {figure: you, verb: reach, relation: null, landmark: the kitchen}
+- id: cond_w10_down_hall_kitchen_left
+  file: conditions/cond_w10_down_hall_kitchen_left.yaml
+  category: compound
+  verbs: [go, go]
+  map: willow-2010
+  expected:
+  - verb: go
+    relation: down
+    landmark: the hall
+    condition:
+      kind: until
+      sdc: {figure: you, verb: reach, relation: null, landmark: the kitchen}
+  - {verb: turn, relation: left, landmark: null}
 - id: cond_w10_follow_visitor_stops_back
   file: conditions/cond_w10_follow_visitor_stops_back.yaml
   category: compound
