@@ -32,6 +32,7 @@ True
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -236,7 +237,7 @@ def way_ahead(roadmap, origin, heading, length: float = 40.0) -> np.ndarray:
 
 
 def straight_on_to_wall(
-    is_free,
+    is_free: Callable[[np.ndarray], np.ndarray],
     way: np.ndarray,
     backoff: float = 0.8,
     run: float = 10.0,

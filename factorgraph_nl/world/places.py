@@ -361,7 +361,7 @@ def place_named_in(world: Any, phrase: str | None) -> Place | None:
     text = " ".join(phrase.lower().split())
     best = None
     for place in places.places:
-        for name in (place.name, *place.aliases):
+        for name in place.names:
             if name.lower() in text and (best is None or len(name) > best[0]):
                 best = (len(name), place)
     return None if best is None else best[1]
