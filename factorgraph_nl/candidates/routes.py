@@ -71,6 +71,9 @@ AT_REACH = 3.0
 WAY_LENGTH = 40.0
 #: Metres from the corridor ahead within which doors are counted.
 DOOR_LATERAL = 3.0
+#: Metres behind the robot a door's centre may be and still count as ahead (about a body
+#: length: the robot is beside it).
+DOOR_ABREAST = 0.6
 #: The largest cosine between a door's passage and the corridor (it leaves the corridor).
 DOOR_ACROSS = 0.7
 #: Metres ahead within which a plain "turn left" may turn.
@@ -354,10 +357,14 @@ def _door_score(step: RouteStep, origin, heading, way: np.ndarray, roadmap) -> R
     centres = np.array([o.xy for o in openings])
     along, gap, offset, direction = _on_way(centres, way)
     sign = 1.0 if step.side == "left" else -1.0
+    # A door the robot is beside (its centre up to DOOR_ABREAST behind it) is still ahead:
+    # a clause that ended just past it ("go down the hall | and take the first door") has
+    # not passed it for someone told to take it.
+    beside = (along <= 0.5) & ((centres - origin) @ heading > -DOOR_ABREAST)
     kept = [
         i
         for i in np.argsort(along, kind="stable")
-        if along[i] > 0.5
+        if (along[i] > 0.5 or beside[i])
         and gap[i] <= DOOR_LATERAL
         and sign * offset[i] > SIDE_MARGIN
         and abs(float(openings[i].axis @ direction[i])) <= DOOR_ACROSS  # leaves the hall

@@ -10,7 +10,7 @@ import itertools
 
 import numpy as np
 
-__all__ = ["advance", "polyline_length", "project", "samples_along"]
+__all__ = ["advance", "distance_to_polyline", "polyline_length", "project", "samples_along"]
 
 
 def polyline_length(points: np.ndarray) -> float:
@@ -23,6 +23,27 @@ def polyline_length(points: np.ndarray) -> float:
     """
     points = np.asarray(points, dtype=float).reshape(-1, 2)
     return float(np.linalg.norm(np.diff(points, axis=0), axis=1).sum())
+
+
+def distance_to_polyline(xy: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Distance (m) from each of the points ``xy`` (N, 2) to the polyline ``points``.
+
+    Examples
+    --------
+    >>> line = np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 5.0]])
+    >>> distance_to_polyline(np.array([[2.0, 1.5], [12.0, 2.0], [-3.0, 4.0]]), line).tolist()
+    [1.5, 2.0, 5.0]
+    """
+    xy = np.asarray(xy, dtype=float).reshape(-1, 2)
+    points = np.asarray(points, dtype=float).reshape(-1, 2)
+    if len(points) == 1:
+        return np.linalg.norm(xy - points[0], axis=1)
+    start, along = points[:-1], np.diff(points, axis=0)
+    span = np.einsum("ij,ij->i", along, along)
+    rel = xy[:, None, :] - start
+    fraction = np.clip(np.einsum("nij,ij->ni", rel, along) / np.where(span > 0, span, 1.0), 0, 1)
+    feet = start + fraction[..., None] * along
+    return np.linalg.norm(xy[:, None, :] - feet, axis=2).min(axis=1)
 
 
 def project(points: np.ndarray, xy: np.ndarray, slack: float = 0.05) -> tuple[int, np.ndarray]:

@@ -324,7 +324,9 @@ def judge(
         seen = motion if not until else motion.until(gate.end)
         seg = Segment(begin, seen.t[begin:], seen.robot[begin:], th)
         context = _context(clause, rule, seg, landmarks, seen, unknown)
-        context = route_context(context, routes, number, clauses, trace, landmarks, begin)
+        context = route_context(
+            context, routes, number, clauses, trace, landmarks, begin, ends_at_event=until
+        )
         check = _run_rule(rule, context, seg)
         first = check.first()
         if standing or final or until:

@@ -26,9 +26,11 @@ run's map, with the judge's numbers below (not the planner's):
   nearest point.
 - **go down the hall / go straight** holds once the robot has got :data:`HALL_PROGRESS`
   metres along its heading from where the clause began, never more than
-  :data:`HALL_DRIFT` to the side of that line; **to the end of the hall** once it is within
-  :data:`HALL_END_NEAR` of the far end of the free space straight ahead (points at least
-  :data:`HALL_BODY` from every wall: space a robot fits in).
+  :data:`HALL_DRIFT` to the side of that line (a clause that runs *until* a condition holds
+  may then follow the hall round its bends: from there on it keeps within
+  :data:`HALL_DRIFT` of the map's shortest way to where the condition held); **to the end
+  of the hall** once it is within :data:`HALL_END_NEAR` of the far end of the free space
+  straight ahead (points at least :data:`HALL_BODY` from every wall: space a robot fits in).
 - the place clause of a turn ("turn left | at the kitchen") is judged with the turn; it
   holds once the turn has.
 
@@ -48,6 +50,7 @@ import numpy as np
 
 from factorgraph_nl.language.routes import RouteStep, route_steps
 from factorgraph_nl.sdc import SDC, Phrase
+from factorgraph_nl.sim.geometry import distance_to_polyline
 from factorgraph_nl.sim.judge_rules import ClauseContext, judge_rule, lookup_rule
 from factorgraph_nl.sim.rules import Check
 from factorgraph_nl.world.paths import arc_lengths
@@ -384,12 +387,43 @@ def hall(clause: ClauseContext) -> Check:
     strayed = np.maximum.accumulate(drift) > HALL_DRIFT
     holds = (along >= HALL_PROGRESS) & ~strayed
     words = f"{along.max():.1f} m along the hall"
+    if step.kind == "hall" and (clause.extra or {}).get("ends_at_event"):
+        return _hall_to_event(world, robot, begin, along, strayed)
     if step.kind == "hall end":
         end = _ray_end(world, robot[begin], heading)
         near = np.linalg.norm(robot[begin:] - end, axis=1) <= HALL_END_NEAR
         holds = near & ~strayed
         words = f"ended {np.linalg.norm(robot[-1] - end):.1f} m from the end of the hall"
     return Check(holds, lambda j: words)
+
+
+def _hall_to_event(
+    world: Any, robot: np.ndarray, begin: int, along: np.ndarray, strayed: np.ndarray
+) -> Check:
+    """Down the hall until an event: a hall that bends is followed round its bend.
+
+    The robot first goes :data:`HALL_PROGRESS` metres straight down the hall (as for a
+    plain "down the hall"); after that it never strays more than :data:`HALL_DRIFT` from the
+    map's shortest way between where the clause began and where its condition held. The
+    straight line alone would fail every robot on a hall that bends: on willow-2010 no
+    space the robot fits in leads from the lobby to the kitchen within 7 m of the line of
+    the hall's first metres.
+    """
+    went = np.flatnonzero((along >= HALL_PROGRESS) & ~strayed)
+    holds = np.zeros(len(along), dtype=bool)
+    if not len(went):
+        return Check(holds, lambda j: f"{along.max():.1f} m along the hall, not straight down it")
+    way = world.roadmap.route(robot[begin], robot[-1])
+    off = np.maximum.accumulate(distance_to_polyline(robot[begin:], way))
+    holds[went[0] :] = off[went[0] :] <= HALL_DRIFT
+    worst = float(off[-1])
+
+    def words(j: int) -> str:
+        if holds[j]:
+            return f"down the hall, at most {off[j]:.1f} m from its way to where it ended"
+        return f"strayed {worst:.1f} m from the hall's way to where the clause ended"
+
+    return Check(holds, words)
 
 
 def route_context(
@@ -400,6 +434,7 @@ def route_context(
     trace: Any,
     landmarks: Any,
     begin: int,
+    ends_at_event: bool = False,
 ) -> Any:
     """``context`` with what a route rule needs (its step, the map, the robot's whole path,
     where the clause began, the place of a turn); unchanged for other clauses.
@@ -430,5 +465,6 @@ def route_context(
         "robot": motion.robot[: begin + context.segment.size],
         "begin": begin,
         "at_region": at_region,
+        "ends_at_event": ends_at_event,  # "until": judged where its condition held
     }
     return replace(context, extra=extra)

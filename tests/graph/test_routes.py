@@ -98,3 +98,12 @@ def test_a_robot_that_only_stepped_aside_grounds_the_door_where_it_stood(world, 
     stepped = route_score(RouteStep("door", "left", 1, "door"), history, world)
     assert stepped.door is not None and stood.door is not None
     assert stepped.door.xy.tolist() == stood.door.xy.tolist()
+
+
+@pytest.mark.parametrize(("past", "door_x"), [(0.3, NORTH_DOORS[1]), (1.5, NORTH_DOORS[2])])
+def test_a_door_the_robot_is_beside_is_still_the_first(world, past, door_x):
+    # "Go down the hall | and take the first door on the left": the hall clause ended just
+    # past a door (0.3 m): that door is still the first; one 1.5 m behind is passed.
+    history = np.array([[6.0, 6.0], [NORTH_DOORS[1] + past, 6.0]])
+    score = route_score(RouteStep("door", "left", 1, "door"), history, world)
+    assert score.door is not None and abs(score.door.xy[0] - door_x) <= 0.5

@@ -112,3 +112,53 @@ def test_the_end_of_the_hall_is_where_the_robot_could_get_to():
     assert _judge(hall, RouteStep("hall end"), robot, world)
     short = _run((1.5, 2.0), (9.0, 2.0))  # 6 m short
     assert not _judge(hall, RouteStep("hall end"), short, world)
+
+
+def _hall_with_a_bend():
+    """A hall 2 m wide east from x = 0.5 to 12 (y 1-3) that bends north at x 10-12 up to
+    y = 15, with an office (x 5-8, y 4-8) off its first leg through a door at x 6-7."""
+    from factorgraph_nl.world import world_from_map
+    from factorgraph_nl.world.maps import OccupancyMap
+
+    grid = np.full((160, 130), 100, dtype=np.int8)
+    grid[10:30, 5:120] = 0  # the first leg
+    grid[10:150, 100:120] = 0  # the bend and the second leg
+    grid[40:80, 50:80] = 0  # the office
+    grid[30:40, 60:70] = 0  # its door
+    return world_from_map(OccupancyMap.from_array(grid, resolution=0.1, name="bend"))
+
+
+def _judge_until(robot: np.ndarray, world) -> tuple[bool, str]:
+    seg = Segment(0, np.arange(len(robot)) * 0.1, robot, Thresholds())
+    extra = {
+        "route": RouteStep("hall"),
+        "map": world,
+        "robot": robot,
+        "begin": 0,
+        "ends_at_event": True,
+    }
+    check = hall(ClauseContext("hall", "go", "down", "the hall", seg, extra=extra))
+    return bool(check.holds[-1]), check.explain(len(robot) - 1)
+
+
+def test_down_the_hall_until_an_event_follows_the_hall_round_its_bend():
+    world = _hall_with_a_bend()
+    robot = _run((1.5, 2.0), (11.0, 2.0), (11.0, 14.0))
+    assert not _judge(hall, RouteStep("hall"), robot, world)  # 12 m off the first leg's line
+    held, words = _judge_until(robot, world)
+    assert held, words
+
+
+def test_down_the_hall_until_an_event_does_not_allow_a_detour_through_an_office():
+    world = _hall_with_a_bend()
+    robot = _run((1.5, 2.0), (6.5, 2.0), (6.5, 7.0), (6.5, 2.0), (11.0, 2.0), (11.0, 14.0))
+    held, words = _judge_until(robot, world)
+    assert not held and "strayed" in words
+
+
+def test_down_the_hall_until_an_event_starts_straight_down_the_hall():
+    world = _hall_with_a_bend()
+    # east for 1.5 m, then into the office: 5 m off the hall before it got 4 m along it
+    robot = _run((5.0, 2.0), (6.5, 2.0), (6.5, 7.0), (6.5, 2.0), (11.0, 2.0), (11.0, 14.0))
+    held, words = _judge_until(robot, world)
+    assert not held and "not straight down it" in words
