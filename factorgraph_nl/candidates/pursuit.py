@@ -26,7 +26,7 @@ import numpy as np
 from factorgraph_nl.errors import FgnlError
 from factorgraph_nl.models.verb_roles import EVADING_VERBS
 
-__all__ = ["EVADING_VERBS", "PURSUES", "approaches_robot", "pursuit_states"]
+__all__ = ["EVADING_VERBS", "PURSUES", "approaches_robot", "pursuit_states", "straight_at"]
 
 PURSUES = "pursues"
 #: Verbs whose landmark is planned against as a pursuer once seen walking at the robot.
@@ -105,7 +105,9 @@ def pursuit_states(
     Up to now (``history_steps``) they are ``own`` (what was observed). Then they walk at
     ``speed`` the roadmap route from where they are to where the robot is now (a straight
     line without ``roadmap``, or when it has no route), then along the robot's planned
-    path, never closer than ``gap`` behind the robot along it.
+    path, never closer than ``gap`` behind the robot along it. With a ``roadmap``, a robot
+    path that the same walker, heading straight at the robot at each step
+    (:func:`straight_at`), comes nearer is planned against that walker instead.
 
     Examples
     --------
@@ -146,4 +148,58 @@ def pursuit_states(
     if on_route.any():
         points[:, on_route] = _along(route, route_arc, walked[on_route])
     states[:, now + 1 :] = points
+    if roadmap is None:
+        return states
+    # The other way a person walks at someone: straight at where they are, sliding along a
+    # wall in the way. Across a thin wall that person stays beside the robot while the
+    # route above sends them the long way round. Each robot path is planned against the
+    # one of the two that comes nearer it.
+    straight = straight_at(future, own[now], dt=dt, speed=speed, gap=gap, roadmap=roadmap)
+    nearer = np.linalg.norm(straight[:, 1:] - future[:, 1:], axis=-1).min(axis=1) < (
+        np.linalg.norm(points - future[:, 1:], axis=-1).min(axis=1)
+    )
+    states[nearer, now + 1 :] = straight[nearer, 1:]
+    return states
+
+
+#: Metres from the nearest wall a walker's centre keeps (about a person's radius).
+WALKER_CLEARANCE = 0.25
+
+
+def straight_at(
+    robot: np.ndarray, start: np.ndarray, *, dt: float, speed: float, gap: float, roadmap: Any
+) -> np.ndarray:
+    """A walker's states (N, F, 2) heading straight at the robot at each step of its paths.
+
+    ``robot`` is (N, F, 2) from now (its first state is the robot's now); the walker starts
+    at ``start`` and moves ``speed * dt`` a step towards where the robot is then, never
+    nearer than ``gap``. Where a wall (less than :data:`WALKER_CLEARANCE` of clearance) is
+    in the way it slides along one axis, or stands.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import corridor_world
+    >>> robot = np.array([[[6.0, 1.0], [6.0, 1.0], [6.0, 1.0], [6.0, 1.0]]])
+    >>> walker = straight_at(robot, np.array([2.0, 1.0]), dt=1.0, speed=1.5, gap=1.0,
+    ...                      roadmap=corridor_world().roadmap)
+    >>> walker[0, :, 0].tolist()  # 1.5 m a step, and stops 1 m short
+    [2.0, 3.5, 5.0, 5.0]
+    """
+    robot = np.asarray(robot, dtype=float)
+    n, steps, _ = robot.shape
+    states = np.empty_like(robot)
+    here = np.broadcast_to(np.asarray(start, dtype=float), (n, 2)).copy()
+    states[:, 0] = here
+    for k in range(1, steps):
+        towards = robot[:, k] - here
+        distance = np.linalg.norm(towards, axis=1)
+        move = np.minimum(speed * dt, np.maximum(distance - gap, 0.0))
+        step = towards * (move / np.maximum(distance, 1e-9))[:, None]
+        moved = here.copy()
+        for tried in (step, step * [1.0, 0.0], step * [0.0, 1.0]):
+            free = roadmap.clearance_at(here + tried) >= WALKER_CLEARANCE
+            take = free & (moved == here).all(axis=1) & (np.abs(tried).sum(axis=1) > 0)
+            moved[take] = here[take] + tried[take]
+        here = moved
+        states[:, k] = here
     return states

@@ -114,3 +114,32 @@ def test_the_pursuers_column_is_paired_row_wise_and_planned_alone():
         len(robot.labels), -1, len(graph.variables[variable].labels)
     )
     assert per_row[stay, :, column].max() < per_row[moving, :, column].max()
+
+
+def _two_halls_with_a_thin_wall():
+    """Two halls 1.5 m wide (y 0.5-2 and 2.2-3.7) split by a 0.2 m wall from x = 2 to 18,
+    joined at both ends."""
+    from factorgraph_nl.world import world_from_map
+    from factorgraph_nl.world.maps import OccupancyMap
+
+    grid = np.full((42, 200), 100, dtype=np.int8)
+    grid[5:37, 5:195] = 0
+    grid[20:22, 20:180] = 100  # the thin wall
+    return world_from_map(OccupancyMap.from_array(grid, resolution=0.1, name="two halls"))
+
+
+def test_a_pursuer_across_a_thin_wall_is_planned_beside_the_robot_not_round_the_wall():
+    # The robot drives west along the north hall; the pursuer stands in the south hall
+    # across the wall. The route to where the robot is goes east, round the wall's nearer
+    # end; walking straight at the robot keeps them across the wall from each other.
+    world = _two_halls_with_a_thin_wall()
+    xs = 12.0 - 0.6 * np.arange(12)  # 0.6 m/s: slower than the pursuer
+    robot = _line(xs, y=2.95)[None]
+    own = np.broadcast_to(np.array([13.0, 1.25]), (len(xs), 2))
+    states = pursuit_states(
+        robot, own, history_steps=1, dt=1.0, speed=0.8, gap=1.0, roadmap=world.roadmap
+    )[0]
+    assert (world.roadmap.clearance_at(states) >= 0.25).all()  # never in the wall
+    assert (states[1:, 1] < 2.0).all()  # stays in the south hall
+    gaps = np.linalg.norm(states - robot[0], axis=1)
+    assert gaps.max() < 2.5  # keeps up across the wall
