@@ -48,6 +48,7 @@ from typing import Any
 
 import numpy as np
 
+from factorgraph_nl.errors import FgnlError
 from factorgraph_nl.language.routes import RouteStep, route_steps
 from factorgraph_nl.sdc import SDC, Phrase
 from factorgraph_nl.sim.geometry import distance_to_polyline
@@ -413,7 +414,10 @@ def _hall_to_event(
     holds = np.zeros(len(along), dtype=bool)
     if not len(went):
         return Check(holds, lambda j: f"{along.max():.1f} m along the hall, not straight down it")
-    way = world.roadmap.route(robot[begin], robot[-1])
+    try:
+        way = world.roadmap.route(robot[begin], robot[-1])
+    except FgnlError:  # an end the roadmap cannot reach: the straight way between them
+        way = np.stack([robot[begin], robot[-1]])
     off = np.maximum.accumulate(distance_to_polyline(robot[begin:], way))
     holds[went[0] :] = off[went[0] :] <= HALL_DRIFT
     worst = float(off[-1])
