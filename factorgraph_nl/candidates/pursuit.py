@@ -23,8 +23,10 @@ from typing import Any
 
 import numpy as np
 
+from factorgraph_nl.candidates.cornered import escape_room
 from factorgraph_nl.errors import FgnlError
 from factorgraph_nl.models.verb_roles import EVADING_VERBS
+from factorgraph_nl.world.personal_space import SOCIAL
 
 __all__ = ["EVADING_VERBS", "PURSUES", "approaches_robot", "pursuit_states", "straight_at"]
 
@@ -159,6 +161,32 @@ def pursuit_states(
         np.linalg.norm(points - future[:, 1:], axis=-1).min(axis=1)
     )
     states[nearer, now + 1 :] = straight[nearer, 1:]
+    return _caught_when_cornered(states, future, speed * dt * (steps - 1 - now), gap, roadmap)
+
+
+def _caught_when_cornered(
+    states: np.ndarray, future: np.ndarray, reach: float, gap: float, roadmap: Any
+) -> np.ndarray:
+    """Plans that end where the robot could not run on are caught at their last state.
+
+    A plan ends with the horizon; the chase does not. Where the robot's last state leaves it
+    less escape room (:func:`~factorgraph_nl.candidates.cornered.escape_room`, with the
+    pursuer's own social zone closed to it: none when that zone takes in the robot already)
+    than the pursuer walks in one more horizon (``reach``) plus that zone, the pursuer
+    would reach it soon after: their last state is put ``gap`` from the robot's (back along
+    the robot's own way), and the plan is scored as caught. A part of the roadmap that runs
+    round the pursuer (a loop) is never a dead end.
+    """
+    robot_end, pursuer_end = future[:, -1], states[:, -1]
+    room = escape_room(roadmap, robot_end, pursuer_end, block=SOCIAL)
+    cornered = np.flatnonzero(room < SOCIAL + reach)
+    for row in cornered:
+        # ``gap`` back along the robot's own way in (free space), else towards the pursuer
+        back = np.linalg.norm(future[row] - robot_end[row], axis=1) >= gap
+        came_from = future[row, np.flatnonzero(back)[-1]] if back.any() else pursuer_end[row]
+        towards = came_from - robot_end[row]
+        length = max(float(np.linalg.norm(towards)), 1e-9)
+        states[row, -1] = robot_end[row] + gap * towards / length
     return states
 
 
@@ -195,11 +223,13 @@ def straight_at(
         distance = np.linalg.norm(towards, axis=1)
         move = np.minimum(speed * dt, np.maximum(distance - gap, 0.0))
         step = towards * (move / np.maximum(distance, 1e-9))[:, None]
-        moved = here.copy()
-        for tried in (step, step * [1.0, 0.0], step * [0.0, 1.0]):
-            free = roadmap.clearance_at(here + tried) >= WALKER_CLEARANCE
-            take = free & (moved == here).all(axis=1) & (np.abs(tried).sum(axis=1) > 0)
-            moved[take] = here[take] + tried[take]
-        here = moved
+        stuck = np.flatnonzero(np.abs(step).sum(axis=1) > 0)
+        for slide in (np.array([1.0, 1.0]), np.array([1.0, 0.0]), np.array([0.0, 1.0])):
+            if not len(stuck):
+                break
+            tried = here[stuck] + step[stuck] * slide
+            free = roadmap.clearance_at(tried) >= WALKER_CLEARANCE
+            here[stuck[free]] = tried[free]
+            stuck = stuck[~free]
         states[:, k] = here
     return states

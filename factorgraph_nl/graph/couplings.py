@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["robot_dependent_column", "trail_row"]
+__all__ = ["robot_dependent_column", "robot_dependent_row", "trail_row"]
 
 
 def _cached(graph: Any, key: tuple, make) -> Any:
@@ -52,6 +52,38 @@ def robot_dependent_column(graph: Any, variable: str | None) -> tuple[int, np.nd
         return paths.labels.index(coupling.label), states
 
     return _cached(graph, ("comes along", variable), make)
+
+
+def robot_dependent_row(
+    graph: Any, variable: str | None, row: int
+) -> tuple[int, np.ndarray] | None:
+    """The robot-dependent column of a person's state variable and its (T, 2) states for
+    robot candidate ``row`` only.
+
+    The graph's cached column when it has one; otherwise that row alone is computed (a plan
+    reads its own row: computing every robot candidate's would cost a whole column).
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import example_graph
+    >>> robot_dependent_row(example_graph(), "person_path[person]", 0) is None
+    True
+    """
+    if variable is None or variable == "robot_path" or graph._evidence is None:
+        return None
+    scratch = getattr(graph, "_scratch", None)
+    key = ("comes along", variable)
+    if scratch is not None and key in scratch:
+        column, states = scratch[key]
+        return column, states[row]
+    coupling = graph.evidence.person_couplings.get(variable)
+    if coupling is None:
+        return None
+    paths = graph.paths(variable)
+    if coupling.label not in paths.labels:
+        return None
+    states = coupling.states(graph.paths("robot_path").select([row]), paths)
+    return paths.labels.index(coupling.label), states[0]
 
 
 def trail_row(graph: Any, variable: str | None) -> tuple[int, np.ndarray] | None:

@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from factorgraph_nl.graph.couplings import robot_dependent_column
+from factorgraph_nl.graph.couplings import robot_dependent_row
 
 if TYPE_CHECKING:
     from factorgraph_nl.graph.grounding_graph import GroundingGraph
@@ -97,10 +97,10 @@ class Plan:
                 variable = f"person_path[{name}]"
                 if variable in indices:
                     people[name] = paths.future[indices[variable]].copy()
-                    along = robot_dependent_column(graph, variable)
+                    along = robot_dependent_row(graph, variable, i)
                     if along is not None and indices[variable] == along[0]:
                         # This candidate depends on the robot's path: the chosen row's states.
-                        people[name] = along[1][i, paths.history_steps :].copy()
+                        people[name] = along[1][paths.history_steps :].copy()
             for k in range(len(graph.sdcs)):
                 label = assignment.get(f"landmark[{k}]")
                 if label is not None:

@@ -51,12 +51,16 @@ def test_the_pursuer_takes_the_roadmap_route_round_the_walls():
     states = pursuit_states(
         robot, own, history_steps=1, dt=1.0, speed=0.8, gap=1.0, roadmap=world.roadmap
     )[0]
-    assert world.roadmap.is_free(states).all()  # never through a wall
+    walked = states[:-1]  # the last state: caught at the corridor's dead end (below)
+    assert world.roadmap.is_free(walked).all()  # never through a wall
     # Down the branch first (x stays near 10 while y falls), east only once in the corridor.
-    in_branch = states[:, 1] > 2.2
-    assert in_branch[:3].all() and np.abs(states[in_branch, 0] - 10.0).max() < 1.2
-    steps = np.linalg.norm(np.diff(states, axis=0), axis=-1)
+    in_branch = walked[:, 1] > 2.2
+    assert in_branch[:3].all() and np.abs(walked[in_branch, 0] - 10.0).max() < 1.2
+    steps = np.linalg.norm(np.diff(walked, axis=0), axis=-1)
     assert steps.max() <= 0.8 + 1e-9
+    # The robot stands at the corridor's east end, a dead end the pursuer closes: the plan
+    # is scored as caught, 1 m from the robot.
+    assert abs(np.linalg.norm(states[-1] - robot[0, -1]) - 1.0) < 1e-6
 
 
 def test_walking_at_the_robot_is_told_from_walking_past_it():
@@ -139,7 +143,8 @@ def test_a_pursuer_across_a_thin_wall_is_planned_beside_the_robot_not_round_the_
     states = pursuit_states(
         robot, own, history_steps=1, dt=1.0, speed=0.8, gap=1.0, roadmap=world.roadmap
     )[0]
-    assert (world.roadmap.clearance_at(states) >= 0.25).all()  # never in the wall
-    assert (states[1:, 1] < 2.0).all()  # stays in the south hall
-    gaps = np.linalg.norm(states - robot[0], axis=1)
+    walked = states[:-1]  # the last state: the plan ends inside the pursuer's zone, caught
+    assert (world.roadmap.clearance_at(walked) >= 0.25).all()  # never in the wall
+    assert (walked[1:, 1] < 2.0).all()  # stays in the south hall
+    gaps = np.linalg.norm(walked - robot[0, :-1], axis=1)
     assert gaps.max() < 2.5  # keeps up across the wall

@@ -1,0 +1,152 @@
+"""Whether a robot could run on from a pursuer once its plan ends: a dead end is a trap.
+
+A plan is only so long. Against someone who walks at the robot wherever it goes, a plan that
+ends deep in a dead end looks safe when the pursuer is still on the way at the horizon's end,
+and the trap is sprung a few seconds later. :func:`escape_room` measures, for where the robot
+ends and where the pursuer has got to then, how far the robot could still get from the
+pursuer by running on along the roadmap without passing near them: the farthest point, in
+metres of the pursuer's own walk, of the part of the roadmap the robot can reach once the
+roadmap within ``block`` of the pursuer is taken away.
+"""
+
+from __future__ import annotations
+
+import weakref
+from typing import Any
+
+import numpy as np
+from scipy.sparse import coo_matrix, csr_matrix
+from scipy.sparse.csgraph import connected_components, dijkstra
+
+__all__ = ["escape_room"]
+
+_GRAPHS: weakref.WeakKeyDictionary[Any, dict[str, Any]] = weakref.WeakKeyDictionary()
+
+#: Metres apart two places where a part of the roadmap meets the pursuer's zone must be for
+#: that part to run round the pursuer (a loop past them) rather than end in a dead end.
+WAY_ROUND = 2.0
+
+#: Metres between the points each pathlet is cut into: a long corridor pathlet is not
+#: closed all along by a pursuer standing at one end of it.
+SPACING = 1.0
+
+
+def _graph(roadmap: Any) -> dict[str, Any]:
+    """The roadmap cut into points at most :data:`SPACING` apart along each pathlet, and
+    the links between consecutive points, cached per roadmap."""
+    found = _GRAPHS.get(roadmap)
+    if found is not None:
+        return found
+    points = [np.asarray(roadmap.nodes_xy(), dtype=float)]
+    count = len(points[0])
+    rows, cols, lengths = [], [], []
+    for pathlet in roadmap.pathlets:
+        line = np.asarray(pathlet.polyline, dtype=float)
+        arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(line, axis=0), axis=1))])
+        pieces = max(1, int(np.ceil(arc[-1] / SPACING)))
+        at = np.linspace(0.0, arc[-1], pieces + 1)[1:-1]
+        inner = np.stack([np.interp(at, arc, line[:, 0]), np.interp(at, arc, line[:, 1])], 1)
+        ids = [pathlet.u, *range(count, count + len(inner)), pathlet.v]
+        points.append(inner)
+        count += len(inner)
+        rows += ids[:-1]
+        cols += ids[1:]
+        lengths += [max(arc[-1] / pieces, 1e-6)] * pieces
+    from scipy.spatial import cKDTree
+
+    xy = np.concatenate(points)
+    found = {
+        "xy": xy,
+        "tree": cKDTree(xy),
+        "rows": np.array(rows, dtype=int),
+        "cols": np.array(cols, dtype=int),
+        "lengths": np.array(lengths, dtype=float),
+    }
+    _GRAPHS[roadmap] = found
+    return found
+
+
+def _matrix(graph: dict[str, Any]) -> Any:
+    """The links between the points as a symmetric sparse matrix (the shortest of any
+    parallel links), cached with the graph."""
+    if "matrix" in graph:
+        return graph["matrix"]
+    rows, cols = graph["rows"], graph["cols"]
+    weights = graph["lengths"]
+    rows, cols = np.concatenate([rows, cols]), np.concatenate([cols, rows])
+    weights = np.concatenate([weights, weights])
+    order = np.lexsort((weights, cols, rows))
+    rows, cols, weights = rows[order], cols[order], weights[order]
+    first = np.ones(len(rows), dtype=bool)
+    first[1:] = (rows[1:] != rows[:-1]) | (cols[1:] != cols[:-1])
+    n = len(graph["xy"])
+    graph["matrix"] = coo_matrix((weights[first], (rows[first], cols[first])), shape=(n, n)).tocsr()
+    return graph["matrix"]
+
+
+def _rooms_from(graph: dict[str, Any], pursuers: np.ndarray, block: float) -> np.ndarray:
+    """(U, points): the escape room of a robot at each point, for each pursuer position."""
+    matrix = _matrix(graph)
+    _, starts = graph["tree"].query(pursuers)
+    walks = dijkstra(matrix, indices=np.atleast_1d(starts).astype(int))  # one search for all
+    walks = np.where(np.isfinite(walks), walks, 0.0)
+    rooms = np.zeros_like(walks)
+    n = len(graph["xy"])
+    row_of = np.repeat(np.arange(n), np.diff(matrix.indptr))
+    for k, pursuer in enumerate(pursuers):
+        free = np.ones(n, dtype=bool)
+        free[graph["tree"].query_ball_point(pursuer, block)] = False
+        link = free[row_of] & free[matrix.indices]
+        indptr = np.concatenate([[0], np.cumsum(np.bincount(row_of[link], minlength=n))])
+        kept = csr_matrix((matrix.data[link], matrix.indices[link], indptr), shape=(n, n))
+        _, label = connected_components(kept, directed=False)
+        room = np.zeros(label.max() + 1)
+        np.maximum.at(room, label, np.where(free, walks[k], 0.0))
+        # Where each part of the roadmap meets the pursuer's zone: a part that meets it in
+        # two places apart runs round the pursuer (a loop), and the robot can get past.
+        meets = free[row_of] & ~free[matrix.indices]
+        for part in np.unique(label[row_of[meets]]):
+            edge = graph["xy"][np.unique(row_of[meets][label[row_of[meets]] == part])]
+            if len(edge) > 1 and np.ptp(edge, axis=0).max() > WAY_ROUND:
+                room[part] = np.inf
+        rooms[k] = np.where(free, room[label], 0.0)
+    return rooms
+
+
+def escape_room(
+    roadmap: Any, robot_end: np.ndarray, pursuer_end: np.ndarray, *, block: float
+) -> np.ndarray:
+    """Per row, how far (m of the pursuer's walk) the robot could still get from the pursuer.
+
+    ``robot_end`` and ``pursuer_end`` are (N, 2): where each plan leaves the robot and the
+    pursuer. From the roadmap point nearest the robot, it may run on along the roadmap
+    (cut into points :data:`SPACING` apart) through every point farther than ``block`` from
+    the pursuer; the room is the farthest point it can so reach, measured along the roadmap
+    from the pursuer, or infinite when that part of the roadmap meets the pursuer's zone in
+    two places more than :data:`WAY_ROUND` apart (it runs round them: a loop the robot can
+    keep going on). A robot within ``block`` of the pursuer has no room (0).
+
+    Examples
+    --------
+    A corridor (x 1-19) with a dead-end branch north at x = 10 (up to y = 5): with the
+    pursuer at the branch's mouth, a robot up the branch can get no farther than the
+    branch's end, 3.2 m up from them; one in the corridor can run on to its west end,
+    9.7 m along the roadmap from them.
+
+    >>> from factorgraph_nl.testing import corridor_world
+    >>> roadmap = corridor_world().roadmap
+    >>> rooms = escape_room(roadmap, np.array([[10.0, 5.0], [4.0, 1.0]]),
+    ...                     np.array([[10.0, 1.5], [10.0, 1.5]]), block=1.0)
+    >>> [round(float(room), 1) for room in rooms]
+    [3.2, 9.7]
+    """
+    graph = _graph(roadmap)
+    robot_end = np.asarray(robot_end, dtype=float).reshape(-1, 2)
+    pursuer_end = np.asarray(pursuer_end, dtype=float).reshape(-1, 2)
+    _, on = graph["tree"].query(robot_end)
+    # Each pursuer end is taken at the roadmap point nearest it (at most SPACING / 2 off
+    # along the roadmap): a few dozen graph searches per re-plan, not one per plan.
+    _, at = graph["tree"].query(pursuer_end)
+    points, inverse = np.unique(np.atleast_1d(at), return_inverse=True)
+    rooms = _rooms_from(graph, graph["xy"][points], block)
+    return rooms[inverse.reshape(-1), on]
