@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 from scipy.sparse import coo_matrix, csr_matrix
 from scipy.sparse.csgraph import connected_components, dijkstra
+from scipy.spatial import cKDTree
 
 __all__ = ["escape_room"]
 
@@ -52,8 +53,6 @@ def _graph(roadmap: Any) -> dict[str, Any]:
         rows += ids[:-1]
         cols += ids[1:]
         lengths += [max(arc[-1] / pieces, 1e-6)] * pieces
-    from scipy.spatial import cKDTree
-
     xy = np.concatenate(points)
     found = {
         "xy": xy,
