@@ -83,11 +83,23 @@ def _matrix(graph: dict[str, Any]) -> Any:
     return graph["matrix"]
 
 
-def _rooms_from(graph: dict[str, Any], pursuers: np.ndarray, block: float) -> np.ndarray:
-    """(U, points): the escape room of a robot at each point, for each pursuer position."""
+def _rooms_from(graph: dict[str, Any], points: np.ndarray, block: float) -> np.ndarray:
+    """(U, points): the escape room of a robot at each point, for a pursuer at each of the
+    roadmap points ``points``. Each row is kept with the graph: a chase comes back to the
+    same points again and again."""
+    known = graph.setdefault("rooms", {})
+    missing = [int(i) for i in np.unique(points) if (int(i), block) not in known]
+    if missing:
+        rows = _compute_rooms(graph, np.array(missing), block)
+        for index, row in zip(missing, rows, strict=True):
+            known[index, block] = row
+    return np.stack([known[int(i), block] for i in points])
+
+
+def _compute_rooms(graph: dict[str, Any], starts: np.ndarray, block: float) -> np.ndarray:
     matrix = _matrix(graph)
-    _, starts = graph["tree"].query(pursuers)
-    walks = dijkstra(matrix, indices=np.atleast_1d(starts).astype(int))  # one search for all
+    pursuers = graph["xy"][starts]
+    walks = dijkstra(matrix, indices=starts)  # one search for all
     walks = np.where(np.isfinite(walks), walks, 0.0)
     rooms = np.zeros_like(walks)
     n = len(graph["xy"])
@@ -147,5 +159,5 @@ def escape_room(
     # along the roadmap): a few dozen graph searches per re-plan, not one per plan.
     _, at = graph["tree"].query(pursuer_end)
     points, inverse = np.unique(np.atleast_1d(at), return_inverse=True)
-    rooms = _rooms_from(graph, graph["xy"][points], block)
+    rooms = _rooms_from(graph, points, block)
     return rooms[inverse.reshape(-1), on]

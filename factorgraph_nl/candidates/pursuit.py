@@ -19,6 +19,7 @@ and expected futures keep it alone.
 from __future__ import annotations
 
 import contextlib
+import weakref
 from typing import Any
 
 import numpy as np
@@ -92,6 +93,24 @@ def _along(points: np.ndarray, arc: np.ndarray, at: np.ndarray) -> np.ndarray:
     return np.stack([np.interp(at, arc, points[:, 0]), np.interp(at, arc, points[:, 1])], -1)
 
 
+_ROUTES: weakref.WeakKeyDictionary[Any, dict[bytes, np.ndarray]] = weakref.WeakKeyDictionary()
+
+
+def _route(roadmap: Any, here: np.ndarray, there: np.ndarray) -> np.ndarray:
+    """The roadmap route from ``here`` to ``there`` (straight where it has none), kept per
+    roadmap: one re-plan asks for the same one for every graph it builds."""
+    known = _ROUTES.setdefault(roadmap, {})
+    key = np.concatenate([here, there]).astype(float).tobytes()
+    if key not in known:
+        if len(known) > 64:
+            known.clear()
+        route = np.vstack([here, there])
+        with contextlib.suppress(FgnlError):  # no route: walk straight at the robot
+            route = np.asarray(roadmap.route(here, there), dtype=float)
+        known[key] = route
+    return known[key]
+
+
 def pursuit_states(
     robot: np.ndarray,
     own: np.ndarray,
@@ -125,10 +144,7 @@ def pursuit_states(
     now = history_steps - 1
     states = np.broadcast_to(own, (n, steps, 2)).copy()
     here, there = own[now], robot[0, now]
-    route = np.vstack([here, there])
-    if roadmap is not None:
-        with contextlib.suppress(FgnlError):  # no route: walk straight at the robot
-            route = np.asarray(roadmap.route(here, there), dtype=float)
+    route = np.vstack([here, there]) if roadmap is None else _route(roadmap, here, there)
     route_arc = _arc(route)
     walked = speed * dt * np.arange(1, steps - now)  # arc walked after each future step
     on_route = walked < route_arc[-1]
