@@ -177,3 +177,39 @@ def test_a_smooth_track_has_no_position_error_and_a_shaken_one_does():
     shaken = {"w": line["w"] + np.random.default_rng(1).normal(0.0, 0.1, (6, 2))}
     assert person_velocities(line, 0.1)["w"][2] == 0.0
     assert 0.1 <= person_velocities(shaken, 0.1)["w"][2] <= 0.4
+
+
+def _closest_with_dropouts(seed: int) -> float:
+    # The robot drives east down a corridor at a person walking west at it; after three
+    # sightings in a row the sensor may lose them, for 0.5-1.5 s (a track that drops out).
+    rng = np.random.default_rng(seed)
+    rule = KeepClear(lambda points: np.ones(len(points), bool))
+    here, route = np.zeros(2), np.array([[0.0, 0.0], [10.0, 0.0]])
+    walker, velocity = np.array([6.0, 0.0]), np.array([-0.8, 0.0])
+    track, closest, lost, sightings = [], np.inf, 0, 0
+    for _ in range(120):
+        if lost == 0 and sightings >= 3 and rng.random() < 0.2:
+            lost, sightings = int(rng.integers(5, 16)), 0
+        track.append(np.full(2, np.nan) if lost else walker.copy())
+        sightings += lost == 0
+        lost = max(0, lost - 1)
+        seen = person_velocities({"w": np.array(track[-26:])}, 0.1)
+        step = rule.route(route, here, seen, dt=0.1)
+        ahead = step[-1] - here
+        here = here + ahead * min(1.0, 0.12 / max(np.linalg.norm(ahead), 1e-9))
+        walker = walker + velocity * 0.1
+        closest = min(closest, float(np.linalg.norm(here - walker)))
+    return closest
+
+
+def test_a_person_lost_from_view_a_moment_ago_is_still_kept_clear_of():
+    # Someone out of sight for a second is where they were walking to; forgetting them
+    # drives the robot into them (the beyond corpus's perturbed copy of "avoid Kim while
+    # going to the lounge": a bystander behind the robot, lost for 1.5 s, touched at 0.11 m).
+    closest = [_closest_with_dropouts(seed) for seed in range(20)]
+    assert min(closest) >= CONTACT_DISTANCE
+
+
+def test_a_person_lost_for_longer_is_let_go():
+    track = np.vstack([[[1.0, 0.0], [1.1, 0.0]], np.full((25, 2), np.nan)])
+    assert person_velocities({"w": track}, 0.1) == {}

@@ -112,7 +112,12 @@ from factorgraph_nl.control.controller_config import (
 from factorgraph_nl.control.expected_futures import expected_futures
 from factorgraph_nl.control.graph_building import build_graph, with_observations
 from factorgraph_nl.control.observations import Action, Observation, ObservationLog
-from factorgraph_nl.control.personal_space import VELOCITY_SECONDS, KeepClear, person_velocities
+from factorgraph_nl.control.personal_space import (
+    LOST_SECONDS,
+    VELOCITY_SECONDS,
+    KeepClear,
+    person_velocities,
+)
 from factorgraph_nl.control.plan_choice import PlanChoice
 from factorgraph_nl.control.planning import solve_or_fallback
 from factorgraph_nl.control.reachability import Reachability
@@ -277,10 +282,10 @@ class Controller(ClauseRules, ConditionRules, PlanChoice, UnseenWaiting, Reachab
 
     def _kept_clear(self, route: np.ndarray | None) -> np.ndarray | None:
         # The execution rule (control/personal_space.py): the planned route is driven only
-        # as far and as fast as keeps everyone seen now clear of the robot.
+        # as far and as fast as keeps everyone seen now (or a moment ago) clear of the robot.
         if self.keep_clear is None:
             return route
-        steps = max(1, round(VELOCITY_SECONDS / self.log.dt)) + 1
+        steps = max(1, round((VELOCITY_SECONDS + LOST_SECONDS) / self.log.dt)) + 1
         people = person_velocities(self.log.recent_tracks(steps), self.log.dt)
         return self.keep_clear.route(route, self.log.robot_xy, people, dt=self.log.dt)
 

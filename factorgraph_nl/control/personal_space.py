@@ -42,7 +42,14 @@ import numpy as np
 
 from factorgraph_nl.world.personal_space import CONTACT_DISTANCE
 
-__all__ = ["EXACT_TRACK", "KeepClear", "person_velocities", "track_jitter"]
+__all__ = [
+    "EXACT_TRACK",
+    "LOST_DRIFT",
+    "LOST_SECONDS",
+    "KeepClear",
+    "person_velocities",
+    "track_jitter",
+]
 
 #: The robot's top speed (m/s): the fastest the controller ever asks it to drive.
 TOP_SPEED = 1.2
@@ -74,36 +81,62 @@ def _walk(path: np.ndarray, distances: np.ndarray) -> np.ndarray:
     return np.column_stack([np.interp(d, arc, path[:, 0]), np.interp(d, arc, path[:, 1])])
 
 
+#: Seconds a person lost from view is still kept clear of, carried on from where last seen.
+LOST_SECONDS = 2.0
+#: Metres per second by which a lost person's position error grows: how far a walker can
+#: have drifted from straight on (about half a walking speed).
+LOST_DRIFT = 0.5
+
+
 def person_velocities(
-    tracks: Mapping[str, np.ndarray], dt: float, seconds: float = VELOCITY_SECONDS
-) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-    """Each person seen now: (position, velocity from their last ``seconds`` of track,
-    position error).
+    tracks: Mapping[str, np.ndarray],
+    dt: float,
+    seconds: float = VELOCITY_SECONDS,
+    lost_seconds: float = LOST_SECONDS,
+) -> dict[str, tuple[np.ndarray, np.ndarray, float]]:
+    """Each person seen now, or lost from view in the last ``lost_seconds``: (position,
+    velocity from their last ``seconds`` of track, position error).
 
     ``tracks`` are (T, 2) positions at ``dt``, NaN where the person was not seen; someone
-    not seen now is left out, someone seen only now stands still. The position error is
-    twice the track's jitter (:func:`track_jitter`): a sensor's noise, which the robot must
-    keep clear of too. A smooth track has none.
+    seen only now stands still. The position error is twice the track's jitter
+    (:func:`track_jitter`): a sensor's noise, which the robot must keep clear of too. A
+    smooth track has none. Someone lost from view a moment ago (a track drops out, a
+    bystander steps behind the robot) is still there: they are carried on at the velocity
+    they were last seen walking at, and their error grows by :data:`LOST_DRIFT` for every
+    second since. Someone lost for longer is left out.
 
     Examples
     --------
-    >>> tracks = {"kim": np.array([[0.0, 0.0], [0.1, 0.0], [0.2, 0.0]]),
-    ...           "gone": np.array([[1.0, 1.0], [np.nan, np.nan], [np.nan, np.nan]])}
-    >>> seen = person_velocities(tracks, 0.1)
-    >>> {k: (p.tolist(), v.round(2).tolist(), e) for k, (p, v, e) in seen.items()}
-    {'kim': ([0.2, 0.0], [1.0, 0.0], 0.0)}
+    >>> tracks = {"kim": np.array([[0.0, 0.0], [0.1, 0.0], [0.2, 0.0], [0.3, 0.0]]),
+    ...           "lost": np.array([[1.0, 1.0], [1.1, 1.0], [np.nan, np.nan], [np.nan, np.nan]]),
+    ...           "gone": np.full((4, 2), np.nan)}
+    >>> seen = person_velocities(tracks, 0.1, seconds=0.1)
+    >>> {k: (p.round(2).tolist(), v.round(2).tolist(), round(e, 2))
+    ...  for k, (p, v, e) in seen.items()}
+    {'kim': ([0.3, 0.0], [1.0, 0.0], 0.0), 'lost': ([1.3, 1.0], [1.0, 0.0], 0.1)}
     """
     back = max(1, round(seconds / dt))
     found = {}
     for name, track in tracks.items():
         track = np.asarray(track, dtype=float)
-        if not len(track) or np.isnan(track[-1]).any():
+        seen_at = np.flatnonzero(~np.isnan(track[:, 0])) if len(track) else np.zeros(0, int)
+        if not len(seen_at):
             continue
-        then = track[max(0, len(track) - 1 - back) :]
-        seen = then[~np.isnan(then[:, 0])]
-        span = (len(then) - 1) * dt if len(seen) == len(then) else 0.0
-        velocity = (seen[-1] - seen[0]) / span if span > 0 else np.zeros(2)
-        found[name] = (track[-1].copy(), velocity, 2.0 * track_jitter(then))
+        last = int(seen_at[-1])
+        lost = (len(track) - 1 - last) * dt
+        if lost > lost_seconds + 1e-9:
+            continue
+        then = track[max(0, last - back) : last + 1]
+        # From the first and last sightings in the window; a track that dropped out in it
+        # is read over a longer one (up to the whole recent track).
+        when = np.flatnonzero(~np.isnan(then[:, 0]))
+        if len(when) < 2:
+            then = track[: last + 1]
+            when = np.flatnonzero(~np.isnan(then[:, 0]))
+        span = (when[-1] - when[0]) * dt
+        velocity = (then[when[-1]] - then[when[0]]) / span if span > 0 else np.zeros(2)
+        error = 2.0 * track_jitter(then[-back - 1 :]) + LOST_DRIFT * lost
+        found[name] = (track[last] + velocity * lost, velocity, error)
     return found
 
 
