@@ -3,8 +3,9 @@
 The plan keeps clear of people as they were predicted a second ago
 (:mod:`factorgraph_nl.graph.clearance`); people do not always do what was predicted. So at
 every observation step, before the robot moves, :class:`KeepClear` checks the route it is
-about to drive against every person it sees now, each assumed to keep the velocity they
-were last seen walking at:
+about to drive against every person it sees now, or lost from view a moment ago
+(:func:`person_velocities`), each assumed to keep the velocity they were last seen walking
+at:
 
 1. **drive** at the highest of a few speeds (top speed down to a crawl) at which, over the
    next :attr:`~KeepClear.brake_seconds`, the robot stays at least
