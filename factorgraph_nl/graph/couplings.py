@@ -38,20 +38,27 @@ def robot_dependent_column(graph: Any, variable: str | None) -> tuple[int, np.nd
     >>> robot_dependent_column(example_graph(), "person_path[person]") is None
     True
     """
-    if variable is None or variable == "robot_path" or graph._evidence is None:
+    found = _coupling(graph, variable)
+    if found is None:
         return None
-    coupling = graph.evidence.person_couplings.get(variable)
-    if coupling is None:
-        return None
-    paths = graph.paths(variable)
-    if coupling.label not in paths.labels:
-        return None
+    coupling, paths = found
 
     def make() -> tuple[int, np.ndarray]:
         states = coupling.states(graph.paths("robot_path"), paths)
         return paths.labels.index(coupling.label), states
 
     return _cached(graph, ("comes along", variable), make)
+
+
+def _coupling(graph: Any, variable: str | None) -> tuple[Any, Any] | None:
+    """(coupling, person paths) of a person variable with a robot-dependent candidate."""
+    if variable is None or variable == "robot_path" or graph._evidence is None:
+        return None
+    coupling = graph.evidence.person_couplings.get(variable)
+    if coupling is None:
+        return None
+    paths = graph.paths(variable)
+    return None if coupling.label not in paths.labels else (coupling, paths)
 
 
 def robot_dependent_row(
@@ -69,19 +76,15 @@ def robot_dependent_row(
     >>> robot_dependent_row(example_graph(), "person_path[person]", 0) is None
     True
     """
-    if variable is None or variable == "robot_path" or graph._evidence is None:
+    found = _coupling(graph, variable)
+    if found is None:
         return None
+    coupling, paths = found
     scratch = getattr(graph, "_scratch", None)
     key = ("comes along", variable)
     if scratch is not None and key in scratch:
         column, states = scratch[key]
         return column, states[row]
-    coupling = graph.evidence.person_couplings.get(variable)
-    if coupling is None:
-        return None
-    paths = graph.paths(variable)
-    if coupling.label not in paths.labels:
-        return None
     states = coupling.states(graph.paths("robot_path").select([row]), paths)
     return paths.labels.index(coupling.label), states[0]
 
