@@ -144,25 +144,39 @@ def test_a_person_who_stops_a_metre_away_is_no_reason_to_move():
     assert np.allclose(step[-1], here) and FREE.last == "wait"
 
 
-def _noisy_closest(seed: int, walking_in: bool) -> float:
-    # A sensor that sees the person with 0.1 m of noise per axis, as the simulator's
-    # perception does; the robot drives at them (or they walk into it standing).
-    rng = np.random.default_rng(seed)
+def _closest_drive(route, walker, velocity, sense, steps: int, window: int) -> float:
+    """Closest approach over ``steps`` observation steps of 0.1 s: the robot starts at the
+    origin and drives ``route`` under the execution rule; the person walks from ``walker``
+    at ``velocity``; ``sense(walker)`` is what the sensor reports (NaN: not seen); the rule
+    reads the last ``window`` reports."""
     rule = KeepClear(lambda points: np.ones(len(points), bool))
     here = np.zeros(2)
-    route = here.reshape(1, 2) if walking_in else np.array([[0.0, 0.0], [10.0, 0.0]])
-    walker = np.array([4.0, 0.0])
-    velocity = np.array([-0.8, 0.0]) if walking_in else np.zeros(2)
     track, closest = [], np.inf
-    for _ in range(100):
-        track.append(walker + rng.normal(0.0, 0.1, 2))
-        seen = person_velocities({"w": np.array(track[-6:])}, 0.1)
+    for _ in range(steps):
+        track.append(sense(walker))
+        seen = person_velocities({"w": np.array(track[-window:])}, 0.1)
         step = rule.route(route, here, seen, dt=0.1)
         ahead = step[-1] - here
         here = here + ahead * min(1.0, 0.12 / max(np.linalg.norm(ahead), 1e-9))
         walker = walker + velocity * 0.1
         closest = min(closest, float(np.linalg.norm(here - walker)))
     return closest
+
+
+def _noisy_closest(seed: int, walking_in: bool) -> float:
+    # A sensor that sees the person with 0.1 m of noise per axis, as the simulator's
+    # perception does; the robot drives at them (or they walk into it standing).
+    rng = np.random.default_rng(seed)
+    route = np.zeros((1, 2)) if walking_in else np.array([[0.0, 0.0], [10.0, 0.0]])
+    velocity = np.array([-0.8, 0.0]) if walking_in else np.zeros(2)
+    return _closest_drive(
+        route,
+        np.array([4.0, 0.0]),
+        velocity,
+        lambda walker: walker + rng.normal(0.0, 0.1, 2),
+        steps=100,
+        window=6,
+    )
 
 
 @pytest.mark.parametrize("walking_in", [False, True])
@@ -183,23 +197,20 @@ def _closest_with_dropouts(seed: int) -> float:
     # The robot drives east down a corridor at a person walking west at it; after three
     # sightings in a row the sensor may lose them, for 0.5-1.5 s (a track that drops out).
     rng = np.random.default_rng(seed)
-    rule = KeepClear(lambda points: np.ones(len(points), bool))
-    here, route = np.zeros(2), np.array([[0.0, 0.0], [10.0, 0.0]])
-    walker, velocity = np.array([6.0, 0.0]), np.array([-0.8, 0.0])
-    track, closest, lost, sightings = [], np.inf, 0, 0
-    for _ in range(120):
-        if lost == 0 and sightings >= 3 and rng.random() < 0.2:
-            lost, sightings = int(rng.integers(5, 16)), 0
-        track.append(np.full(2, np.nan) if lost else walker.copy())
-        sightings += lost == 0
-        lost = max(0, lost - 1)
-        seen = person_velocities({"w": np.array(track[-26:])}, 0.1)
-        step = rule.route(route, here, seen, dt=0.1)
-        ahead = step[-1] - here
-        here = here + ahead * min(1.0, 0.12 / max(np.linalg.norm(ahead), 1e-9))
-        walker = walker + velocity * 0.1
-        closest = min(closest, float(np.linalg.norm(here - walker)))
-    return closest
+    sensor = {"lost": 0, "sightings": 0}
+
+    def sense(walker: np.ndarray) -> np.ndarray:
+        if sensor["lost"] == 0 and sensor["sightings"] >= 3 and rng.random() < 0.2:
+            sensor["lost"], sensor["sightings"] = int(rng.integers(5, 16)), 0
+        lost = sensor["lost"]
+        sensor["sightings"] += lost == 0
+        sensor["lost"] = max(0, lost - 1)
+        return np.full(2, np.nan) if lost else walker.copy()
+
+    route = np.array([[0.0, 0.0], [10.0, 0.0]])
+    return _closest_drive(
+        route, np.array([6.0, 0.0]), np.array([-0.8, 0.0]), sense, steps=120, window=26
+    )
 
 
 def test_a_person_lost_from_view_a_moment_ago_is_still_kept_clear_of():
