@@ -19,6 +19,8 @@ from scipy.sparse import coo_matrix, csr_matrix
 from scipy.sparse.csgraph import connected_components, dijkstra
 from scipy.spatial import cKDTree
 
+from factorgraph_nl.world.paths import arc_lengths
+
 __all__ = ["escape_room"]
 
 _GRAPHS: weakref.WeakKeyDictionary[Any, dict[str, Any]] = weakref.WeakKeyDictionary()
@@ -43,7 +45,7 @@ def _graph(roadmap: Any) -> dict[str, Any]:
     rows, cols, lengths = [], [], []
     for pathlet in roadmap.pathlets:
         line = np.asarray(pathlet.polyline, dtype=float)
-        arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(line, axis=0), axis=1))])
+        arc = arc_lengths(line)
         pieces = max(1, int(np.ceil(arc[-1] / SPACING)))
         at = np.linspace(0.0, arc[-1], pieces + 1)[1:-1]
         inner = np.stack([np.interp(at, arc, line[:, 0]), np.interp(at, arc, line[:, 1])], 1)
