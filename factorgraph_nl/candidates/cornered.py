@@ -11,85 +11,26 @@ roadmap within ``block`` of the pursuer is taken away.
 
 from __future__ import annotations
 
-import weakref
 from typing import Any
 
 import numpy as np
-from scipy.sparse import coo_matrix, csr_matrix
+from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import connected_components, dijkstra
-from scipy.spatial import cKDTree
 
-from factorgraph_nl.world.paths import arc_lengths
+from factorgraph_nl.world.roadmap_points import RoadmapPoints, roadmap_points
 
 __all__ = ["escape_room"]
-
-_GRAPHS: weakref.WeakKeyDictionary[Any, dict[str, Any]] = weakref.WeakKeyDictionary()
 
 #: Metres apart two places where a part of the roadmap meets the pursuer's zone must be for
 #: that part to run round the pursuer (a loop past them) rather than end in a dead end.
 WAY_ROUND = 2.0
 
-#: Metres between the points each pathlet is cut into: a long corridor pathlet is not
-#: closed all along by a pursuer standing at one end of it.
-SPACING = 1.0
 
-
-def _graph(roadmap: Any) -> dict[str, Any]:
-    """The roadmap cut into points at most :data:`SPACING` apart along each pathlet, and
-    the links between consecutive points, cached per roadmap."""
-    found = _GRAPHS.get(roadmap)
-    if found is not None:
-        return found
-    points = [np.asarray(roadmap.nodes_xy(), dtype=float)]
-    count = len(points[0])
-    rows, cols, lengths = [], [], []
-    for pathlet in roadmap.pathlets:
-        line = np.asarray(pathlet.polyline, dtype=float)
-        arc = arc_lengths(line)
-        pieces = max(1, int(np.ceil(arc[-1] / SPACING)))
-        at = np.linspace(0.0, arc[-1], pieces + 1)[1:-1]
-        inner = np.stack([np.interp(at, arc, line[:, 0]), np.interp(at, arc, line[:, 1])], 1)
-        ids = [pathlet.u, *range(count, count + len(inner)), pathlet.v]
-        points.append(inner)
-        count += len(inner)
-        rows += ids[:-1]
-        cols += ids[1:]
-        lengths += [max(arc[-1] / pieces, 1e-6)] * pieces
-    xy = np.concatenate(points)
-    found = {
-        "xy": xy,
-        "tree": cKDTree(xy),
-        "rows": np.array(rows, dtype=int),
-        "cols": np.array(cols, dtype=int),
-        "lengths": np.array(lengths, dtype=float),
-    }
-    _GRAPHS[roadmap] = found
-    return found
-
-
-def _matrix(graph: dict[str, Any]) -> Any:
-    """The links between the points as a symmetric sparse matrix (the shortest of any
-    parallel links), cached with the graph."""
-    if "matrix" in graph:
-        return graph["matrix"]
-    rows, cols = graph["rows"], graph["cols"]
-    weights = graph["lengths"]
-    rows, cols = np.concatenate([rows, cols]), np.concatenate([cols, rows])
-    weights = np.concatenate([weights, weights])
-    order = np.lexsort((weights, cols, rows))
-    rows, cols, weights = rows[order], cols[order], weights[order]
-    first = np.ones(len(rows), dtype=bool)
-    first[1:] = (rows[1:] != rows[:-1]) | (cols[1:] != cols[:-1])
-    n = len(graph["xy"])
-    graph["matrix"] = coo_matrix((weights[first], (rows[first], cols[first])), shape=(n, n)).tocsr()
-    return graph["matrix"]
-
-
-def _rooms_from(graph: dict[str, Any], points: np.ndarray, block: float) -> np.ndarray:
+def _rooms_from(graph: RoadmapPoints, points: np.ndarray, block: float) -> np.ndarray:
     """(U, points): the escape room of a robot at each point, for a pursuer at each of the
     roadmap points ``points``. Each row is kept with the graph: a chase comes back to the
     same points again and again."""
-    known = graph.setdefault("rooms", {})
+    known = graph.cache.setdefault("rooms", {})
     missing = [int(i) for i in np.unique(points) if (int(i), block) not in known]
     if missing:
         rows = _compute_rooms(graph, np.array(missing), block)
@@ -98,17 +39,17 @@ def _rooms_from(graph: dict[str, Any], points: np.ndarray, block: float) -> np.n
     return np.stack([known[int(i), block] for i in points])
 
 
-def _compute_rooms(graph: dict[str, Any], starts: np.ndarray, block: float) -> np.ndarray:
-    matrix = _matrix(graph)
-    pursuers = graph["xy"][starts]
+def _compute_rooms(graph: RoadmapPoints, starts: np.ndarray, block: float) -> np.ndarray:
+    matrix = graph.matrix
+    pursuers = graph.xy[starts]
     walks = dijkstra(matrix, indices=starts)  # one search for all
     walks = np.where(np.isfinite(walks), walks, 0.0)
     rooms = np.zeros_like(walks)
-    n = len(graph["xy"])
+    n = len(graph.xy)
     row_of = np.repeat(np.arange(n), np.diff(matrix.indptr))
     for k, pursuer in enumerate(pursuers):
         free = np.ones(n, dtype=bool)
-        free[graph["tree"].query_ball_point(pursuer, block)] = False
+        free[graph.tree.query_ball_point(pursuer, block)] = False
         link = free[row_of] & free[matrix.indices]
         indptr = np.concatenate([[0], np.cumsum(np.bincount(row_of[link], minlength=n))])
         kept = csr_matrix((matrix.data[link], matrix.indices[link], indptr), shape=(n, n))
@@ -119,7 +60,7 @@ def _compute_rooms(graph: dict[str, Any], starts: np.ndarray, block: float) -> n
         # two places apart runs round the pursuer (a loop), and the robot can get past.
         meets = free[row_of] & ~free[matrix.indices]
         for part in np.unique(label[row_of[meets]]):
-            edge = graph["xy"][np.unique(row_of[meets][label[row_of[meets]] == part])]
+            edge = graph.xy[np.unique(row_of[meets][label[row_of[meets]] == part])]
             if len(edge) > 1 and np.ptp(edge, axis=0).max() > WAY_ROUND:
                 room[part] = np.inf
         rooms[k] = np.where(free, room[label], 0.0)
@@ -132,12 +73,13 @@ def escape_room(
     """Per row, how far (m of the pursuer's walk) the robot could still get from the pursuer.
 
     ``robot_end`` and ``pursuer_end`` are (N, 2): where each plan leaves the robot and the
-    pursuer. From the roadmap point nearest the robot, it may run on along the roadmap
-    (cut into points :data:`SPACING` apart) through every point farther than ``block`` from
-    the pursuer; the room is the farthest point it can so reach, measured along the roadmap
-    from the pursuer, or infinite when that part of the roadmap meets the pursuer's zone in
-    two places more than :data:`WAY_ROUND` apart (it runs round them: a loop the robot can
-    keep going on). A robot within ``block`` of the pursuer has no room (0).
+    pursuer. From the roadmap point nearest the robot, it may run on along the roadmap (cut
+    into points about a metre apart, :mod:`~factorgraph_nl.world.roadmap_points`) through
+    every point farther than ``block`` from the pursuer; the room is the farthest point it
+    can so reach, measured along the roadmap from the pursuer, or infinite when that part of
+    the roadmap meets the pursuer's zone in two places more than :data:`WAY_ROUND` apart (it
+    runs round them: a loop the robot can keep going on). A robot within ``block`` of the
+    pursuer has no room (0).
 
     Examples
     --------
@@ -153,13 +95,13 @@ def escape_room(
     >>> [round(float(room), 1) for room in rooms]
     [3.2, 9.7]
     """
-    graph = _graph(roadmap)
+    graph = roadmap_points(roadmap)
     robot_end = np.asarray(robot_end, dtype=float).reshape(-1, 2)
     pursuer_end = np.asarray(pursuer_end, dtype=float).reshape(-1, 2)
-    _, on = graph["tree"].query(robot_end)
-    # Each pursuer end is taken at the roadmap point nearest it (at most SPACING / 2 off
+    _, on = graph.tree.query(robot_end)
+    # Each pursuer end is taken at the roadmap point nearest it (at most half a metre off
     # along the roadmap): a few dozen graph searches per re-plan, not one per plan.
-    _, at = graph["tree"].query(pursuer_end)
+    _, at = graph.tree.query(pursuer_end)
     points, inverse = np.unique(np.atleast_1d(at), return_inverse=True)
     rooms = _rooms_from(graph, points, block)
     return rooms[inverse.reshape(-1), on]
