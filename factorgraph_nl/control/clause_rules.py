@@ -17,6 +17,7 @@ from factorgraph_nl.candidates.comes_along import CATCH_RADIUS
 from factorgraph_nl.candidates.prediction import moved_within
 from factorgraph_nl.candidates.routes import HEADING_RUN
 from factorgraph_nl.control.controller_config import LEADING_VERBS, Outcome, Replan, Switch
+from factorgraph_nl.control.held_back import held_back
 from factorgraph_nl.control.replanning import met_in_history
 from factorgraph_nl.graph.structure import MEETING_PLACE_RELATIONS
 from factorgraph_nl.language.routes import route_of, route_steps
@@ -47,7 +48,9 @@ class ClauseRules:
                 continue
             track = self.log.person_history(name)[self._started[k] :]
             n = min(len(track), len(robot))
-            if n and np.min(np.linalg.norm(track[:n] - robot[:n], axis=-1)) <= CATCH_RADIUS:
+            # Rows where the person was out of view are NaN and never count as reached; a
+            # minimum over the whole track would be NaN once a single row is.
+            if bool(np.any(np.linalg.norm(track[:n] - robot[:n], axis=-1) <= CATCH_RADIUS)):
                 return True
         return False
 
@@ -289,6 +292,14 @@ class ClauseRules:
         )
         if reason == "stalled":
             self._on_stall()
+            return
+        if not (met or reached) and held_back(
+            graph, self._score_candidates, margin=self.config.stay_margin
+        ):
+            # Waiting for a bystander to clear the way is not done (held_back.py); a wait
+            # that gets nowhere is still a stall.
+            if stalled:
+                self._on_stall()
             return
         xy = (float(self.log.robot_xy[0]), float(self.log.robot_xy[1]))
         self.switches.append(Switch(self.log.time, self.active, reason, xy))

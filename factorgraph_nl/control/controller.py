@@ -112,6 +112,7 @@ from factorgraph_nl.control.controller_config import (
 from factorgraph_nl.control.expected_futures import expected_futures
 from factorgraph_nl.control.graph_building import build_graph, with_observations
 from factorgraph_nl.control.observations import Action, Observation, ObservationLog
+from factorgraph_nl.control.person_search import PersonSearch
 from factorgraph_nl.control.personal_space import (
     LOST_SECONDS,
     VELOCITY_SECONDS,
@@ -220,6 +221,7 @@ class Controller(ClauseRules, ConditionRules, PlanChoice, UnseenWaiting, Reachab
         #: plan as it is).
         self.keep_clear: KeepClear | None = KeepClear(world.roadmap.is_free)
         self._unseen = UnseenPeople(tuple(known_people))  # told of, not seen yet
+        self._search = PersonSearch(world, sensor_range=self.config.sensor_range)
         self._setup_conditions()  # conditions: control/conditions.py
 
     # ----------------------------------------------------------------- the loop

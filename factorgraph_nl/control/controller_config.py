@@ -93,6 +93,9 @@ class ControllerConfig:
     #: way, so it is off by default (docs/closed_loop.md).
     pursuit_horizon: float | None = None
     stall_replans: int = 30
+    #: How far (m) the robot's people sensor sees: where to look for someone it was told
+    #: of but has not seen (control/person_search.py). A property of the robot, not the run.
+    sensor_range: float = 10.0
     #: A clause that stalls is planned afresh this many times before the run fails.
     stall_retries: int = 1
     budget: Any = None

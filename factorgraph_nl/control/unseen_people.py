@@ -21,6 +21,7 @@ Examples
 
 from __future__ import annotations
 
+import contextlib
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
@@ -28,7 +29,7 @@ import numpy as np
 
 from factorgraph_nl.control.controller_config import Outcome
 from factorgraph_nl.errors import FgnlError
-from factorgraph_nl.models.verb_roles import collects_landmark, modelled_verb
+from factorgraph_nl.models.verb_roles import collects_landmark, evades_landmark, modelled_verb
 
 __all__ = ["UnseenPeople", "UnseenWaiting"]
 
@@ -103,16 +104,27 @@ class UnseenWaiting:
         here = self.log.robot_xy
         self.route = here.reshape(1, 2).copy()
         start = self._group_start(self.active)
-        if collects_landmark(modelled_verb(self.sdcs[start])):
-            return True  # "bring Tom | to the lounge": the lounge is where he goes, not he is
-        for k in range(self._first(), self._group_end(self.active) + 1):
-            text = self.sdcs[k].landmark_text if self.sdcs[k].verb is None else None
-            try:
-                place = self.world.places.place(text) if text else None
-                if place is not None:
-                    goal = self.world.roadmap.free_point_in(place)
-                    self.route = self.world.roadmap.route(here, goal)
-                    break
-            except FgnlError:
-                continue
+        verb = modelled_verb(self.sdcs[start])
+        if not collects_landmark(verb):
+            # "meet me | in the kitchen": the kitchen is where they will be; wait there
+            for k in range(self._first(), self._group_end(self.active) + 1):
+                text = self.sdcs[k].landmark_text if self.sdcs[k].verb is None else None
+                try:
+                    place = self.world.places.place(text) if text else None
+                    if place is not None:
+                        goal = self.world.roadmap.free_point_in(place)
+                        self.route = self.world.roadmap.route(here, goal)
+                        return True
+                except FgnlError:
+                    continue
+        # "Bring Tom | to the lounge" (the lounge is where he goes, not where he is), or a
+        # clause that names no place: go and look for them, unless they are to be kept away
+        # from. A building with everything looked at lately: stand, and look again later.
+        if evades_landmark(verb):
+            return True
+        self._search.look(self.log.time, here)
+        goal = self._search.next_goal(self.log.time, here)
+        if goal is not None:
+            with contextlib.suppress(FgnlError):  # unreachable from here: stand this once
+                self.route = self.world.roadmap.route(here, goal)
         return True

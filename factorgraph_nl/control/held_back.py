@@ -1,0 +1,103 @@
+"""Held back by bystanders: a clause is not done while people it is not about are in the way.
+
+The controller's done rules (arrived, settled, inflection; see
+:mod:`factorgraph_nl.control.controller`) read "staying costs no more than the best plan"
+as "no future is a better example of the clause than what has been done". In a crowd it
+can also mean that every better future crosses someone's personal space: a bystander
+standing in the kitchen's door while the robot brings Ann to the kitchen. Stopping there
+is waiting, not arriving.
+
+:func:`without_bystanders` is the same graph with the clearance factor
+(:mod:`factorgraph_nl.graph.clearance`) scored against the command's own people only (those
+with a ``person_path`` variable: the person followed, brought, met or avoided); every other
+table is reused as it is. :func:`held_back` says whether, on that graph, some plan beats
+staying by more than ``margin`` nats. The controller then keeps the clause open, re-planning
+as usual, and its stall rule still ends a wait that never ends.
+
+Examples
+--------
+A bystander stands in the corridor between the robot and the kitchen: every way in crowds
+them, so staying is the best plan. Without them, going on is clearly better: held back.
+Once in the kitchen, nothing is.
+
+>>> from factorgraph_nl.control import build_graph
+>>> from factorgraph_nl.control.planning import solve_or_fallback
+>>> from factorgraph_nl.testing import corridor_world, sdc
+>>> from factorgraph_nl.world.path_config import CandidateConfig
+>>> config = CandidateConfig(depth=2, max_paths=20, horizon_seconds=8)
+>>> def graph_at(x):
+...     history = [[x - 4.0, 1.0], [x - 2.0, 1.0], [x, 1.0]]  # driving east, towards it
+...     return build_graph([sdc("go", "to", "kitchen")], corridor_world(), history=history,
+...                        people={"bystander_1": [[17.2, 1.0]]}, candidates=config)
+>>> solve = lambda g: solve_or_fallback(g, "enumerate")[0]
+>>> solve(graph_at(15.0)).assignment["robot_path"]
+'stay'
+>>> held_back(graph_at(15.0), solve, margin=1.0), held_back(graph_at(19.0), solve, margin=1.0)
+(True, False)
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import replace
+from typing import Any
+
+from factorgraph_nl.control.replanning import _restricted
+
+__all__ = ["held_back", "without_bystanders"]
+
+#: The clearance factor's name in every grounding graph.
+CLEARANCE = "clearance.robot_path"
+
+
+def _own_people(graph: Any) -> set[str]:
+    return {name for name in graph.evidence.person_paths}
+
+
+def without_bystanders(graph: Any) -> Any:
+    """``graph`` with its clearance factor scored against the command's own people only.
+
+    A bystander's personal spaces are keyed by their name, or ``name#k`` for their other
+    likely futures (:func:`~factorgraph_nl.candidates.personal_spaces.personal_spaces`);
+    all of them are left out.
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import example_graph
+    >>> g = example_graph()
+    >>> bool((without_bystanders(g).log_table(next(
+    ...     f for f in g.factors if f.name == CLEARANCE)) <= 0).all())
+    True
+    """
+    own = _own_people(graph)
+    spaces = dict(getattr(graph.evidence, "personal_spaces", {}) or {})
+    kept = {key: space for key, space in spaces.items() if key.split("#")[0] in own}
+    copy = _restricted(graph, range(len(graph.evidence.robot)))
+    if len(kept) == len(spaces):
+        return copy
+    factor = next((f for f in graph.factors if f.name == CLEARANCE), None)
+    if factor is None:
+        return copy
+    fewer = graph.with_evidence(replace(graph.evidence, personal_spaces=kept))
+    copy._cache[CLEARANCE] = fewer.log_table(factor)  # the other tables do not read them
+    return copy
+
+
+def held_back(graph: Any, solve: Callable[[Any], Any], *, margin: float) -> bool:
+    """Whether, without bystanders' personal space, some plan beats staying by > ``margin``.
+
+    ``solve`` plans a graph (the controller's backend over the graph's own candidates).
+
+    Examples
+    --------
+    See the module's: a bystander between the robot and the kitchen holds it back.
+
+    >>> from factorgraph_nl.testing import example_graph
+    >>> from factorgraph_nl.control.planning import solve_or_fallback
+    >>> held_back(example_graph(), lambda g: solve_or_fallback(g)[0], margin=1e9)
+    False
+    """
+    free = without_bystanders(graph)
+    best = solve(free)
+    stay = solve(_restricted(free, [0]))
+    return bool(stay.cost > best.cost + margin)
