@@ -293,8 +293,13 @@ class ClauseRules:
         if reason == "stalled":
             self._on_stall()
             return
+        allowed = {
+            "arrived": config.stay_margin,
+            "settled": config.settle_margin,
+            "inflection": config.tolerance,
+        }
         if not (met or reached) and held_back(
-            graph, self._score_candidates, margin=self.config.stay_margin
+            graph, self._score_candidates, margin=allowed[reason], gap=gap
         ):
             # Waiting for a bystander to clear the way is not done (held_back.py); a wait
             # that gets nowhere is still a stall.

@@ -11,8 +11,9 @@ is waiting, not arriving.
 (:mod:`factorgraph_nl.graph.clearance`) scored against the command's own people only (those
 with a ``person_path`` variable: the person followed, brought, met or avoided); every other
 table is reused as it is. :func:`held_back` says whether, on that graph, some plan beats
-staying by more than ``margin`` nats. The controller then keeps the clause open, re-planning
-as usual, and its stall rule still ends a wait that never ends.
+staying by more than the done rule allows (and by more than with the bystanders). The
+controller then keeps the clause open, re-planning as usual, and its stall rule still ends
+a wait that never ends.
 
 Examples
 --------
@@ -32,8 +33,8 @@ Once in the kitchen, nothing is.
 >>> solve = lambda g: solve_or_fallback(g, "enumerate")[0]
 >>> solve(graph_at(15.0)).assignment["robot_path"]
 'stay'
->>> held_back(graph_at(15.0), solve, margin=1.0), held_back(graph_at(19.0), solve, margin=1.0)
-(True, False)
+>>> [held_back(graph_at(x), solve, margin=1.0, gap=0.0) for x in (15.0, 19.0)]
+[True, False]
 """
 
 from __future__ import annotations
@@ -83,21 +84,29 @@ def without_bystanders(graph: Any) -> Any:
     return copy
 
 
-def held_back(graph: Any, solve: Callable[[Any], Any], *, margin: float) -> bool:
-    """Whether, without bystanders' personal space, some plan beats staying by > ``margin``.
+def held_back(graph: Any, solve: Callable[[Any], Any], *, margin: float, gap: float) -> bool:
+    """Whether bystanders hold the robot back: without their personal space, staying is
+    worse than the best plan by more than ``margin`` nats, and by more than the ``gap`` it
+    is worse by with them.
 
-    ``solve`` plans a graph (the controller's backend over the graph's own candidates).
+    ``solve`` plans a graph (the controller's backend over the graph's own candidates);
+    ``margin`` is the done rule's own (``stay_margin`` for arrived, ``settle_margin`` for
+    settled, ``tolerance`` for inflection).
 
     Examples
     --------
-    See the module's: a bystander between the robot and the kitchen holds it back.
+    See the module's: a bystander between the robot and the kitchen holds it back. Where
+    nobody is about, staying is as much worse with them as without: nothing does.
 
     >>> from factorgraph_nl.testing import example_graph
     >>> from factorgraph_nl.control.planning import solve_or_fallback
-    >>> held_back(example_graph(), lambda g: solve_or_fallback(g)[0], margin=1e9)
+    >>> graph, solve = example_graph(), lambda g: solve_or_fallback(g)[0]
+    >>> gap = solve(_restricted(graph, [0])).cost - solve(graph).cost
+    >>> held_back(graph, solve, margin=1.0, gap=gap)
     False
     """
     free = without_bystanders(graph)
     best = solve(free)
     stay = solve(_restricted(free, [0]))
-    return bool(stay.cost > best.cost + margin)
+    free_gap = stay.cost - best.cost
+    return bool(free_gap > margin and free_gap > gap + 1e-9)

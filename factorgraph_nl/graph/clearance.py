@@ -18,6 +18,11 @@ step of ``dt`` seconds:
   :data:`CROWDING_COST` nats per second at contact, falling quadratically to 0 at the
   margin.
 
+A walking bystander met where the walls leave room to step aside is passed, not walked into
+(:func:`clearance_costs`' ``room``): both forecasts run down the middle of a corridor, but
+people give way to one another. The command's own people (followed, brought, met,
+avoided) keep the plain rule.
+
 A person with several likely futures (one per branch of the way ahead) has one personal
 space per future, each weighted by how likely it is: the plan pays the expected cost.
 People whose predicted steps stay a margin away from everywhere a candidate can be
@@ -37,7 +42,7 @@ True
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -45,16 +50,37 @@ import numpy as np
 
 from factorgraph_nl.graph.couplings import robot_dependent_column
 from factorgraph_nl.graph.factors import Factor
-from factorgraph_nl.world.personal_space import CONTACT_DISTANCE, PersonalSpace
+from factorgraph_nl.world.personal_space import (
+    CONTACT_DISTANCE,
+    PERSON_BODY_RADIUS,
+    PERSONAL_CLOSE,
+    ROBOT_RADIUS,
+    PersonalSpace,
+)
 
 if TYPE_CHECKING:
     from factorgraph_nl.graph.grounding_graph import GroundingGraph
 
-__all__ = ["CONTACT_COST", "CROWDING_COST", "ClearanceFactor", "clearance_costs"]
+__all__ = [
+    "CONTACT_COST",
+    "CROWDING_COST",
+    "PASSING",
+    "ClearanceFactor",
+    "clearance_costs",
+    "passing_room",
+]
 
 #: Nats per planned step in contact with someone: far above the range of every other
 #: factor (a verb or relation scores a few nats), so no command outweighs touching.
 CONTACT_COST = 100.0
+#: m: how far apart a robot and a walker pass where there is room (Hall's personal zone,
+#: its close phase): a meeting with room for that is planned as a pass, not as contact.
+PASSING = PERSONAL_CLOSE
+#: m/s: a person moving faster than this during a step is walking, and steps aside.
+WALKING = 0.2
+#: Cosine of the angle between the robot's and a walker's steps above which the robot is
+#: overtaking them (within 60 degrees of the same way).
+OVERTAKING = 0.5
 #: Nats per second spent at contact distance inside someone's margin (quadratic to 0 at
 #: the margin's edge): about what a verb pays for a clearly worse example, so the plan
 #: gives way where it can and crowds where the command needs it to.
@@ -84,13 +110,27 @@ def _aligned(states: np.ndarray, steps: int) -> np.ndarray:
 
 
 def clearance_costs(
-    robot: np.ndarray, spaces: Mapping[str, PersonalSpace], *, dt: float
+    robot: np.ndarray,
+    spaces: Mapping[str, PersonalSpace],
+    *,
+    dt: float,
+    room: Callable[[np.ndarray], np.ndarray] | None = None,
 ) -> np.ndarray:
     """The contact and crowding cost (nats, >= 0) of each robot future (N, F, 2).
 
     ``robot[:, 0]`` is the robot's current state; each person's ``states`` start at the
     same step, (F, 2), or (N, F, 2) for someone whose motion depends on the robot's (one
     row per robot future: a person who comes along behind it).
+
+    ``room`` gives the distance (m) from points (..., 2) to the nearest wall. With it, a
+    person met where there is room to step aside is passed, not walked into: both
+    predictions run down the middle of the corridor, but people passing one another give
+    way (as the simulated ones do, :mod:`factorgraph_nl.sim.local_motion`). Such a meeting
+    counts as coming :data:`PASSING` apart, or as far apart as the walls allow
+    (:func:`passing_room`), whichever is less. Someone standing (slower than
+    :data:`WALKING`) is not passed: they do not step aside, and the robot's route runs
+    through them. Nor is a walker the robot would overtake (going within 60 degrees of its
+    way): they do not see it coming.
 
     Examples
     --------
@@ -120,6 +160,8 @@ def clearance_costs(
             continue
         person = np.broadcast_to(person, robot.shape)
         during = _closest_during_steps(robot, person)  # (N, F - 1)
+        if room is not None:
+            during = _passed(robot, person, during, room, margin, dt)
         now = np.linalg.norm(robot[:, 0] - person[:, 0], axis=-1)  # (N,)
         # Someone already within contact: only coming closer still is contact.
         limit = np.minimum(CONTACT_DISTANCE, now - 1e-6)[:, None]
@@ -128,6 +170,42 @@ def clearance_costs(
         cost = cost + CROWDING_COST * dt * (depth**2).sum(axis=1)
         total += float(space.weight) * cost
     return total
+
+
+def passing_room(room: Callable[[np.ndarray], np.ndarray], where: np.ndarray) -> np.ndarray:
+    """How far apart (m, centre to centre) a robot and a walker can pass at ``where``
+    (..., 2), the walls ``room`` (distance to the nearest one) away: both step aside, to
+    the walls at most, so twice the room less the robot's radius and the person's body.
+
+    Examples
+    --------
+    The middle of a 2.2 m corridor (1.1 m from either wall): 1.75 m apart.
+
+    >>> corridor = lambda xy: np.full(np.shape(xy)[:-1], 1.1)
+    >>> passing_room(corridor, np.zeros((1, 2))).round(2)
+    array([1.75])
+    """
+    return 2.0 * np.asarray(room(where), dtype=float) - ROBOT_RADIUS - PERSON_BODY_RADIUS
+
+
+def _passed(robot, person, during, room, margin: float, dt: float) -> np.ndarray:
+    """``during`` with meetings a walker and the robot have room to pass in counted as
+    :data:`PASSING` apart (or what the walls allow)."""
+    close = during < min(PASSING, margin)
+    if not close.any():
+        return during
+    steps, ahead = np.diff(person, axis=1), np.diff(robot, axis=1)
+    close &= np.linalg.norm(steps, axis=-1) > WALKING * dt
+    # Someone walking the robot's way is overtaken, and does not see it coming: no pass.
+    close &= np.einsum("ntd,ntd->nt", ahead, steps) <= OVERTAKING * np.linalg.norm(
+        ahead, axis=-1
+    ) * np.linalg.norm(steps, axis=-1)
+    if not close.any():
+        return during
+    middle = 0.25 * (robot[:, :-1] + robot[:, 1:] + person[:, :-1] + person[:, 1:])[close]
+    out = during.copy()
+    out[close] = np.maximum(during[close], np.minimum(passing_room(room, middle), PASSING))
+    return out
 
 
 def _apart(low: np.ndarray, high: np.ndarray, person: np.ndarray) -> float:
@@ -168,4 +246,12 @@ class ClearanceFactor(Factor):
                 states = coupled[1][:, paths.history_steps - 1 :]
                 spaces[name] = PersonalSpace(states, space.soft_margin, space.weight)
         future = paths.states[:, paths.history_steps - 1 :]
-        return 0.0 - clearance_costs(future, spaces, dt=paths.dt)
+        # Bystanders step aside for a robot they meet (a pass, not contact); the command's
+        # own people keep the plain rule: a follower does not pass the person it follows.
+        world = graph.world
+        room = world.roadmap.clearance_at if world is not None else None
+        own = set(graph.evidence.person_paths)
+        mine = {key: space for key, space in spaces.items() if key.split("#")[0] in own}
+        others = {key: space for key, space in spaces.items() if key not in mine}
+        costs = clearance_costs(future, mine, dt=paths.dt)
+        return 0.0 - costs - clearance_costs(future, others, dt=paths.dt, room=room)
