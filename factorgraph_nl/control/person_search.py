@@ -2,34 +2,41 @@
 
 "Bring Maria to the kitchen", said to a robot that sees 10 m in line of sight, with Maria
 somewhere else on the floor: nothing in view matches "Maria", and standing still until she
-turns up may take for ever. :class:`PersonSearch` keeps, for points of the free floor
-(:data:`SAMPLE_SPACING` apart), when the robot last had them in sight, and sends it to the
-lookout that would bring the most of the floor not seen lately into view per metre of the
-way there: next-best-view exploration, with a memory that fades (a person walks, so what
-was looked at ``forget_seconds`` ago may hide them again).
+turns up may take for ever. :class:`PersonSearch` looks room by room, nearest first, as a
+person sent to fetch someone does:
 
-- The lookouts are the roadmap's nodes and the places' free points; what each one sees
-  (within ``sensor_range``, in line of sight on the occupancy grid) is computed once per
-  map and kept.
-- The way to each lookout is measured along the roadmap
-  (:mod:`~factorgraph_nl.world.roadmap_points`).
-- The robot keeps its lookout until it is there or most of what it would show has been
-  seen on the way, so it does not dither between two equal ones.
+- It keeps, for points of the free floor (:data:`SAMPLE_SPACING` apart), when the robot
+  last had them in sight (within ``sensor_range``, in line of sight on the occupancy
+  grid). The memory fades: a person walks, so what was looked at ``forget_seconds`` ago may
+  hide them again.
+- A place (a room, a corridor: the map's places) has been searched once
+  :data:`SEARCHED` of its floor points have been in sight lately, or the robot has been at
+  its free point lately. The robot drives into the
+  nearest place not yet searched, the way measured along the roadmap
+  (:mod:`~factorgraph_nl.world.roadmap_points`) to the place's free point, and keeps it as
+  its goal until it is there or the place has been searched on the way (so it does not
+  dither between two alike). Corridors are searched on the way from room to room.
 
 This is the robot's own search: it uses its own sensor's range and the map, and knows
 nothing of where the person is.
 
 Examples
 --------
-On the corridor map, a robot in the office with nothing seen yet goes to look along the
-corridor; once it has looked from everywhere, no lookout shows anything new.
+On the corridor map (office, corridor, lounge up a side branch, kitchen), a robot in the
+office goes to look in the nearest place it has not searched; looking from each place it
+is sent to, it has soon searched them all.
 
 >>> from factorgraph_nl.testing import corridor_world
 >>> search = PersonSearch(corridor_world(), sensor_range=6.0)
->>> search.look(0.0, np.array([2.0, 1.0]))
->>> goal = search.next_goal(0.0, np.array([2.0, 1.0]))
->>> bool(np.linalg.norm(goal - [2.0, 1.0]) > 3.0)
-True
+>>> here, names = np.array([2.0, 1.0]), []
+>>> for t in range(10):
+...     search.look(float(t), here)
+...     goal = search.next_goal(float(t), here)
+...     if goal is None:
+...         break
+...     names.append(search.place_); here = goal
+>>> names[0], goal is None
+('lounge', True)
 """
 
 from __future__ import annotations
@@ -45,24 +52,25 @@ from scipy.spatial import cKDTree
 from factorgraph_nl.errors import FgnlError
 from factorgraph_nl.world.roadmap_points import roadmap_points
 
-__all__ = ["SAMPLE_SPACING", "PersonSearch"]
+__all__ = ["SAMPLE_SPACING", "SEARCHED", "PersonSearch"]
 
 #: Metres between the floor points whose last sighting the search keeps.
 SAMPLE_SPACING = 1.0
-#: Metres added to every way's length: a lookout next to the robot is not worth infinitely
-#: much, and a far one that shows a lot beats a near one that shows a little.
-WAY_OFFSET = 5.0
-#: The robot is at its lookout within this distance (m).
+#: Share of a place's floor points in sight lately for it to count as searched (a room
+#: seen from its door, with a corner out of view, has been looked into).
+SEARCHED = 0.6
+#: The robot is at a place's free point within this distance (m).
 THERE = 1.0
-#: A lookout is given up once what it would show has shrunk below this share of what it
-#: showed when chosen (seen on the way there).
-SPENT = 0.25
 
-_LOOKOUTS: weakref.WeakKeyDictionary[Any, dict[float, Any]] = weakref.WeakKeyDictionary()
+_FLOORS: weakref.WeakKeyDictionary[Any, dict[str, Any]] = weakref.WeakKeyDictionary()
 
 
-def _floor(world: Any) -> np.ndarray:
-    """Free, reachable points of the floor on a :data:`SAMPLE_SPACING` lattice."""
+def _floor(world: Any) -> dict[str, Any]:
+    """Free, reachable floor points on a :data:`SAMPLE_SPACING` lattice, which place each
+    is in (-1: none), and each searchable place's free point (kept per world)."""
+    found = _FLOORS.get(world)
+    if found is not None:
+        return found
     xmin, xmax, ymin, ymax = world.map.extent()
     xs = np.arange(xmin + SAMPLE_SPACING / 2, xmax, SAMPLE_SPACING)
     ys = np.arange(ymin + SAMPLE_SPACING / 2, ymax, SAMPLE_SPACING)
@@ -73,30 +81,28 @@ def _floor(world: Any) -> np.ndarray:
     inside = (cells[:, 0] >= 0) & (cells[:, 0] < rows) & (cells[:, 1] >= 0) & (cells[:, 1] < cols)
     ok = inside.copy()
     ok[inside] = roadmap.reachable[cells[inside, 0], cells[inside, 1]]
-    return grid[ok]
-
-
-def _lookouts(world: Any, sensor_range: float) -> dict[str, Any]:
-    """The floor points, the lookouts and which floor points each lookout sees (kept)."""
-    kept = _LOOKOUTS.setdefault(world, {})
-    if sensor_range in kept:
-        return kept[sensor_range]
-    floor = _floor(world)
-    points = [np.asarray(world.roadmap.nodes_xy(), dtype=float).reshape(-1, 2)]
+    floor = grid[ok]
+    owner = np.full(len(floor), -1)
+    names, goals = [], []
     for place in world.places.places:
         try:
-            points.append(np.asarray(world.roadmap.free_point_in(place), float).reshape(1, 2))
+            goal = np.asarray(roadmap.free_point_in(place), dtype=float).reshape(2)
         except FgnlError:
-            continue  # a place the robot cannot enter is looked into from outside
-    lookouts = np.concatenate(points)
-    tree = cKDTree(floor)
-    pairs = tree.query_ball_point(lookouts, sensor_range)
-    owners = np.repeat(np.arange(len(lookouts)), [len(p) for p in pairs])
-    seen = np.concatenate([np.asarray(p, dtype=int) for p in pairs]) if len(owners) else owners
-    visible = world.visibility.is_visible(floor[seen], lookouts[owners]) if len(seen) else []
-    shows = [seen[(owners == k) & visible] for k in range(len(lookouts))]
-    found = {"floor": floor, "tree": tree, "lookouts": lookouts, "shows": shows}
-    kept[sensor_range] = found
+            continue  # a place the robot cannot enter is looked into from outside, or not
+        inside = np.asarray(place.contains(floor), dtype=bool) & (owner < 0)
+        if not inside.any():
+            continue
+        owner[inside] = len(names)
+        names.append(place.name)
+        goals.append(goal)
+    found = {
+        "floor": floor,
+        "tree": cKDTree(floor),
+        "owner": owner,
+        "names": names,
+        "goals": np.array(goals, dtype=float).reshape(-1, 2),
+    }
+    _FLOORS[world] = found
     return found
 
 
@@ -114,6 +120,13 @@ class PersonSearch:
         How long (s) a floor point looked at counts as searched: long enough to cross a
         floor, short enough that someone walking about is looked for again.
 
+    Attributes
+    ----------
+    goal_ : ndarray or None
+        The free point of the place the robot is sent to.
+    place_ : str or None
+        That place's name.
+
     Examples
     --------
     >>> from factorgraph_nl.testing import corridor_world
@@ -125,11 +138,12 @@ class PersonSearch:
     sensor_range: float = 10.0
     forget_seconds: float = 60.0
     goal_: np.ndarray | None = field(default=None, init=False)
+    place_: str | None = field(default=None, init=False)
     _seen_at: np.ndarray | None = field(default=None, init=False, repr=False)
-    _chosen_gain: float = field(default=0.0, init=False, repr=False)
+    _visited: dict[str, float] = field(default_factory=dict, init=False, repr=False)
 
     def _state(self) -> dict[str, Any]:
-        found = _lookouts(self.world, float(self.sensor_range))
+        found = _floor(self.world)
         if self._seen_at is None:
             self._seen_at = np.full(len(found["floor"]), -np.inf)
         return found
@@ -142,7 +156,7 @@ class PersonSearch:
         >>> from factorgraph_nl.testing import corridor_world
         >>> search = PersonSearch(corridor_world(), sensor_range=3.0)
         >>> search.look(0.0, np.array([2.0, 1.0]))
-        >>> bool(search.unseen(0.0).sum() < search.unseen(-100.0).sum())
+        >>> bool(search.unseen(0.0).sum() < len(search.unseen(0.0)))
         True
         """
         found = self._state()
@@ -166,40 +180,62 @@ class PersonSearch:
         self._state()
         return float(time) - self._seen_at > self.forget_seconds
 
-    def _gains(self, time: float) -> np.ndarray:
-        found, unseen = self._state(), self.unseen(time)
-        return np.array([float(unseen[shows].sum()) for shows in found["shows"]])
+    def searched(self, time: float) -> dict[str, bool]:
+        """Per place: whether :data:`SEARCHED` of its floor has been in sight lately.
+
+        Examples
+        --------
+        >>> from factorgraph_nl.testing import corridor_world
+        >>> search = PersonSearch(corridor_world(), sensor_range=3.0)
+        >>> search.look(0.0, np.array([2.0, 1.0]))
+        >>> search.searched(0.0)["office"], search.searched(0.0)["kitchen"]
+        (True, False)
+        """
+        found = self._state()
+        owner, seen = found["owner"], ~self.unseen(time)
+        counts = np.bincount(owner[owner >= 0], minlength=len(found["names"]))
+        hits = np.bincount(owner[(owner >= 0) & seen], minlength=len(found["names"]))
+        share = hits / np.maximum(counts, 1)
+        # a place the robot has stood in lately is searched, though a corner hid some of it
+        recent = {n for n, t in self._visited.items() if float(time) - t <= self.forget_seconds}
+        return {
+            name: bool(share[k] >= SEARCHED or name in recent)
+            for k, name in enumerate(found["names"])
+        }
 
     def next_goal(self, time: float, robot_xy: np.ndarray) -> np.ndarray | None:
-        """The lookout to drive to now (None: nothing unseen is in view from any lookout).
+        """The free point of the place to drive to now (None: every place searched lately).
 
         Examples
         --------
         >>> from factorgraph_nl.testing import corridor_world
         >>> search = PersonSearch(corridor_world(), sensor_range=50.0)
         >>> search.look(0.0, np.array([10.0, 1.0]))
-        >>> search.next_goal(1.0, np.array([10.0, 1.0])) is None  # it all lies in sight
+        >>> search.next_goal(1.0, np.array([10.0, 1.0])) is None  # all of it is in sight
         True
         """
         found = self._state()
-        gains = self._gains(time)
+        done = self.searched(time)
         here = np.asarray(robot_xy, dtype=float).reshape(2)
         if self.goal_ is not None:
-            k = int(np.argmin(np.linalg.norm(found["lookouts"] - self.goal_, axis=1)))
-            there = np.linalg.norm(here - self.goal_) <= THERE
-            if not there and gains[k] > max(SPENT * self._chosen_gain, 0.0):
-                return self.goal_
-        if not gains.any():
-            self.goal_ = None
+            if np.linalg.norm(here - self.goal_) > THERE:
+                if not done.get(self.place_ or "", True):
+                    return self.goal_
+            else:
+                self._visited[self.place_ or ""] = float(time)
+                done[self.place_ or ""] = True
+        open_ = [k for k, name in enumerate(found["names"]) if not done[name]]
+        if not open_:
+            self.goal_ = self.place_ = None
             return None
         points = roadmap_points(self.world.roadmap)
-        start, ends = points.nearest(here)[0], points.nearest(found["lookouts"])
-        ways = dijkstra(points.matrix, indices=int(start))[ends]
-        ways = np.where(np.isfinite(ways), ways, np.inf)
-        value = gains / (ways + WAY_OFFSET)
-        best = int(np.argmax(value))
-        if not np.isfinite(ways[best]) or gains[best] <= 0:
-            self.goal_ = None
+        start = int(points.nearest(here)[0])
+        ends = points.nearest(found["goals"][open_])
+        ways = dijkstra(points.matrix, indices=start)[ends]
+        best = int(np.argmin(ways))
+        if not np.isfinite(ways[best]):
+            self.goal_ = self.place_ = None
             return None
-        self.goal_, self._chosen_gain = found["lookouts"][best].copy(), float(gains[best])
+        k = open_[best]
+        self.goal_, self.place_ = found["goals"][k].copy(), found["names"][k]
         return self.goal_

@@ -6,7 +6,11 @@ seed: S}`` turns it on. Each step the robot sees a person when
 
 - the person is within ``range`` m of the robot's centre,
 - the straight line between their cells crosses no wall cell (IsVisible on the occupancy
-  grid, :class:`~factorgraph_nl.world.visibility.Visibility`), and
+  grid, :class:`~factorgraph_nl.world.visibility.Visibility`, :func:`sight_of`): a blob of
+  occupied or unknown cells smaller than a person's body (:data:`SPECK_AREA`) does not
+  count, since it cannot hide someone standing behind it (a laser map's unmapped specks, a
+  table leg: on willow a 7-cell unknown speck hid a bystander from a robot 3 m away until
+  it touched them), and
 - the person's track is not in a drop-out. Drop-outs come and go as a two-state chain per
   person: a seen track is lost with a probability per step that makes it lost on a fraction
   ``dropout`` of the steps, and a lost one comes back after ``dropout_seconds`` on average.
@@ -25,13 +29,59 @@ seen) and the trace records the names seen (``seen``).
 
 from __future__ import annotations
 
+import weakref
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
-__all__ = ["Perception", "PerceptionSpec", "Sighting"]
+__all__ = ["SPECK_AREA", "Perception", "PerceptionSpec", "Sighting", "sight_of"]
+
+#: m²: a blob of wall or unknown cells smaller than this cannot hide a person standing
+#: behind it (a person's body is a disc of 0.15 m radius, 0.07 m², and stands far taller).
+SPECK_AREA = 0.1
+
+_SIGHTS: weakref.WeakKeyDictionary[Any, Any] = weakref.WeakKeyDictionary()
+
+
+def sight_of(occupancy: Any) -> Any:
+    """Line of sight for the people sensor on an occupancy map: its grid with every blob of
+    non-free cells smaller than :data:`SPECK_AREA` cleared (kept per map).
+
+    Examples
+    --------
+    >>> from factorgraph_nl.world.maps import OccupancyMap
+    >>> grid = np.zeros((10, 10), dtype=np.int8); grid[5, 5] = -1   # one unknown cell
+    >>> grid[:, 8] = 100                                             # and a wall
+    >>> sight = sight_of(OccupancyMap.from_array(grid, resolution=0.1))
+    >>> sight.is_visible(np.array([[0.55, 0.55]]), np.array([[0.75, 0.75]])).tolist()
+    [True]
+    >>> sight.is_visible(np.array([[0.55, 0.55]]), np.array([[0.95, 0.55]])).tolist()
+    [False]
+    """
+    found = _SIGHTS.get(occupancy)
+    if found is not None:
+        return found
+    from scipy import ndimage
+
+    from factorgraph_nl.world.maps import OccupancyMap
+    from factorgraph_nl.world.visibility import Visibility
+
+    grid = np.asarray(occupancy.grid)
+    blocked = grid != 0
+    labels, count = ndimage.label(blocked, structure=np.ones((3, 3), dtype=bool))
+    sizes = np.bincount(labels.ravel(), minlength=count + 1)
+    small = sizes * occupancy.resolution**2 < SPECK_AREA
+    small[0] = False
+    cleared = np.where(small[labels], 0, grid).astype(grid.dtype)
+    found = Visibility(
+        OccupancyMap.from_array(
+            cleared, resolution=occupancy.resolution, origin=tuple(occupancy.origin)
+        )
+    )
+    _SIGHTS[occupancy] = found
+    return found
 
 
 @dataclass(frozen=True)

@@ -24,7 +24,7 @@ import numpy as np
 from factorgraph_nl.control.observations import Observation
 from factorgraph_nl.sim.local_motion import LocalMotion
 from factorgraph_nl.sim.people import PERSON_RADIUS, Navigator, Person
-from factorgraph_nl.sim.perception import Perception, Sighting
+from factorgraph_nl.sim.perception import Perception, Sighting, sight_of
 from factorgraph_nl.sim.robot import ROBOT_RADIUS, Move, Robot
 from factorgraph_nl.sim.steering import steer_people
 from factorgraph_nl.sim.trace import Grounding, PlannedRoute, Trace, TraceStep
@@ -174,7 +174,7 @@ class Simulation:
             perception=None
             if scenario.perception is None
             else Perception(
-                scenario.perception, world.visibility, dt=scenario.limits.dt, seed=scenario.seed
+                scenario.perception, sight_of(world.map), dt=scenario.limits.dt, seed=scenario.seed
             ),
         )
         # A crowd's bystanders are seen, and kept clear of, but no command names them.

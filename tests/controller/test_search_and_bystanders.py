@@ -80,21 +80,23 @@ def test_a_bystander_in_the_door_is_waited_for_not_taken_for_arrival():
     assert controller.switches[-1].t > 20.0  # not before the bystander made way
 
 
-def test_the_search_looks_everywhere_then_has_nowhere_new_to_look():
-    # Driven from lookout to lookout (looking at each), the search sees the whole floor and
-    # then offers no goal; without forgetting, it never sends the robot back.
+def test_the_search_goes_room_by_room_nearest_first_then_has_nowhere_left():
+    # Driven to each goal in turn (looking from each), the robot in the office is sent up
+    # the side branch to the lounge (nearer than the kitchen), then to the kitchen, and
+    # then nowhere: every place searched. Without forgetting, it never goes back.
     world = _world()
     search = PersonSearch(world, sensor_range=6.0, forget_seconds=1e9)
     here, visited = np.array([2.0, 1.0]), []
-    for t in range(60):
+    for t in range(20):
         search.look(float(t), here)
         goal = search.next_goal(float(t), here)
         if goal is None:
             break
-        visited.append(goal)
+        visited.append(search.place_)
         here = goal
-    assert goal is None and len(visited) >= 2
-    assert not search.unseen(100.0).any()
+    assert goal is None
+    assert visited[:2] == ["lounge", "kitchen"] and len(set(visited)) == len(visited)
+    assert all(search.searched(100.0).values())
 
 
 def test_what_was_seen_long_ago_is_looked_at_again():
