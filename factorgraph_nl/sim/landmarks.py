@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 
+from factorgraph_nl.sim.crowd import CROWD_PREFIX
 from factorgraph_nl.sim.regions import Region
 from factorgraph_nl.sim.rules import Thresholds
 from factorgraph_nl.sim.trace import Grounding
@@ -113,7 +114,9 @@ class Landmarks:
         return Region.disc(name, xy, radius)
 
     def sole_person(self) -> str | None:
-        """The only person, or the only one besides the speaker.
+        """The only person, or the only one besides the speaker. A crowd's bystanders
+        (:data:`~factorgraph_nl.sim.crowd.CROWD_PREFIX`) do not count: no command can name
+        or describe them.
 
         Examples
         --------
@@ -122,8 +125,11 @@ class Landmarks:
         >>> found = Landmarks(two, None, [], speaker="ann")
         >>> found.sole_person()
         'bob'
+        >>> crowd = SimpleNamespace(people={"bob": np.zeros((1, 2)), "bystander_1": np.ones(2)})
+        >>> Landmarks(crowd, None, []).sole_person()
+        'bob'
         """
-        names = list(self.motion.people)
+        names = [name for name in self.motion.people if not name.startswith(CROWD_PREFIX)]
         if len(names) == 1:
             return names[0]
         others = [name for name in names if name != self.speaker]

@@ -247,3 +247,21 @@ def test_vanished_person_is_infinitely_far() -> None:
     person2 = np.repeat([[10.0, 0.0]], 21, axis=0)
     person2[2:] = np.nan
     assert run(robot, person2, AVOID).ok
+
+
+def test_a_crowd_does_not_make_the_person_described_ambiguous() -> None:
+    # "Follow the new student": the one person the scene has besides a crowd's bystanders.
+    # Bystanders cannot be named or described, so "the new student" is still that person.
+    person = path((20, 0, 20))
+    robot = path((18, 0, 20), (18.5, 0, 2), start=(-2, 0))
+    crowd = {f"bystander_{k}": np.tile([0.0, 30.0 + k], (len(robot), 1)) for k in (1, 2)}
+    follow = sdc("follow", None, "the new student")
+    n = len(robot)
+    people = {"student": pad(pad(person, 65), n), **crowd}
+    motion = Motion(np.arange(n) * DT, pad(robot, n), people)
+    verdict = judge(motion, [follow], PLACES)
+    assert verdict.ok, verdict.summary
+    # a second person the command could mean is still ambiguous
+    people["tutor"] = np.tile([0.0, -30.0], (n, 1))
+    verdict = judge(Motion(np.arange(n) * DT, pad(robot, n), people), [follow], PLACES)
+    assert not verdict.ok and "no person for" in verdict.clauses[0].reason
