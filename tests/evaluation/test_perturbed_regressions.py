@@ -44,7 +44,6 @@ KNOWN_FAILING = {
     ("bring_aws_guest_study", 2, 7): "the robot and the guest end outside the study",
     ("bring_lead_tom_lounge", 1, 5): "never comes within 1.5 m of Tom",
     ("compound_aws_meet_follow_me", 2, 0): "falls behind the speaker it follows",
-    ("follow_doctor_go_after", 1, 4): "leads the doctor on half his walking steps",
 }
 KNOWN_FAILING_BEAM = {
     ("meet_doctor", 4, 0): "ends 8 m from the doctor",
