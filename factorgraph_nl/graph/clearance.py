@@ -191,20 +191,23 @@ def passing_room(room: Callable[[np.ndarray], np.ndarray], where: np.ndarray) ->
 def _passed(robot, person, during, room, margin: float, dt: float) -> np.ndarray:
     """``during`` with meetings a walker and the robot have room to pass in counted as
     :data:`PASSING` apart (or what the walls allow)."""
-    close = during < min(PASSING, margin)
-    if not close.any():
+    rows, cols = np.nonzero(during < min(PASSING, margin))
+    if not len(rows):
         return during
-    steps, ahead = np.diff(person, axis=1), np.diff(robot, axis=1)
-    close &= np.linalg.norm(steps, axis=-1) > WALKING * dt
+    # only the close steps are looked at: most of (N, F - 1) is far from everyone
+    step = person[rows, cols + 1] - person[rows, cols]
+    ahead = robot[rows, cols + 1] - robot[rows, cols]
+    pace, drive = np.linalg.norm(step, axis=-1), np.linalg.norm(ahead, axis=-1)
     # Someone walking the robot's way is overtaken, and does not see it coming: no pass.
-    close &= np.einsum("ntd,ntd->nt", ahead, steps) <= OVERTAKING * np.linalg.norm(
-        ahead, axis=-1
-    ) * np.linalg.norm(steps, axis=-1)
-    if not close.any():
+    kept = (pace > WALKING * dt) & (np.einsum("kd,kd->k", ahead, step) <= OVERTAKING * drive * pace)
+    if not kept.any():
         return during
-    middle = 0.25 * (robot[:, :-1] + robot[:, 1:] + person[:, :-1] + person[:, 1:])[close]
+    rows, cols = rows[kept], cols[kept]
+    middle = 0.25 * (
+        robot[rows, cols] + robot[rows, cols + 1] + person[rows, cols] + person[rows, cols + 1]
+    )
     out = during.copy()
-    out[close] = np.maximum(during[close], np.minimum(passing_room(room, middle), PASSING))
+    out[rows, cols] = np.maximum(out[rows, cols], np.minimum(passing_room(room, middle), PASSING))
     return out
 
 
