@@ -76,12 +76,7 @@ def _floor(world: Any) -> dict[str, Any]:
     ys = np.arange(ymin + SAMPLE_SPACING / 2, ymax, SAMPLE_SPACING)
     grid = np.stack(np.meshgrid(xs, ys), axis=-1).reshape(-1, 2)
     roadmap = world.roadmap
-    cells = world.map.world_to_cell(grid)
-    rows, cols = roadmap.reachable.shape
-    inside = (cells[:, 0] >= 0) & (cells[:, 0] < rows) & (cells[:, 1] >= 0) & (cells[:, 1] < cols)
-    ok = inside.copy()
-    ok[inside] = roadmap.reachable[cells[inside, 0], cells[inside, 1]]
-    floor = grid[ok]
+    floor = grid[roadmap.is_reachable(grid)]
     owner = np.full(len(floor), -1)
     names, goals = [], []
     for place in world.places.places:

@@ -47,12 +47,7 @@ def _free_points(world: Any, place: Any, rng: np.random.Generator) -> np.ndarray
     points = rng.uniform(low, high, size=(_DRAWS, 2))
     roadmap = world.roadmap
     ok = np.asarray(place.contains(points), bool) & np.asarray(roadmap.is_free(points), bool)
-    cells = world.map.world_to_cell(points)
-    rows, cols = roadmap.reachable.shape
-    inside = (cells[:, 0] >= 0) & (cells[:, 0] < rows) & (cells[:, 1] >= 0) & (cells[:, 1] < cols)
-    ok &= inside
-    ok[ok] &= roadmap.reachable[cells[ok, 0], cells[ok, 1]]
-    return points[ok]
+    return points[ok & roadmap.is_reachable(points)]
 
 
 def crowd_starts(

@@ -231,6 +231,18 @@ class RoadmapQueries:
         """
         return self._mask_at(self.free_mask, xy)
 
+    def is_reachable(self, xy: np.ndarray) -> np.ndarray:
+        """Whether each point is in the free space connected to the corridors (``reachable``;
+        False outside the map).
+
+        Examples
+        --------
+        >>> from factorgraph_nl.world.roadmap import _example_roadmap
+        >>> _example_roadmap().is_reachable(np.array([[2.5, 2.5], [-9.0, 0.0]])).tolist()
+        [True, False]
+        """
+        return self._mask_at(self.reachable, xy)
+
     def segment_is_free(self, a: np.ndarray, b: np.ndarray) -> bool:
         """Whether the straight segment a-b stays in inflated free space (sampled densely).
 
