@@ -44,6 +44,7 @@ from dataclasses import replace
 from typing import Any
 
 from factorgraph_nl.control.replanning import _restricted
+from factorgraph_nl.graph.clearance import command_people_spaces
 
 __all__ = ["held_back", "without_bystanders"]
 
@@ -51,16 +52,11 @@ __all__ = ["held_back", "without_bystanders"]
 CLEARANCE = "clearance.robot_path"
 
 
-def _own_people(graph: Any) -> set[str]:
-    return {name for name in graph.evidence.person_paths}
-
-
 def without_bystanders(graph: Any) -> Any:
     """``graph`` with its clearance factor scored against the command's own people only.
 
-    A bystander's personal spaces are keyed by their name, or ``name#k`` for their other
-    likely futures (:func:`~factorgraph_nl.candidates.personal_spaces.personal_spaces`);
-    all of them are left out.
+    Every bystander's personal spaces are left out
+    (:func:`~factorgraph_nl.graph.clearance.command_people_spaces`).
 
     Examples
     --------
@@ -70,9 +66,8 @@ def without_bystanders(graph: Any) -> Any:
     ...     f for f in g.factors if f.name == CLEARANCE)) <= 0).all())
     True
     """
-    own = _own_people(graph)
     spaces = dict(getattr(graph.evidence, "personal_spaces", {}) or {})
-    kept = {key: space for key, space in spaces.items() if key.split("#")[0] in own}
+    kept, _ = command_people_spaces(graph, spaces)
     copy = _restricted(graph, range(len(graph.evidence.robot)))
     if len(kept) == len(spaces):
         return copy

@@ -67,6 +67,7 @@ __all__ = [
     "PASSING",
     "ClearanceFactor",
     "clearance_costs",
+    "command_people_spaces",
     "passing_room",
 ]
 
@@ -211,6 +212,27 @@ def _passed(robot, person, during, room, margin: float, dt: float) -> np.ndarray
     return out
 
 
+def command_people_spaces(
+    graph: GroundingGraph, spaces: Mapping[str, PersonalSpace]
+) -> tuple[dict[str, PersonalSpace], dict[str, PersonalSpace]]:
+    """``spaces`` split into the command's own people's (those with a ``person_path``
+    variable) and everyone else's. A bystander's other likely futures are keyed
+    ``name#k`` (:func:`~factorgraph_nl.candidates.personal_spaces.personal_spaces`).
+
+    Examples
+    --------
+    >>> from factorgraph_nl.testing import example_graph
+    >>> g = example_graph()
+    >>> mine, others = command_people_spaces(g, {"by#2": None, **{
+    ...     name: None for name in g.evidence.person_paths}})
+    >>> sorted(mine) == sorted(g.evidence.person_paths), list(others)
+    (True, ['by#2'])
+    """
+    own = set(graph.evidence.person_paths)
+    mine = {key: space for key, space in spaces.items() if key.split("#")[0] in own}
+    return mine, {key: space for key, space in spaces.items() if key not in mine}
+
+
 def _apart(low: np.ndarray, high: np.ndarray, person: np.ndarray) -> float:
     """The least distance, over the steps, between the robot's box and the person's step."""
     near = np.minimum(person[:-1], person[1:])
@@ -253,8 +275,6 @@ class ClearanceFactor(Factor):
         # own people keep the plain rule: a follower does not pass the person it follows.
         world = graph.world
         room = world.roadmap.clearance_at if world is not None else None
-        own = set(graph.evidence.person_paths)
-        mine = {key: space for key, space in spaces.items() if key.split("#")[0] in own}
-        others = {key: space for key, space in spaces.items() if key not in mine}
+        mine, others = command_people_spaces(graph, spaces)
         costs = clearance_costs(future, mine, dt=paths.dt)
         return 0.0 - costs - clearance_costs(future, others, dt=paths.dt, room=room)
