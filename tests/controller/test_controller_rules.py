@@ -9,6 +9,7 @@ from factorgraph_nl.control.controller import Controller, ControllerConfig
 from factorgraph_nl.control.replanning import MEET_RADIUS
 from factorgraph_nl.sim.closed_loop import run_closed_loop
 from factorgraph_nl.sim.people import BehaviorSpec, Navigator, Person
+from factorgraph_nl.sim.perception import Perception, PerceptionSpec
 from factorgraph_nl.sim.robot import Robot
 from factorgraph_nl.sim.simulation import Simulation
 from factorgraph_nl.testing import corridor_world, sdc
@@ -16,6 +17,7 @@ from factorgraph_nl.testing import corridor_world, sdc
 CONFIG = ControllerConfig(
     candidates=CandidateConfig(depth=3, max_paths=40, horizon_seconds=10, history_seconds=30)
 )
+BRING_TO_KITCHEN = [sdc("bring", None, "the person"), sdc(None, "to", "kitchen")]
 
 
 @lru_cache(maxsize=1)
@@ -23,22 +25,29 @@ def _world():
     return corridor_world()
 
 
-def _sim(max_time=60.0, people=(), start=(2.0, 1.0)):
+def _sim(max_time=60.0, people=(), start=(2.0, 1.0), perception=None):
     world = _world()
-    return Simulation(Robot(start, world.roadmap.is_free), list(people), dt=0.5, max_time=max_time)
+    robot = Robot(start, world.roadmap.is_free)
+    return Simulation(robot, list(people), dt=0.5, max_time=max_time, perception=perception)
 
 
-def _walker(goal, delay=0.0, vanish_at=None, start=(6.0, 1.0)):
+def _walker(goal, delay=0.0, vanish_at=None, start=(6.0, 1.0), name="person"):
     world = _world()
     behavior = BehaviorSpec("walk_to", goal=goal, speed=0.8, delay=delay)
     return Person(
-        "person",
+        name,
         start,
         behavior,
         Navigator.from_roadmap(world.roadmap),
         goals=[np.asarray(goal, dtype=float)],
         vanish_at=vanish_at,
     )
+
+
+def _to_be_brought(xy):
+    """Someone who stands at ``xy`` and follows the robot once it reaches them."""
+    behavior = BehaviorSpec("stay", when_reached="follow_robot")
+    return Person("person", xy, behavior, Navigator.from_roadmap(_world().roadmap))
 
 
 def _inside(name, xy):
@@ -220,19 +229,45 @@ def test_a_person_collected_next_to_the_destination_has_been_brought():
     # "Bring the person to the kitchen": they already stand in it, and follow the robot
     # once reached, so they hardly walk. Having been collected is what counts, not how
     # far they walked: the clause ends once both stand in the kitchen.
-    world = _world()
-    person = Person(
-        "person",
-        (18.0, 1.0),
-        BehaviorSpec("stay", when_reached="follow_robot"),
-        Navigator.from_roadmap(world.roadmap),
-    )
+    person = _to_be_brought((18.0, 1.0))
     sim = _sim(max_time=90.0, people=[person], start=(8.0, 1.0))
-    sdcs = [sdc("bring", None, "the person"), sdc(None, "to", "kitchen")]
-    controller = Controller(sdcs, world, CONFIG, dt=sim.dt)
+    controller = Controller(BRING_TO_KITCHEN, _world(), CONFIG, dt=sim.dt)
     outcome = run_closed_loop(controller, sim)
     assert outcome.status == "completed"
     assert controller.switches[-1].reason != "stalled"
     walked = np.linalg.norm(np.diff(sim.person_history("person"), axis=0), axis=1).sum()
     assert walked < CONFIG.lead_distance  # the old rule would have waited for 2 m
     assert _inside("kitchen", sim.robot.xy) and _inside("kitchen", person.xy)
+
+
+def test_a_person_out_of_sight_is_looked_for_then_brought():
+    # The person stands in the lounge, up the side branch, out of the sight of a robot in
+    # the office with a 6 m sensor. Standing still until they turn up never ends; the
+    # robot goes to look (control/person_search.py), finds them, and brings them. Their
+    # track begins with the steps they were out of view: those must not stop them counting
+    # as collected.
+    world = _world()
+    person = _to_be_brought((10.0, 5.5))
+    sensor = Perception(PerceptionSpec(range=6.0, noise=0.0), world.visibility, dt=0.5)
+    sim = _sim(max_time=150.0, people=[person], perception=sensor)
+    controller = Controller(BRING_TO_KITCHEN, world, CONFIG, dt=sim.dt, known_people=["person"])
+    outcome = run_closed_loop(controller, sim)
+    steps = sim.to_trace("", [], outcome.status, map_name="corridor").steps
+    first_seen = next(s.t for s in steps if "person" in (s.seen or []))
+    assert first_seen > 0.0  # out of sight at first
+    assert outcome.status == "completed", outcome
+    assert _inside("kitchen", sim.robot.xy) and _inside("kitchen", person.xy)
+
+
+def test_a_bystander_in_the_door_is_waited_for_not_taken_for_arrival():
+    # "Go to the kitchen": a bystander stands in the kitchen's door for 20 s, then walks on
+    # into it. Every way in crowds them, so staying is the best plan for a while; that is
+    # waiting (control/held_back.py), and the clause ends inside the kitchen after they
+    # have moved.
+    bystander = _walker((19.5, 1.6), delay=20.0, start=(16.3, 1.0), name="bystander_1")
+    sim = _sim(max_time=90.0, people=[bystander], start=(8.0, 1.0))
+    controller = Controller([sdc("go", "to", "kitchen")], _world(), CONFIG, dt=sim.dt)
+    outcome = run_closed_loop(controller, sim)
+    assert outcome.status == "completed", outcome
+    assert _inside("kitchen", sim.robot.xy)
+    assert controller.switches[-1].t > 20.0  # not before the bystander made way
